@@ -1,0 +1,58 @@
+//! Command-line interface: argument parsing and dispatch to one module per
+//! subcommand. Exit codes: 0 success, 2 invalid input (scene or arguments),
+//! 1 any other failure.
+
+use clap::{Parser, Subcommand};
+
+mod render;
+
+/// lightlab: classic lighting and shading models, rendered in software.
+#[derive(Parser, Debug)]
+#[command(name = "lightlab", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Render a scene (or the built-in default scene) to a PNG file.
+    Render(render::RenderArgs),
+}
+
+/// Parses the arguments, runs the subcommand and returns the exit code.
+pub fn main() -> i32 {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return code;
+        }
+    };
+    match cli.command {
+        Command::Render(args) => render::run(args),
+    }
+}
+
+/// Prints an error's problems to stderr and returns the exit code for it:
+/// 2 for invalid input, 1 for other failures.
+pub fn report(err: &lightlab::Error) -> i32 {
+    eprintln!("{err}");
+    exit_code(err)
+}
+
+/// 2 when every problem is about the input's content, 1 otherwise.
+pub fn exit_code(err: &lightlab::Error) -> i32 {
+    use lightlab::ErrorCode::*;
+    let other = err
+        .problems
+        .iter()
+        .all(|p| matches!(p.code, InvalidFileName | NoDataToWrite));
+    if other {
+        1
+    } else {
+        2
+    }
+}

@@ -1,0 +1,244 @@
+//! Polygon meshes (SPEC §4): welded positions, polygons that are all
+//! triangles or all quads, surface and vertex normals.
+
+use glam::Vec3;
+use std::collections::HashMap;
+
+use crate::error::{Error, ErrorCode, Result};
+
+/// Whether a mesh's polygons are triangles or quads (never mixed, SPEC §4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PolygonKind {
+    /// Three points per polygon.
+    Triangle,
+    /// Four points per polygon.
+    Quad,
+}
+
+impl PolygonKind {
+    /// Points per polygon: 3 or 4.
+    pub fn arity(self) -> usize {
+        match self {
+            PolygonKind::Triangle => 3,
+            PolygonKind::Quad => 4,
+        }
+    }
+}
+
+/// A polygon mesh with welded vertex positions.
+///
+/// `indices` holds `kind.arity()` indices into `positions` per polygon,
+/// counter-clockwise seen from outside. Equal positions are welded when the
+/// mesh is built, so a vertex normal is shared by all polygons touching that
+/// position (SPEC §4).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mesh {
+    /// Triangles or quads.
+    pub kind: PolygonKind,
+    /// Unique vertex positions.
+    pub positions: Vec<Vec3>,
+    /// Polygon corner indices, `kind.arity()` per polygon.
+    pub indices: Vec<u32>,
+}
+
+impl Mesh {
+    /// Builds a mesh from polygon corner lists, welding equal positions.
+    ///
+    /// Errors: INVALID_MESH when there are no polygons or a point is not
+    /// finite, POLYGON_SHAPES_MISMATCH when the polygons are not all of one
+    /// kind, TOO_FEW_POINTS / TOO_MANY_POINTS for a polygon of fewer than 3 or
+    /// more than 4 points.
+    pub fn from_polygons(polygons: &[Vec<Vec3>]) -> Result<Mesh> {
+        let first = polygons.first().ok_or_else(|| {
+            Error::new(ErrorCode::InvalidMesh, "a mesh needs at least one polygon")
+        })?;
+        let kind = kind_of(first.len(), 0)?;
+        let mut welder = Welder::default();
+        let mut indices = Vec::with_capacity(polygons.len() * kind.arity());
+        for (i, poly) in polygons.iter().enumerate() {
+            let k = kind_of(poly.len(), i)?;
+            if k != kind {
+                return Err(Error::new(
+                    ErrorCode::PolygonShapesMismatch,
+                    format!(
+                        "polygon {i} has {} points but polygon 0 has {}: a mesh is all triangles or all quads",
+                        poly.len(),
+                        first.len()
+                    ),
+                ));
+            }
+            for &p in poly {
+                if !p.is_finite() {
+                    return Err(Error::new(
+                        ErrorCode::InvalidMesh,
+                        format!("polygon {i} has a point that is not finite: {p}"),
+                    ));
+                }
+                indices.push(welder.index(p));
+            }
+        }
+        Ok(Mesh {
+            kind,
+            positions: welder.positions,
+            indices,
+        })
+    }
+
+    /// Builds a mesh from positions and indices, welding equal positions.
+    /// The caller guarantees `indices.len()` is a multiple of the arity and
+    /// every index is in range (checked; INVALID_MESH otherwise).
+    pub fn from_indexed(kind: PolygonKind, positions: &[Vec3], indices: &[u32]) -> Result<Mesh> {
+        if indices.is_empty() || indices.len() % kind.arity() != 0 {
+            return Err(Error::new(
+                ErrorCode::InvalidMesh,
+                format!(
+                    "{} indices do not make whole polygons of {} points",
+                    indices.len(),
+                    kind.arity()
+                ),
+            ));
+        }
+        let mut welder = Welder::default();
+        let remap: Vec<u32> = positions.iter().map(|&p| welder.index(p)).collect();
+        let mut out = Vec::with_capacity(indices.len());
+        for &i in indices {
+            let Some(&j) = remap.get(i as usize) else {
+                return Err(Error::new(
+                    ErrorCode::InvalidMesh,
+                    format!(
+                        "index {i} is out of range for {} positions",
+                        positions.len()
+                    ),
+                ));
+            };
+            out.push(j);
+        }
+        Ok(Mesh {
+            kind,
+            positions: welder.positions,
+            indices: out,
+        })
+    }
+
+    /// Number of polygons.
+    pub fn polygon_count(&self) -> usize {
+        self.indices.len() / self.kind.arity()
+    }
+
+    /// The corner indices of polygon `i`.
+    pub fn polygon_indices(&self, i: usize) -> &[u32] {
+        let n = self.kind.arity();
+        &self.indices[i * n..i * n + n]
+    }
+
+    /// Number of triangles when quads are split in two.
+    pub fn triangle_count(&self) -> usize {
+        match self.kind {
+            PolygonKind::Triangle => self.polygon_count(),
+            PolygonKind::Quad => self.polygon_count() * 2,
+        }
+    }
+
+    /// The unit surface normal of polygon `i` (SPEC §4), or zero for a
+    /// degenerate (zero-area) polygon. For a quad the corner whose two edges
+    /// span the largest area is used, so a quad with a collapsed edge (a
+    /// triangle in disguise, as at the teapot's poles) still gets its normal.
+    pub fn surface_normal(&self, i: usize) -> Vec3 {
+        let idx = self.polygon_indices(i);
+        let n = idx.len();
+        let mut best = Vec3::ZERO;
+        for c in 0..n {
+            let p = self.positions[idx[c] as usize];
+            let next = self.positions[idx[(c + 1) % n] as usize];
+            let prev = self.positions[idx[(c + n - 1) % n] as usize];
+            let cross = (next - p).cross(prev - p);
+            if cross.length_squared() > best.length_squared() {
+                best = cross;
+            }
+        }
+        let len = best.length();
+        if len > 1e-12 && len.is_finite() {
+            best / len
+        } else {
+            Vec3::ZERO
+        }
+    }
+
+    /// All surface normals, one per polygon.
+    pub fn surface_normals(&self) -> Vec<Vec3> {
+        (0..self.polygon_count())
+            .map(|i| self.surface_normal(i))
+            .collect()
+    }
+
+    /// The centroid (mean of the corners) of polygon `i`.
+    pub fn centroid(&self, i: usize) -> Vec3 {
+        let idx = self.polygon_indices(i);
+        idx.iter()
+            .map(|&j| self.positions[j as usize])
+            .sum::<Vec3>()
+            / idx.len() as f32
+    }
+
+    /// Vertex normals (SPEC §4): the normalised sum of the surface normals of
+    /// all polygons sharing each (welded) position; zero where that sum is zero.
+    pub fn vertex_normals(&self) -> Vec<Vec3> {
+        let mut sum = vec![Vec3::ZERO; self.positions.len()];
+        for i in 0..self.polygon_count() {
+            let n = self.surface_normal(i);
+            let idx = self.polygon_indices(i);
+            for (k, &j) in idx.iter().enumerate() {
+                // A corner repeated inside one polygon counts once.
+                if idx[..k].contains(&j) {
+                    continue;
+                }
+                sum[j as usize] += n;
+            }
+        }
+        sum.into_iter().map(|v| v.normalize_or_zero()).collect()
+    }
+
+    /// Moves and scales the mesh in place: p ↦ centre + scale·p.
+    pub fn transform(&mut self, centre: Vec3, scale: f32) {
+        for p in &mut self.positions {
+            *p = centre + *p * scale;
+        }
+    }
+}
+
+fn kind_of(points: usize, polygon: usize) -> Result<PolygonKind> {
+    match points {
+        3 => Ok(PolygonKind::Triangle),
+        4 => Ok(PolygonKind::Quad),
+        n if n < 3 => Err(Error::new(
+            ErrorCode::TooFewPoints,
+            format!("polygon {polygon} has {n} points; a polygon has 3 or 4"),
+        )),
+        n => Err(Error::new(
+            ErrorCode::TooManyPoints,
+            format!("polygon {polygon} has {n} points; a polygon has 3 or 4"),
+        )),
+    }
+}
+
+/// Gives equal positions one index. Positions are compared exactly (by bit
+/// pattern, with −0 taken as +0), which is what welding generated grids needs.
+#[derive(Default)]
+struct Welder {
+    positions: Vec<Vec3>,
+    map: HashMap<[u32; 3], u32>,
+}
+
+impl Welder {
+    fn index(&mut self, p: Vec3) -> u32 {
+        let key = [
+            (p.x + 0.0).to_bits(),
+            (p.y + 0.0).to_bits(),
+            (p.z + 0.0).to_bits(),
+        ];
+        *self.map.entry(key).or_insert_with(|| {
+            self.positions.push(p);
+            (self.positions.len() - 1) as u32
+        })
+    }
+}

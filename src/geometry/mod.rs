@@ -1,0 +1,6 @@
+//! Geometry: meshes, polygons, the shapes, normals and ray hits (SPEC §4).
+
+pub mod mesh;
+pub mod shapes;
+
+pub use mesh::{Mesh, PolygonKind};

@@ -1,0 +1,51 @@
+//! The UV sphere (SPEC §3: radius `size`, `detail` segments around,
+//! `detail/2` rings).
+
+use glam::Vec3;
+use std::f32::consts::PI;
+
+use crate::error::Result;
+use crate::geometry::mesh::{Mesh, PolygonKind};
+
+/// A unit sphere centred on the origin: `segments` around (≥ 3), `rings`
+/// from pole to pole (≥ 2). All triangles; the pole rows are fans.
+pub fn unit_sphere(segments: u32, rings: u32) -> Result<Mesh> {
+    let segments = segments.max(3);
+    let rings = rings.max(2);
+    let mut positions = Vec::new();
+    // Ring 0 is the north pole (+y), ring `rings` the south pole.
+    for ring in 0..=rings {
+        let theta = PI * ring as f32 / rings as f32;
+        let (st, ct) = theta.sin_cos();
+        for seg in 0..segments {
+            let phi = 2.0 * PI * seg as f32 / segments as f32;
+            let (sp, cp) = phi.sin_cos();
+            let p = if ring == 0 {
+                Vec3::Y
+            } else if ring == rings {
+                Vec3::NEG_Y
+            } else {
+                Vec3::new(st * cp, ct, -st * sp)
+            };
+            positions.push(p);
+        }
+    }
+    let at = |ring: u32, seg: u32| ring * segments + seg % segments;
+    let mut indices = Vec::new();
+    for ring in 0..rings {
+        for seg in 0..segments {
+            let a = at(ring, seg);
+            let b = at(ring + 1, seg);
+            let c = at(ring + 1, seg + 1);
+            let d = at(ring, seg + 1);
+            // Counter-clockwise seen from outside: a (upper), b (lower), c (lower, next), d (upper, next).
+            if ring != 0 {
+                indices.extend_from_slice(&[a, b, d]);
+            }
+            if ring != rings - 1 {
+                indices.extend_from_slice(&[d, b, c]);
+            }
+        }
+    }
+    Mesh::from_indexed(PolygonKind::Triangle, &positions, &indices)
+}

@@ -1,0 +1,24 @@
+//! # lightlab
+//!
+//! The classic local-illumination lighting models (Lambert, Half-Lambert,
+//! Phong, Blinn-Phong) and shading models (Flat, Gouraud, Phong), rendered by
+//! lightlab's own software rasteriser.
+//!
+//! ```no_run
+//! use lightlab::{render, RenderOptions, Scene};
+//!
+//! let scene = Scene::default();
+//! let image = render(&scene, &RenderOptions::default()).unwrap();
+//! image.save_png("lightlab.png", false).unwrap();
+//! ```
+
+pub mod error;
+pub mod geometry;
+pub mod io;
+pub mod lighting;
+pub mod render;
+pub mod scene;
+
+pub use error::{Error, ErrorCode, Problem, Result};
+pub use render::{render, Image, RenderOptions};
+pub use scene::Scene;

@@ -1,0 +1,223 @@
+//! The lighting models of SPEC §6, term by term.
+//!
+//! Notation (SPEC §6): N the unit normal at p, L the unit vector from p
+//! towards the light, V = normalize(eye − p), R = 2(N·L)N − L,
+//! H = normalize(L + V); Cb, Cs, Cl the base, specular and light colours in
+//! 0..1; ⊙ the per-channel product; i = i(p) of SPEC §5.
+
+use glam::Vec3;
+
+use super::light::{LightSample, PreparedLight};
+use crate::scene::{LightType, LightingModel, Material};
+
+/// A material made ready for evaluation: colours as 0..1.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PreparedMaterial {
+    /// Base colour Cb.
+    pub base: Vec3,
+    /// Specular colour Cs.
+    pub spec: Vec3,
+    /// Ambient coefficient.
+    pub ka: f32,
+    /// Diffuse coefficient.
+    pub kd: f32,
+    /// Specular coefficient.
+    pub ks: f32,
+    /// Shininess exponent.
+    pub alpha: i32,
+}
+
+impl PreparedMaterial {
+    /// Prepares a scene material.
+    pub fn new(m: &Material) -> Self {
+        PreparedMaterial {
+            base: m.base_colour.to_unit(),
+            spec: m.spec_colour.to_unit(),
+            ka: m.ka,
+            kd: m.kd,
+            ks: m.ks,
+            alpha: m.alpha.min(i32::MAX as u32) as i32,
+        }
+    }
+}
+
+/// One light's contribution, split into the terms a learner sees.
+/// Each term already includes i(p) and ⊙ Cl.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LightTerms {
+    /// The ambient term (ka·i·Cb ⊙ Cl).
+    pub ambient: Vec3,
+    /// The diffuse term.
+    pub diffuse: Vec3,
+    /// The specular term.
+    pub specular: Vec3,
+}
+
+impl LightTerms {
+    /// ambient + diffuse + specular.
+    #[inline]
+    pub fn sum(&self) -> Vec3 {
+        self.ambient + self.diffuse + self.specular
+    }
+}
+
+/// max(0, x)^alpha with 0^0 = 1 (SPEC §6).
+#[inline]
+pub fn specular_power(x: f32, alpha: i32) -> f32 {
+    if alpha == 0 {
+        1.0
+    } else {
+        x.max(0.0).powi(alpha)
+    }
+}
+
+/// The mirror vector R = 2(N·L)N − L (SPEC §6).
+#[inline]
+pub fn reflect(n: Vec3, l: Vec3) -> Vec3 {
+    2.0 * n.dot(l) * n - l
+}
+
+/// The half vector H = normalize(L + V) (SPEC §6); zero when L = −V.
+#[inline]
+pub fn half_vector(l: Vec3, v: Vec3) -> Vec3 {
+    (l + v).normalize_or_zero()
+}
+
+/// Lambert (SPEC §6): c = max(0, N·L) · i · Cb ⊙ Cl.
+#[inline]
+pub fn lambert(n_dot_l: f32, i: Vec3, m: &PreparedMaterial, cl: Vec3) -> LightTerms {
+    LightTerms {
+        diffuse: n_dot_l.max(0.0) * i * m.base * cl,
+        ..Default::default()
+    }
+}
+
+/// Half-Lambert, the diffuse wrap (SPEC §6):
+/// c = [(N·L)·kd + (1 − kd)]² · i · Cb ⊙ Cl with N·L not clamped.
+///
+/// The wrapped value (N·L)·kd + (1 − kd) is clamped at 0 before squaring, so
+/// the light wraps past the terminator but never lights the far side again
+/// (for kd = 0.5, Valve's half-Lambert, it is never negative anyway; for
+/// kd = 1 this gives (N·L)² on the lit side and 0 on the unlit side).
+#[inline]
+pub fn half_lambert(n_dot_l: f32, i: Vec3, m: &PreparedMaterial, cl: Vec3) -> LightTerms {
+    let wrap = (n_dot_l * m.kd + (1.0 - m.kd)).max(0.0);
+    LightTerms {
+        diffuse: wrap * wrap * i * m.base * cl,
+        ..Default::default()
+    }
+}
+
+/// Phong and Blinn-Phong (SPEC §6):
+/// c = (ka·i·Cb + kd·max(0, N·L)·i·Cb + ks·S·i·Cs) ⊙ Cl, with
+/// S = max(0, R·V)^alpha (Phong) or max(0, N·H)^alpha (Blinn-Phong), and
+/// S = 0 where N·L ≤ 0. `spec_dot` is R·V or N·H.
+#[inline]
+pub fn phong_terms(
+    n_dot_l: f32,
+    spec_dot: f32,
+    i: Vec3,
+    m: &PreparedMaterial,
+    cl: Vec3,
+) -> LightTerms {
+    let specular = if n_dot_l > 0.0 {
+        m.ks * specular_power(spec_dot, m.alpha) * i * m.spec * cl
+    } else {
+        Vec3::ZERO
+    };
+    LightTerms {
+        ambient: m.ka * i * m.base * cl,
+        diffuse: m.kd * n_dot_l.max(0.0) * i * m.base * cl,
+        specular,
+    }
+}
+
+/// An ambient light in any model (SPEC §6): ka · i · Cb ⊙ Cl.
+#[inline]
+pub fn ambient_light(i: Vec3, m: &PreparedMaterial, cl: Vec3) -> LightTerms {
+    LightTerms {
+        ambient: m.ka * i * m.base * cl,
+        ..Default::default()
+    }
+}
+
+/// One light's terms at point `p` with unit normal `n` and unit view vector
+/// `v`, plus the light sample used (None for ambient lights).
+#[inline]
+pub fn evaluate(
+    model: LightingModel,
+    m: &PreparedMaterial,
+    light: &PreparedLight,
+    p: Vec3,
+    n: Vec3,
+    v: Vec3,
+) -> (LightTerms, Option<LightSample>) {
+    if light.kind == LightType::Ambient {
+        return (ambient_light(light.intensity, m, light.colour), None);
+    }
+    let Some(s) = light.sample(p) else {
+        return (LightTerms::default(), None);
+    };
+    let n_dot_l = n.dot(s.l);
+    let terms = match model {
+        LightingModel::Lambert => lambert(n_dot_l, s.i, m, light.colour),
+        LightingModel::HalfLambert => half_lambert(n_dot_l, s.i, m, light.colour),
+        LightingModel::Phong => {
+            let r = reflect(n, s.l);
+            phong_terms(n_dot_l, r.dot(v), s.i, m, light.colour)
+        }
+        LightingModel::BlinnPhong => {
+            let h = half_vector(s.l, v);
+            phong_terms(n_dot_l, n.dot(h), s.i, m, light.colour)
+        }
+    };
+    (terms, Some(s))
+}
+
+/// Receives every light's terms as [`shade_traced`] computes them.
+pub trait Trace {
+    /// Called once per light, in scene order.
+    fn light(&mut self, index: usize, terms: &LightTerms, sample: Option<&LightSample>);
+}
+
+/// The no-op trace used by the renderer (compiles to nothing).
+impl Trace for () {
+    #[inline(always)]
+    fn light(&mut self, _: usize, _: &LightTerms, _: Option<&LightSample>) {}
+}
+
+/// The final colour at p (SPEC §6): the sum over all lights, each channel
+/// clamped to [0, 1]. `n` must be unit (or zero); `eye` is the observer.
+#[inline]
+pub fn shade(
+    model: LightingModel,
+    m: &PreparedMaterial,
+    lights: &[PreparedLight],
+    eye: Vec3,
+    p: Vec3,
+    n: Vec3,
+) -> Vec3 {
+    shade_traced(model, m, lights, eye, p, n, &mut ())
+}
+
+/// [`shade`], reporting each light's terms to `trace`. Returns the clamped
+/// colour; the unclamped sum is the sum of the traced terms.
+#[inline]
+pub fn shade_traced<T: Trace>(
+    model: LightingModel,
+    m: &PreparedMaterial,
+    lights: &[PreparedLight],
+    eye: Vec3,
+    p: Vec3,
+    n: Vec3,
+    trace: &mut T,
+) -> Vec3 {
+    let v = (eye - p).normalize_or_zero();
+    let mut sum = Vec3::ZERO;
+    for (k, light) in lights.iter().enumerate() {
+        let (terms, sample) = evaluate(model, m, light, p, n, v);
+        trace.light(k, &terms, sample.as_ref());
+        sum += terms.sum();
+    }
+    sum.clamp(Vec3::ZERO, Vec3::ONE)
+}

@@ -1,0 +1,90 @@
+//! The rendered picture and its PNG output.
+
+use std::io::Write;
+use std::path::Path;
+
+use crate::error::{Error, ErrorCode, Result};
+use crate::io::atomic::write_atomic;
+
+/// An 8-bit RGB image, rows from the top.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Image {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// `width·height·3` bytes, RGB, row-major from the top-left.
+    pub data: Vec<u8>,
+}
+
+impl Image {
+    /// A black image.
+    pub fn new(width: u32, height: u32) -> Image {
+        Image {
+            width,
+            height,
+            data: vec![0; width as usize * height as usize * 3],
+        }
+    }
+
+    /// The colour of pixel (x, y); (0, 0) is the top-left.
+    pub fn pixel(&self, x: u32, y: u32) -> [u8; 3] {
+        let i = (y as usize * self.width as usize + x as usize) * 3;
+        [self.data[i], self.data[i + 1], self.data[i + 2]]
+    }
+
+    /// Sets pixel (x, y).
+    pub fn set_pixel(&mut self, x: u32, y: u32, c: [u8; 3]) {
+        let i = (y as usize * self.width as usize + x as usize) * 3;
+        self.data[i..i + 3].copy_from_slice(&c);
+    }
+
+    /// The image encoded as PNG bytes.
+    pub fn encode_png(&self) -> Result<Vec<u8>> {
+        let mut out = Vec::with_capacity(self.data.len() / 4 + 1024);
+        self.write_png(&mut out)?;
+        Ok(out)
+    }
+
+    /// Writes the image as PNG to `w` (fast compression: rendered images
+    /// compress well with a cheap filter).
+    pub fn write_png<W: Write>(&self, w: W) -> Result<()> {
+        let mut enc = png::Encoder::new(w, self.width, self.height);
+        enc.set_color(png::ColorType::Rgb);
+        enc.set_depth(png::BitDepth::Eight);
+        enc.set_compression(png::Compression::Fast);
+        enc.set_filter(png::FilterType::Sub);
+        let mut writer = enc.write_header().map_err(|e| {
+            Error::new(
+                ErrorCode::NoDataToWrite,
+                format!("PNG encoding failed: {e}"),
+            )
+        })?;
+        writer.write_image_data(&self.data).map_err(|e| {
+            Error::new(
+                ErrorCode::NoDataToWrite,
+                format!("PNG encoding failed: {e}"),
+            )
+        })?;
+        writer.finish().map_err(|e| {
+            Error::new(
+                ErrorCode::NoDataToWrite,
+                format!("PNG encoding failed: {e}"),
+            )
+        })?;
+        Ok(())
+    }
+
+    /// Saves the image as a PNG file, atomically (temporary file + rename).
+    /// An existing file is refused with INVALID_FILE_NAME unless `overwrite`.
+    pub fn save_png(&self, path: impl AsRef<Path>, overwrite: bool) -> Result<()> {
+        if self.data.is_empty() {
+            return Err(Error::new(
+                ErrorCode::NoDataToWrite,
+                "the image has no pixels",
+            ));
+        }
+        let bytes = self.encode_png()?;
+        write_atomic(path.as_ref(), &bytes, overwrite)
+    }
+}

@@ -1,0 +1,89 @@
+//! Rendering: camera, clipping, rasterisation and the shading pipelines.
+
+pub mod camera;
+pub mod image;
+
+pub use camera::{Camera, Ray};
+pub use image::Image;
+
+use crate::error::{Error, ErrorCode, Result};
+use crate::scene::{LightingModel, Scene, ShadingModel};
+
+/// The largest image side accepted (SPEC §2).
+pub const MAX_SIDE: u32 = 8192;
+
+/// How to render: image size, model overrides, output encoding.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RenderOptions {
+    /// Image width in pixels (1..=8192).
+    pub width: u32,
+    /// Image height in pixels (1..=8192).
+    pub height: u32,
+    /// Overrides the scene's lighting model.
+    pub lighting: Option<LightingModel>,
+    /// Overrides the scene's shading model.
+    pub shading: Option<ShadingModel>,
+    /// Encode the output with the sRGB curve instead of linear (SPEC §1).
+    pub gamma: bool,
+}
+
+impl Default for RenderOptions {
+    /// 800×600, the scene's own models, no gamma (SPEC §2).
+    fn default() -> Self {
+        RenderOptions {
+            width: 800,
+            height: 600,
+            lighting: None,
+            shading: None,
+            gamma: false,
+        }
+    }
+}
+
+impl RenderOptions {
+    /// Options for a `width`×`height` image.
+    pub fn sized(width: u32, height: u32) -> Self {
+        RenderOptions {
+            width,
+            height,
+            ..Default::default()
+        }
+    }
+
+    /// Checks the size: IMAGE_TOO_LARGE above 8192 on a side, and a zero side.
+    pub fn check(&self) -> Result<()> {
+        check_size(self.width, self.height)
+    }
+}
+
+/// Checks an image size against SPEC §2's limit.
+pub fn check_size(width: u32, height: u32) -> Result<()> {
+    if width > MAX_SIDE || height > MAX_SIDE {
+        return Err(Error::one(
+            crate::error::Problem::new(
+                ErrorCode::ImageTooLarge,
+                format!("each side must be at most {MAX_SIDE} pixels"),
+            )
+            .field("size")
+            .value(format!("{width}x{height}")),
+        ));
+    }
+    if width == 0 || height == 0 {
+        return Err(Error::one(
+            crate::error::Problem::new(
+                ErrorCode::NoDataToWrite,
+                "each side must be at least 1 pixel",
+            )
+            .field("size")
+            .value(format!("{width}x{height}")),
+        ));
+    }
+    Ok(())
+}
+
+/// Renders `scene` to an image.
+pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Image> {
+    options.check()?;
+    let _ = scene;
+    Ok(Image::new(options.width, options.height))
+}

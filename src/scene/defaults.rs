@@ -1,0 +1,107 @@
+//! Defaults of SPEC §3 and the built-in default scene of SPEC §8.
+
+use glam::Vec3;
+
+use super::model::*;
+
+/// Default room extent on each axis.
+pub const ROOM_EXTENT: f32 = 10.0;
+/// Default vertical field of view, degrees.
+pub const FOV: f32 = 60.0;
+/// Default spotlight half-angle, degrees.
+pub const SPOT_ANGLE: f32 = 30.0;
+/// Default intensity of point and spot lights: with inverse-square falloff it
+/// lights the default scene well (the sphere's lit side near full white).
+pub const POSITIONAL_INTENSITY: f32 = 40.0;
+/// Default intensity of directional and ambient lights.
+pub const UNIFORM_INTENSITY: f32 = 1.0;
+
+/// Default light position: near the top front right of the room.
+/// The front of the room is the wall at z = depth, where the default
+/// observer stands looking towards −z (so +x is to its right).
+pub fn light_position(room: Vec3) -> Vec3 {
+    room * Vec3::new(0.75, 0.8, 0.8)
+}
+
+/// Default light direction: from `position` towards the room centre
+/// (straight down if the light sits at the centre).
+pub fn light_direction(room: Vec3, position: Vec3) -> Vec3 {
+    let d = room * 0.5 - position;
+    if d.length_squared() > 0.0 {
+        d
+    } else {
+        Vec3::NEG_Y
+    }
+}
+
+/// Default intensity for a light type (SPEC §3).
+pub fn light_intensity(kind: LightType) -> Vec3 {
+    if kind.is_positional() {
+        Vec3::splat(POSITIONAL_INTENSITY)
+    } else {
+        Vec3::splat(UNIFORM_INTENSITY)
+    }
+}
+
+/// Default observer: near the front wall, a little above the floor, looking
+/// at a point low in the room centre.
+pub fn observer(room: Vec3) -> Observer {
+    let position = room * Vec3::new(0.5, 0.3, 0.95);
+    let target = room * Vec3::new(0.5, 0.15, 0.5);
+    Observer {
+        position,
+        direction: target - position,
+        fov: FOV,
+    }
+}
+
+/// A light of `kind` with every field at its default for `room`.
+pub fn light(kind: LightType, room: Vec3) -> LightSource {
+    let position = light_position(room);
+    LightSource {
+        kind,
+        position,
+        direction: light_direction(room, position),
+        colour: Colour::WHITE,
+        intensity: light_intensity(kind),
+        angle: SPOT_ANGLE,
+        falloff: Falloff::InverseSquare,
+    }
+}
+
+/// An object of `shape` with every field at its default for `room`.
+pub fn object(shape: Shape, room: Vec3) -> Object {
+    Object {
+        shape,
+        position: room * 0.5,
+        size: 1.0,
+        material: Material::default(),
+        detail: None,
+    }
+}
+
+impl Default for Scene {
+    /// The default scene of SPEC §8: a 10×10×10 room, a white sphere of size
+    /// 1.5 resting on the floor near the centre, a white point light above and
+    /// in front of it to the right, the observer near the front wall looking
+    /// at the sphere; Gouraud shading, Lambert lighting.
+    fn default() -> Self {
+        let room = Vec3::splat(ROOM_EXTENT);
+        let sphere = Object {
+            position: Vec3::new(5.0, 1.5, 5.0),
+            size: 1.5,
+            ..object(Shape::Sphere, room)
+        };
+        Scene {
+            width: room.x,
+            height: room.y,
+            depth: room.z,
+            lighting: LightingModel::Lambert,
+            shading: ShadingModel::Gouraud,
+            room: true,
+            objects: vec![sphere],
+            lights: vec![light(LightType::Point, room)],
+            observer: observer(room),
+        }
+    }
+}

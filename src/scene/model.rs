@@ -1,0 +1,373 @@
+//! The scene model: plain data types mirroring the seed's modules
+//! (Colour, Material, Object, LightSource, Observer, Scene).
+//!
+//! Every value here has already been validated (SPEC §3); constructing one
+//! by hand from Rust is allowed, and [`crate::scene::validate`] re-checks a
+//! scene built that way.
+
+use glam::Vec3;
+use serde::{Deserialize, Serialize};
+
+/// An 8-bit-per-channel colour as written in scene files (SPEC §1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct Colour {
+    /// Red, 0..=255.
+    pub r: u8,
+    /// Green, 0..=255.
+    pub g: u8,
+    /// Blue, 0..=255.
+    pub b: u8,
+}
+
+impl Colour {
+    /// White (255, 255, 255).
+    pub const WHITE: Colour = Colour::new(255, 255, 255);
+    /// Black (0, 0, 0).
+    pub const BLACK: Colour = Colour::new(0, 0, 0);
+
+    /// A colour from its three channels.
+    pub const fn new(r: u8, g: u8, b: u8) -> Self {
+        Colour { r, g, b }
+    }
+
+    /// The colour as used inside the computation: c / 255 per channel (SPEC §1).
+    pub fn to_unit(self) -> Vec3 {
+        Vec3::new(self.r as f32, self.g as f32, self.b as f32) / 255.0
+    }
+
+    /// The channels as an array.
+    pub fn to_array(self) -> [u8; 3] {
+        [self.r, self.g, self.b]
+    }
+}
+
+/// A surface material (SPEC §3 object keys, §6 coefficients).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Material {
+    /// Base (diffuse) colour Cb.
+    pub base_colour: Colour,
+    /// Specular colour Cs.
+    pub spec_colour: Colour,
+    /// Ambient coefficient, 0..=1.
+    pub ka: f32,
+    /// Diffuse coefficient, 0.5..=1.
+    pub kd: f32,
+    /// Specular coefficient, 0..=1.
+    pub ks: f32,
+    /// Shininess exponent, 0..=1000.
+    pub alpha: u32,
+}
+
+impl Default for Material {
+    /// The SPEC §3 defaults: white, ka 0.1, kd 1, ks 0.5, alpha 10.
+    fn default() -> Self {
+        Material {
+            base_colour: Colour::WHITE,
+            spec_colour: Colour::WHITE,
+            ka: 0.1,
+            kd: 1.0,
+            ks: 0.5,
+            alpha: 10,
+        }
+    }
+}
+
+impl Material {
+    /// The material of the room's floor, ceiling and walls (SPEC §6):
+    /// base (200,200,200), ka 0.1, kd 1, ks 0.
+    pub fn room() -> Self {
+        Material {
+            base_colour: Colour::new(200, 200, 200),
+            spec_colour: Colour::WHITE,
+            ka: 0.1,
+            kd: 1.0,
+            ks: 0.0,
+            alpha: 10,
+        }
+    }
+}
+
+/// The shapes an object can have (SPEC §3).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Shape {
+    /// A sphere of radius `size`.
+    Sphere,
+    /// An axis-aligned cube of edge `2·size`.
+    Cube,
+    /// A torus lying flat (axis +y), tube radius size/3, ring radius 2·size/3.
+    Torus,
+    /// The Newell teapot scaled so its largest extent is `2·size`.
+    Teapot,
+}
+
+impl Shape {
+    /// All shapes, in SPEC order.
+    pub const ALL: [Shape; 4] = [Shape::Sphere, Shape::Cube, Shape::Torus, Shape::Teapot];
+
+    /// The canonical lower-case name used in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Shape::Sphere => "sphere",
+            Shape::Cube => "cube",
+            Shape::Torus => "torus",
+            Shape::Teapot => "teapot",
+        }
+    }
+
+    /// The shape's own default `detail` (tessellation fineness).
+    pub fn default_detail(self) -> u32 {
+        match self {
+            Shape::Sphere => 64,
+            Shape::Cube => 1,
+            Shape::Torus => 48,
+            Shape::Teapot => 8,
+        }
+    }
+}
+
+/// One object in the scene (SPEC §3).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Object {
+    /// Its shape.
+    pub shape: Shape,
+    /// Its centre, inside the room.
+    pub position: Vec3,
+    /// Half the edge of the cube it fits in; > 0.
+    pub size: f32,
+    /// Its material.
+    pub material: Material,
+    /// Tessellation fineness; `None` means the shape's own default.
+    pub detail: Option<u32>,
+}
+
+impl Object {
+    /// The detail actually used: the explicit one or the shape's default.
+    pub fn effective_detail(&self) -> u32 {
+        self.detail.unwrap_or_else(|| self.shape.default_detail())
+    }
+}
+
+/// The kinds of light (SPEC §5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LightType {
+    /// A point light at `position`.
+    Point,
+    /// A spotlight at `position` shining along `direction` in a cone of `angle`.
+    Spotlight,
+    /// A light at infinity travelling along `direction`.
+    Directional,
+    /// A light from everywhere, with no direction.
+    Ambient,
+}
+
+impl LightType {
+    /// All light types, in SPEC order.
+    pub const ALL: [LightType; 4] = [
+        LightType::Point,
+        LightType::Spotlight,
+        LightType::Directional,
+        LightType::Ambient,
+    ];
+
+    /// The canonical name used in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            LightType::Point => "point",
+            LightType::Spotlight => "spotlight",
+            LightType::Directional => "directional",
+            LightType::Ambient => "ambient",
+        }
+    }
+
+    /// Whether the light has a position that matters (point, spotlight).
+    pub fn is_positional(self) -> bool {
+        matches!(self, LightType::Point | LightType::Spotlight)
+    }
+
+    /// Whether the light has a direction that matters (spotlight, directional).
+    pub fn is_directed(self) -> bool {
+        matches!(self, LightType::Spotlight | LightType::Directional)
+    }
+}
+
+/// How a point or spot light's intensity falls off with distance (SPEC §5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum Falloff {
+    /// i = I / d².
+    #[default]
+    #[serde(rename = "inverse-square")]
+    InverseSquare,
+    /// i = I / d.
+    #[serde(rename = "inverse-linear")]
+    InverseLinear,
+    /// i = I.
+    #[serde(rename = "none")]
+    None,
+}
+
+impl Falloff {
+    /// The canonical name used in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Falloff::InverseSquare => "inverse-square",
+            Falloff::InverseLinear => "inverse-linear",
+            Falloff::None => "none",
+        }
+    }
+}
+
+/// One light source (SPEC §3, §5). All fields are resolved: defaults have
+/// been applied, so the renderer never guesses.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LightSource {
+    /// The kind of light.
+    pub kind: LightType,
+    /// Position p0 (used by point and spot lights).
+    pub position: Vec3,
+    /// Direction (used by spot and directional lights); not necessarily unit.
+    pub direction: Vec3,
+    /// Light colour Cl.
+    pub colour: Colour,
+    /// Intensity I per channel, each ≥ 0.
+    pub intensity: Vec3,
+    /// Spotlight cone half-angle in degrees, 0 < angle < 90.
+    pub angle: f32,
+    /// Distance falloff (point and spot only).
+    pub falloff: Falloff,
+}
+
+/// The one observer: a pinhole camera (SPEC §2).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Observer {
+    /// The eye position, inside the room.
+    pub position: Vec3,
+    /// The viewing direction, non-zero, not necessarily unit.
+    pub direction: Vec3,
+    /// Vertical field of view in degrees, 0 < fov < 180.
+    pub fov: f32,
+}
+
+/// The lighting models (SPEC §6).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum LightingModel {
+    /// max(0, N·L) diffuse.
+    #[default]
+    #[serde(rename = "lambert")]
+    Lambert,
+    /// Diffuse wrap [(N·L)·kd + (1 − kd)]².
+    #[serde(rename = "half-lambert")]
+    HalfLambert,
+    /// Ambient + diffuse + mirror-reflection specular.
+    #[serde(rename = "phong")]
+    Phong,
+    /// Ambient + diffuse + half-vector specular.
+    #[serde(rename = "blinn-phong")]
+    BlinnPhong,
+}
+
+impl LightingModel {
+    /// All lighting models, in SPEC order.
+    pub const ALL: [LightingModel; 4] = [
+        LightingModel::Lambert,
+        LightingModel::HalfLambert,
+        LightingModel::Phong,
+        LightingModel::BlinnPhong,
+    ];
+
+    /// The canonical lower-case, hyphenated name.
+    pub fn name(self) -> &'static str {
+        match self {
+            LightingModel::Lambert => "lambert",
+            LightingModel::HalfLambert => "half-lambert",
+            LightingModel::Phong => "phong",
+            LightingModel::BlinnPhong => "blinn-phong",
+        }
+    }
+
+    /// The display name, e.g. `Blinn-Phong`.
+    pub fn title(self) -> &'static str {
+        match self {
+            LightingModel::Lambert => "Lambert",
+            LightingModel::HalfLambert => "Half-Lambert",
+            LightingModel::Phong => "Phong",
+            LightingModel::BlinnPhong => "Blinn-Phong",
+        }
+    }
+}
+
+/// The shading models (SPEC §4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ShadingModel {
+    /// One colour per polygon, lit at its centroid.
+    Flat,
+    /// Lit at the vertices, colours interpolated.
+    #[default]
+    Gouraud,
+    /// Normals interpolated, lit at every pixel.
+    Phong,
+}
+
+impl ShadingModel {
+    /// All shading models, in SPEC order.
+    pub const ALL: [ShadingModel; 3] = [
+        ShadingModel::Flat,
+        ShadingModel::Gouraud,
+        ShadingModel::Phong,
+    ];
+
+    /// The canonical lower-case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            ShadingModel::Flat => "flat",
+            ShadingModel::Gouraud => "gouraud",
+            ShadingModel::Phong => "phong",
+        }
+    }
+
+    /// The display name, e.g. `Gouraud`.
+    pub fn title(self) -> &'static str {
+        match self {
+            ShadingModel::Flat => "Flat",
+            ShadingModel::Gouraud => "Gouraud",
+            ShadingModel::Phong => "Phong",
+        }
+    }
+}
+
+/// A whole scene: one room, objects, lights and one observer (SPEC §3).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Scene {
+    /// Room extent along x.
+    pub width: f32,
+    /// Room extent along y (up).
+    pub height: f32,
+    /// Room extent along z.
+    pub depth: f32,
+    /// The lighting model used for every surface.
+    pub lighting: LightingModel,
+    /// The shading model used for every surface.
+    pub shading: ShadingModel,
+    /// Whether the floor, ceiling and walls are drawn.
+    pub room: bool,
+    /// 1..=64 objects.
+    pub objects: Vec<Object>,
+    /// 1..=16 lights.
+    pub lights: Vec<LightSource>,
+    /// The observer.
+    pub observer: Observer,
+}
+
+impl Scene {
+    /// The room's size as a vector (width, height, depth).
+    pub fn room_size(&self) -> Vec3 {
+        Vec3::new(self.width, self.height, self.depth)
+    }
+
+    /// The room's centre.
+    pub fn room_centre(&self) -> Vec3 {
+        self.room_size() * 0.5
+    }
+}
