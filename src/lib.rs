@@ -12,7 +12,9 @@
 //! image.save_png("lightlab.png", false).unwrap();
 //! ```
 
+pub mod compare;
 pub mod error;
+pub mod explain;
 pub mod geometry;
 pub mod io;
 pub mod lighting;

@@ -2,16 +2,8 @@
 
 use glam::{Vec2, Vec3};
 
+use crate::geometry::Ray;
 use crate::scene::Observer;
-
-/// A ray: origin and unit direction.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Ray {
-    /// Where the ray starts.
-    pub origin: Vec3,
-    /// Unit direction.
-    pub direction: Vec3,
-}
 
 /// The observer's camera for an image of `width`×`height` pixels.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -3,7 +3,8 @@
 pub mod camera;
 pub mod image;
 
-pub use camera::{Camera, Ray};
+pub use crate::geometry::Ray;
+pub use camera::Camera;
 pub use image::Image;
 
 use crate::error::{Error, ErrorCode, Result};

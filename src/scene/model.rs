@@ -115,6 +115,41 @@ impl Shape {
         }
     }
 
+    /// The smallest `detail` accepted.
+    pub fn min_detail(self) -> u32 {
+        match self {
+            Shape::Sphere | Shape::Torus => 3,
+            Shape::Cube | Shape::Teapot => 1,
+        }
+    }
+
+    /// The largest `detail` accepted: no shape exceeds 2 million triangles (SPEC §3).
+    pub fn max_detail(self) -> u32 {
+        match self {
+            Shape::Sphere | Shape::Torus => 1400,
+            Shape::Cube => 400,
+            Shape::Teapot => 176,
+        }
+    }
+
+    /// Triangles in the shape's mesh at `detail` (quads count as two):
+    /// - sphere: `detail` segments around, rings = max(2, detail/2),
+    ///   2·segments·(rings − 1) triangles (the pole rows are fans);
+    /// - cube: each face a `detail`×`detail` grid of quads, 12·detail²;
+    /// - torus: `detail` segments around the ring, max(3, detail/2) around
+    ///   the tube, all quads;
+    /// - teapot: each of the 32 Bézier patches a `detail`×`detail` grid of
+    ///   quads, 64·detail².
+    pub fn triangle_count(self, detail: u32) -> u64 {
+        let d = detail as u64;
+        match self {
+            Shape::Sphere => 2 * d * ((d / 2).max(2) - 1),
+            Shape::Cube => 12 * d * d,
+            Shape::Torus => 2 * d * (d / 2).max(3),
+            Shape::Teapot => 64 * d * d,
+        }
+    }
+
     /// The shape's own default `detail` (tessellation fineness).
     pub fn default_detail(self) -> u32 {
         match self {
