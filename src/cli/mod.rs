@@ -4,6 +4,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod common;
 mod render;
 
 /// lightlab: classic lighting and shading models, rendered in software.

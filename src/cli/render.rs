@@ -3,7 +3,10 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use lightlab::{render, RenderOptions, Scene};
+use lightlab::render::Renderer;
+use lightlab::{io, RenderOptions, Scene};
+
+use super::common::ModelArgs;
 
 /// Arguments of `lightlab render`.
 #[derive(Args, Debug)]
@@ -13,21 +16,77 @@ pub struct RenderArgs {
     /// The PNG file to write.
     #[arg(short, long, default_value = "lightlab.png")]
     pub output: PathBuf,
-    /// Image size as WIDTHxHEIGHT (each side at most 8192).
-    #[arg(long, default_value = "800x600")]
-    pub size: String,
+    #[command(flatten)]
+    pub models: ModelArgs,
     /// Overwrite an existing output file.
     #[arg(long)]
     pub force: bool,
+    /// Print the triangle counts and timing to stderr.
+    #[arg(long, short)]
+    pub verbose: bool,
 }
 
 /// Runs `lightlab render`.
 pub fn run(args: RenderArgs) -> i32 {
-    let scene = Scene::default();
-    let _ = args.scene;
-    let opts = RenderOptions::default();
-    match render(&scene, &opts).and_then(|img| img.save_png(&args.output, args.force)) {
-        Ok(()) => 0,
-        Err(e) => super::report(&e),
+    let scene = match load(&args) {
+        Ok(s) => s,
+        Err(code) => return code,
+    };
+    let opts = match args.models.options() {
+        Ok(o) => o,
+        Err(e) => return super::report(&e),
+    };
+    if !args.force && args.output.exists() {
+        // Refuse before spending time on the render; write_atomic checks again.
+        let e = lightlab::Error::one(
+            lightlab::Problem::new(
+                lightlab::ErrorCode::InvalidFileName,
+                "the file exists; lightlab never overwrites a file unless --force is given",
+            )
+            .file(args.output.display().to_string()),
+        );
+        return super::report(&e);
+    }
+    let start = std::time::Instant::now();
+    let mut renderer = Renderer::new();
+    let result = renderer.render(&scene, &opts).map(|_| ());
+    if let Err(e) = result {
+        return super::report(&e);
+    }
+    let rendered = start.elapsed();
+    if let Err(e) = renderer.image().save_png(&args.output, args.force) {
+        return super::report(&e);
+    }
+    if args.verbose {
+        let s = renderer.stats();
+        eprintln!(
+            "{}x{}: {} triangles, {} drawn; render {:.1} ms, total {:.1} ms",
+            opts.width,
+            opts.height,
+            s.triangles,
+            s.drawn,
+            rendered.as_secs_f64() * 1e3,
+            start.elapsed().as_secs_f64() * 1e3
+        );
+    }
+    println!("wrote {}", args.output.display());
+    0
+}
+
+fn load(args: &RenderArgs) -> Result<Scene, i32> {
+    match &args.scene {
+        None => Ok(Scene::default()),
+        Some(path) => {
+            let missing = if args.models.defaults {
+                io::Missing::UseDefaults
+            } else {
+                io::Missing::Refuse
+            };
+            io::load_scene(path, missing).map_err(|e| super::report(&e))
+        }
     }
 }
+
+/// Keeps `RenderOptions` in scope for the docs.
+#[allow(dead_code)]
+fn _options_type(_: RenderOptions) {}

@@ -1,11 +1,17 @@
 //! Rendering: camera, clipping, rasterisation and the shading pipelines.
 
 pub mod camera;
+pub mod clip;
 pub mod image;
+pub mod prepare;
+pub mod raster;
+pub mod renderer;
+pub mod shade;
 
 pub use crate::geometry::Ray;
 pub use camera::Camera;
 pub use image::Image;
+pub use renderer::{FrameStats, Renderer};
 
 use crate::error::{Error, ErrorCode, Result};
 use crate::scene::{LightingModel, Scene, ShadingModel};
@@ -84,7 +90,7 @@ pub fn check_size(width: u32, height: u32) -> Result<()> {
 
 /// Renders `scene` to an image.
 pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Image> {
-    options.check()?;
-    let _ = scene;
-    Ok(Image::new(options.width, options.height))
+    let mut renderer = Renderer::new();
+    renderer.render(scene, options)?;
+    Ok(std::mem::take(&mut renderer.image_mut()))
 }

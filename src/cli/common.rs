@@ -1,0 +1,110 @@
+//! Arguments shared by the subcommands that render.
+
+use clap::Args;
+use lightlab::error::Problem;
+use lightlab::scene::{LightingModel, ShadingModel};
+use lightlab::{Error, ErrorCode, RenderOptions};
+
+/// `--size`, `--lighting`, `--shading`, `--gamma`, `--defaults`.
+#[derive(Args, Debug, Clone)]
+pub struct ModelArgs {
+    /// Image size as WIDTHxHEIGHT (each side 1..=8192).
+    #[arg(long, default_value = "800x600")]
+    pub size: String,
+    /// Override the scene's lighting model (lambert, half-lambert, phong, blinn-phong).
+    #[arg(long)]
+    pub lighting: Option<String>,
+    /// Override the scene's shading model (flat, gouraud, phong).
+    #[arg(long)]
+    pub shading: Option<String>,
+    /// Encode the output with the sRGB curve.
+    #[arg(long)]
+    pub gamma: bool,
+    /// Use the defaults for a missing scene size, shading or lighting model.
+    #[arg(long)]
+    pub defaults: bool,
+}
+
+impl ModelArgs {
+    /// The render options these arguments ask for.
+    pub fn options(&self) -> Result<RenderOptions, Error> {
+        let (width, height) = parse_size(&self.size)?;
+        let lighting = self.lighting.as_deref().map(parse_lighting).transpose()?;
+        let shading = self.shading.as_deref().map(parse_shading).transpose()?;
+        let opts = RenderOptions {
+            width,
+            height,
+            lighting,
+            shading,
+            gamma: self.gamma,
+        };
+        opts.check()?;
+        Ok(opts)
+    }
+}
+
+/// Normalises a model name: lower case, without '-', '_' and spaces (SPEC §3).
+pub fn normalise(name: &str) -> String {
+    name.chars()
+        .filter(|c| !matches!(c, '-' | '_' | ' '))
+        .flat_map(char::to_lowercase)
+        .collect()
+}
+
+/// Parses `WIDTHxHEIGHT`.
+pub fn parse_size(text: &str) -> Result<(u32, u32), Error> {
+    let bad = || {
+        Error::one(
+            Problem::new(
+                ErrorCode::TypeMismatch,
+                "the size is WIDTHxHEIGHT, two whole numbers, e.g. 1280x720",
+            )
+            .field("--size")
+            .value(text),
+        )
+    };
+    let (w, h) = text.trim().split_once(['x', 'X']).ok_or_else(bad)?;
+    let parse = |s: &str| -> Result<u32, Error> {
+        match s.trim().parse::<u64>() {
+            Ok(v) if v > u32::MAX as u64 => Ok(u32::MAX),
+            Ok(v) => Ok(v as u32),
+            Err(_) => Err(bad()),
+        }
+    };
+    Ok((parse(w)?, parse(h)?))
+}
+
+/// Parses a lighting model name or alias (SPEC §3).
+pub fn parse_lighting(text: &str) -> Result<LightingModel, Error> {
+    match normalise(text).as_str() {
+        "lambert" | "diffuse" | "lambertian" => Ok(LightingModel::Lambert),
+        "halflambert" | "modlambert" | "diffusewrap" => Ok(LightingModel::HalfLambert),
+        "phong" => Ok(LightingModel::Phong),
+        "blinnphong" => Ok(LightingModel::BlinnPhong),
+        _ => Err(Error::one(
+            Problem::new(
+                ErrorCode::InvalidLightingModel,
+                "one of lambert, half-lambert, phong, blinn-phong",
+            )
+            .field("--lighting")
+            .value(text),
+        )),
+    }
+}
+
+/// Parses a shading model name (SPEC §3).
+pub fn parse_shading(text: &str) -> Result<ShadingModel, Error> {
+    match normalise(text).as_str() {
+        "flat" => Ok(ShadingModel::Flat),
+        "gouraud" => Ok(ShadingModel::Gouraud),
+        "phong" => Ok(ShadingModel::Phong),
+        _ => Err(Error::one(
+            Problem::new(
+                ErrorCode::InvalidShadingModel,
+                "one of flat, gouraud, phong",
+            )
+            .field("--shading")
+            .value(text),
+        )),
+    }
+}

@@ -1,0 +1,315 @@
+//! Scene preparation: every surface's mesh in world space, flattened into
+//! one vertex and triangle list, with normals (SPEC §4) and, for Flat and
+//! Gouraud shading, the colours lit per polygon or per vertex.
+
+use glam::Vec3;
+use rayon::prelude::*;
+
+use crate::error::Result;
+use crate::geometry::{shapes, Mesh, PolygonKind};
+use crate::lighting::{shade, PreparedLight, PreparedMaterial};
+use crate::scene::{LightingModel, Material, Object, Scene, ShadingModel};
+
+/// What a surface of the prepared scene is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SurfaceKind {
+    /// The scene's object of this index.
+    Object(usize),
+    /// One of the room's six walls (index into the room's meshes).
+    Room(usize),
+}
+
+/// One mesh of the prepared scene and where its data sits in the flat arrays.
+#[derive(Debug, Clone)]
+pub struct Surface {
+    /// What it is.
+    pub kind: SurfaceKind,
+    /// Its material.
+    pub material: PreparedMaterial,
+    /// The mesh in world space.
+    pub mesh: Mesh,
+    /// Index of its first vertex in [`Geometry::positions`].
+    pub first_vertex: u32,
+    /// Index of its first polygon in [`Geometry::polygon_normals`].
+    pub first_polygon: u32,
+}
+
+/// One triangle to rasterise: three global vertex indices, the global
+/// polygon it belongs to and its surface.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Triangle {
+    /// Global vertex indices, counter-clockwise seen from outside.
+    pub v: [u32; 3],
+    /// Global polygon index.
+    pub polygon: u32,
+    /// Index into [`Geometry::surfaces`].
+    pub surface: u32,
+}
+
+/// The world-space geometry of a scene: depends only on the shapes, their
+/// placement and the room, so it is kept while only materials, lights or
+/// models change.
+#[derive(Debug, Clone, Default)]
+pub struct Geometry {
+    /// Every surface (objects first, then the room's walls).
+    pub surfaces: Vec<Surface>,
+    /// All vertex positions.
+    pub positions: Vec<Vec3>,
+    /// All vertex normals (SPEC §4: normalised sum of the surface normals
+    /// of the polygons sharing the welded position).
+    pub normals: Vec<Vec3>,
+    /// All polygons' unit surface normals (zero for degenerate polygons).
+    pub polygon_normals: Vec<Vec3>,
+    /// All polygons' centroids.
+    pub centroids: Vec<Vec3>,
+    /// The surface of each polygon.
+    pub polygon_surface: Vec<u32>,
+    /// All triangles (quads split into (0,1,2) and (0,2,3)).
+    pub triangles: Vec<Triangle>,
+}
+
+/// The key deciding whether [`Geometry`] can be reused.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GeometryKey {
+    objects: Vec<(crate::scene::Shape, u32, [u32; 3], u32)>,
+    room: Option<[u32; 3]>,
+}
+
+impl GeometryKey {
+    /// The key of a scene's geometry.
+    pub fn of(scene: &Scene) -> Self {
+        GeometryKey {
+            objects: scene
+                .objects
+                .iter()
+                .map(|o| {
+                    (
+                        o.shape,
+                        o.effective_detail(),
+                        o.position.to_array().map(f32::to_bits),
+                        o.size.to_bits(),
+                    )
+                })
+                .collect(),
+            room: scene
+                .room
+                .then(|| scene.room_size().to_array().map(f32::to_bits)),
+        }
+    }
+}
+
+impl Geometry {
+    /// Tessellates every object and the room.
+    pub fn build(scene: &Scene) -> Result<Geometry> {
+        let object_meshes: Vec<Mesh> = scene
+            .objects
+            .par_iter()
+            .map(shapes::tessellate)
+            .collect::<Result<Vec<_>>>()?;
+        let mut g = Geometry::default();
+        for (i, (mesh, object)) in object_meshes.into_iter().zip(&scene.objects).enumerate() {
+            g.push(SurfaceKind::Object(i), &object.material, mesh);
+        }
+        if scene.room {
+            for (i, mesh) in room_meshes(scene.room_size()).into_iter().enumerate() {
+                g.push(SurfaceKind::Room(i), &Material::room(), mesh);
+            }
+        }
+        Ok(g)
+    }
+
+    fn push(&mut self, kind: SurfaceKind, material: &Material, mesh: Mesh) {
+        let surface = self.surfaces.len() as u32;
+        let first_vertex = self.positions.len() as u32;
+        let first_polygon = self.polygon_normals.len() as u32;
+        self.positions.extend_from_slice(&mesh.positions);
+        self.normals.extend(mesh.vertex_normals());
+        for p in 0..mesh.polygon_count() {
+            let normal = mesh.surface_normal(p);
+            self.polygon_normals.push(normal);
+            self.centroids.push(mesh.centroid(p));
+            self.polygon_surface.push(surface);
+            let polygon = first_polygon + p as u32;
+            // Degenerate polygons carry no normal and add nothing (SPEC §4).
+            if normal == Vec3::ZERO {
+                continue;
+            }
+            let idx = mesh.polygon_indices(p);
+            let g = |k: usize| first_vertex + idx[k];
+            let mut tri = |a: usize, b: usize, c: usize| {
+                if idx[a] != idx[b] && idx[b] != idx[c] && idx[a] != idx[c] {
+                    self.triangles.push(Triangle {
+                        v: [g(a), g(b), g(c)],
+                        polygon,
+                        surface,
+                    });
+                }
+            };
+            tri(0, 1, 2);
+            if mesh.kind == PolygonKind::Quad {
+                tri(0, 2, 3);
+            }
+        }
+        self.surfaces.push(Surface {
+            kind,
+            material: PreparedMaterial::new(material),
+            mesh,
+            first_vertex,
+            first_polygon,
+        });
+    }
+}
+
+/// The room's six walls, each its own quad grid facing into the room.
+fn room_meshes(size: Vec3) -> Vec<Mesh> {
+    const N: u32 = 24;
+    // (origin, u axis, v axis) with u × v pointing into the room.
+    let walls = [
+        (
+            Vec3::ZERO,
+            Vec3::new(0.0, 0.0, size.z),
+            Vec3::new(size.x, 0.0, 0.0),
+        ), // floor, +y
+        (
+            Vec3::new(0.0, size.y, 0.0),
+            Vec3::new(size.x, 0.0, 0.0),
+            Vec3::new(0.0, 0.0, size.z),
+        ), // ceiling, −y
+        (
+            Vec3::ZERO,
+            Vec3::new(0.0, size.y, 0.0),
+            Vec3::new(0.0, 0.0, size.z),
+        ), // x = 0, +x
+        (
+            Vec3::new(size.x, 0.0, 0.0),
+            Vec3::new(0.0, 0.0, size.z),
+            Vec3::new(0.0, size.y, 0.0),
+        ), // x = w, −x
+        (
+            Vec3::ZERO,
+            Vec3::new(size.x, 0.0, 0.0),
+            Vec3::new(0.0, size.y, 0.0),
+        ), // z = 0, +z
+        (
+            Vec3::new(0.0, 0.0, size.z),
+            Vec3::new(0.0, size.y, 0.0),
+            Vec3::new(size.x, 0.0, 0.0),
+        ), // z = d, −z
+    ];
+    walls
+        .iter()
+        .map(|&(o, u, v)| {
+            let mut positions = Vec::new();
+            for j in 0..=N {
+                for i in 0..=N {
+                    positions.push(o + u * (i as f32 / N as f32) + v * (j as f32 / N as f32));
+                }
+            }
+            let at = |i: u32, j: u32| j * (N + 1) + i;
+            let mut indices = Vec::new();
+            for j in 0..N {
+                for i in 0..N {
+                    indices.extend_from_slice(&[
+                        at(i, j),
+                        at(i + 1, j),
+                        at(i + 1, j + 1),
+                        at(i, j + 1),
+                    ]);
+                }
+            }
+            Mesh::from_indexed(PolygonKind::Quad, &positions, &indices)
+                .expect("room grid is a valid mesh")
+        })
+        .collect()
+}
+
+/// Per-frame lighting data: the models, lights and the colours lit ahead of
+/// rasterisation for Flat (per polygon) and Gouraud (per vertex) shading.
+#[derive(Debug, Clone, Default)]
+pub struct Lighting {
+    /// The lighting model in use.
+    pub model: LightingModel,
+    /// The shading model in use.
+    pub shading: ShadingModel,
+    /// The lights, prepared.
+    pub lights: Vec<PreparedLight>,
+    /// The observer's position.
+    pub eye: Vec3,
+    /// Flat shading: each polygon's clamped colour, lit at its centroid with
+    /// its surface normal (SPEC §4). Empty otherwise.
+    pub polygon_colours: Vec<Vec3>,
+    /// Gouraud shading: each vertex's clamped colour, lit with its vertex
+    /// normal (SPEC §4). Empty otherwise.
+    pub vertex_colours: Vec<Vec3>,
+}
+
+impl Lighting {
+    /// Lights the geometry for the given models.
+    pub fn compute(
+        &mut self,
+        geometry: &Geometry,
+        scene: &Scene,
+        model: LightingModel,
+        shading: ShadingModel,
+    ) {
+        self.model = model;
+        self.shading = shading;
+        self.eye = scene.observer.position;
+        self.lights.clear();
+        self.lights
+            .extend(scene.lights.iter().map(PreparedLight::new));
+        self.polygon_colours.clear();
+        self.vertex_colours.clear();
+        let (lights, eye) = (&self.lights[..], self.eye);
+        match shading {
+            ShadingModel::Flat => {
+                let n = geometry.polygon_normals.len();
+                self.polygon_colours.resize(n, Vec3::ZERO);
+                self.polygon_colours
+                    .par_iter_mut()
+                    .enumerate()
+                    .with_min_len(256)
+                    .for_each(|(i, c)| {
+                        let m = &geometry.surfaces[geometry.polygon_surface[i] as usize].material;
+                        *c = shade(
+                            model,
+                            m,
+                            lights,
+                            eye,
+                            geometry.centroids[i],
+                            geometry.polygon_normals[i],
+                        );
+                    });
+            }
+            ShadingModel::Gouraud => {
+                self.vertex_colours
+                    .resize(geometry.positions.len(), Vec3::ZERO);
+                for s in &geometry.surfaces {
+                    let start = s.first_vertex as usize;
+                    let end = start + s.mesh.positions.len();
+                    self.vertex_colours[start..end]
+                        .par_iter_mut()
+                        .enumerate()
+                        .with_min_len(256)
+                        .for_each(|(k, c)| {
+                            let v = start + k;
+                            *c = shade(
+                                model,
+                                &s.material,
+                                lights,
+                                eye,
+                                geometry.positions[v],
+                                geometry.normals[v],
+                            );
+                        });
+                }
+            }
+            ShadingModel::Phong => {}
+        }
+    }
+}
+
+/// The material of an object, prepared (for callers outside the pipeline).
+pub fn object_material(object: &Object) -> PreparedMaterial {
+    PreparedMaterial::new(&object.material)
+}

@@ -1,0 +1,272 @@
+//! The frame pipeline: prepare → vertex → setup/clip → bin → scan convert →
+//! shade, with every buffer kept between frames.
+
+use glam::Vec3;
+use rayon::prelude::*;
+
+use super::camera::Camera;
+use super::clip::ClipVertex;
+use super::image::Image;
+use super::prepare::{Geometry, GeometryKey, Lighting};
+use super::raster::{rasterize_into_band, setup_triangle, RasterTriangle, NO_TRIANGLE};
+use super::shade::{flat_fragment, gouraud_fragment, phong_fragment, to_rgb8, Fragment};
+use super::RenderOptions;
+use crate::error::Result;
+use crate::scene::{Scene, ShadingModel};
+
+/// Image rows per band: the unit of parallel work in scan conversion.
+const BAND_ROWS: u32 = 16;
+/// Triangles per setup task.
+const SETUP_CHUNK: usize = 2048;
+
+/// Counts from the last frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct FrameStats {
+    /// Triangles in the scene (objects and room).
+    pub triangles: usize,
+    /// Triangles that reached scan conversion (after culling and clipping).
+    pub drawn: usize,
+}
+
+/// A reusable renderer. Keeps its buffers and the scene's tessellation
+/// between frames, so re-rendering after a material, light or model change
+/// re-tessellates nothing and allocates nothing.
+#[derive(Debug, Default)]
+pub struct Renderer {
+    key: Option<GeometryKey>,
+    geometry: Geometry,
+    lighting: Lighting,
+    camera: Option<Camera>,
+    clip: Vec<ClipVertex>,
+    setup_chunks: Vec<Vec<RasterTriangle>>,
+    raster: Vec<RasterTriangle>,
+    bins: Vec<Vec<u32>>,
+    depth: Vec<f32>,
+    ids: Vec<u32>,
+    image: Image,
+    gamma: bool,
+    stats: FrameStats,
+}
+
+impl Default for Image {
+    fn default() -> Self {
+        Image::new(0, 0)
+    }
+}
+
+impl Renderer {
+    /// A renderer with empty buffers.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Renders `scene` and returns the image (valid until the next call).
+    pub fn render(&mut self, scene: &Scene, options: &RenderOptions) -> Result<&Image> {
+        options.check()?;
+        let (width, height) = (options.width, options.height);
+        let lighting_model = options.lighting.unwrap_or(scene.lighting);
+        let shading = options.shading.unwrap_or(scene.shading);
+
+        // Prepare: tessellate only when the shapes or the room changed.
+        let key = GeometryKey::of(scene);
+        if self.key.as_ref() != Some(&key) {
+            self.geometry = Geometry::build(scene)?;
+            self.key = Some(key);
+        }
+        self.lighting
+            .compute(&self.geometry, scene, lighting_model, shading);
+        let camera = Camera::new(&scene.observer, width, height);
+        self.camera = Some(camera);
+        self.gamma = options.gamma;
+
+        // Vertex stage: world → clip space.
+        let (sx, sy) = (
+            1.0 / (camera.tan_half_fov * camera.aspect),
+            1.0 / camera.tan_half_fov,
+        );
+        self.clip.resize(
+            self.geometry.positions.len(),
+            ClipVertex {
+                x: 0.0,
+                y: 0.0,
+                w: 0.0,
+                bary: Vec3::ZERO,
+            },
+        );
+        self.clip
+            .par_iter_mut()
+            .zip(self.geometry.positions.par_iter())
+            .with_min_len(1024)
+            .for_each(|(cv, &p)| {
+                let c = camera.to_camera(p);
+                *cv = ClipVertex {
+                    x: c.x * sx,
+                    y: c.y * sy,
+                    w: c.z,
+                    bary: Vec3::ZERO,
+                };
+            });
+
+        // Setup: clip, cull, snap, precompute planes; in parallel chunks.
+        let tris = &self.geometry.triangles;
+        let chunks = tris.len().div_ceil(SETUP_CHUNK);
+        if self.setup_chunks.len() < chunks {
+            self.setup_chunks.resize_with(chunks, Vec::new);
+        }
+        let clip = &self.clip;
+        self.setup_chunks[..chunks]
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(c, out)| {
+                out.clear();
+                let start = c * SETUP_CHUNK;
+                let end = (start + SETUP_CHUNK).min(tris.len());
+                for (t, tri) in tris[start..end].iter().enumerate() {
+                    let mut v = tri.v.map(|i| clip[i as usize]);
+                    v[0].bary = Vec3::X;
+                    v[1].bary = Vec3::Y;
+                    v[2].bary = Vec3::Z;
+                    setup_triangle(&v, (start + t) as u32, width, height, out);
+                }
+            });
+        self.raster.clear();
+        for out in &self.setup_chunks[..chunks] {
+            self.raster.extend_from_slice(out);
+        }
+
+        // Binning by bands of rows.
+        let bands = height.div_ceil(BAND_ROWS) as usize;
+        if self.bins.len() < bands {
+            self.bins.resize_with(bands, Vec::new);
+        }
+        for bin in &mut self.bins[..bands] {
+            bin.clear();
+        }
+        for (i, rt) in self.raster.iter().enumerate() {
+            for b in (rt.min_y / BAND_ROWS)..=(rt.max_y / BAND_ROWS) {
+                self.bins[b as usize].push(i as u32);
+            }
+        }
+
+        // Scan conversion and shading, one band per task.
+        let pixels = width as usize * height as usize;
+        self.depth.resize(pixels, 0.0);
+        self.ids.resize(pixels, NO_TRIANGLE);
+        if self.image.width != width || self.image.height != height {
+            self.image = Image::new(width, height);
+        }
+        let band_px = (BAND_ROWS * width) as usize;
+        let (raster, bins, geometry, lighting, gamma) = (
+            &self.raster,
+            &self.bins,
+            &self.geometry,
+            &self.lighting,
+            self.gamma,
+        );
+        self.image
+            .data
+            .par_chunks_mut(band_px * 3)
+            .zip(self.depth.par_chunks_mut(band_px))
+            .zip(self.ids.par_chunks_mut(band_px))
+            .enumerate()
+            .for_each(|(b, ((rgb, depth), ids))| {
+                let y0 = b as u32 * BAND_ROWS;
+                let rows = (ids.len() / width as usize) as u32;
+                depth.fill(0.0);
+                ids.fill(NO_TRIANGLE);
+                for &t in &bins[b] {
+                    rasterize_into_band(&raster[t as usize], t, width, y0, rows, depth, ids);
+                }
+                for (i, (&id, out)) in ids.iter().zip(rgb.chunks_exact_mut(3)).enumerate() {
+                    let c = if id == NO_TRIANGLE {
+                        [0, 0, 0]
+                    } else {
+                        let x = (i % width as usize) as f32 + 0.5;
+                        let y = (y0 + (i / width as usize) as u32) as f32 + 0.5;
+                        shade_pixel(&raster[id as usize], x, y, geometry, lighting, gamma)
+                    };
+                    out.copy_from_slice(&c);
+                }
+            });
+        self.stats = FrameStats {
+            triangles: tris.len(),
+            drawn: self.raster.len(),
+        };
+        Ok(&self.image)
+    }
+
+    /// The last frame's image.
+    pub fn image(&self) -> &Image {
+        &self.image
+    }
+
+    /// The last frame's image, mutable (to take it out of the renderer).
+    pub fn image_mut(&mut self) -> &mut Image {
+        &mut self.image
+    }
+
+    /// The last frame's counts.
+    pub fn stats(&self) -> FrameStats {
+        self.stats
+    }
+
+    /// The prepared geometry of the last frame.
+    pub fn geometry(&self) -> &Geometry {
+        &self.geometry
+    }
+
+    /// The lighting of the last frame.
+    pub fn lighting(&self) -> &Lighting {
+        &self.lighting
+    }
+
+    /// The camera of the last frame.
+    pub fn camera(&self) -> Option<&Camera> {
+        self.camera.as_ref()
+    }
+
+    /// The fragment visible at pixel (x, y) in the last frame, or `None`
+    /// where nothing was hit (or outside the image).
+    pub fn fragment_at(&self, x: u32, y: u32) -> Option<Fragment> {
+        if x >= self.image.width || y >= self.image.height {
+            return None;
+        }
+        let id = self.ids[(y * self.image.width + x) as usize];
+        if id == NO_TRIANGLE {
+            return None;
+        }
+        Some(fragment(
+            &self.raster[id as usize],
+            x as f32 + 0.5,
+            y as f32 + 0.5,
+            &self.geometry,
+        ))
+    }
+}
+
+#[inline]
+fn fragment(rt: &RasterTriangle, x: f32, y: f32, g: &Geometry) -> Fragment {
+    Fragment {
+        triangle: g.triangles[rt.triangle as usize],
+        triangle_index: rt.triangle,
+        bary: rt.barycentrics(x, y),
+    }
+}
+
+#[inline]
+fn shade_pixel(
+    rt: &RasterTriangle,
+    x: f32,
+    y: f32,
+    g: &Geometry,
+    l: &Lighting,
+    gamma: bool,
+) -> [u8; 3] {
+    let f = fragment(rt, x, y, g);
+    let c = match l.shading {
+        ShadingModel::Flat => flat_fragment(&f, l),
+        ShadingModel::Gouraud => gouraud_fragment(&f, l),
+        ShadingModel::Phong => phong_fragment(&f, g, l, &mut ()),
+    };
+    to_rgb8(c, gamma)
+}
