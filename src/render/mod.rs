@@ -92,5 +92,5 @@ pub fn check_size(width: u32, height: u32) -> Result<()> {
 pub fn render(scene: &Scene, options: &RenderOptions) -> Result<Image> {
     let mut renderer = Renderer::new();
     renderer.render(scene, options)?;
-    Ok(std::mem::take(&mut renderer.image_mut()))
+    Ok(std::mem::take(renderer.image_mut()))
 }

@@ -132,15 +132,14 @@ fn setup_piece(
     let inv_w = [inv_w[0], inv_w[2], inv_w[1]];
     let bary_in = [v[0].bary, v[2].bary, v[1].bary];
 
-    let min_x = (fx.iter().min().copied().unwrap_or(0) - HALF) >> SUB_BITS;
-    let max_x = (fx.iter().max().copied().unwrap_or(0) - HALF) >> SUB_BITS;
-    let min_y = (fy.iter().min().copied().unwrap_or(0) - HALF) >> SUB_BITS;
-    let max_y = (fy.iter().max().copied().unwrap_or(0) - HALF) >> SUB_BITS;
-    // Pixel i's centre is i + 1/2: the first centre ≥ min is ceil(min − 1/2).
-    let min_x = (min_x + 1).max(0);
-    let min_y = (min_y + 1).max(0);
-    let max_x = max_x.min(width as i64 - 1);
-    let max_y = max_y.min(height as i64 - 1);
+    // Pixel i's centre is i + 1/2: the pixels whose centres lie in [lo, hi]
+    // are ceil(lo − 1/2) ..= floor(hi − 1/2) (>> floors, also below zero).
+    let first = |lo: i64| (lo - HALF + (1 << SUB_BITS) - 1) >> SUB_BITS;
+    let last = |hi: i64| (hi - HALF) >> SUB_BITS;
+    let min_x = first(fx.iter().copied().min().unwrap_or(0)).max(0);
+    let max_x = last(fx.iter().copied().max().unwrap_or(0)).min(width as i64 - 1);
+    let min_y = first(fy.iter().copied().min().unwrap_or(0)).max(0);
+    let max_y = last(fy.iter().copied().max().unwrap_or(0)).min(height as i64 - 1);
     if min_x > max_x || min_y > max_y {
         return;
     }
@@ -151,6 +150,7 @@ fn setup_piece(
         return;
     }
     let mut lambda = [Vec3::ZERO; 3];
+    #[allow(clippy::needless_range_loop)]
     for k in 0..3 {
         let (i, j) = ((k + 1) % 3, (k + 2) % 3);
         // λ_k = cross(s_j − s_i, p − s_i) / area.
@@ -240,5 +240,71 @@ pub fn rasterize_into_band(
         e_row[0] += step_y[0];
         e_row[1] += step_y[1];
         e_row[2] += step_y[2];
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cv(x: f32, y: f32) -> ClipVertex {
+        // w = 1: clip coordinates are NDC.
+        ClipVertex {
+            x,
+            y,
+            w: 1.0,
+            bary: Vec3::ZERO,
+        }
+    }
+
+    /// Rasterises triangles into a full-image band and counts coverage.
+    fn coverage(tris: &[[ClipVertex; 3]], w: u32, h: u32) -> Vec<u32> {
+        let mut raster = Vec::new();
+        for (i, t) in tris.iter().enumerate() {
+            setup_triangle(t, i as u32, w, h, &mut raster);
+        }
+        let mut count = vec![0u32; (w * h) as usize];
+        for (k, rt) in raster.iter().enumerate() {
+            let mut depth = vec![0.0f32; (w * h) as usize];
+            let mut ids = vec![NO_TRIANGLE; (w * h) as usize];
+            rasterize_into_band(rt, k as u32, w, 0, h, &mut depth, &mut ids);
+            for (c, &id) in count.iter_mut().zip(&ids) {
+                *c += (id != NO_TRIANGLE) as u32;
+            }
+        }
+        count
+    }
+
+    #[test]
+    fn pixel_centres_on_shared_edges_belong_to_exactly_one_triangle() {
+        // An 8×8 image; NDC ±1 maps to pixel 0..8, so NDC step 0.25 = 1 px and
+        // the square's corners lie exactly on pixel centres (x.5).
+        let p = |px: f32, py: f32| cv(px / 4.0 - 1.0, 1.0 - py / 4.0);
+        let (a, b, c, d) = (p(1.5, 1.5), p(6.5, 1.5), p(6.5, 6.5), p(1.5, 6.5));
+        // Counter-clockwise on screen as seen by the camera (y up in NDC).
+        let tris = [[a, d, c], [a, c, b]];
+        let count = coverage(&tris, 8, 8);
+        for j in 0..8 {
+            for i in 0..8 {
+                let (x, y) = (i as f32 + 0.5, j as f32 + 0.5);
+                let inside_closed = (1.5..=6.5).contains(&x) && (1.5..=6.5).contains(&y);
+                let n = count[(j * 8 + i) as usize];
+                // Interior and the diagonal: exactly once. The outer boundary
+                // follows the top-left rule: top and left edges in, others out.
+                let want = if inside_closed && x < 6.5 && y < 6.5 {
+                    1
+                } else {
+                    0
+                };
+                assert_eq!(n, want, "pixel ({i}, {j}) covered {n} times");
+            }
+        }
+    }
+
+    #[test]
+    fn back_faces_are_culled() {
+        let p = |px: f32, py: f32| cv(px / 4.0 - 1.0, 1.0 - py / 4.0);
+        let count = coverage(&[[p(1.0, 1.0), p(6.0, 1.0), p(6.0, 6.0)]], 8, 8);
+        assert!(count.iter().all(|&c| c == 0));
     }
 }
