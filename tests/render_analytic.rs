@@ -1,3 +1,4 @@
+#![allow(clippy::field_reassign_with_default)]
 //! The rendered sphere against an analytic ray cast of the ideal sphere
 //! (SPEC §2 camera, §5 lights, §6 formulas, computed independently in f64).
 

@@ -1,3 +1,4 @@
+#![allow(clippy::field_reassign_with_default)]
 //! Behaviour the original project's system tests checked, as automatic
 //! image checks, plus the camera mapping and clipping (SPEC §2).
 
