@@ -1,8 +1,13 @@
-//! Geometry: meshes, polygons, the shapes, normals and ray hits (SPEC §4).
+//! Geometry: meshes, polygons, the shapes, the room, normals and ray hits
+//! (SPEC §3, §4).
 
+mod grid;
 pub mod mesh;
 pub mod ray;
+pub mod room;
 pub mod shapes;
 
 pub use mesh::{Mesh, PolygonKind};
 pub use ray::Ray;
+pub use room::{room_meshes, Wall, ROOM_SUBDIVISIONS};
+pub use shapes::tessellate;

@@ -1,19 +1,57 @@
-//! Tessellation of the scene's shapes (SPEC §3).
+//! Tessellation of the scene's shapes (SPEC §3). Every shape is built at
+//! unit size centred on the origin (fitting [−1, 1]³ and touching two
+//! opposite faces of it), then scaled by `size` and moved to `position`.
 
+pub mod cube;
 pub mod sphere;
 
-use crate::error::Result;
+use crate::error::{Error, ErrorCode, Result};
 use crate::geometry::mesh::Mesh;
 use crate::scene::{Object, Shape};
 
-/// The object's mesh in world space: shape at `detail`, scaled by `size`
-/// and moved to `position`.
+/// The most triangles one shape's mesh may have (SPEC §3).
+pub const MAX_TRIANGLES: u64 = 2_000_000;
+
+/// The unit-size mesh of `shape` at `detail`, centred on the origin.
+///
+/// Errors: INVALID_MESH when `detail` is below [`Shape::min_detail`] or the
+/// mesh would exceed [`MAX_TRIANGLES`] triangles (checked before anything is
+/// allocated).
+pub fn unit_shape(shape: Shape, detail: u32) -> Result<Mesh> {
+    if detail < shape.min_detail() {
+        return Err(Error::new(
+            ErrorCode::InvalidMesh,
+            format!(
+                "a {}'s detail must be at least {} (got {detail})",
+                shape.name(),
+                shape.min_detail()
+            ),
+        ));
+    }
+    let triangles = shape.triangle_count(detail);
+    if triangles > MAX_TRIANGLES {
+        return Err(Error::new(
+            ErrorCode::InvalidMesh,
+            format!(
+                "a {} at detail {detail} would have {triangles} triangles; at most {MAX_TRIANGLES} are allowed (detail ≤ {})",
+                shape.name(),
+                shape.max_detail()
+            ),
+        ));
+    }
+    match shape {
+        Shape::Sphere => sphere::unit_sphere(detail, detail / 2),
+        Shape::Cube => cube::unit_cube(detail),
+        Shape::Torus | Shape::Teapot => sphere::unit_sphere(detail.max(8), detail.max(8) / 2),
+    }
+}
+
+/// The object's mesh in world space: its shape at its effective detail,
+/// scaled by `size` and moved to `position` (SPEC §3).
+///
+/// Errors: as [`unit_shape`].
 pub fn tessellate(object: &Object) -> Result<Mesh> {
-    let detail = object.effective_detail();
-    let mut mesh = match object.shape {
-        Shape::Sphere => sphere::unit_sphere(detail, detail / 2)?,
-        _ => sphere::unit_sphere(detail.max(8), detail.max(8) / 2)?,
-    };
+    let mut mesh = unit_shape(object.shape, object.effective_detail())?;
     mesh.transform(object.position, object.size);
     Ok(mesh)
 }
