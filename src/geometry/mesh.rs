@@ -88,7 +88,7 @@ impl Mesh {
     /// The caller guarantees `indices.len()` is a multiple of the arity and
     /// every index is in range (checked; INVALID_MESH otherwise).
     pub fn from_indexed(kind: PolygonKind, positions: &[Vec3], indices: &[u32]) -> Result<Mesh> {
-        if indices.is_empty() || indices.len() % kind.arity() != 0 {
+        if indices.is_empty() || !indices.len().is_multiple_of(kind.arity()) {
             return Err(Error::new(
                 ErrorCode::InvalidMesh,
                 format!(
