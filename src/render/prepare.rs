@@ -6,6 +6,7 @@ use glam::Vec3;
 use rayon::prelude::*;
 
 use crate::error::Result;
+use crate::geometry::room::{Wall, ROOM_SUBDIVISIONS};
 use crate::geometry::{shapes, Mesh, PolygonKind};
 use crate::lighting::{shade, PreparedLight, PreparedMaterial};
 use crate::scene::{LightingModel, Material, Object, Scene, ShadingModel};
@@ -15,8 +16,8 @@ use crate::scene::{LightingModel, Material, Object, Scene, ShadingModel};
 pub enum SurfaceKind {
     /// The scene's object of this index.
     Object(usize),
-    /// One of the room's six walls (index into the room's meshes).
-    Room(usize),
+    /// One of the room's six walls.
+    Room(Wall),
 }
 
 /// One mesh of the prepared scene and where its data sits in the flat arrays.
@@ -111,8 +112,8 @@ impl Geometry {
             g.push(SurfaceKind::Object(i), &object.material, mesh);
         }
         if scene.room {
-            for (i, mesh) in room_meshes(scene.room_size()).into_iter().enumerate() {
-                g.push(SurfaceKind::Room(i), &Material::room(), mesh);
+            for wall in Wall::ALL {
+                g.push(SurfaceKind::Room(wall), &Material::room(), wall.mesh(scene.room_size(), ROOM_SUBDIVISIONS));
             }
         }
         Ok(g)
@@ -158,69 +159,6 @@ impl Geometry {
             first_polygon,
         });
     }
-}
-
-/// The room's six walls, each its own quad grid facing into the room.
-fn room_meshes(size: Vec3) -> Vec<Mesh> {
-    const N: u32 = 24;
-    // (origin, u axis, v axis) with u × v pointing into the room.
-    let walls = [
-        (
-            Vec3::ZERO,
-            Vec3::new(0.0, 0.0, size.z),
-            Vec3::new(size.x, 0.0, 0.0),
-        ), // floor, +y
-        (
-            Vec3::new(0.0, size.y, 0.0),
-            Vec3::new(size.x, 0.0, 0.0),
-            Vec3::new(0.0, 0.0, size.z),
-        ), // ceiling, −y
-        (
-            Vec3::ZERO,
-            Vec3::new(0.0, size.y, 0.0),
-            Vec3::new(0.0, 0.0, size.z),
-        ), // x = 0, +x
-        (
-            Vec3::new(size.x, 0.0, 0.0),
-            Vec3::new(0.0, 0.0, size.z),
-            Vec3::new(0.0, size.y, 0.0),
-        ), // x = w, −x
-        (
-            Vec3::ZERO,
-            Vec3::new(size.x, 0.0, 0.0),
-            Vec3::new(0.0, size.y, 0.0),
-        ), // z = 0, +z
-        (
-            Vec3::new(0.0, 0.0, size.z),
-            Vec3::new(0.0, size.y, 0.0),
-            Vec3::new(size.x, 0.0, 0.0),
-        ), // z = d, −z
-    ];
-    walls
-        .iter()
-        .map(|&(o, u, v)| {
-            let mut positions = Vec::new();
-            for j in 0..=N {
-                for i in 0..=N {
-                    positions.push(o + u * (i as f32 / N as f32) + v * (j as f32 / N as f32));
-                }
-            }
-            let at = |i: u32, j: u32| j * (N + 1) + i;
-            let mut indices = Vec::new();
-            for j in 0..N {
-                for i in 0..N {
-                    indices.extend_from_slice(&[
-                        at(i, j),
-                        at(i + 1, j),
-                        at(i + 1, j + 1),
-                        at(i, j + 1),
-                    ]);
-                }
-            }
-            Mesh::from_indexed(PolygonKind::Quad, &positions, &indices)
-                .expect("room grid is a valid mesh")
-        })
-        .collect()
 }
 
 /// Per-frame lighting data: the models, lights and the colours lit ahead of
