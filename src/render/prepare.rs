@@ -113,7 +113,11 @@ impl Geometry {
         }
         if scene.room {
             for wall in Wall::ALL {
-                g.push(SurfaceKind::Room(wall), &Material::room(), wall.mesh(scene.room_size(), ROOM_SUBDIVISIONS));
+                g.push(
+                    SurfaceKind::Room(wall),
+                    &Material::room(),
+                    wall.mesh(scene.room_size(), ROOM_SUBDIVISIONS),
+                );
             }
         }
         Ok(g)
