@@ -4,6 +4,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod bench;
 mod common;
 mod render;
 
@@ -20,6 +21,8 @@ pub struct Cli {
 pub enum Command {
     /// Render a scene (or the built-in default scene) to a PNG file.
     Render(render::RenderArgs),
+    /// Measure rendering speed on the benchmark scenes.
+    Bench(bench::BenchArgs),
 }
 
 /// Parses the arguments, runs the subcommand and returns the exit code.
@@ -34,6 +37,7 @@ pub fn main() -> i32 {
     };
     match cli.command {
         Command::Render(args) => render::run(args),
+        Command::Bench(args) => bench::run(args),
     }
 }
 

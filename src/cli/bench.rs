@@ -1,0 +1,75 @@
+//! `lightlab bench`: the speed-target scenes, measured in-process.
+
+use clap::Args;
+use lightlab::bench::{measure, scaling_cases, target_cases, Measurement};
+
+/// Arguments of `lightlab bench`.
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// Print a JSON array, one object per case.
+    #[arg(long)]
+    pub json: bool,
+    /// Frames measured per case (after warm-up).
+    #[arg(long, default_value_t = 50)]
+    pub frames: usize,
+    /// Also run the scaling grid (4 sizes × 3 triangle counts).
+    #[arg(long)]
+    pub scaling: bool,
+    /// Worker threads (default: one per core).
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+/// Runs `lightlab bench`.
+pub fn run(args: BenchArgs) -> i32 {
+    if let Some(n) = args.threads {
+        if let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(n.max(1)).build_global() {
+            eprintln!("cannot set {n} threads: {e}");
+            return 1;
+        }
+    }
+    let mut cases = target_cases();
+    if args.scaling {
+        cases.extend(scaling_cases());
+    }
+    let mut results: Vec<Measurement> = Vec::new();
+    if !args.json {
+        println!(
+            "{:<12} {:<8} {:<12} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>3}",
+            "scene", "shading", "lighting", "size", "tris", "median", "p95", "Mpx/s", "Mtri/s", "thr"
+        );
+    }
+    for case in &cases {
+        match measure(case, 5, args.frames) {
+            Ok(m) => {
+                if !args.json {
+                    println!(
+                        "{:<12} {:<8} {:<12} {:>9} {:>9} {:>7.2}ms {:>7.2}ms {:>9.1} {:>8.1} {:>3}",
+                        m.scene,
+                        m.shading,
+                        m.lighting,
+                        format!("{}x{}", m.width, m.height),
+                        m.triangles,
+                        m.median_ms,
+                        m.p95_ms,
+                        m.mpixel_per_s,
+                        m.mtriangles_per_s,
+                        m.threads
+                    );
+                }
+                results.push(m);
+            }
+            Err(e) => return super::report(&e),
+        }
+    }
+    if args.json {
+        match serde_json::to_string_pretty(&results) {
+            Ok(s) => println!("{s}"),
+            Err(e) => {
+                eprintln!("{e}");
+                return 1;
+            }
+        }
+    }
+    0
+}
