@@ -3,11 +3,17 @@
 
 mod grid;
 pub mod mesh;
+pub mod normal_map;
+pub mod polygon;
+pub mod query;
 pub mod ray;
 pub mod room;
 pub mod shapes;
 
 pub use mesh::{Mesh, PolygonKind};
+pub use normal_map::NormalMap;
+pub use polygon::Polygon;
+pub use query::{triangle_corners, Hit, QUAD_SPLIT, RAY_T_MIN};
 pub use ray::Ray;
 pub use room::{room_meshes, Wall, ROOM_SUBDIVISIONS};
 pub use shapes::tessellate;

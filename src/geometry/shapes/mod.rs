@@ -4,6 +4,8 @@
 
 pub mod cube;
 pub mod sphere;
+pub mod teapot;
+pub mod torus;
 
 use crate::error::{Error, ErrorCode, Result};
 use crate::geometry::mesh::Mesh;
@@ -42,7 +44,8 @@ pub fn unit_shape(shape: Shape, detail: u32) -> Result<Mesh> {
     match shape {
         Shape::Sphere => sphere::unit_sphere(detail, detail / 2),
         Shape::Cube => cube::unit_cube(detail),
-        Shape::Torus | Shape::Teapot => sphere::unit_sphere(detail.max(8), detail.max(8) / 2),
+        Shape::Torus => torus::unit_torus(detail),
+        Shape::Teapot => teapot::unit_teapot(detail),
     }
 }
 
