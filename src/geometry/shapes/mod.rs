@@ -30,13 +30,20 @@ pub fn unit_shape(shape: Shape, detail: u32) -> Result<Mesh> {
             ),
         ));
     }
-    let triangles = shape.triangle_count(detail);
+    // Any detail above MAX_TRIANGLES is far over the limit for every shape;
+    // refusing it first also keeps the count below from overflowing.
+    let triangles = if u64::from(detail) > MAX_TRIANGLES {
+        u64::MAX
+    } else {
+        shape.triangle_count(detail)
+    };
     if triangles > MAX_TRIANGLES {
         return Err(Error::new(
             ErrorCode::InvalidMesh,
             format!(
-                "a {} at detail {detail} would have {triangles} triangles; at most {MAX_TRIANGLES} are allowed (detail ≤ {})",
+                "a {} at detail {detail} would have {} triangles; at most {MAX_TRIANGLES} are allowed (detail ≤ {})",
                 shape.name(),
+                if triangles == u64::MAX { "far over".to_string() } else { triangles.to_string() },
                 shape.max_detail()
             ),
         ));
