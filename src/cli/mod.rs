@@ -4,7 +4,10 @@
 
 use clap::{Parser, Subcommand};
 
+mod check;
+mod init;
 mod render;
+pub mod scene_arg;
 
 /// lightlab: classic lighting and shading models, rendered in software.
 #[derive(Parser, Debug)]
@@ -19,6 +22,10 @@ pub struct Cli {
 pub enum Command {
     /// Render a scene (or the built-in default scene) to a PNG file.
     Render(render::RenderArgs),
+    /// Load and validate a scene file; print `ok` and a summary or every problem.
+    Check(check::CheckArgs),
+    /// Write the default scene as a scene file to start from.
+    Init(init::InitArgs),
 }
 
 /// Parses the arguments, runs the subcommand and returns the exit code.
@@ -33,6 +40,8 @@ pub fn main() -> i32 {
     };
     match cli.command {
         Command::Render(args) => render::run(args),
+        Command::Check(args) => check::run(args),
+        Command::Init(args) => init::run(args),
     }
 }
 

@@ -1,0 +1,28 @@
+//! `lightlab init`: write the default scene as a scene file.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use lightlab::Scene;
+
+/// Arguments of `lightlab init`.
+#[derive(Args, Debug)]
+pub struct InitArgs {
+    /// The scene file to write.
+    pub scene: PathBuf,
+    /// Overwrite an existing file.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// Runs `lightlab init`: writes the default scene (SPEC §8), atomically,
+/// refusing to overwrite an existing file unless `--force`.
+pub fn run(args: InitArgs) -> i32 {
+    match Scene::default().save(&args.scene, args.force) {
+        Ok(()) => {
+            println!("wrote the default scene to {}", args.scene.display());
+            0
+        }
+        Err(e) => super::report(&e),
+    }
+}
