@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::render::{RenderOptions, Renderer};
-use crate::scene::{LightingModel, Scene, Shape, ShadingModel};
+use crate::scene::{LightingModel, Scene, ShadingModel, Shape};
 
 /// One benchmark case: a named scene rendered at a size with given models.
 #[derive(Debug, Clone)]
@@ -65,11 +65,24 @@ pub fn teapot_scene() -> Scene {
     s
 }
 
-fn case(name: &str, scene: Scene, w: u32, h: u32, shading: ShadingModel, lighting: LightingModel) -> Case {
+fn case(
+    name: &str,
+    scene: Scene,
+    w: u32,
+    h: u32,
+    shading: ShadingModel,
+    lighting: LightingModel,
+) -> Case {
     Case {
         name: name.to_string(),
         scene,
-        options: RenderOptions { width: w, height: h, lighting: Some(lighting), shading: Some(shading), gamma: false },
+        options: RenderOptions {
+            width: w,
+            height: h,
+            lighting: Some(lighting),
+            shading: Some(shading),
+            gamma: false,
+        },
     }
 }
 
@@ -94,7 +107,14 @@ pub fn scaling_cases() -> Vec<Case> {
     let mut out = Vec::new();
     for (detail, name) in [(64, "sphere-4k"), (181, "sphere-32k"), (512, "sphere-262k")] {
         for (w, h) in [(320, 240), (640, 480), (1280, 720), (2560, 1440)] {
-            out.push(case(name, default_with_detail(detail), w, h, ShadingModel::Phong, LightingModel::BlinnPhong));
+            out.push(case(
+                name,
+                default_with_detail(detail),
+                w,
+                h,
+                ShadingModel::Phong,
+                LightingModel::BlinnPhong,
+            ));
         }
     }
     out

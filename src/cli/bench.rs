@@ -23,7 +23,10 @@ pub struct BenchArgs {
 /// Runs `lightlab bench`.
 pub fn run(args: BenchArgs) -> i32 {
     if let Some(n) = args.threads {
-        if let Err(e) = rayon::ThreadPoolBuilder::new().num_threads(n.max(1)).build_global() {
+        if let Err(e) = rayon::ThreadPoolBuilder::new()
+            .num_threads(n.max(1))
+            .build_global()
+        {
             eprintln!("cannot set {n} threads: {e}");
             return 1;
         }
@@ -36,7 +39,16 @@ pub fn run(args: BenchArgs) -> i32 {
     if !args.json {
         println!(
             "{:<12} {:<8} {:<12} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>3}",
-            "scene", "shading", "lighting", "size", "tris", "median", "p95", "Mpx/s", "Mtri/s", "thr"
+            "scene",
+            "shading",
+            "lighting",
+            "size",
+            "tris",
+            "median",
+            "p95",
+            "Mpx/s",
+            "Mtri/s",
+            "thr"
         );
     }
     for case in &cases {

@@ -5,8 +5,11 @@
 use clap::{Parser, Subcommand};
 
 mod bench;
+mod check;
 mod common;
+mod init;
 mod render;
+pub mod scene_arg;
 
 /// lightlab: classic lighting and shading models, rendered in software.
 #[derive(Parser, Debug)]
@@ -23,6 +26,10 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Measure rendering speed on the benchmark scenes.
     Bench(bench::BenchArgs),
+    /// Load and validate a scene file; print `ok` and a summary or every problem.
+    Check(check::CheckArgs),
+    /// Write the default scene as a scene file to start from.
+    Init(init::InitArgs),
 }
 
 /// Parses the arguments, runs the subcommand and returns the exit code.
@@ -38,6 +45,8 @@ pub fn main() -> i32 {
     match cli.command {
         Command::Render(args) => render::run(args),
         Command::Bench(args) => bench::run(args),
+        Command::Check(args) => check::run(args),
+        Command::Init(args) => init::run(args),
     }
 }
 

@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use lightlab::render::Renderer;
-use lightlab::{io, RenderOptions, Scene};
+use lightlab::Scene;
 
 use super::common::ModelArgs;
 
@@ -74,19 +74,5 @@ pub fn run(args: RenderArgs) -> i32 {
 }
 
 fn load(args: &RenderArgs) -> Result<Scene, i32> {
-    match &args.scene {
-        None => Ok(Scene::default()),
-        Some(path) => {
-            let missing = if args.models.defaults {
-                io::Missing::UseDefaults
-            } else {
-                io::Missing::Refuse
-            };
-            io::load_scene(path, missing).map_err(|e| super::report(&e))
-        }
-    }
+    super::scene_arg::load_scene_arg(args.scene.as_deref(), args.models.defaults)
 }
-
-/// Keeps `RenderOptions` in scope for the docs.
-#[allow(dead_code)]
-fn _options_type(_: RenderOptions) {}
