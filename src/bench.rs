@@ -20,6 +20,17 @@ pub struct Case {
     pub options: RenderOptions,
 }
 
+impl Case {
+    /// `"scene shading WIDTHxHEIGHT"`, e.g. `"default phong 1280x720"`.
+    pub fn label(&self) -> String {
+        let shading = self.options.shading.map(|s| s.name()).unwrap_or("scene");
+        format!(
+            "{} {} {}x{}",
+            self.name, shading, self.options.width, self.options.height
+        )
+    }
+}
+
 /// The measured figures of one case.
 #[derive(Debug, Clone, Serialize)]
 pub struct Measurement {

@@ -18,6 +18,7 @@ pub mod error;
 pub mod explain;
 pub mod geometry;
 pub mod io;
+pub mod lanes;
 pub mod lighting;
 pub mod render;
 pub mod scene;

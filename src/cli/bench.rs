@@ -18,6 +18,9 @@ pub struct BenchArgs {
     /// Worker threads (default: one per core).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Run only the cases whose "scene shading WIDTHxHEIGHT" contains this text.
+    #[arg(long)]
+    pub only: Option<String>,
 }
 
 /// Runs `lightlab bench`.
@@ -34,6 +37,9 @@ pub fn run(args: BenchArgs) -> i32 {
     let mut cases = target_cases();
     if args.scaling {
         cases.extend(scaling_cases());
+    }
+    if let Some(only) = &args.only {
+        cases.retain(|c| c.label().contains(only.as_str()));
     }
     let mut results: Vec<Measurement> = Vec::new();
     if !args.json {

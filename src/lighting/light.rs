@@ -2,6 +2,7 @@
 
 use glam::Vec3;
 
+use crate::lanes::clamp01;
 use crate::scene::{Falloff, LightSource, LightType};
 
 /// A light made ready for evaluation: directions normalised, colours as
@@ -24,23 +25,48 @@ pub struct PreparedLight {
     pub cos_outer: f32,
     /// cos(inner), inner = 0.8·`angle` (spot).
     pub cos_inner: f32,
+    /// 1 / (cos inner − cos outer), the cone factor's scale (spot).
+    pub cone_scale: f32,
+    /// Cl ⊙ I: the light colour times the intensity, per channel.
+    pub radiance: Vec3,
 }
 
 impl PreparedLight {
+    /// A light that adds nothing anywhere (an ambient light of intensity
+    /// zero): pads light lists for the renderer's unrolled loops.
+    pub fn none() -> Self {
+        PreparedLight {
+            kind: LightType::Ambient,
+            position: Vec3::ZERO,
+            direction: Vec3::NEG_Y,
+            colour: Vec3::ZERO,
+            intensity: Vec3::ZERO,
+            falloff: Falloff::None,
+            cos_outer: -1.0,
+            cos_inner: 1.0,
+            cone_scale: 0.5,
+            radiance: Vec3::ZERO,
+        }
+    }
+
     /// Prepares a scene light. A zero direction (refused by validation) is
     /// taken as straight down rather than producing NaN.
     pub fn new(light: &LightSource) -> Self {
         let direction = light.direction.try_normalize().unwrap_or(Vec3::NEG_Y);
         let outer = light.angle.to_radians();
+        let (cos_outer, cos_inner) = (outer.cos(), (0.8 * outer).cos());
+        let colour = light.colour.to_unit();
         PreparedLight {
             kind: light.kind,
             position: light.position,
             direction,
-            colour: light.colour.to_unit(),
+            colour,
             intensity: light.intensity,
             falloff: light.falloff,
-            cos_outer: outer.cos(),
-            cos_inner: (0.8 * outer).cos(),
+            cos_outer,
+            cos_inner,
+            cone_scale: 1.0 / (cos_inner - cos_outer),
+            radiance: colour * light.intensity,
         }
     }
 }
@@ -55,6 +81,8 @@ pub struct LightSample {
     pub i: Vec3,
     /// The spotlight cone factor (1 for other lights).
     pub cone: f32,
+    /// attenuation · cone, so that i = I · `scale`.
+    pub scale: f32,
     /// Distance |p − p0| (infinite for directional lights).
     pub distance: f32,
 }
@@ -62,9 +90,15 @@ pub struct LightSample {
 /// The distance attenuation of SPEC §5: 1/d², 1/d or 1.
 #[inline]
 pub fn attenuation(falloff: Falloff, distance: f32) -> f32 {
+    attenuation_recip(falloff, 1.0 / distance)
+}
+
+/// [`attenuation`] from the reciprocal distance r = 1/d: r², r or 1.
+#[inline(always)]
+pub fn attenuation_recip(falloff: Falloff, r: f32) -> f32 {
     match falloff {
-        Falloff::InverseSquare => 1.0 / (distance * distance),
-        Falloff::InverseLinear => 1.0 / distance,
+        Falloff::InverseSquare => r * r,
+        Falloff::InverseLinear => r,
         Falloff::None => 1.0,
     }
 }
@@ -74,13 +108,22 @@ pub fn attenuation(falloff: Falloff, distance: f32) -> f32 {
 /// θ the angle between the spot direction and p − p0.
 #[inline]
 pub fn cone_factor(cos_theta: f32, cos_outer: f32, cos_inner: f32) -> f32 {
-    ((cos_theta - cos_outer) / (cos_inner - cos_outer)).clamp(0.0, 1.0)
+    cone_factor_scaled(cos_theta, cos_outer, 1.0 / (cos_inner - cos_outer))
+}
+
+/// [`cone_factor`] with the precomputed scale 1 / (cos inner − cos outer).
+#[inline(always)]
+pub fn cone_factor_scaled(cos_theta: f32, cos_outer: f32, scale: f32) -> f32 {
+    clamp01((cos_theta - cos_outer) * scale)
 }
 
 impl PreparedLight {
     /// L and i(p) at surface point `p` (SPEC §5), or `None` for an ambient
     /// light (which has no direction) and for a point or spot light sitting
     /// exactly at `p` (no direction is defined there).
+    ///
+    /// The renderer's eight-lane version (`lighting::lanes`) performs the
+    /// same operations in the same order.
     #[inline]
     pub fn sample(&self, p: Vec3) -> Option<LightSample> {
         match self.kind {
@@ -90,27 +133,32 @@ impl PreparedLight {
                 l: -self.direction,
                 i: self.intensity,
                 cone: 1.0,
+                scale: 1.0,
                 distance: f32::INFINITY,
             }),
             LightType::Point | LightType::Spotlight => {
                 let to_light = self.position - p;
-                let distance = to_light.length();
+                let distance = to_light.dot(to_light).sqrt();
                 if distance <= 1e-6 {
                     return None;
                 }
-                let l = to_light / distance;
-                let mut i = self.intensity * attenuation(self.falloff, distance);
+                let r = 1.0 / distance;
+                let l = to_light * r;
+                // Point: i = I · att(d) (SPEC §5).
+                let mut scale = attenuation_recip(self.falloff, r);
                 let mut cone = 1.0;
                 if self.kind == LightType::Spotlight {
-                    // θ is the angle between the spot direction and p − p0 = −L·d.
-                    let cos_theta = (-l).dot(self.direction);
-                    cone = cone_factor(cos_theta, self.cos_outer, self.cos_inner);
-                    i *= cone;
+                    // Spot: i = I · att(d) · cone(θ), θ the angle between the
+                    // spot direction and p − p0 = −L·d (SPEC §5).
+                    let cos_theta = -l.dot(self.direction);
+                    cone = cone_factor_scaled(cos_theta, self.cos_outer, self.cone_scale);
+                    scale *= cone;
                 }
                 Some(LightSample {
                     l,
-                    i,
+                    i: self.intensity * scale,
                     cone,
+                    scale,
                     distance,
                 })
             }

@@ -5,8 +5,12 @@
 //! The renderer, `explain` and the lobe plots all call the same code here,
 //! so what `explain` prints is what a pixel got.
 
+pub mod lanes;
 pub mod light;
 pub mod models;
 
 pub use light::{LightSample, PreparedLight};
-pub use models::{evaluate, shade, shade_traced, LightTerms, PreparedMaterial, Trace};
+pub use models::{
+    evaluate, shade, shade_traced, specular_power, LightTerms, PreparedMaterial, TermConstants,
+    Trace,
+};

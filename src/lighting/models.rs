@@ -8,6 +8,7 @@
 use glam::Vec3;
 
 use super::light::{LightSample, PreparedLight};
+use crate::lanes::{clamp01, max0};
 use crate::scene::{LightType, LightingModel, Material};
 
 /// A material made ready for evaluation: colours as 0..1.
@@ -61,14 +62,26 @@ impl LightTerms {
     }
 }
 
-/// max(0, x)^alpha with 0^0 = 1 (SPEC §6).
+/// max(0, x)^alpha with 0^0 = 1 (SPEC §6), by repeated squaring (the same
+/// products, in the same order, as the renderer's eight-lane version).
 #[inline]
 pub fn specular_power(x: f32, alpha: i32) -> f32 {
-    if alpha == 0 {
-        1.0
-    } else {
-        x.max(0.0).powi(alpha)
+    if alpha <= 0 {
+        return 1.0;
     }
+    let mut base = max0(x);
+    let mut result = 1.0f32;
+    let mut e = alpha as u32;
+    while e > 0 {
+        if e & 1 == 1 {
+            result *= base;
+        }
+        e >>= 1;
+        if e > 0 {
+            base *= base;
+        }
+    }
+    result
 }
 
 /// The mirror vector R = 2(N·L)N − L (SPEC §6).
@@ -83,13 +96,57 @@ pub fn half_vector(l: Vec3, v: Vec3) -> Vec3 {
     (l + v).normalize_or_zero()
 }
 
-/// Lambert (SPEC §6): c = max(0, N·L) · i · Cb ⊙ Cl.
+/// The parts of one light's terms that depend only on the material, the
+/// light and the model, so they are computed once per surface and light:
+/// each term is one of these times a per-point factor (SPEC §6).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TermConstants {
+    /// ka · Cb ⊙ Cl ⊙ I (Phong, Blinn-Phong, ambient lights); zero otherwise.
+    pub ambient: Vec3,
+    /// Cb ⊙ Cl ⊙ I (Lambert, Half-Lambert) or kd · Cb ⊙ Cl ⊙ I (Phong, Blinn-Phong).
+    pub diffuse: Vec3,
+    /// ks · Cs ⊙ Cl ⊙ I (Phong, Blinn-Phong); zero otherwise.
+    pub specular: Vec3,
+}
+
+impl TermConstants {
+    /// The constants of `light` on material `m` under `model`.
+    #[inline]
+    pub fn new(model: LightingModel, m: &PreparedMaterial, light: &PreparedLight) -> Self {
+        let r = light.radiance;
+        if light.kind == LightType::Ambient {
+            return TermConstants {
+                ambient: m.base * r * m.ka,
+                ..Default::default()
+            };
+        }
+        match model {
+            LightingModel::Lambert | LightingModel::HalfLambert => TermConstants {
+                diffuse: m.base * r,
+                ..Default::default()
+            },
+            LightingModel::Phong | LightingModel::BlinnPhong => TermConstants {
+                ambient: m.base * r * m.ka,
+                diffuse: m.base * r * m.kd,
+                specular: m.spec * r * m.ks,
+            },
+        }
+    }
+}
+
+/// Lambert (SPEC §6): c = max(0, N·L) · i · Cb ⊙ Cl, with i = I·`scale`.
 #[inline]
-pub fn lambert(n_dot_l: f32, i: Vec3, m: &PreparedMaterial, cl: Vec3) -> LightTerms {
+pub fn lambert(n_dot_l: f32, scale: f32, k: &TermConstants) -> LightTerms {
     LightTerms {
-        diffuse: n_dot_l.max(0.0) * i * m.base * cl,
+        diffuse: k.diffuse * (max0(n_dot_l) * scale),
         ..Default::default()
     }
+}
+
+/// The Half-Lambert wrap (N·L)·kd + (1 − kd), clamped at 0 (see [`half_lambert`]).
+#[inline(always)]
+pub fn half_lambert_wrap(n_dot_l: f32, kd: f32) -> f32 {
+    max0(n_dot_l * kd + (1.0 - kd))
 }
 
 /// Half-Lambert, the diffuse wrap (SPEC §6):
@@ -100,10 +157,15 @@ pub fn lambert(n_dot_l: f32, i: Vec3, m: &PreparedMaterial, cl: Vec3) -> LightTe
 /// (for kd = 0.5, Valve's half-Lambert, it is never negative anyway; for
 /// kd = 1 this gives (N·L)² on the lit side and 0 on the unlit side).
 #[inline]
-pub fn half_lambert(n_dot_l: f32, i: Vec3, m: &PreparedMaterial, cl: Vec3) -> LightTerms {
-    let wrap = (n_dot_l * m.kd + (1.0 - m.kd)).max(0.0);
+pub fn half_lambert(
+    n_dot_l: f32,
+    scale: f32,
+    m: &PreparedMaterial,
+    k: &TermConstants,
+) -> LightTerms {
+    let wrap = half_lambert_wrap(n_dot_l, m.kd);
     LightTerms {
-        diffuse: wrap * wrap * i * m.base * cl,
+        diffuse: k.diffuse * (wrap * wrap * scale),
         ..Default::default()
     }
 }
@@ -111,38 +173,30 @@ pub fn half_lambert(n_dot_l: f32, i: Vec3, m: &PreparedMaterial, cl: Vec3) -> Li
 /// Phong and Blinn-Phong (SPEC §6):
 /// c = (ka·i·Cb + kd·max(0, N·L)·i·Cb + ks·S·i·Cs) ⊙ Cl, with
 /// S = max(0, R·V)^alpha (Phong) or max(0, N·H)^alpha (Blinn-Phong), and
-/// S = 0 where N·L ≤ 0. `spec_dot` is R·V or N·H.
+/// S = 0 where N·L ≤ 0. `spec_dot` is R·V or N·H; i = I·`scale`.
 #[inline]
 pub fn phong_terms(
     n_dot_l: f32,
     spec_dot: f32,
-    i: Vec3,
+    scale: f32,
     m: &PreparedMaterial,
-    cl: Vec3,
+    k: &TermConstants,
 ) -> LightTerms {
     let specular = if n_dot_l > 0.0 {
-        m.ks * specular_power(spec_dot, m.alpha) * i * m.spec * cl
+        k.specular * (specular_power(spec_dot, m.alpha) * scale)
     } else {
         Vec3::ZERO
     };
     LightTerms {
-        ambient: m.ka * i * m.base * cl,
-        diffuse: m.kd * n_dot_l.max(0.0) * i * m.base * cl,
+        ambient: k.ambient * scale,
+        diffuse: k.diffuse * (max0(n_dot_l) * scale),
         specular,
     }
 }
 
-/// An ambient light in any model (SPEC §6): ka · i · Cb ⊙ Cl.
-#[inline]
-pub fn ambient_light(i: Vec3, m: &PreparedMaterial, cl: Vec3) -> LightTerms {
-    LightTerms {
-        ambient: m.ka * i * m.base * cl,
-        ..Default::default()
-    }
-}
-
 /// One light's terms at point `p` with unit normal `n` and unit view vector
-/// `v`, plus the light sample used (None for ambient lights).
+/// `v`, plus the light sample used (None for ambient lights, SPEC §6: an
+/// ambient light adds ka · I · Cb ⊙ Cl in every model).
 #[inline]
 pub fn evaluate(
     model: LightingModel,
@@ -152,23 +206,28 @@ pub fn evaluate(
     n: Vec3,
     v: Vec3,
 ) -> (LightTerms, Option<LightSample>) {
+    let k = TermConstants::new(model, m, light);
     if light.kind == LightType::Ambient {
-        return (ambient_light(light.intensity, m, light.colour), None);
+        let terms = LightTerms {
+            ambient: k.ambient,
+            ..Default::default()
+        };
+        return (terms, None);
     }
     let Some(s) = light.sample(p) else {
         return (LightTerms::default(), None);
     };
     let n_dot_l = n.dot(s.l);
     let terms = match model {
-        LightingModel::Lambert => lambert(n_dot_l, s.i, m, light.colour),
-        LightingModel::HalfLambert => half_lambert(n_dot_l, s.i, m, light.colour),
+        LightingModel::Lambert => lambert(n_dot_l, s.scale, &k),
+        LightingModel::HalfLambert => half_lambert(n_dot_l, s.scale, m, &k),
         LightingModel::Phong => {
             let r = reflect(n, s.l);
-            phong_terms(n_dot_l, r.dot(v), s.i, m, light.colour)
+            phong_terms(n_dot_l, r.dot(v), s.scale, m, &k)
         }
         LightingModel::BlinnPhong => {
             let h = half_vector(s.l, v);
-            phong_terms(n_dot_l, n.dot(h), s.i, m, light.colour)
+            phong_terms(n_dot_l, n.dot(h), s.scale, m, &k)
         }
     };
     (terms, Some(s))
@@ -219,5 +278,5 @@ pub fn shade_traced<T: Trace>(
         trace.light(k, &terms, sample.as_ref());
         sum += terms.sum();
     }
-    sum.clamp(Vec3::ZERO, Vec3::ONE)
+    Vec3::new(clamp01(sum.x), clamp01(sum.y), clamp01(sum.z))
 }

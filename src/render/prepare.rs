@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use crate::error::Result;
 use crate::geometry::room::{Wall, ROOM_SUBDIVISIONS};
 use crate::geometry::{shapes, Mesh, PolygonKind};
-use crate::lighting::{shade, PreparedLight, PreparedMaterial};
+use crate::lighting::{shade, PreparedLight, PreparedMaterial, TermConstants};
 use crate::scene::{LightingModel, Material, Object, Scene, ShadingModel};
 
 /// What a surface of the prepared scene is.
@@ -123,6 +123,18 @@ impl Geometry {
         Ok(g)
     }
 
+    /// Takes the objects' materials from `scene` (whose shapes are the ones
+    /// this geometry was built from).
+    pub fn update_materials(&mut self, scene: &Scene) {
+        for s in &mut self.surfaces {
+            if let SurfaceKind::Object(i) = s.kind {
+                if let Some(o) = scene.objects.get(i) {
+                    s.material = PreparedMaterial::new(&o.material);
+                }
+            }
+        }
+    }
+
     fn push(&mut self, kind: SurfaceKind, material: &Material, mesh: Mesh) {
         let surface = self.surfaces.len() as u32;
         let first_vertex = self.positions.len() as u32;
@@ -183,6 +195,8 @@ pub struct Lighting {
     /// Gouraud shading: each vertex's clamped colour, lit with its vertex
     /// normal (SPEC §4). Empty otherwise.
     pub vertex_colours: Vec<Vec3>,
+    /// Each surface's [`TermConstants`] for every light, surface-major.
+    pub constants: Vec<TermConstants>,
 }
 
 impl Lighting {
@@ -202,6 +216,14 @@ impl Lighting {
             .extend(scene.lights.iter().map(PreparedLight::new));
         self.polygon_colours.clear();
         self.vertex_colours.clear();
+        self.constants.clear();
+        for s in &geometry.surfaces {
+            self.constants.extend(
+                self.lights
+                    .iter()
+                    .map(|l| TermConstants::new(model, &s.material, l)),
+            );
+        }
         let (lights, eye) = (&self.lights[..], self.eye);
         match shading {
             ShadingModel::Flat => {
@@ -248,6 +270,16 @@ impl Lighting {
             }
             ShadingModel::Phong => {}
         }
+    }
+}
+
+impl Lighting {
+    /// The term constants of every light on surface `surface`.
+    #[inline]
+    pub fn constants_of(&self, surface: u32) -> &[TermConstants] {
+        let n = self.lights.len();
+        let start = surface as usize * n;
+        &self.constants[start..start + n]
     }
 }
 

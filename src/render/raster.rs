@@ -14,6 +14,8 @@
 use glam::Vec3;
 
 use super::clip::{clip_triangle, inside_all, outside_frustum, ClipVertex};
+use super::shade::{to_rgb8_lanes, LaneShader};
+use crate::lanes::{F8, LANES, M8};
 
 /// Sub-pixel precision: vertices snap to 1/2^SUB_BITS of a pixel.
 pub const SUB_BITS: u32 = 8;
@@ -47,20 +49,20 @@ pub struct RasterTriangle {
 
 impl RasterTriangle {
     /// Perspective-correct barycentric coordinates of the original triangle
-    /// at continuous pixel position (px, py).
+    /// at continuous pixel position (px, py):
+    /// n_j = a_j·px + (b_j·py + c_j), b = n / Σn (the scan converter's
+    /// eight-lane version computes the same bits).
     #[inline]
     pub fn barycentrics(&self, px: f32, py: f32) -> Vec3 {
-        let p = Vec3::new(px, py, 1.0);
-        let n = Vec3::new(
-            self.bary[0].dot(p),
-            self.bary[1].dot(p),
-            self.bary[2].dot(p),
-        );
-        let sum = n.x + n.y + n.z;
+        let n = self
+            .bary
+            .map(|plane| plane.x * px + (plane.y * py + plane.z));
+        let sum = n[0] + n[1] + n[2];
         if sum != 0.0 {
-            n / sum
+            let r = 1.0 / sum;
+            Vec3::new(n[0] * r, n[1] * r, n[2] * r)
         } else {
-            Vec3::new(1.0, 0.0, 0.0)
+            Vec3::X
         }
     }
 
@@ -243,6 +245,179 @@ pub fn rasterize_into_band(
     }
 }
 
+/// Scan-converts `tri` (index `id`) into a band and shades the pixels it
+/// wins, eight at a time: the forward, early-depth-tested version of
+/// [`rasterize_into_band`] (same coverage, same depth test) that also writes
+/// the 8-bit colour of each visible pixel into `rgb` (3 bytes per pixel,
+/// sRGB-encoded when `gamma`). `depth` holds [`LANES`] elements of padding
+/// past the band's pixels; `ids` is written only where `depth` is.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+pub fn draw_into_band<S: LaneShader>(
+    tri: &RasterTriangle,
+    id: u32,
+    shader: &S,
+    width: u32,
+    y0: u32,
+    rows: u32,
+    depth: &mut [f32],
+    ids: &mut [u32],
+    rgb: &mut [u8],
+    gamma: bool,
+) {
+    let y_start = tri.min_y.max(y0);
+    let y_end = tri.max_y.min(y0 + rows - 1);
+    if y_start > y_end {
+        return;
+    }
+    let (x_start, x_end) = (tri.min_x, tri.max_x);
+    let mut e_row = [0i64; 3];
+    let mut step_x = [0i64; 3];
+    let mut step_y = [0i64; 3];
+    let px0 = ((x_start as i64) << SUB_BITS) + HALF;
+    let py0 = ((y_start as i64) << SUB_BITS) + HALF;
+    for k in 0..3 {
+        let (ax, ay) = (tri.fx[k], tri.fy[k]);
+        let (bx, by) = (tri.fx[(k + 1) % 3], tri.fy[(k + 1) % 3]);
+        let (dx, dy) = (bx - ax, by - ay);
+        // Top-left rule, as in `rasterize_into_band`.
+        let bias = if dy < 0 || (dy == 0 && dx > 0) { 0 } else { -1 };
+        e_row[k] = dx * (py0 - ay) - dy * (px0 - ax) + bias;
+        step_x[k] = -dy << SUB_BITS;
+        step_y[k] = dx << SUB_BITS;
+    }
+    let [da, db, dc] = tri.depth;
+    let [pa, pb, pc] = tri.bary;
+    for y in y_start..=y_end {
+        // The row's covered pixels form one run [lo, hi] (exact, in integers).
+        let (lo, hi) = row_span(&e_row, &step_x, x_start, x_end);
+        for k in 0..3 {
+            e_row[k] += step_y[k];
+        }
+        if lo > hi {
+            continue;
+        }
+        let row = ((y - y0) * width) as usize;
+        let fy = y as f32 + 0.5;
+        let z_row = F8::splat(db * fy + dc);
+        let n_row = [
+            F8::splat(pa.y * fy + pa.z),
+            F8::splat(pb.y * fy + pb.z),
+            F8::splat(pc.y * fy + pc.z),
+        ];
+        let mut x = lo;
+        while x <= hi {
+            let n = ((hi - x + 1) as usize).min(LANES);
+            let i0 = row + x as usize;
+            let xf = F8::ramp(x as f32 + 0.5);
+            let z = F8::splat(da) * xf + z_row;
+            // The band's depth buffer has LANES elements of padding, so a
+            // whole block can always be read; lanes past `n` are masked.
+            let old = F8::load(&depth[i0..i0 + LANES]);
+            let win = z.gt(old).and(M8::first(n));
+            if win.any() {
+                let b = if S::NEEDS_BARY {
+                    lane_barycentrics(&[pa, pb, pc], &n_row, xf)
+                } else {
+                    [F8::splat(0.0); 3]
+                };
+                let c = shader.shade(&b);
+                if gamma {
+                    store(&to_rgb8_lanes(c, true), win, n, i0, id, &z, depth, ids, rgb);
+                } else {
+                    store(
+                        &to_rgb8_lanes(c, false),
+                        win,
+                        n,
+                        i0,
+                        id,
+                        &z,
+                        depth,
+                        ids,
+                        rgb,
+                    );
+                }
+            }
+            x += LANES as u32;
+        }
+    }
+}
+
+/// Writes the winning lanes of a block: depth, triangle id and colour.
+#[inline(always)]
+#[allow(clippy::too_many_arguments)]
+fn store(
+    colours: &[[u8; 3]; LANES],
+    win: M8,
+    n: usize,
+    i0: usize,
+    id: u32,
+    z: &F8,
+    depth: &mut [f32],
+    ids: &mut [u32],
+    rgb: &mut [u8],
+) {
+    if win.all() {
+        // The common case inside a triangle: eight pixels at once.
+        depth[i0..i0 + LANES].copy_from_slice(&z.to_array());
+        ids[i0..i0 + LANES].fill(id);
+        rgb[3 * i0..3 * (i0 + LANES)].copy_from_slice(colours.as_flattened());
+    } else {
+        let z = z.to_array();
+        let bits = win.bits();
+        for i in 0..n {
+            if bits >> i & 1 == 1 {
+                depth[i0 + i] = z[i];
+                ids[i0 + i] = id;
+                rgb[3 * (i0 + i)..3 * (i0 + i) + 3].copy_from_slice(&colours[i]);
+            }
+        }
+    }
+}
+
+/// The run of pixels [lo, hi] of a row inside all three edges: the x in
+/// `x_start..=x_end` with `e[k] + step[k]·(x − x_start) ≥ 0` for every k,
+/// where `e[k]` is edge k at pixel `x_start`. Empty when lo > hi.
+#[inline(always)]
+fn row_span(e: &[i64; 3], step: &[i64; 3], x_start: u32, x_end: u32) -> (u32, u32) {
+    let (mut lo, mut hi) = (0i64, (x_end - x_start) as i64);
+    for k in 0..3 {
+        let (e, s) = (e[k], step[k]);
+        if s > 0 {
+            // t ≥ −e / s: the smallest such integer is ceil(−e / s) = −floor(e / s).
+            lo = lo.max(-e.div_euclid(s));
+        } else if s < 0 {
+            // t ≤ e / −s.
+            hi = hi.min(e.div_euclid(-s));
+        } else if e < 0 {
+            return (1, 0);
+        }
+    }
+    if lo > hi {
+        return (1, 0);
+    }
+    (x_start + lo as u32, x_start + hi as u32)
+}
+
+/// [`RasterTriangle::barycentrics`] on eight pixels of a row whose
+/// `b_j·py + c_j` parts are `n_row`.
+#[inline(always)]
+fn lane_barycentrics(planes: &[Vec3; 3], n_row: &[F8; 3], px: F8) -> [F8; 3] {
+    let n = [
+        F8::splat(planes[0].x) * px + n_row[0],
+        F8::splat(planes[1].x) * px + n_row[1],
+        F8::splat(planes[2].x) * px + n_row[2],
+    ];
+    let sum = n[0] + n[1] + n[2];
+    let r = sum.recip();
+    let ok = sum.ne(F8::splat(0.0));
+    [
+        F8::select(ok, n[0] * r, F8::splat(1.0)),
+        F8::select(ok, n[1] * r, F8::splat(0.0)),
+        F8::select(ok, n[2] * r, F8::splat(0.0)),
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -306,5 +481,76 @@ mod tests {
         let p = |px: f32, py: f32| cv(px / 4.0 - 1.0, 1.0 - py / 4.0);
         let count = coverage(&[[p(1.0, 1.0), p(6.0, 1.0), p(6.0, 6.0)]], 8, 8);
         assert!(count.iter().all(|&c| c == 0));
+    }
+
+    /// Marks every pixel it is asked to shade; the colour is irrelevant.
+    struct Mark;
+    impl LaneShader for Mark {
+        const NEEDS_BARY: bool = false;
+        fn shade(&self, _: &[F8; 3]) -> crate::lanes::V8 {
+            crate::lanes::V8::splat(Vec3::X)
+        }
+    }
+
+    #[test]
+    fn span_rasteriser_covers_exactly_what_the_edge_test_covers() {
+        // Random triangles, many sliver and off-screen ones, into bands of
+        // several heights: the visible ids must agree pixel for pixel.
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f32 / (1u64 << 53) as f32
+        };
+        let (w, h) = (37u32, 29u32);
+        for _ in 0..400 {
+            let mut tris = Vec::new();
+            for _ in 0..4 {
+                let v = [0, 1, 2].map(|_| {
+                    let mut c = cv(rnd() * 3.0 - 1.5, rnd() * 3.0 - 1.5);
+                    c.w = 0.5 + rnd() * 2.0;
+                    c.x *= c.w;
+                    c.y *= c.w;
+                    c
+                });
+                tris.push(v);
+            }
+            let mut raster = Vec::new();
+            for (i, t) in tris.iter().enumerate() {
+                setup_triangle(t, i as u32, w, h, &mut raster);
+            }
+            let n = (w * h) as usize;
+            let (mut d1, mut i1) = (vec![0.0f32; n], vec![NO_TRIANGLE; n]);
+            let (mut d2, mut i2) = (vec![0.0f32; n], vec![NO_TRIANGLE; n]);
+            let mut rgb = vec![0u8; 3 * n];
+            for (k, rt) in raster.iter().enumerate() {
+                rasterize_into_band(rt, k as u32, w, 0, h, &mut d1, &mut i1);
+                for y0 in (0..h).step_by(5) {
+                    let rows = 5.min(h - y0);
+                    let r = (y0 * w) as usize..((y0 + rows) * w) as usize;
+                    // A band's depth with its padding.
+                    let mut band = d2[r.clone()].to_vec();
+                    band.extend([0.0; LANES]);
+                    draw_into_band(
+                        rt,
+                        k as u32,
+                        &Mark,
+                        w,
+                        y0,
+                        rows,
+                        &mut band,
+                        &mut i2[r.clone()],
+                        &mut rgb[3 * r.start..3 * r.end],
+                        false,
+                    );
+                    d2[r.clone()].copy_from_slice(&band[..r.len()]);
+                }
+            }
+            assert_eq!(i1, i2);
+            for (k, &id) in i2.iter().enumerate() {
+                assert_eq!(rgb[3 * k] == 255, id != NO_TRIANGLE);
+            }
+        }
     }
 }

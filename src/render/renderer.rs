@@ -8,11 +8,14 @@ use super::camera::Camera;
 use super::clip::ClipVertex;
 use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting};
-use super::raster::{rasterize_into_band, setup_triangle, RasterTriangle, NO_TRIANGLE};
-use super::shade::{flat_fragment, gouraud_fragment, phong_fragment, to_rgb8, Fragment};
+use super::raster::{draw_into_band, setup_triangle, RasterTriangle, NO_TRIANGLE};
+use super::shade::{FlatShader, Fragment, GouraudShader, PhongShader};
 use super::RenderOptions;
 use crate::error::Result;
+use crate::lanes::LANES;
+use crate::lighting::lanes::model_index;
 use crate::scene::{Scene, ShadingModel};
+use multiversion::multiversion;
 
 /// Image rows per band: the unit of parallel work in scan conversion.
 const BAND_ROWS: u32 = 16;
@@ -44,6 +47,7 @@ pub struct Renderer {
     depth: Vec<f32>,
     ids: Vec<u32>,
     image: Image,
+    band_stride: usize,
     gamma: bool,
     stats: FrameStats,
 }
@@ -72,6 +76,9 @@ impl Renderer {
         if self.key.as_ref() != Some(&key) {
             self.geometry = Geometry::build(scene)?;
             self.key = Some(key);
+        } else {
+            // Same shapes: only the materials may have changed.
+            self.geometry.update_materials(scene);
         }
         self.lighting
             .compute(&self.geometry, scene, lighting_model, shading);
@@ -149,44 +156,32 @@ impl Renderer {
         }
 
         // Scan conversion and shading, one band per task.
-        let pixels = width as usize * height as usize;
-        self.depth.resize(pixels, 0.0);
-        self.ids.resize(pixels, NO_TRIANGLE);
+        // Depth and ids per band, each with LANES elements of padding so the
+        // scan converter can always read a whole block.
+        let band_px = (BAND_ROWS * width) as usize;
+        let band_stride = band_px + LANES;
+        self.depth.resize(bands * band_stride, 0.0);
+        self.ids.resize(bands * band_stride, NO_TRIANGLE);
+        self.band_stride = band_stride;
         if self.image.width != width || self.image.height != height {
             self.image = Image::new(width, height);
         }
-        let band_px = (BAND_ROWS * width) as usize;
-        let (raster, bins, geometry, lighting, gamma) = (
-            &self.raster,
-            &self.bins,
-            &self.geometry,
-            &self.lighting,
-            self.gamma,
-        );
+        let frame = Frame {
+            raster: &self.raster,
+            bins: &self.bins,
+            geometry: &self.geometry,
+            lighting: &self.lighting,
+            gamma: self.gamma,
+            width,
+        };
         self.image
             .data
             .par_chunks_mut(band_px * 3)
-            .zip(self.depth.par_chunks_mut(band_px))
-            .zip(self.ids.par_chunks_mut(band_px))
+            .zip(self.depth.par_chunks_mut(band_stride))
+            .zip(self.ids.par_chunks_mut(band_stride))
             .enumerate()
             .for_each(|(b, ((rgb, depth), ids))| {
-                let y0 = b as u32 * BAND_ROWS;
-                let rows = (ids.len() / width as usize) as u32;
-                depth.fill(0.0);
-                ids.fill(NO_TRIANGLE);
-                for &t in &bins[b] {
-                    rasterize_into_band(&raster[t as usize], t, width, y0, rows, depth, ids);
-                }
-                for (i, (&id, out)) in ids.iter().zip(rgb.chunks_exact_mut(3)).enumerate() {
-                    let c = if id == NO_TRIANGLE {
-                        [0, 0, 0]
-                    } else {
-                        let x = (i % width as usize) as f32 + 0.5;
-                        let y = (y0 + (i / width as usize) as u32) as f32 + 0.5;
-                        shade_pixel(&raster[id as usize], x, y, geometry, lighting, gamma)
-                    };
-                    out.copy_from_slice(&c);
-                }
+                draw_band(&frame, b, rgb, depth, ids);
             });
         self.stats = FrameStats {
             triangles: tris.len(),
@@ -231,10 +226,13 @@ impl Renderer {
         if x >= self.image.width || y >= self.image.height {
             return None;
         }
-        let id = self.ids[(y * self.image.width + x) as usize];
-        if id == NO_TRIANGLE {
+        let (b, row) = (y / BAND_ROWS, y % BAND_ROWS);
+        let i = b as usize * self.band_stride + (row * self.image.width + x) as usize;
+        // Ids are written only where a triangle won the depth test.
+        if self.depth[i] <= 0.0 {
             return None;
         }
+        let id = self.ids[i];
         Some(fragment(
             &self.raster[id as usize],
             x as f32 + 0.5,
@@ -253,20 +251,75 @@ fn fragment(rt: &RasterTriangle, x: f32, y: f32, g: &Geometry) -> Fragment {
     }
 }
 
-#[inline]
-fn shade_pixel(
-    rt: &RasterTriangle,
-    x: f32,
-    y: f32,
-    g: &Geometry,
-    l: &Lighting,
+/// What every band of a frame reads.
+struct Frame<'a> {
+    raster: &'a [RasterTriangle],
+    bins: &'a [Vec<u32>],
+    geometry: &'a Geometry,
+    lighting: &'a Lighting,
     gamma: bool,
-) -> [u8; 3] {
-    let f = fragment(rt, x, y, g);
-    let c = match l.shading {
-        ShadingModel::Flat => flat_fragment(&f, l),
-        ShadingModel::Gouraud => gouraud_fragment(&f, l),
-        ShadingModel::Phong => phong_fragment(&f, g, l, &mut ()),
-    };
-    to_rgb8(c, gamma)
+    width: u32,
+}
+
+/// Clears band `b` and draws every triangle binned to it with the frame's
+/// shading model. Compiled for several instruction sets (AVX2, SSE4.1,
+/// NEON, baseline) and dispatched at run time to the best the CPU has.
+#[multiversion(targets("x86_64+avx+avx2", "x86_64+sse4.1", "aarch64+neon"))]
+fn draw_band<'a>(frame: &Frame<'a>, b: usize, rgb: &mut [u8], depth: &mut [f32], ids: &mut [u32]) {
+    let width = frame.width;
+    let y0 = b as u32 * BAND_ROWS;
+    let rows = (rgb.len() / (3 * width as usize)) as u32;
+    // Ids need no clearing: they are read only where depth > 0.
+    depth.fill(0.0);
+    rgb.fill(0);
+    let (g, l, gamma) = (frame.geometry, frame.lighting, frame.gamma);
+    let model = model_index(l.model);
+    for &t in &frame.bins[b] {
+        let rt = &frame.raster[t as usize];
+        let tri = &g.triangles[rt.triangle as usize];
+        let v = [tri.v[0] as usize, tri.v[1] as usize, tri.v[2] as usize];
+        macro_rules! draw {
+            ($shader:expr) => {
+                draw_into_band(rt, t, &$shader, width, y0, rows, depth, ids, rgb, gamma)
+            };
+        }
+        match l.shading {
+            ShadingModel::Flat => draw!(FlatShader {
+                colour: l.polygon_colours[tri.polygon as usize],
+            }),
+            ShadingModel::Gouraud => draw!(GouraudShader {
+                colours: [
+                    l.vertex_colours[v[0]],
+                    l.vertex_colours[v[1]],
+                    l.vertex_colours[v[2]],
+                ],
+            }),
+            ShadingModel::Phong => {
+                let material = &g.surfaces[tri.surface as usize].material;
+                let positions = [g.positions[v[0]], g.positions[v[1]], g.positions[v[2]]];
+                let normals = [g.normals[v[0]], g.normals[v[1]], g.normals[v[2]]];
+                let lights = &l.lights[..];
+                let constants = l.constants_of(tri.surface);
+                let eye = l.eye;
+                macro_rules! phong {
+                    ($m:literal) => {
+                        draw!(PhongShader::<$m> {
+                            positions,
+                            normals,
+                            material,
+                            lights,
+                            constants,
+                            eye,
+                        })
+                    };
+                }
+                match model {
+                    0 => phong!(0),
+                    1 => phong!(1),
+                    2 => phong!(2),
+                    _ => phong!(3),
+                }
+            }
+        }
+    }
 }

@@ -1,10 +1,18 @@
-//! The fragment stage: one function per shading model (SPEC §4), from a
+//! The fragment stage: one shader per shading model (SPEC §4), from a
 //! pixel's perspective-correct barycentrics to its colour.
+//!
+//! Each model has two forms that compute the same bits:
+//! - scalar functions ([`flat_fragment`], [`gouraud_fragment`],
+//!   [`phong_fragment`]) for one [`Fragment`], used by `explain` and tests;
+//! - eight-lane shaders ([`FlatShader`], [`GouraudShader`], [`PhongShader`])
+//!   that the scan converter runs on eight neighbouring pixels at a time.
 
 use glam::Vec3;
 
 use super::prepare::{Geometry, Lighting, Triangle};
-use crate::lighting::{shade_traced, Trace};
+use crate::lanes::{clamp01, F8, LANES, V8};
+use crate::lighting::lanes::shade8;
+use crate::lighting::{shade_traced, PreparedLight, PreparedMaterial, TermConstants, Trace};
 
 /// What the shading stage knows about one pixel.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -17,24 +25,37 @@ pub struct Fragment {
     pub bary: Vec3,
 }
 
+/// Interpolates three vertex values with barycentrics `b`:
+/// `(a·b.x + b·b.y) + c·b.z`, the order the lane shaders use.
+#[inline(always)]
+pub fn interpolate(v: [Vec3; 3], b: Vec3) -> Vec3 {
+    v[0] * b.x + v[1] * b.y + v[2] * b.z
+}
+
+/// [`interpolate`] on eight lanes.
+#[inline(always)]
+fn interpolate8(v: &[Vec3; 3], b: &[F8; 3]) -> V8 {
+    V8::splat(v[0]).scale(b[0]) + V8::splat(v[1]).scale(b[1]) + V8::splat(v[2]).scale(b[2])
+}
+
+/// The Phong-shading normal from three vertex normals (SPEC §4): their
+/// interpolation, renormalised (zero if it vanishes).
+#[inline(always)]
+pub fn phong_normal(n: [Vec3; 3], b: Vec3) -> Vec3 {
+    interpolate(n, b).normalize_or_zero()
+}
+
 impl Fragment {
     /// The world position interpolated from the triangle's vertices.
     #[inline]
     pub fn position(&self, g: &Geometry) -> Vec3 {
-        let [a, b, c] = self.triangle.v;
-        g.positions[a as usize] * self.bary.x
-            + g.positions[b as usize] * self.bary.y
-            + g.positions[c as usize] * self.bary.z
+        interpolate(self.triangle.v.map(|i| g.positions[i as usize]), self.bary)
     }
 
-    /// The interpolated vertex normal, renormalised (zero if it vanishes).
+    /// The interpolated vertex normal, renormalised (see [`phong_normal`]).
     #[inline]
     pub fn phong_normal(&self, g: &Geometry) -> Vec3 {
-        let [a, b, c] = self.triangle.v;
-        (g.normals[a as usize] * self.bary.x
-            + g.normals[b as usize] * self.bary.y
-            + g.normals[c as usize] * self.bary.z)
-            .normalize_or_zero()
+        phong_normal(self.triangle.v.map(|i| g.normals[i as usize]), self.bary)
     }
 }
 
@@ -49,9 +70,7 @@ pub fn flat_fragment(f: &Fragment, l: &Lighting) -> Vec3 {
 /// perspective-correctly.
 #[inline]
 pub fn gouraud_fragment(f: &Fragment, l: &Lighting) -> Vec3 {
-    let [a, b, c] = f.triangle.v;
-    let vc = &l.vertex_colours;
-    vc[a as usize] * f.bary.x + vc[b as usize] * f.bary.y + vc[c as usize] * f.bary.z
+    interpolate(f.triangle.v.map(|i| l.vertex_colours[i as usize]), f.bary)
 }
 
 /// Phong shading (SPEC §4): position and vertex normal interpolated
@@ -66,20 +85,14 @@ pub fn phong_fragment<T: Trace>(f: &Fragment, g: &Geometry, l: &Lighting, trace:
 }
 
 /// A colour in 0..1 to 8-bit output (SPEC §1): clamped, optionally sRGB
-/// encoded, times 255, rounded.
+/// encoded, times 255, rounded half up.
 #[inline]
 pub fn to_rgb8(c: Vec3, gamma: bool) -> [u8; 3] {
-    let c = c.clamp(Vec3::ZERO, Vec3::ONE);
-    let c = if gamma {
-        Vec3::new(srgb(c.x), srgb(c.y), srgb(c.z))
-    } else {
-        c
-    };
-    [
-        (c.x * 255.0).round() as u8,
-        (c.y * 255.0).round() as u8,
-        (c.z * 255.0).round() as u8,
-    ]
+    let mut c = [clamp01(c.x), clamp01(c.y), clamp01(c.z)];
+    if gamma {
+        c = c.map(srgb);
+    }
+    c.map(|v| (v * 255.0 + 0.5) as i32 as u8)
 }
 
 /// The sRGB transfer curve (IEC 61966-2-1), linear 0..1 to encoded 0..1.
@@ -89,5 +102,95 @@ pub fn srgb(x: f32) -> f32 {
         12.92 * x
     } else {
         1.055 * x.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// Eight colours to 8-bit output: [`to_rgb8`] lane by lane.
+#[inline(always)]
+pub fn to_rgb8_lanes(c: V8, gamma: bool) -> [[u8; 3]; LANES] {
+    let mut c = c.clamp01();
+    if gamma {
+        for ch in [&mut c.x, &mut c.y, &mut c.z] {
+            *ch = F8::from_array(ch.to_array().map(srgb));
+        }
+    }
+    // Clamped to 0..=1 (NaN became 0), so c·255 + 0.5 lies in 0.5..=255.5
+    // and truncates to 0..=255, as `to_rgb8` does.
+    let q = |ch: F8| {
+        (ch * F8::splat(255.0) + F8::splat(0.5))
+            .trunc_i32()
+            .map(|v| v as u8)
+    };
+    let (r, g, b) = (q(c.x), q(c.y), q(c.z));
+    let mut out = [[0u8; 3]; LANES];
+    for i in 0..LANES {
+        out[i] = [r[i], g[i], b[i]];
+    }
+    out
+}
+
+/// A fragment shader on eight pixels of one triangle.
+pub trait LaneShader {
+    /// Whether [`LaneShader::shade`] reads the barycentrics.
+    const NEEDS_BARY: bool;
+    /// The colours (0..1) of eight pixels with barycentrics `b`.
+    fn shade(&self, b: &[F8; 3]) -> V8;
+}
+
+/// Flat shading on eight pixels: one colour per polygon.
+#[derive(Debug, Clone, Copy)]
+pub struct FlatShader {
+    /// The polygon's clamped colour.
+    pub colour: Vec3,
+}
+
+impl LaneShader for FlatShader {
+    const NEEDS_BARY: bool = false;
+    #[inline(always)]
+    fn shade(&self, _: &[F8; 3]) -> V8 {
+        V8::splat(self.colour)
+    }
+}
+
+/// Gouraud shading on eight pixels: interpolated vertex colours.
+#[derive(Debug, Clone, Copy)]
+pub struct GouraudShader {
+    /// The three vertices' clamped colours.
+    pub colours: [Vec3; 3],
+}
+
+impl LaneShader for GouraudShader {
+    const NEEDS_BARY: bool = true;
+    #[inline(always)]
+    fn shade(&self, b: &[F8; 3]) -> V8 {
+        interpolate8(&self.colours, b)
+    }
+}
+
+/// Phong shading on eight pixels: the lighting model `MODEL` (see
+/// [`shade8`]) per pixel.
+#[derive(Debug, Clone, Copy)]
+pub struct PhongShader<'a, const MODEL: u8> {
+    /// The three vertices' positions.
+    pub positions: [Vec3; 3],
+    /// The three vertices' normals.
+    pub normals: [Vec3; 3],
+    /// The surface's material.
+    pub material: &'a PreparedMaterial,
+    /// The lights.
+    pub lights: &'a [PreparedLight],
+    /// The lights' term constants on this material.
+    pub constants: &'a [TermConstants],
+    /// The observer's position.
+    pub eye: Vec3,
+}
+
+impl<const MODEL: u8> LaneShader for PhongShader<'_, MODEL> {
+    const NEEDS_BARY: bool = true;
+    #[inline(always)]
+    fn shade(&self, b: &[F8; 3]) -> V8 {
+        let p = interpolate8(&self.positions, b);
+        let n = interpolate8(&self.normals, b).normalize_or_zero();
+        shade8::<MODEL>(self.material, self.lights, self.constants, self.eye, p, n)
     }
 }

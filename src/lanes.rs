@@ -1,0 +1,707 @@
+//! Eight-lane values for the per-pixel stages: plain arrays with lane-wise
+//! operations written as loops the compiler turns into SIMD instructions
+//! (SSE, AVX2 or NEON, chosen at run time by the rasteriser's dispatch).
+//!
+//! Every operation is the same IEEE operation per lane as its scalar
+//! counterpart (no fused multiply-add, no approximations), so a lane holds
+//! bit for bit what the scalar code computes for that pixel. The scalar
+//! helpers [`max0`] and [`min1`] are the one definition of the clamps both
+//! use.
+
+use std::ops::{Add, Div, Mul, Neg, Not, Sub};
+
+use glam::Vec3;
+
+/// Lanes per value.
+pub const LANES: usize = 8;
+
+/// max(x, 0) with NaN → 0 and −0 → 0, the same in scalar and lane code.
+#[inline(always)]
+pub fn max0(x: f32) -> f32 {
+    if x > 0.0 {
+        x
+    } else {
+        0.0
+    }
+}
+
+/// min(x, 1): x when x < 1, else 1, the same in scalar and lane code.
+#[inline(always)]
+pub fn min1(x: f32) -> f32 {
+    if x < 1.0 {
+        x
+    } else {
+        1.0
+    }
+}
+
+/// clamp(x, 0, 1) as `min1(max0(x))`.
+#[inline(always)]
+pub fn clamp01(x: f32) -> f32 {
+    min1(max0(x))
+}
+
+/// Eight f32 lanes: two SSE registers on x86-64 (the baseline every
+/// x86-64 CPU has; the compiler widens nothing by itself, so this is the
+/// layout that keeps values in registers), a plain array elsewhere.
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(32))]
+pub struct F8(imp::F);
+
+/// Eight lane masks (all bits set = true).
+#[derive(Debug, Clone, Copy)]
+#[repr(C, align(32))]
+pub struct M8(imp::M);
+
+#[cfg(target_arch = "x86_64")]
+mod imp {
+    //! SSE2 implementation. SSE and SSE2 are part of the x86-64 baseline, so
+    //! every CPU this code runs on has them: that is the safety argument of
+    //! each `unsafe` block below (the intrinsics are marked unsafe only
+    //! because they are target-feature functions).
+    use core::arch::x86_64::*;
+
+    pub type F = [__m128; 2];
+    pub type M = [__m128; 2];
+
+    #[inline(always)]
+    pub fn splat(v: f32) -> F {
+        unsafe { [_mm_set1_ps(v); 2] }
+    }
+    #[inline(always)]
+    pub fn from_array(a: [f32; 8]) -> F {
+        unsafe {
+            [
+                _mm_setr_ps(a[0], a[1], a[2], a[3]),
+                _mm_setr_ps(a[4], a[5], a[6], a[7]),
+            ]
+        }
+    }
+    #[inline(always)]
+    pub fn to_array(f: F) -> [f32; 8] {
+        let mut out = [0.0f32; 8];
+        // SAFETY: `out` has room for 8 f32; unaligned stores.
+        unsafe {
+            _mm_storeu_ps(out.as_mut_ptr(), f[0]);
+            _mm_storeu_ps(out.as_mut_ptr().add(4), f[1]);
+        }
+        out
+    }
+    #[inline(always)]
+    pub fn load(s: &[f32]) -> F {
+        assert!(s.len() >= 8);
+        // SAFETY: the slice holds at least 8 f32; unaligned loads.
+        unsafe { [_mm_loadu_ps(s.as_ptr()), _mm_loadu_ps(s.as_ptr().add(4))] }
+    }
+    macro_rules! bin {
+        ($name:ident, $op:ident) => {
+            #[inline(always)]
+            pub fn $name(a: F, b: F) -> F {
+                unsafe { [$op(a[0], b[0]), $op(a[1], b[1])] }
+            }
+        };
+    }
+    bin!(add, _mm_add_ps);
+    bin!(sub, _mm_sub_ps);
+    bin!(mul, _mm_mul_ps);
+    bin!(div, _mm_div_ps);
+    bin!(gt, _mm_cmpgt_ps);
+    bin!(le, _mm_cmple_ps);
+    bin!(ne, _mm_cmpneq_ps);
+    bin!(and, _mm_and_ps);
+    bin!(andnot, _mm_andnot_ps);
+    bin!(or, _mm_or_ps);
+    bin!(xor, _mm_xor_ps);
+    #[inline(always)]
+    pub fn sqrt(a: F) -> F {
+        unsafe { [_mm_sqrt_ps(a[0]), _mm_sqrt_ps(a[1])] }
+    }
+    /// Flips the sign bit, as scalar negation does.
+    #[inline(always)]
+    pub fn neg(a: F) -> F {
+        xor(a, splat(-0.0))
+    }
+    /// Lanes whose bits, as i32, lie strictly between `lo` and `hi`.
+    #[inline(always)]
+    pub fn bits_between(a: F, lo: i32, hi: i32) -> M {
+        let f = |v: __m128| unsafe {
+            let b = _mm_castps_si128(v);
+            let m = _mm_and_si128(
+                _mm_cmpgt_epi32(b, _mm_set1_epi32(lo)),
+                _mm_cmplt_epi32(b, _mm_set1_epi32(hi)),
+            );
+            _mm_castsi128_ps(m)
+        };
+        [f(a[0]), f(a[1])]
+    }
+    #[inline(always)]
+    pub fn uniform(c: bool) -> M {
+        unsafe { [_mm_castsi128_ps(_mm_set1_epi32(if c { -1 } else { 0 })); 2] }
+    }
+    /// Lanes i < n set.
+    #[inline(always)]
+    pub fn first(n: usize) -> M {
+        unsafe {
+            let n = _mm_set1_epi32(n.min(8) as i32);
+            [
+                _mm_castsi128_ps(_mm_cmplt_epi32(_mm_setr_epi32(0, 1, 2, 3), n)),
+                _mm_castsi128_ps(_mm_cmplt_epi32(_mm_setr_epi32(4, 5, 6, 7), n)),
+            ]
+        }
+    }
+    #[inline(always)]
+    pub fn bits(m: M) -> u32 {
+        unsafe { (_mm_movemask_ps(m[0]) | (_mm_movemask_ps(m[1]) << 4)) as u32 }
+    }
+    /// Truncates each lane to i32 (lanes must be in range).
+    #[inline(always)]
+    pub fn trunc_i32(a: F) -> [i32; 8] {
+        let mut out = [0i32; 8];
+        // SAFETY: `out` has room for 8 i32; unaligned stores.
+        unsafe {
+            _mm_storeu_si128(out.as_mut_ptr().cast(), _mm_cvttps_epi32(a[0]));
+            _mm_storeu_si128(out.as_mut_ptr().add(4).cast(), _mm_cvttps_epi32(a[1]));
+        }
+        out
+    }
+}
+
+#[cfg(not(target_arch = "x86_64"))]
+mod imp {
+    //! Portable implementation: arrays and lane loops.
+    pub type F = [f32; 8];
+    pub type M = [u32; 8];
+
+    #[inline(always)]
+    pub fn splat(v: f32) -> F {
+        [v; 8]
+    }
+    #[inline(always)]
+    pub fn from_array(a: [f32; 8]) -> F {
+        a
+    }
+    #[inline(always)]
+    pub fn to_array(f: F) -> [f32; 8] {
+        f
+    }
+    #[inline(always)]
+    pub fn load(s: &[f32]) -> F {
+        let mut out = [0.0; 8];
+        out.copy_from_slice(&s[..8]);
+        out
+    }
+    macro_rules! bin {
+        ($name:ident, |$x:ident, $y:ident| $e:expr) => {
+            #[inline(always)]
+            pub fn $name(a: F, b: F) -> F {
+                let mut out = [0.0f32; 8];
+                for i in 0..8 {
+                    let ($x, $y) = (a[i], b[i]);
+                    out[i] = $e;
+                }
+                out
+            }
+        };
+    }
+    bin!(add, |x, y| x + y);
+    bin!(sub, |x, y| x - y);
+    bin!(mul, |x, y| x * y);
+    bin!(div, |x, y| x / y);
+    macro_rules! cmp {
+        ($name:ident, |$x:ident, $y:ident| $e:expr) => {
+            #[inline(always)]
+            pub fn $name(a: F, b: F) -> M {
+                let mut out = [0u32; 8];
+                for i in 0..8 {
+                    let ($x, $y) = (a[i], b[i]);
+                    out[i] = if $e { u32::MAX } else { 0 };
+                }
+                out
+            }
+        };
+    }
+    cmp!(gt, |x, y| x > y);
+    cmp!(le, |x, y| x <= y);
+    cmp!(ne, |x, y| x != y);
+    macro_rules! bits {
+        ($name:ident, |$x:ident, $y:ident| $e:expr) => {
+            #[inline(always)]
+            pub fn $name(a: M, b: M) -> M {
+                let mut out = [0u32; 8];
+                for i in 0..8 {
+                    let ($x, $y) = (a[i], b[i]);
+                    out[i] = $e;
+                }
+                out
+            }
+        };
+    }
+    bits!(and, |x, y| x & y);
+    bits!(andnot, |x, y| !x & y);
+    bits!(or, |x, y| x | y);
+    #[inline(always)]
+    pub fn sqrt(a: F) -> F {
+        a.map(f32::sqrt)
+    }
+    #[inline(always)]
+    pub fn neg(a: F) -> F {
+        a.map(|v| -v)
+    }
+    #[inline(always)]
+    pub fn bits_between(a: F, lo: i32, hi: i32) -> M {
+        a.map(|v| {
+            let b = v.to_bits() as i32;
+            if b > lo && b < hi {
+                u32::MAX
+            } else {
+                0
+            }
+        })
+    }
+    #[inline(always)]
+    pub fn bits(m: M) -> u32 {
+        m.iter()
+            .enumerate()
+            .fold(0, |acc, (i, &v)| acc | (((v >> 31) & 1) << i))
+    }
+    #[inline(always)]
+    pub fn uniform(c: bool) -> M {
+        [if c { u32::MAX } else { 0 }; 8]
+    }
+    #[inline(always)]
+    pub fn first(n: usize) -> M {
+        mask_from_bits((1u32 << n.min(8)) - 1)
+    }
+    #[inline(always)]
+    pub fn mask_from_bits(b: u32) -> M {
+        let mut out = [0u32; 8];
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = if b >> i & 1 == 1 { u32::MAX } else { 0 };
+        }
+        out
+    }
+    #[inline(always)]
+    pub fn trunc_i32(a: F) -> [i32; 8] {
+        a.map(|v| v as i32)
+    }
+    /// f32 lanes as mask bits, and back.
+    #[inline(always)]
+    pub fn f_as_m(a: F) -> M {
+        a.map(f32::to_bits)
+    }
+    #[inline(always)]
+    pub fn m_as_f(a: M) -> F {
+        a.map(f32::from_bits)
+    }
+}
+
+/// Reinterprets f32 lanes as mask bits and back (no-ops on x86-64, where
+/// both are SSE registers).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn f_as_m(a: imp::F) -> imp::M {
+    a
+}
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn m_as_f(a: imp::M) -> imp::F {
+    a
+}
+#[cfg(not(target_arch = "x86_64"))]
+use imp::{f_as_m, m_as_f};
+
+impl F8 {
+    /// Every lane `v`.
+    #[inline(always)]
+    pub fn splat(v: f32) -> F8 {
+        F8(imp::splat(v))
+    }
+
+    /// Lane i holding `base + i`.
+    #[inline(always)]
+    pub fn ramp(base: f32) -> F8 {
+        F8(imp::add(
+            imp::splat(base),
+            imp::from_array([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]),
+        ))
+    }
+
+    /// The lanes from an array.
+    #[inline(always)]
+    pub fn from_array(a: [f32; LANES]) -> F8 {
+        F8(imp::from_array(a))
+    }
+
+    /// The lanes as an array.
+    #[inline(always)]
+    pub fn to_array(self) -> [f32; LANES] {
+        imp::to_array(self.0)
+    }
+
+    /// The first eight values of `s` (which must hold at least eight).
+    #[inline(always)]
+    pub fn load(s: &[f32]) -> F8 {
+        F8(imp::load(s))
+    }
+
+    /// Lane `i`.
+    #[inline(always)]
+    pub fn get(self, i: usize) -> f32 {
+        self.to_array()[i]
+    }
+
+    /// Lane-wise square root.
+    #[inline(always)]
+    pub fn sqrt(self) -> F8 {
+        F8(imp::sqrt(self.0))
+    }
+
+    /// Lane-wise 1/x.
+    #[inline(always)]
+    pub fn recip(self) -> F8 {
+        F8::splat(1.0) / self
+    }
+
+    /// Lane-wise [`max0`]: x where x > 0, else 0.
+    #[inline(always)]
+    pub fn max0(self) -> F8 {
+        F8(imp::and(imp::gt(self.0, imp::splat(0.0)), self.0))
+    }
+
+    /// Lane-wise [`min1`]: x where x < 1, else 1.
+    #[inline(always)]
+    pub fn min1(self) -> F8 {
+        let one = F8::splat(1.0);
+        F8::select(one.gt(self), self, one)
+    }
+
+    /// Lane-wise [`clamp01`].
+    #[inline(always)]
+    pub fn clamp01(self) -> F8 {
+        self.max0().min1()
+    }
+
+    /// Lanes where `self > o`.
+    #[inline(always)]
+    pub fn gt(self, o: F8) -> M8 {
+        M8(f_as_m(imp::gt(self.0, o.0)))
+    }
+
+    /// Lanes where `self <= o`.
+    #[inline(always)]
+    pub fn le(self, o: F8) -> M8 {
+        M8(f_as_m(imp::le(self.0, o.0)))
+    }
+
+    /// Lanes where `self != o`.
+    #[inline(always)]
+    pub fn ne(self, o: F8) -> M8 {
+        M8(f_as_m(imp::ne(self.0, o.0)))
+    }
+
+    /// Lanes where `self` is finite and greater than zero: the bits, as a
+    /// signed integer, lie strictly between +0 and +∞.
+    #[inline(always)]
+    pub fn finite_positive(self) -> M8 {
+        M8(imp::bits_between(self.0, 0, 0x7f80_0000))
+    }
+
+    /// `a` where `m`, else `b`, bit for bit.
+    #[inline(always)]
+    pub fn select(m: M8, a: F8, b: F8) -> F8 {
+        let (a, b) = (f_as_m(a.0), f_as_m(b.0));
+        F8(m_as_f(imp::or(imp::and(m.0, a), imp::andnot(m.0, b))))
+    }
+
+    /// Each lane truncated to i32; the lanes must be finite and in range.
+    #[inline(always)]
+    pub fn trunc_i32(self) -> [i32; LANES] {
+        imp::trunc_i32(self.0)
+    }
+
+    /// x^n for a non-negative integer n by repeated squaring, the same
+    /// sequence of products as [`crate::lighting::specular_power`].
+    #[inline(always)]
+    pub fn powi(self, n: u32) -> F8 {
+        let mut base = self;
+        let mut result = F8::splat(1.0);
+        let mut e = n;
+        while e > 0 {
+            if e & 1 == 1 {
+                result = result * base;
+            }
+            e >>= 1;
+            if e > 0 {
+                base = base * base;
+            }
+        }
+        result
+    }
+
+    /// [`F8::powi`] for n < 2^BITS (higher bits of n are ignored): result =
+    /// Π over set bits k of x^(2^k), multiplied in increasing k (a factor 1
+    /// for clear bits is exact). Straight-line code.
+    #[inline(always)]
+    pub fn powi_bits<const BITS: u32>(self, n: u32) -> F8 {
+        let one = F8::splat(1.0);
+        let mut base = self;
+        let mut result = one;
+        for k in 0..BITS {
+            let factor = F8::select(M8::uniform((n >> k) & 1 == 1), base, one);
+            result = result * factor;
+            base = base * base;
+        }
+        result
+    }
+}
+
+impl PartialEq for F8 {
+    fn eq(&self, o: &F8) -> bool {
+        self.to_array() == o.to_array()
+    }
+}
+
+impl Add for F8 {
+    type Output = F8;
+    #[inline(always)]
+    fn add(self, o: F8) -> F8 {
+        F8(imp::add(self.0, o.0))
+    }
+}
+
+impl Sub for F8 {
+    type Output = F8;
+    #[inline(always)]
+    fn sub(self, o: F8) -> F8 {
+        F8(imp::sub(self.0, o.0))
+    }
+}
+
+impl Mul for F8 {
+    type Output = F8;
+    #[inline(always)]
+    fn mul(self, o: F8) -> F8 {
+        F8(imp::mul(self.0, o.0))
+    }
+}
+
+impl Div for F8 {
+    type Output = F8;
+    #[inline(always)]
+    fn div(self, o: F8) -> F8 {
+        F8(imp::div(self.0, o.0))
+    }
+}
+
+impl Not for M8 {
+    type Output = M8;
+    #[inline(always)]
+    fn not(self) -> M8 {
+        M8(imp::andnot(self.0, imp::uniform(true)))
+    }
+}
+
+impl Neg for F8 {
+    type Output = F8;
+    #[inline(always)]
+    fn neg(self) -> F8 {
+        F8(imp::neg(self.0))
+    }
+}
+
+impl M8 {
+    /// Every lane set if `c`, none otherwise.
+    #[inline(always)]
+    pub fn uniform(c: bool) -> M8 {
+        M8(imp::uniform(c))
+    }
+
+    /// The first `n` lanes set.
+    #[inline(always)]
+    pub fn first(n: usize) -> M8 {
+        M8(imp::first(n))
+    }
+
+    /// Lane-wise and.
+    #[inline(always)]
+    pub fn and(self, o: M8) -> M8 {
+        M8(imp::and(self.0, o.0))
+    }
+
+    /// `a` where `m`, else `b`.
+    #[inline(always)]
+    pub fn select(m: M8, a: M8, b: M8) -> M8 {
+        M8(imp::or(imp::and(m.0, a.0), imp::andnot(m.0, b.0)))
+    }
+
+    /// One bit per lane, lane i at bit i.
+    #[inline(always)]
+    pub fn bits(self) -> u32 {
+        imp::bits(self.0)
+    }
+
+    /// Whether every lane is set.
+    #[inline(always)]
+    pub fn all(self) -> bool {
+        self.bits() == 0xff
+    }
+
+    /// Whether any lane is set.
+    #[inline(always)]
+    pub fn any(self) -> bool {
+        self.bits() != 0
+    }
+
+    /// Lane i is set.
+    #[inline(always)]
+    pub fn get(self, i: usize) -> bool {
+        self.bits() >> i & 1 == 1
+    }
+}
+
+/// Eight 3-vectors, one per lane (structure of arrays).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct V8 {
+    /// x of every lane.
+    pub x: F8,
+    /// y of every lane.
+    pub y: F8,
+    /// z of every lane.
+    pub z: F8,
+}
+
+impl V8 {
+    /// Every lane `v`.
+    #[inline(always)]
+    pub fn splat(v: Vec3) -> V8 {
+        V8 {
+            x: F8::splat(v.x),
+            y: F8::splat(v.y),
+            z: F8::splat(v.z),
+        }
+    }
+
+    /// Lane `i` as a Vec3.
+    #[inline(always)]
+    pub fn lane(&self, i: usize) -> Vec3 {
+        Vec3::new(self.x.get(i), self.y.get(i), self.z.get(i))
+    }
+
+    /// Dot product per lane, `(x·x' + y·y') + z·z'` as glam computes it.
+    #[inline(always)]
+    pub fn dot(self, o: V8) -> F8 {
+        self.x * o.x + self.y * o.y + self.z * o.z
+    }
+
+    /// Each component times `s`.
+    #[inline(always)]
+    pub fn scale(self, s: F8) -> V8 {
+        V8 {
+            x: self.x * s,
+            y: self.y * s,
+            z: self.z * s,
+        }
+    }
+
+    /// Component-wise product with a constant vector.
+    #[inline(always)]
+    pub fn mul_vec(self, v: Vec3) -> V8 {
+        V8 {
+            x: self.x * F8::splat(v.x),
+            y: self.y * F8::splat(v.y),
+            z: self.z * F8::splat(v.z),
+        }
+    }
+
+    /// Unit length, or zero where the length's reciprocal is not finite and
+    /// positive — glam's `normalize_or_zero`, lane by lane.
+    #[inline(always)]
+    pub fn normalize_or_zero(self) -> V8 {
+        let rcp = self.dot(self).sqrt().recip();
+        let ok = rcp.finite_positive();
+        let zero = F8::splat(0.0);
+        V8 {
+            x: F8::select(ok, self.x * rcp, zero),
+            y: F8::select(ok, self.y * rcp, zero),
+            z: F8::select(ok, self.z * rcp, zero),
+        }
+    }
+
+    /// `a` where `m`, else `b`.
+    #[inline(always)]
+    pub fn select(m: M8, a: V8, b: V8) -> V8 {
+        V8 {
+            x: F8::select(m, a.x, b.x),
+            y: F8::select(m, a.y, b.y),
+            z: F8::select(m, a.z, b.z),
+        }
+    }
+
+    /// Each component clamped to [0, 1].
+    #[inline(always)]
+    pub fn clamp01(self) -> V8 {
+        V8 {
+            x: self.x.clamp01(),
+            y: self.y.clamp01(),
+            z: self.z.clamp01(),
+        }
+    }
+}
+
+impl Add for V8 {
+    type Output = V8;
+    #[inline(always)]
+    fn add(self, o: V8) -> V8 {
+        V8 {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
+    }
+}
+
+impl Sub for V8 {
+    type Output = V8;
+    #[inline(always)]
+    fn sub(self, o: V8) -> V8 {
+        V8 {
+            x: self.x - o.x,
+            y: self.y - o.y,
+            z: self.z - o.z,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn powi_matches_repeated_products() {
+        let x = F8::ramp(0.5);
+        for n in [
+            0u32, 1, 2, 3, 10, 15, 16, 100, 127, 128, 1000, 1023, 1024, 5000,
+        ] {
+            let p = x.powi(n);
+            for i in 0..LANES {
+                let want = crate::lighting::specular_power(x.get(i), n as i32);
+                assert_eq!(p.get(i).to_bits(), want.to_bits(), "n = {n}, lane {i}");
+            }
+        }
+    }
+
+    #[test]
+    fn normalize_matches_glam() {
+        let v = V8 {
+            x: F8::ramp(-3.0),
+            y: F8::splat(0.25),
+            z: F8::ramp(1.0),
+        };
+        let n = v.normalize_or_zero();
+        for i in 0..LANES {
+            assert_eq!(n.lane(i), v.lane(i).normalize_or_zero());
+        }
+        let z = V8::splat(Vec3::ZERO).normalize_or_zero();
+        assert_eq!(z.lane(0), Vec3::ZERO);
+    }
+}
