@@ -23,6 +23,32 @@ impl PolygonKind {
             PolygonKind::Quad => 4,
         }
     }
+
+    /// The seed's name of the kind: `triangle` or `quad`.
+    pub fn name(self) -> &'static str {
+        match self {
+            PolygonKind::Triangle => "triangle",
+            PolygonKind::Quad => "quad",
+        }
+    }
+
+    /// The kind named `name` (`triangle` or `quad`, case-insensitive, as the
+    /// seed's Polygon constructor takes it).
+    ///
+    /// Errors: INVALID_SHAPE for any other name.
+    pub fn from_name(name: &str) -> Result<PolygonKind> {
+        match name.trim().to_ascii_lowercase().as_str() {
+            "triangle" => Ok(PolygonKind::Triangle),
+            "quad" => Ok(PolygonKind::Quad),
+            _ => Err(Error::one(
+                crate::error::Problem::new(
+                    ErrorCode::InvalidShape,
+                    "a polygon is a triangle or a quad",
+                )
+                .value(name),
+            )),
+        }
+    }
 }
 
 /// A polygon mesh with welded vertex positions.

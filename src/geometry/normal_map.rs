@@ -48,6 +48,10 @@ impl<'a> NormalMap<'a> {
     }
 
     /// Surface normal of polygon `i` (zero for a degenerate polygon).
+    ///
+    /// Panics if `i` is not a polygon index of the mesh (as slice indexing
+    /// does); the same holds for the other per-polygon and per-vertex
+    /// accessors.
     pub fn surface_normal(&self, i: usize) -> Vec3 {
         self.surface[i]
     }
@@ -92,6 +96,33 @@ impl<'a> NormalMap<'a> {
             self.surface[i]
         } else {
             n
+        }
+    }
+
+    /// The seed's NormalMap as a set of (point, normal) pairs. Flat: every
+    /// corner of every polygon with that polygon's surface normal (a welded
+    /// position appears once per polygon at it; degenerate polygons, which
+    /// carry no normal, are left out). Gouraud and Phong: every welded
+    /// vertex with its vertex normal, in vertex order.
+    pub fn entries(&self) -> Vec<(Vec3, Vec3)> {
+        match self.model {
+            ShadingModel::Flat => (0..self.mesh.polygon_count())
+                .filter(|&i| self.surface[i] != Vec3::ZERO)
+                .flat_map(|i| {
+                    let n = self.surface[i];
+                    self.mesh
+                        .polygon_indices(i)
+                        .iter()
+                        .map(move |&j| (self.mesh.positions[j as usize], n))
+                })
+                .collect(),
+            ShadingModel::Gouraud | ShadingModel::Phong => self
+                .mesh
+                .positions
+                .iter()
+                .copied()
+                .zip(self.vertex.iter().copied())
+                .collect(),
         }
     }
 

@@ -48,6 +48,104 @@ impl Polygon {
         })
     }
 
+    /// A polygon from the seed's bounds: (corner, edge vector) pairs, two
+    /// per corner — 6 for a triangle, 8 for a quad (the seed's constructor
+    /// `Polygon(t, (p, v)ⁿ)`). The corners are taken in the order they first
+    /// appear; each corner's two vectors must lead to its neighbours in that
+    /// order (next and previous, either way round), as [`Polygon::bounds`]
+    /// gives them, so `from_bounds(kind, &p.bounds())` rebuilds `p`.
+    ///
+    /// Errors: TOO_FEW_POINTS / TOO_MANY_POINTS when there are fewer / more
+    /// than 2 pairs per corner of `kind`, or fewer / more distinct corners
+    /// than `kind` has; INVALID_MESH when a value is not finite, a corner
+    /// does not have exactly two vectors, or a vector does not lead from its
+    /// corner to a neighbouring corner.
+    pub fn from_bounds(kind: PolygonKind, bounds: &[(Vec3, Vec3)]) -> Result<Polygon> {
+        let want = 2 * kind.arity();
+        if bounds.len() != want {
+            let code = if bounds.len() < want {
+                ErrorCode::TooFewPoints
+            } else {
+                ErrorCode::TooManyPoints
+            };
+            return Err(Error::new(
+                code,
+                format!(
+                    "a {} has {want} (corner, edge) pairs, 2 per corner; got {}",
+                    kind.name(),
+                    bounds.len()
+                ),
+            ));
+        }
+        if let Some((p, v)) = bounds
+            .iter()
+            .find(|(p, v)| !p.is_finite() || !v.is_finite())
+        {
+            return Err(Error::new(
+                ErrorCode::InvalidMesh,
+                format!("a polygon's bounds must be finite, got ({p}, {v})"),
+            ));
+        }
+        let mut corners: Vec<Vec3> = Vec::with_capacity(kind.arity());
+        for &(p, _) in bounds {
+            if !corners.contains(&p) {
+                corners.push(p);
+            }
+        }
+        if corners.len() != kind.arity() {
+            return Err(count_error(corners.len(), kind.arity()));
+        }
+        let n = corners.len();
+        for (i, &c) in corners.iter().enumerate() {
+            let mut ends: Vec<Vec3> = bounds
+                .iter()
+                .filter(|(p, _)| *p == c)
+                .map(|&(p, v)| p + v)
+                .collect();
+            if ends.len() != 2 {
+                return Err(Error::new(
+                    ErrorCode::InvalidMesh,
+                    format!(
+                        "corner {c} has {} edge vectors; each corner has 2",
+                        ends.len()
+                    ),
+                ));
+            }
+            let mut want = [corners[(i + 1) % n], corners[(i + n - 1) % n]];
+            let close = |a: Vec3, b: Vec3| a.distance(b) <= 1e-5 * (1.0 + b.length());
+            let key = |v: &Vec3| (v.x, v.y, v.z);
+            ends.sort_by(|a, b| {
+                key(a)
+                    .partial_cmp(&key(b))
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            });
+            want.sort_by(|a, b| {
+                key(a)
+                    .partial_cmp(&key(b))
+                    .unwrap_or(std::cmp::Ordering::Equal)
+            });
+            if !(close(ends[0], want[0]) && close(ends[1], want[1])) {
+                return Err(Error::new(
+                    ErrorCode::InvalidMesh,
+                    format!(
+                        "the edge vectors at corner {c} must lead to its neighbours {} and {}",
+                        want[0], want[1]
+                    ),
+                ));
+            }
+        }
+        Ok(Polygon {
+            kind,
+            points: corners,
+        })
+    }
+
+    /// A polygon of a known-valid kind and corner count, without checks.
+    pub(crate) fn unchecked(kind: PolygonKind, points: Vec<Vec3>) -> Polygon {
+        debug_assert_eq!(points.len(), kind.arity());
+        Polygon { kind, points }
+    }
+
     /// Triangle or quad (the seed's `.shape`).
     pub fn kind(&self) -> PolygonKind {
         self.kind
@@ -80,6 +178,22 @@ impl Polygon {
             ],
             None => Vec::new(),
         }
+    }
+
+    /// The seed's `.bounds`: every corner paired with each of its two edge
+    /// vectors (towards the next corner, then the previous), corners in
+    /// winding order — 6 pairs for a triangle, 8 for a quad.
+    pub fn bounds(&self) -> Vec<(Vec3, Vec3)> {
+        let n = self.points.len();
+        (0..n)
+            .flat_map(|i| {
+                let p = self.points[i];
+                [
+                    (p, self.points[(i + 1) % n] - p),
+                    (p, self.points[(i + n - 1) % n] - p),
+                ]
+            })
+            .collect()
     }
 
     /// The unit surface normal (SPEC §4): the normalised cross product of the

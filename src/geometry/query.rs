@@ -92,7 +92,7 @@ impl Mesh {
             .iter()
             .map(|&j| self.positions[j as usize])
             .collect();
-        Polygon::with_kind(self.kind, &pts).expect("a mesh's polygons are valid")
+        Polygon::unchecked(self.kind, pts)
     }
 
     /// All polygons (the seed's `.Surfaces`).
@@ -116,6 +116,16 @@ impl Mesh {
         let mut v: Vec<[u32; 2]> = set.into_iter().collect();
         v.sort_unstable();
         v
+    }
+
+    /// The unique undirected edges as their two end positions (the seed's
+    /// `.Edges` as vectors: `end − start` is the edge vector), in the order
+    /// of [`Mesh::edges`].
+    pub fn edge_segments(&self) -> Vec<(Vec3, Vec3)> {
+        self.edges()
+            .into_iter()
+            .map(|[a, b]| (self.positions[a as usize], self.positions[b as usize]))
+            .collect()
     }
 
     /// Edges used by exactly one polygon (sorted pairs, ascending): where
@@ -240,6 +250,14 @@ impl Mesh {
             }
         }
         best.1
+    }
+
+    /// The seed's `intersects` in its own terms: the first polygon the ray
+    /// hits and the point where it hits it (see [`Mesh::intersect`] for the
+    /// rules and for the hit's details).
+    pub fn first_polygon_hit(&self, ray: &Ray) -> Option<(Polygon, Vec3)> {
+        self.intersect(ray)
+            .map(|h| (self.polygon(h.polygon), h.point))
     }
 
     /// The first polygon the ray hits (the seed's `intersects`): smallest

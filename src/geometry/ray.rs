@@ -2,6 +2,8 @@
 
 use glam::Vec3;
 
+use crate::error::{Error, ErrorCode, Problem, Result};
+
 /// A ray: origin and unit direction.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Ray {
@@ -12,6 +14,24 @@ pub struct Ray {
 }
 
 impl Ray {
+    /// A ray from `origin` along `direction`, normalised (SPEC §1).
+    ///
+    /// Errors: INVALID_DIRECTION for a zero or non-finite direction. (A ray
+    /// with a non-finite origin hits nothing.)
+    pub fn new(origin: Vec3, direction: Vec3) -> Result<Ray> {
+        let Some(direction) = direction.try_normalize() else {
+            return Err(Error::one(
+                Problem::new(
+                    ErrorCode::InvalidDirection,
+                    "a ray's direction must be a finite, non-zero vector",
+                )
+                .field("direction")
+                .value(direction.to_string()),
+            ));
+        };
+        Ok(Ray { origin, direction })
+    }
+
     /// The point at distance `t` along the ray.
     pub fn at(&self, t: f32) -> Vec3 {
         self.origin + self.direction * t
