@@ -1,0 +1,402 @@
+//! `lightlab render` as a user runs it: output file, size, overwriting,
+//! limits and write failures (SPEC §2, §7; issue: "Limits and errors").
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+const BIN: &str = env!("CARGO_BIN_EXE_lightlab");
+
+/// A fresh directory under the system temp dir, removed when dropped.
+struct TempDir(PathBuf);
+
+impl TempDir {
+    fn new(tag: &str) -> TempDir {
+        static N: AtomicUsize = AtomicUsize::new(0);
+        let n = N.fetch_add(1, Ordering::SeqCst);
+        let p = std::env::temp_dir().join(format!("lightlab-cli-{tag}-{}-{n}", std::process::id()));
+        let _ = fs::remove_dir_all(&p);
+        fs::create_dir_all(&p).unwrap();
+        TempDir(p)
+    }
+    fn path(&self) -> &Path {
+        &self.0
+    }
+    fn join(&self, name: &str) -> PathBuf {
+        self.0.join(name)
+    }
+    /// Names of the entries in the directory, sorted.
+    fn entries(&self) -> Vec<String> {
+        let mut v: Vec<String> = fs::read_dir(&self.0)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+}
+
+impl Drop for TempDir {
+    fn drop(&mut self) {
+        let _ = set_mode(&self.0, 0o755);
+        let _ = fs::remove_dir_all(&self.0);
+    }
+}
+
+fn set_mode(p: &Path, mode: u32) -> std::io::Result<()> {
+    use std::os::unix::fs::PermissionsExt;
+    fs::set_permissions(p, fs::Permissions::from_mode(mode))
+}
+
+/// Runs `lightlab` with `args` in `dir`, stdin closed (not a terminal).
+fn run(dir: &Path, args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .current_dir(dir)
+        .stdin(std::process::Stdio::null())
+        .output()
+        .expect("run lightlab")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+fn code(o: &Output) -> i32 {
+    o.status
+        .code()
+        .unwrap_or_else(|| panic!("killed by a signal: {:?}\n{}", o.status, stderr(o)))
+}
+
+/// Decodes a PNG file: (width, height, RGB bytes).
+fn decode_png(path: &Path) -> (u32, u32, Vec<u8>) {
+    let file = fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let decoder = png::Decoder::new(std::io::BufReader::new(file));
+    let mut reader = decoder.read_info().expect("a PNG header");
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).expect("PNG image data");
+    assert_eq!(info.color_type, png::ColorType::Rgb);
+    assert_eq!(info.bit_depth, png::BitDepth::Eight);
+    buf.truncate(info.buffer_size());
+    (info.width, info.height, buf)
+}
+
+/// A small valid scene file, with `object` as its one object's JSON.
+fn scene_with_object(object: &str) -> String {
+    format!(
+        r#"{{
+  "Height": 10, "Width": 10, "Depth": 10,
+  "ShadingModel": "Gouraud", "LightingModel": "Lambert",
+  "Object": [ {object} ],
+  "LightSource": [ {{ "type": "point", "position": [8, 8, 8] }} ],
+  "Observer": {{ "position": [5, 5, 9.5], "direction": [0, 0, -1] }}
+}}"#
+    )
+}
+
+#[test]
+fn render_writes_lightlab_png_of_800x600() {
+    let dir = TempDir::new("default");
+    let out = run(dir.path(), &["render"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert_eq!(
+        dir.entries(),
+        vec!["lightlab.png"],
+        "only the picture, no temporary file"
+    );
+    let (w, h, data) = decode_png(&dir.join("lightlab.png"));
+    assert_eq!((w, h), (800, 600));
+    assert_eq!(data.len(), 800 * 600 * 3);
+    // SPEC §8: the default sphere's lit side is bright; the picture is not blank.
+    assert!(data.iter().any(|&c| c >= 200), "no bright pixel");
+    assert!(data.iter().any(|&c| c < 50), "no dark pixel");
+}
+
+#[test]
+fn output_name_and_size_are_respected() {
+    let dir = TempDir::new("size");
+    let out = run(
+        dir.path(),
+        &["render", "-o", "out.png", "--size", "320x240"],
+    );
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert_eq!(dir.entries(), vec!["out.png"]);
+    let (w, h, _) = decode_png(&dir.join("out.png"));
+    assert_eq!((w, h), (320, 240));
+    // A path in a subdirectory, an odd size, the model flags and a scene file.
+    fs::create_dir(dir.join("sub")).unwrap();
+    fs::write(
+        dir.join("scene.json"),
+        scene_with_object(r#"{ "type": "teapot", "size": 2 }"#),
+    )
+    .unwrap();
+    let out = run(
+        dir.path(),
+        &[
+            "render",
+            "scene.json",
+            "-o",
+            "sub/pot.png",
+            "--size",
+            "33x17",
+            "--lighting",
+            "blinn-phong",
+            "--shading",
+            "flat",
+            "--gamma",
+        ],
+    );
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    let (w, h, _) = decode_png(&dir.join("sub/pot.png"));
+    assert_eq!((w, h), (33, 17));
+    // The largest side allowed.
+    let out = run(
+        dir.path(),
+        &["render", "-o", "wide.png", "--size", "8192x2"],
+    );
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert_eq!(decode_png(&dir.join("wide.png")).0, 8192);
+}
+
+#[test]
+fn existing_output_needs_force() {
+    let dir = TempDir::new("force");
+    let old = b"not a picture, but someone's file\n".to_vec();
+    fs::write(dir.join("out.png"), &old).unwrap();
+    let out = run(dir.path(), &["render", "-o", "out.png", "--size", "64x48"]);
+    let c = code(&out);
+    assert!(c == 1 || c == 2, "exit code {c}");
+    let err = stderr(&out);
+    assert!(err.contains("INVALID_FILE_NAME"), "{err}");
+    assert!(err.contains("out.png") && err.contains("--force"), "{err}");
+    assert_eq!(
+        fs::read(dir.join("out.png")).unwrap(),
+        old,
+        "the old file is untouched"
+    );
+    assert_eq!(dir.entries(), vec!["out.png"]);
+    // Also for the default name.
+    fs::write(dir.join("lightlab.png"), &old).unwrap();
+    let out = run(dir.path(), &["render", "--size", "64x48"]);
+    assert_ne!(code(&out), 0);
+    assert_eq!(fs::read(dir.join("lightlab.png")).unwrap(), old);
+    // --force overwrites, with a whole new picture.
+    let out = run(
+        dir.path(),
+        &["render", "-o", "out.png", "--size", "64x48", "--force"],
+    );
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert_eq!(decode_png(&dir.join("out.png")).0, 64);
+    assert_eq!(dir.entries(), vec!["lightlab.png", "out.png"]);
+}
+
+#[test]
+fn size_above_8192_is_image_too_large() {
+    let dir = TempDir::new("large");
+    for size in ["9000x10", "10x9000", "8193x8193", "99999999999x1"] {
+        let out = run(dir.path(), &["render", "--size", size]);
+        assert_eq!(code(&out), 2, "{size}: {}", stderr(&out));
+        let err = stderr(&out);
+        assert!(err.contains("IMAGE_TOO_LARGE"), "{size}: {err}");
+        assert!(err.contains("8192"), "{size}: the limit is named: {err}");
+        assert!(err.contains("size"), "{size}: the flag is named: {err}");
+    }
+    for size in ["0x10", "axb", "640", "12x"] {
+        let out = run(dir.path(), &["render", "--size", size]);
+        assert_ne!(code(&out), 0, "{size}");
+        assert!(
+            stderr(&out).contains("--size") || stderr(&out).contains("size"),
+            "{size}"
+        );
+    }
+    assert!(
+        dir.entries().is_empty(),
+        "nothing written: {:?}",
+        dir.entries()
+    );
+}
+
+#[test]
+fn tessellation_over_the_bound_is_a_clear_error() {
+    let dir = TempDir::new("detail");
+    // SPEC §3: no shape exceeds 2 million triangles; each shape's largest
+    // detail stays under it and one more is refused.
+    for (shape, detail) in [
+        ("sphere", 1401u64),
+        ("cube", 401),
+        ("torus", 1401),
+        ("teapot", 177),
+        ("sphere", 4_000_000_000),
+    ] {
+        let obj = format!(r#"{{ "type": "{shape}", "detail": {detail} }}"#);
+        fs::write(dir.join("big.json"), scene_with_object(&obj)).unwrap();
+        let out = run(dir.path(), &["render", "big.json", "-o", "big.png"]);
+        let err = stderr(&out);
+        assert_eq!(code(&out), 2, "{shape} {detail}: {err}");
+        assert!(
+            err.contains("Object[0].detail"),
+            "{shape} {detail}: the field is named: {err}"
+        );
+        assert!(
+            err.contains(&detail.to_string()),
+            "{shape} {detail}: the value is named: {err}"
+        );
+        assert!(!dir.join("big.png").exists());
+    }
+}
+
+/// 64 teapots each at the largest detail keep every shape under the SPEC
+/// bound, but together they are 127 million triangles. lightlab must refuse
+/// such a scene with a clear error rather than be killed for lack of memory.
+/// The run is confined to 4 GiB of address space, so a failure cannot hurt
+/// the machine.
+#[test]
+#[ignore = "renderer bug: no bound on a scene's total triangles; 64 teapots at detail 176 (127 million triangles) abort on a failed allocation (SIGABRT) instead of a clear error"]
+fn many_objects_at_the_largest_detail_are_refused_not_killed() {
+    let dir = TempDir::new("total");
+    let mut objects = Vec::new();
+    for k in 0..64 {
+        let (x, z) = (1.0 + (k % 8) as f64, 1.0 + (k / 8) as f64);
+        objects.push(format!(
+            r#"{{ "type": "teapot", "detail": 176, "size": 0.4, "position": [{x}, 1, {z}] }}"#
+        ));
+    }
+    let scene = scene_with_object(&objects.join(", "));
+    fs::write(dir.join("many.json"), scene).unwrap();
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -v 4194304; exec '{BIN}' render many.json -o many.png --size 64x48"
+        ))
+        .current_dir(dir.path())
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(2), "{:?}: {err}", out.status);
+    assert!(err.contains("detail") || err.contains("triangles"), "{err}");
+    assert!(!dir.join("many.png").exists());
+}
+
+#[test]
+fn write_failures_leave_no_file_behind() {
+    let dir = TempDir::new("readonly");
+    let ro = dir.join("ro");
+    fs::create_dir(&ro).unwrap();
+    set_mode(&ro, 0o555).unwrap();
+    // Root (and some file systems) ignore the mode: find out by trying.
+    let probe = ro.join("probe");
+    let writable = fs::write(&probe, b"x").is_ok();
+    let _ = fs::remove_file(&probe);
+    if writable {
+        eprintln!(
+            "note: a 0555 directory is writable here (running as root?); read-only part skipped"
+        );
+    } else {
+        let out = run(
+            dir.path(),
+            &["render", "-o", "ro/out.png", "--size", "64x48"],
+        );
+        assert_ne!(code(&out), 0);
+        let err = stderr(&out);
+        assert!(err.contains("out.png"), "the file is named: {err}");
+        assert!(
+            fs::read_dir(&ro).unwrap().next().is_none(),
+            "no partial or temporary file"
+        );
+    }
+    set_mode(&ro, 0o755).unwrap();
+
+    // A full disk, simulated with a file size limit of 8 KiB (SIGXFSZ
+    // ignored, so writes fail with EFBIG): the PNG of a 400x300 render is
+    // larger, so the write fails part-way. Works for root too.
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "trap '' XFSZ; ulimit -f 16; exec '{BIN}' render -o full.png --size 400x300"
+        ))
+        .current_dir(dir.path())
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    let err = stderr(&out);
+    assert_eq!(out.status.code(), Some(1), "{:?}: {err}", out.status);
+    assert!(err.contains("full.png"), "{err}");
+    assert_eq!(
+        dir.entries(),
+        vec!["ro"],
+        "no partial full.png and no temporary file"
+    );
+    // And the same render without the limit succeeds (the limit was the cause).
+    let out = run(
+        dir.path(),
+        &["render", "-o", "full.png", "--size", "400x300"],
+    );
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert!(fs::metadata(dir.join("full.png")).unwrap().len() > 16384);
+
+    // The output's directory is a file.
+    fs::write(dir.join("plain"), b"x").unwrap();
+    let out = run(
+        dir.path(),
+        &["render", "-o", "plain/out.png", "--size", "64x48"],
+    );
+    assert_ne!(code(&out), 0);
+    assert_eq!(fs::read(dir.join("plain")).unwrap(), b"x");
+    // The output is a directory.
+    let out = run(
+        dir.path(),
+        &["render", "-o", "ro", "--size", "64x48", "--force"],
+    );
+    assert_ne!(code(&out), 0);
+    assert!(
+        stderr(&out).contains("INVALID_FILE_NAME"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(ro.is_dir());
+    assert_eq!(dir.entries(), vec!["full.png", "plain", "ro"]);
+}
+
+#[test]
+fn unknown_model_names_list_the_allowed_values() {
+    let dir = TempDir::new("bogus");
+    let out = run(dir.path(), &["render", "--lighting", "bogus"]);
+    assert_eq!(code(&out), 2);
+    let err = stderr(&out);
+    assert!(err.contains("INVALID_LIGHTING_MODEL"), "{err}");
+    assert!(err.contains("--lighting") && err.contains("bogus"), "{err}");
+    for allowed in ["lambert", "half-lambert", "phong", "blinn-phong"] {
+        assert!(
+            err.to_lowercase().contains(allowed),
+            "{allowed} not listed: {err}"
+        );
+    }
+    let out = run(dir.path(), &["render", "--shading", "bogus"]);
+    assert_eq!(code(&out), 2);
+    let err = stderr(&out);
+    assert!(err.contains("INVALID_SHADING_MODEL"), "{err}");
+    assert!(err.contains("--shading"), "{err}");
+    for allowed in ["flat", "gouraud", "phong"] {
+        assert!(
+            err.to_lowercase().contains(allowed),
+            "{allowed} not listed: {err}"
+        );
+    }
+    // Names match case-insensitively and ignore '-', '_' and spaces (SPEC §3).
+    let out = run(
+        dir.path(),
+        &[
+            "render",
+            "--lighting",
+            "Blinn_Phong",
+            "--shading",
+            "GOURAUD",
+            "--size",
+            "32x24",
+        ],
+    );
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert_eq!(dir.entries(), vec!["lightlab.png"]);
+}
