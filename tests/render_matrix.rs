@@ -575,6 +575,7 @@ fn observer_anywhere_in_the_room() {
         // Very wide and very narrow fields of view.
         obs([8.0, 8.0, 9.0], [-1.0, -1.0, -2.0], 150.0),
         obs([5.0, 5.0, 9.5], [0.0, 0.0, -1.0], 8.0),
+        obs([3.0, 6.0, 8.0], [0.5, -0.4, -1.0], 175.0),
     ];
     for (n, o) in observers.iter().enumerate() {
         for (room, shading) in [
@@ -667,6 +668,26 @@ fn objects_partly_behind_the_camera_are_clipped_not_mirrored() {
             // Each object is partly in view, not clipped away entirely.
             for (k, c) in counts.iter().enumerate() {
                 assert!(*c > 20, "{what}: object {k} shows {c} pixels");
+            }
+        }
+    }
+}
+
+#[test]
+fn tiny_and_thin_images() {
+    let objects = [
+        (Shape::Sphere, Vec3::new(5.0, 5.0, 5.0), 1.5),
+        (Shape::Cube, Vec3::new(6.5, 4.0, 3.0), 1.0),
+    ];
+    let o = obs([4.0, 5.5, 9.0], [0.2, -0.1, -1.0], 60.0);
+    for (w, h) in [(1, 1), (2, 1), (1, 2), (3, 200), (200, 3), (7, 5)] {
+        for room in [false, true] {
+            let (scene, ideal) = ambient_scene(&objects, o, room);
+            let what = format!("{w}x{h} room {room}");
+            let image = lightlab::render(&scene, &RenderOptions::sized(w, h)).unwrap();
+            assert_eq!(image.data.len(), (w * h * 3) as usize, "{what}");
+            if w * h >= 20 {
+                check_against_ray_cast(&scene, &ideal, w, h, &what);
             }
         }
     }
