@@ -22,8 +22,12 @@ use crate::scene::{defaults, Colour, LightSource, Object, Observer, Scene, Shape
 pub const MAX_BYTES: usize = 16 * 1024 * 1024;
 /// Deepest nesting of arrays and objects accepted.
 pub const MAX_DEPTH: usize = 64;
-/// Most problems reported for one file; the rest are left out.
+/// Most problems reported for one file: the first ones in the text; the
+/// last one reported says how many more were left out.
 pub const MAX_PROBLEMS: usize = 100;
+/// Most problems collected before sorting (bounds the memory a hostile
+/// file can make the reader use).
+const COLLECT_LIMIT: usize = 10 * MAX_PROBLEMS;
 
 /// The top-level keys, as spelled in the SPEC.
 pub const TOP_KEYS: &[&str] = &[
@@ -84,6 +88,11 @@ pub(crate) fn parse(text: &str, file: Option<&str>, missing: Missing) -> Result<
     if text.trim().is_empty() {
         return Err(cx.fatal(ErrorCode::FileEmpty, "the file is empty".into()));
     }
+    match first_token(text) {
+        None => return Err(cx.fatal(ErrorCode::FileEmpty, "the file holds only comments".into())),
+        Some(at) if !text[at..].starts_with('{') => return Err(cx.not_a_scene(at)),
+        Some(_) => {}
+    }
     if let Some(at) = too_deep(text) {
         return Err(cx.parse_error(
             at,
@@ -116,6 +125,29 @@ pub(crate) fn parse(text: &str, file: Option<&str>, missing: Missing) -> Result<
     };
     let scene = cx.scene(root, missing);
     cx.finish(scene)
+}
+
+/// The byte offset of the first character that is not whitespace or part
+/// of a comment; `None` when there is none.
+fn first_token(text: &str) -> Option<usize> {
+    let mut rest = text;
+    loop {
+        let trimmed = rest.trim_start();
+        let at = text.len() - trimmed.len();
+        if let Some(after) = trimmed.strip_prefix("//") {
+            rest = after.find('\n').map_or("", |i| &after[i..]);
+        } else if let Some(after) = trimmed.strip_prefix("/*") {
+            // An unterminated block comment is left to the JSON parser.
+            rest = match after.find("*/") {
+                Some(i) => &after[i + 2..],
+                None => return Some(at),
+            };
+        } else if trimmed.is_empty() {
+            return None;
+        } else {
+            return Some(at);
+        }
+    }
 }
 
 /// The byte offset of the first bracket nested deeper than [`MAX_DEPTH`],
@@ -226,6 +258,8 @@ struct Ctx<'t> {
     sites: HashMap<String, Range>,
     /// Fields already reported; the value rules skip them.
     errored: Vec<String>,
+    /// Problems found beyond [`COLLECT_LIMIT`], counted only.
+    dropped: usize,
 }
 
 impl<'t> Ctx<'t> {
@@ -239,6 +273,7 @@ impl<'t> Ctx<'t> {
             problems: Vec::new(),
             sites: HashMap::new(),
             errored: Vec::new(),
+            dropped: 0,
         }
     }
 
@@ -259,6 +294,10 @@ impl<'t> Ctx<'t> {
     }
 
     fn push(&mut self, mut p: Problem, at: Option<usize>) {
+        if self.problems.len() >= COLLECT_LIMIT {
+            self.dropped += 1;
+            return;
+        }
         if let Some(f) = &self.file {
             p = p.file(f.clone());
         }
@@ -277,15 +316,43 @@ impl<'t> Ctx<'t> {
         }
     }
 
-    fn parse_error(&mut self, at: usize, rule: String) -> Error {
+    /// The source line holding byte `at`, shortened for display.
+    fn line_of(&self, at: usize) -> String {
         let (line, _) = self.loc(at);
         let start = self.line_starts[line - 1];
         let end = self.text[start..]
             .find('\n')
             .map_or(self.text.len(), |i| start + i);
-        let snippet = shorten(self.text.get(start..end).unwrap_or("").trim_end(), 120);
+        shorten(self.text.get(start..end).unwrap_or("").trim_end(), 120)
+    }
+
+    fn parse_error(&mut self, at: usize, rule: String) -> Error {
         let mut p = Problem::new(ErrorCode::ParseError, rule);
-        p.snippet = Some(snippet);
+        p.snippet = Some(self.line_of(at));
+        self.push(p, Some(at));
+        Error {
+            problems: std::mem::take(&mut self.problems),
+        }
+    }
+
+    /// INVALID_FILE_TYPE for a text whose first token (at byte `at`) does
+    /// not open a JSON object: not a scene file at all.
+    fn not_a_scene(&mut self, at: usize) -> Error {
+        let what = match self.text[at..].chars().next() {
+            Some('[') => "a JSON array",
+            Some('"' | '\'') => "a string",
+            Some('-' | '0'..='9') => "a number",
+            _ if self.text[at..].starts_with("true") || self.text[at..].starts_with("false") => {
+                "a boolean"
+            }
+            _ if self.text[at..].starts_with("null") => "null",
+            _ => "something that is not JSON",
+        };
+        let mut p = Problem::new(
+            ErrorCode::InvalidFileType,
+            format!("not a scene file: a scene file is a JSON object, starting with `{{`; this starts with {what}"),
+        );
+        p.snippet = Some(self.line_of(at));
         self.push(p, Some(at));
         Error {
             problems: std::mem::take(&mut self.problems),
@@ -364,7 +431,8 @@ impl<'t> Ctx<'t> {
                         format!("unknown key{hint}")
                     };
                     let p = Problem::new(ErrorCode::UnknownField, rule)
-                        .field(join(prefix, &shorten(name, 80)));
+                        .field(join(prefix, &shorten(name, 80)))
+                        .value(self.src(prop.value.range()));
                     self.push(p, Some(at.start));
                 }
             }
@@ -423,7 +491,13 @@ impl<'t> Ctx<'t> {
             );
             None
         } else if x.fract() != 0.0 || x.is_nan() {
-            self.mismatch(v, path, "an integer");
+            self.report(
+                ErrorCode::TypeMismatch,
+                v.range(),
+                path,
+                value,
+                format!("expected an integer, not a fraction ({rule})"),
+            );
             None
         } else {
             Some(x as u32)
@@ -485,25 +559,24 @@ impl<'t> Ctx<'t> {
             (ErrorCode::InvalidB, "b"),
         ];
         for (i, (e, (code, ch))) in els.iter().zip(channels).enumerate() {
-            let x = match e {
-                Value::NumberLit(n) => n.value.parse::<f64>().unwrap_or(f64::NAN),
-                _ => f64::NAN,
+            let Value::NumberLit(n) = e else {
+                // A string (or anything else) where a number belongs.
+                ok = false;
+                self.mismatch(e, &format!("{path}[{i}]"), "an integer 0..=255");
+                continue;
             };
+            let x = n.value.parse::<f64>().unwrap_or(f64::NAN);
             if (0.0..=255.0).contains(&x) && x.fract() == 0.0 {
                 out[i] = x as u8;
             } else {
                 ok = false;
-                let what = match e {
-                    Value::NumberLit(_) => String::new(),
-                    other => format!(", not {}", kind_of(other)),
-                };
                 let value = self.src(e.range());
                 self.report(
                     code,
                     e.range(),
                     path,
                     Some(value),
-                    format!("{ch} must be an integer 0..=255{what}"),
+                    format!("{ch} must be an integer 0..=255"),
                 );
             }
         }
@@ -556,13 +629,17 @@ impl<'t> Ctx<'t> {
         match v {
             Value::Array(a) => {
                 if a.elements.len() > max {
-                    self.report(
+                    // Not marked as reported: the first `max` entries are
+                    // still checked by the value rules.
+                    let p = Problem::new(
                         ErrorCode::TooManyEntries,
-                        v.range(),
-                        key,
-                        Some(format!("{} entries", a.elements.len())),
-                        format!("{key} takes at most {max} entries"),
-                    );
+                        format!(
+                            "{key} takes at most {max} entries; only the first {max} were checked"
+                        ),
+                    )
+                    .field(key)
+                    .value(format!("{} entries", a.elements.len()));
+                    self.push(p, Some(v.start()));
                 }
                 Some(a.elements.iter().take(max).collect())
             }
@@ -607,32 +684,43 @@ impl<'t> Ctx<'t> {
             None => true,
         };
         let room = Vec3::new(width.unwrap_or(d), height.unwrap_or(d), depth.unwrap_or(d));
+        // Defaults that depend on the room (positions, directions) are taken
+        // from the valid extents, so an invalid extent is reported once, at
+        // the extent, and not again at every defaulted position.
+        let base = room.to_array().map(|v| {
+            if v > 0.0 && v <= validate::MAX_EXTENT {
+                v
+            } else {
+                d
+            }
+        });
+        let base = Vec3::from(base);
 
         let objects = match f.get("Object") {
-            None => vec![defaults::object(Shape::Sphere, room)],
+            None => vec![defaults::object(Shape::Sphere, base)],
             Some(v) => match self.entries(v, "Object", MAX_OBJECTS) {
                 Some(list) => list
                     .into_iter()
                     .enumerate()
-                    .map(|(i, e)| self.object(e, i, room))
+                    .map(|(i, e)| self.object(e, i, base))
                     .collect(),
-                None => vec![defaults::object(Shape::Sphere, room)],
+                None => vec![defaults::object(Shape::Sphere, base)],
             },
         };
         let lights = match f.get("LightSource") {
-            None => vec![defaults::light(crate::scene::LightType::Point, room)],
+            None => vec![defaults::light(crate::scene::LightType::Point, base)],
             Some(v) => match self.entries(v, "LightSource", MAX_LIGHTS) {
                 Some(list) => list
                     .into_iter()
                     .enumerate()
-                    .map(|(i, e)| self.light(e, i, room))
+                    .map(|(i, e)| self.light(e, i, base))
                     .collect(),
-                None => vec![defaults::light(crate::scene::LightType::Point, room)],
+                None => vec![defaults::light(crate::scene::LightType::Point, base)],
             },
         };
         let observer = match f.get("Observer") {
-            None => defaults::observer(room),
-            Some(v) => self.observer(v, room),
+            None => defaults::observer(base),
+            Some(v) => self.observer(v, base),
         };
         Scene {
             width: room.x,
@@ -859,13 +947,16 @@ impl<'t> Ctx<'t> {
                         return o;
                     }
                     1 => {}
-                    n => self.report(
-                        ErrorCode::TooManyEntries,
-                        v.range(),
-                        "Observer",
-                        Some(format!("{n} entries")),
-                        "exactly one observer".into(),
-                    ),
+                    n => {
+                        // The first is still read and checked.
+                        let p = Problem::new(
+                            ErrorCode::TooManyEntries,
+                            "exactly one observer; only the first was checked",
+                        )
+                        .field("Observer")
+                        .value(format!("{n} entries"));
+                        self.push(p, Some(v.start()));
+                    }
                 }
                 &a.elements[0]
             }
@@ -917,9 +1008,17 @@ impl<'t> Ctx<'t> {
         if self.problems.is_empty() {
             return Ok(scene);
         }
+        let total = self.problems.len() + self.dropped;
         let mut problems = self.problems;
         problems.sort_by_key(|p| (p.line.is_none(), p.line, p.column));
         problems.truncate(MAX_PROBLEMS);
+        if total > MAX_PROBLEMS {
+            if let Some(last) = problems.last_mut() {
+                let more = total - MAX_PROBLEMS;
+                last.rule
+                    .push_str(&format!(" ({more} more problems in this file not shown)"));
+            }
+        }
         Err(Error { problems })
     }
 }
