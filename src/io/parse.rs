@@ -10,6 +10,7 @@ use std::collections::HashMap;
 use glam::Vec3;
 use jsonc_parser::ast::{self, ObjectPropName, Value};
 use jsonc_parser::common::{Range, Ranged};
+use jsonc_parser::errors::ParseErrorKind;
 use jsonc_parser::{parse_to_ast, CollectOptions, ParseOptions};
 
 use super::names;
@@ -102,13 +103,35 @@ pub(crate) fn parse(text: &str, file: Option<&str>, missing: Missing) -> Result<
     let parsed = match parse_to_ast(text, &CollectOptions::default(), &ParseOptions::default()) {
         Ok(p) => p,
         Err(e) => {
-            let kind = e.kind().to_string();
-            return Err(cx.parse_error(e.range().start, format!("malformed JSON: {kind}")));
+            let kind = e.kind();
+            let start = e.range().start;
+            return Err(match kind {
+                ParseErrorKind::UnterminatedObject | ParseErrorKind::UnterminatedArray => {
+                    // Reported where the text ends, naming the opening bracket.
+                    let (line, col) = cx.loc(start);
+                    let open = &text[start..].chars().next().unwrap_or('{');
+                    cx.parse_error(
+                        text.trim_end().len(),
+                        format!(
+                            "malformed JSON: {kind}: the `{open}` at line {line}, column {col} is never closed"
+                        ),
+                    )
+                }
+                _ => cx.parse_error(start, format!("malformed JSON: {kind}")),
+            });
         }
     };
     let Some(root) = parsed.value else {
         return Err(cx.fatal(ErrorCode::FileEmpty, "the file holds only comments".into()));
     };
+    // The JSON parser lets a missing comma between two members pass; JSON
+    // (and so a scene file) needs it.
+    if let Some(at) = missing_comma(text, &root) {
+        return Err(cx.parse_error(
+            at,
+            "malformed JSON: expected a comma before this member".into(),
+        ));
+    }
     let Value::Object(root) = &root else {
         let mut p = Problem::new(
             ErrorCode::InvalidFileType,
@@ -125,6 +148,50 @@ pub(crate) fn parse(text: &str, file: Option<&str>, missing: Missing) -> Result<
     };
     let scene = cx.scene(root, missing);
     cx.finish(scene)
+}
+
+/// The byte offset of the first array element or object member (anywhere in
+/// `v`) that is not separated from the one before it by a comma.
+fn missing_comma(text: &str, v: &Value) -> Option<usize> {
+    let ranges: Vec<Range> = match v {
+        Value::Object(o) => o.properties.iter().map(|p| p.range()).collect(),
+        Value::Array(a) => a.elements.iter().map(|e| e.range()).collect(),
+        _ => return None,
+    };
+    for w in ranges.windows(2) {
+        let gap = text.get(w[0].end..w[1].start).unwrap_or(",");
+        if !has_comma(gap) {
+            return Some(w[1].start);
+        }
+    }
+    match v {
+        Value::Object(o) => o
+            .properties
+            .iter()
+            .find_map(|p| missing_comma(text, &p.value)),
+        Value::Array(a) => a.elements.iter().find_map(|e| missing_comma(text, e)),
+        _ => None,
+    }
+}
+
+/// Whether the text between two JSON values (whitespace, comments and
+/// commas only) holds a comma outside its comments.
+fn has_comma(gap: &str) -> bool {
+    let mut rest = gap;
+    while let Some(i) = rest.find([',', '/']) {
+        let tail = &rest[i..];
+        if tail.starts_with(',') {
+            return true;
+        }
+        rest = if let Some(after) = tail.strip_prefix("//") {
+            after.find('\n').map_or("", |j| &after[j..])
+        } else if let Some(after) = tail.strip_prefix("/*") {
+            after.find("*/").map_or("", |j| &after[j + 2..])
+        } else {
+            &tail[1..]
+        };
+    }
+    false
 }
 
 /// The byte offset of the first character that is not whitespace or part
@@ -316,14 +383,33 @@ impl<'t> Ctx<'t> {
         }
     }
 
-    /// The source line holding byte `at`, shortened for display.
+    /// The source line holding byte `at`, for display: control characters
+    /// (tabs) shown as spaces so columns still count characters, and a long
+    /// line cut to a window around `at`, marked with `…`.
     fn line_of(&self, at: usize) -> String {
-        let (line, _) = self.loc(at);
+        const BEFORE: usize = 60;
+        const WIDTH: usize = 120;
+        let (line, col) = self.loc(at);
         let start = self.line_starts[line - 1];
         let end = self.text[start..]
             .find('\n')
             .map_or(self.text.len(), |i| start + i);
-        shorten(self.text.get(start..end).unwrap_or("").trim_end(), 120)
+        let chars: Vec<char> = self.text[start..end]
+            .trim_end()
+            .chars()
+            .map(|c| if c.is_control() { ' ' } else { c })
+            .collect();
+        let from = (col - 1).saturating_sub(BEFORE).min(chars.len());
+        let to = (from + WIDTH).min(chars.len());
+        let mut out = String::new();
+        if from > 0 {
+            out.push('…');
+        }
+        out.extend(&chars[from..to]);
+        if to < chars.len() {
+            out.push('…');
+        }
+        out
     }
 
     fn parse_error(&mut self, at: usize, rule: String) -> Error {
@@ -968,8 +1054,14 @@ impl<'t> Ctx<'t> {
         };
         self.sites.insert("Observer".into(), v.range());
         let f = self.fields(obj, "Observer", OBSERVER_KEYS);
+        // Without a direction the observer looks at the point the default
+        // observer looks at, from wherever it stands.
+        let target = o.position + o.direction;
         if let Some(x) = f.get("position") {
             o.position = self.vec3(x, "Observer.position").unwrap_or(Vec3::NAN);
+            if o.position.is_finite() && o.position != target {
+                o.direction = target - o.position;
+            }
         }
         if let Some(x) = f.get("direction") {
             o.direction = self.vec3(x, "Observer.direction").unwrap_or(o.direction);
