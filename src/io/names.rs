@@ -29,6 +29,8 @@ pub fn edit_distance(a: &str, b: &str) -> usize {
 
 /// The candidate closest to `name` (compared folded), if it is close enough
 /// to be a plausible typo: at most a third of its length, and at least 1.
+/// Failing that, the one candidate that contains `name` (at least four
+/// characters), as `colour` for `light_colour`.
 pub fn suggest<'c>(name: &str, candidates: &[&'c str]) -> Option<&'c str> {
     // Very long input is never a typo of a short key; skip the work.
     if name.chars().count() > 64 {
@@ -44,7 +46,17 @@ pub fn suggest<'c>(name: &str, candidates: &[&'c str]) -> Option<&'c str> {
             best = Some((d, c));
         }
     }
-    best.map(|(_, c)| c)
+    if let Some((_, c)) = best {
+        return Some(c);
+    }
+    if folded.chars().count() < 4 {
+        return None;
+    }
+    let mut containing = candidates.iter().filter(|c| fold(c).contains(&folded));
+    match (containing.next(), containing.next()) {
+        (Some(c), None) => Some(c),
+        _ => None,
+    }
 }
 
 /// " did you mean `x`?" or an empty string.
@@ -138,6 +150,13 @@ mod tests {
         assert_eq!(suggest("postion", &["type", "position"]), Some("position"));
         assert_eq!(suggest("BaseColour", &["base_colour"]), Some("base_colour"));
         assert_eq!(suggest("zzzzzz", &["type", "position"]), None);
+        assert_eq!(
+            suggest("colour", &["type", "light_colour"]),
+            Some("light_colour")
+        );
+        // Two keys contain it: no guess.
+        assert_eq!(suggest("colour", &["base_colour", "spec_colour"]), None);
+        assert_eq!(suggest("pos", &["position"]), None);
     }
 
     #[test]
