@@ -670,7 +670,7 @@ fn extreme_values() {
 #[test]
 fn very_long_strings_and_keys() {
     let mut h = Harness::new("long");
-    for n in [1_000, 100_000, 2_000_000] {
+    for n in [1_000, 100_000, 1_000_000] {
         let long = "x".repeat(n);
         h.feed(&format!("{{\"{long}\": 1}}"));
         h.feed(&format!("{{\"Object\": {{\"type\": \"{long}\"}}}}"));

@@ -276,6 +276,43 @@ fn save_and_load_through_a_file() {
 }
 
 #[test]
+fn the_largest_scene_is_far_below_the_size_limit() {
+    // 64 objects and 16 lights, every number needing nine digits.
+    let mut s = Scene::default();
+    let odd = |i: usize| 1.0 + i as f32 / 9.0 + 1e-6;
+    s.objects = (0..64)
+        .map(|i| Object {
+            position: Vec3::new(odd(i), odd(i + 1), odd(i + 2)),
+            size: odd(i),
+            detail: Some(100),
+            material: Material {
+                ka: 0.123_456_79,
+                kd: 0.567_890_1,
+                ks: 0.987_654_3,
+                alpha: 999,
+                base_colour: Colour::new(255, 255, 255),
+                spec_colour: Colour::new(255, 255, 255),
+            },
+            ..s.objects[0]
+        })
+        .collect();
+    s.lights = (0..16)
+        .map(|i| LightSource {
+            kind: LightType::Spotlight,
+            position: Vec3::new(odd(i), 9.123_457, 9.234_568),
+            direction: Vec3::new(-odd(i), -1.234_567_9, -2.345_678_9),
+            intensity: Vec3::new(odd(i), odd(i + 1), odd(i + 2)),
+            angle: 45.678_9,
+            ..s.lights[0]
+        })
+        .collect();
+    validate(&s).unwrap();
+    let len = s.to_json_string().len();
+    assert!(len < 64 * 1024, "{len} bytes");
+    assert!(len * 16 < lightlab::io::MAX_BYTES, "{len} bytes");
+}
+
+#[test]
 fn saved_default_scene_loads_without_asking() {
     let text = Scene::default().to_json_string();
     let back = parse_scene(&text, None, Missing::Refuse).unwrap();

@@ -19,8 +19,10 @@ use crate::error::{Error, ErrorCode, Problem, Result};
 use crate::scene::validate::{self, MAX_LIGHTS, MAX_OBJECTS};
 use crate::scene::{defaults, Colour, LightSource, Object, Observer, Scene, Shape};
 
-/// Largest scene text accepted, in bytes (16 MiB).
-pub const MAX_BYTES: usize = 16 * 1024 * 1024;
+/// Largest scene text accepted, in bytes (1 MiB: the largest scene, 64
+/// objects and 16 lights written out in full, is under 64 KiB; the bound
+/// keeps the memory a hostile file can make the reader use small).
+pub const MAX_BYTES: usize = 1024 * 1024;
 /// Deepest nesting of arrays and objects accepted.
 pub const MAX_DEPTH: usize = 64;
 /// Most problems reported for one file: the first ones in the text; the

@@ -10,7 +10,7 @@ use crate::error::{ErrorCode, Problem, Result};
 /// Reads a scene file as text.
 ///
 /// - a path that does not exist, or cannot be opened or read: INVALID_FILE_NAME;
-/// - a directory, a file over 16 MiB, binary data (NUL bytes) or text that
+/// - a directory, a file over 1 MiB, binary data (NUL bytes) or text that
 ///   is not UTF-8: INVALID_FILE_TYPE;
 /// - an empty or whitespace-only file: FILE_EMPTY.
 ///
