@@ -934,6 +934,11 @@ fn zero_directions() {
     let text = with_observer(r#"{"position": [5, 5, 9], "direction": [0, 1e400, 0]}"#);
     one(&text, ErrorCode::InvalidDirection, "Observer.direction");
 
+    // Too short to normalise in 32-bit floats: as good as zero.
+    let text = with_observer(r#"{"position": [5, 5, 9], "direction": [1e-30, 0, -1e-30]}"#);
+    let p = one(&text, ErrorCode::InvalidDirection, "Observer.direction");
+    assert!(p.rule.contains("normalise"), "{p}");
+
     // A point light's direction does not matter.
     accept(&scene_with(
         OBJ,

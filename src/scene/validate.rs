@@ -9,7 +9,9 @@
 //!   COEFFICIENT_TOO_HIGH above it (infinity counts as too high).
 //! - no objects or no lights: MISSING_FIELD; more than 64 objects or 16
 //!   lights: TOO_MANY_ENTRIES.
-//! - a non-finite position or direction is an invalid position or direction.
+//! - a non-finite position or direction is an invalid position or direction;
+//!   so is a direction in use whose length under- or overflows (it cannot
+//!   be normalised).
 //! - positions are checked against the room only when the room's extents are
 //!   themselves valid.
 
@@ -179,20 +181,27 @@ fn position(out: &mut Vec<Problem>, path: String, p: Vec3, room: Option<Vec3>, c
     }
 }
 
+/// A direction that is used must be normalisable (SPEC §1): finite and
+/// non-zero, and not so short or long that its length under- or overflows.
 fn direction(out: &mut Vec<Problem>, path: String, d: Vec3, needed: bool) {
-    let bad = !d.is_finite() || (needed && d == Vec3::ZERO);
-    if bad {
-        let rule = if needed {
+    let rule = if !d.is_finite() {
+        if needed {
             "a non-zero direction with finite components"
         } else {
             "finite components"
-        };
-        out.push(
-            Problem::new(ErrorCode::InvalidDirection, rule)
-                .field(path)
-                .value(show_vec(d)),
-        );
-    }
+        }
+    } else if needed && d == Vec3::ZERO {
+        "a non-zero direction with finite components"
+    } else if needed && d.try_normalize().is_none() {
+        "a direction whose length is neither too small nor too large to normalise"
+    } else {
+        return;
+    };
+    out.push(
+        Problem::new(ErrorCode::InvalidDirection, rule)
+            .field(path)
+            .value(show_vec(d)),
+    );
 }
 
 fn object(out: &mut Vec<Problem>, path: &str, o: &Object, room: Option<Vec3>) {
@@ -390,6 +399,21 @@ mod tests {
                 (ErrorCode::CoefficientTooLow, "Observer.fov"),
             ]
         );
+    }
+
+    #[test]
+    fn directions_must_normalise() {
+        let mut s = Scene::default();
+        for d in [Vec3::ZERO, Vec3::splat(1e-30), Vec3::splat(3e38), Vec3::NAN] {
+            s.observer.direction = d;
+            let err = validate(&s).unwrap_err();
+            assert_eq!(err.code(), ErrorCode::InvalidDirection, "{d}");
+        }
+        s.observer.direction = Vec3::splat(1e-10);
+        assert_eq!(validate(&s), Ok(()));
+        // A point light's direction only needs to be finite.
+        s.lights[0].direction = Vec3::ZERO;
+        assert_eq!(validate(&s), Ok(()));
     }
 
     #[test]
