@@ -111,7 +111,8 @@ pub(crate) fn parse(text: &str, file: Option<&str>, missing: Missing) -> Result<
                 ParseErrorKind::UnterminatedObject | ParseErrorKind::UnterminatedArray => {
                     // Reported where the text ends, naming the opening bracket.
                     let (line, col) = cx.loc(start);
-                    let open = &text[start..].chars().next().unwrap_or('{');
+                    let open = text.get(start..).and_then(|t| t.chars().next());
+                    let open = open.unwrap_or('{');
                     cx.parse_error(
                         text.trim_end().len(),
                         format!(
