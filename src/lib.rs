@@ -21,6 +21,7 @@ pub mod io;
 pub mod lighting;
 pub mod render;
 pub mod scene;
+pub mod text;
 
 pub use error::{Error, ErrorCode, Problem, Result};
 pub use render::{render, Image, RenderOptions};

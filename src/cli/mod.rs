@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 mod bench;
 mod check;
 mod common;
+mod explain;
 mod init;
 mod render;
 pub mod scene_arg;
@@ -30,6 +31,8 @@ pub enum Command {
     Check(check::CheckArgs),
     /// Write the default scene as a scene file to start from.
     Init(init::InitArgs),
+    /// Explain how one pixel got its colour, term by term.
+    Explain(explain::ExplainArgs),
 }
 
 /// Parses the arguments, runs the subcommand and returns the exit code.
@@ -47,6 +50,7 @@ pub fn main() -> i32 {
         Command::Bench(args) => bench::run(args),
         Command::Check(args) => check::run(args),
         Command::Init(args) => init::run(args),
+        Command::Explain(args) => explain::run(args),
     }
 }
 

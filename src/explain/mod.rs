@@ -1,30 +1,829 @@
-//! `explain`: how one pixel got its colour (placeholder until implemented).
+//! `explain`: how one pixel got its colour.
+//!
+//! [`explain`] renders the scene with the renderer, asks it which triangle
+//! is visible at the pixel and where in that triangle the pixel centre lies
+//! (perspective-correct barycentrics), then evaluates the lighting model
+//! again through the very code the renderer uses
+//! ([`crate::lighting::shade_traced`]), recording every light's terms:
+//!
+//! - Flat shading (SPEC §4): once, at the polygon's centroid with its surface
+//!   normal;
+//! - Gouraud shading: at each of the triangle's three vertices with its
+//!   vertex normal, then the clamped colours weighted by the barycentrics;
+//! - Phong shading: at the pixel's interpolated point with the interpolated,
+//!   renormalised vertex normal.
+//!
+//! The result ([`Explanation`]) serialises to the JSON document described in
+//! `docs/EXPLAIN_JSON.md`; its `final` colour equals the rendered pixel.
 
+mod derivation;
+pub mod draw;
+mod overlay;
+
+pub use derivation::derivation;
+pub use overlay::{overlay, overlay_lights, OverlayStyle};
+
+use glam::Vec3;
 use serde::Serialize;
 
-use crate::error::Result;
-use crate::render::{render, RenderOptions};
-use crate::scene::Scene;
+use crate::error::{Error, ErrorCode, Problem, Result};
+use crate::lighting::light::LightSample;
+use crate::lighting::models::{half_vector, reflect};
+use crate::lighting::{shade_traced, LightTerms, PreparedLight, PreparedMaterial, Trace};
+use crate::render::prepare::SurfaceKind;
+use crate::render::shade::{phong_fragment, to_rgb8};
+use crate::render::{RenderOptions, Renderer};
+use crate::scene::{Falloff, LightType, LightingModel, Scene, ShadingModel};
 
-/// Everything about one pixel's colour.
+/// The version of the JSON document; bumped only on incompatible changes.
+pub const FORMAT_VERSION: u32 = 1;
+
+/// The colour of a pixel where nothing is hit (SPEC §2).
+pub const BACKGROUND: [u8; 3] = [0, 0, 0];
+
+/// Everything about one pixel's colour (see `docs/EXPLAIN_JSON.md`).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Explanation {
-    /// The pixel asked about.
+    /// [`FORMAT_VERSION`].
+    pub version: u32,
+    /// The pixel asked about, (column, row), row 0 at the top.
     pub pixel: [u32; 2],
+    /// The image size, (width, height).
+    pub size: [u32; 2],
+    /// The lighting model used.
+    pub lighting: LightingModel,
+    /// The shading model used.
+    pub shading: ShadingModel,
+    /// Whether the output is sRGB encoded (`--gamma`).
+    pub gamma: bool,
+    /// The observer's position.
+    pub eye: [f32; 3],
+    /// The camera ray through the pixel centre.
+    pub ray: RayInfo,
     /// Whether the camera ray hit anything.
     pub hit: bool,
+    /// The background colour (the final colour of a miss).
+    pub background: [u8; 3],
+    /// What was hit; `None` on a miss.
+    pub surface: Option<SurfaceInfo>,
+    /// The hit polygon and triangle; `None` on a miss.
+    pub polygon: Option<PolygonInfo>,
+    /// The visible point p on the surface (interpolated from the triangle's
+    /// vertices); `None` on a miss.
+    pub p: Option<[f32; 3]>,
+    /// |p − eye|; `None` on a miss.
+    pub distance: Option<f32>,
+    /// Perspective-correct barycentric coordinates of p in the triangle,
+    /// one per entry of `vertices`; `None` on a miss.
+    pub barycentrics: Option<[f32; 3]>,
+    /// The triangle's three vertices (empty on a miss).
+    pub vertices: Vec<VertexInfo>,
+    /// Where the normal came from; `None` on a miss.
+    pub normal: Option<NormalInfo>,
+    /// The surface material; `None` on a miss.
+    pub material: Option<MaterialInfo>,
+    /// The lighting model evaluations: one (Flat, Phong) or three (Gouraud).
+    pub evaluations: Vec<Evaluation>,
+    /// How the evaluations make the pixel's colour; `None` on a miss.
+    pub combine: Option<Combine>,
+    /// The pixel's colour in 0..1 before output encoding; `None` on a miss.
+    pub colour: Option<[f32; 3]>,
+    /// How `colour` becomes `final`.
+    pub output: String,
     /// The final 0–255 colour, equal to the rendered pixel.
     #[serde(rename = "final")]
     pub final_colour: [u8; 3],
 }
 
-/// Explains pixel (x, y) of `scene` rendered with `options`.
+/// A camera ray.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RayInfo {
+    /// The eye.
+    pub origin: [f32; 3],
+    /// Unit direction through the pixel centre.
+    pub direction: [f32; 3],
+}
+
+/// The surface a pixel shows.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SurfaceInfo {
+    /// `"object"` or `"room"`.
+    pub kind: &'static str,
+    /// The object's index in the scene's `Object` list (objects only).
+    pub object: Option<usize>,
+    /// The object's shape name, e.g. `sphere` (objects only).
+    pub shape: Option<&'static str>,
+    /// The room surface, e.g. `floor` or `left wall` (room only).
+    pub wall: Option<&'static str>,
+    /// A readable name, e.g. `sphere (object 0)` or `floor`.
+    pub name: String,
+}
+
+/// The hit polygon.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PolygonInfo {
+    /// The polygon's index in its surface's mesh.
+    pub index: u32,
+    /// `"triangle"` or `"quad"`.
+    pub kind: &'static str,
+    /// Which triangle of the polygon (a quad splits into (0,1,2) and (0,2,3)).
+    pub part: u32,
+    /// The triangle's index in the frame's triangle list.
+    pub triangle: u32,
+    /// The polygon's unit surface normal (SPEC §4).
+    pub face_normal: [f32; 3],
+    /// The polygon's centroid.
+    pub centroid: [f32; 3],
+}
+
+/// One vertex of the hit triangle.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct VertexInfo {
+    /// The vertex's index in its surface's mesh.
+    pub index: u32,
+    /// Its world position.
+    pub position: [f32; 3],
+    /// Its vertex normal (SPEC §4).
+    pub normal: [f32; 3],
+    /// Its barycentric weight at p.
+    pub weight: f32,
+}
+
+/// Where the normal of the lighting evaluation came from.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NormalInfo {
+    /// `"face"` (Flat), `"vertex"` (Gouraud: each vertex its own normal) or
+    /// `"interpolated"` (Phong).
+    pub source: &'static str,
+    /// In words, after SPEC §4.
+    pub description: String,
+    /// The normal N used at p (Flat: the face normal; Phong: the
+    /// interpolated, renormalised vertex normal); `None` for Gouraud, whose
+    /// evaluations each carry their own N.
+    #[serde(rename = "N")]
+    pub n: Option<[f32; 3]>,
+}
+
+/// A material as the lighting models see it (colours in 0..1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MaterialInfo {
+    /// Base colour Cb.
+    pub base: [f32; 3],
+    /// Specular colour Cs.
+    pub spec: [f32; 3],
+    /// Ambient coefficient.
+    pub ka: f32,
+    /// Diffuse coefficient.
+    pub kd: f32,
+    /// Specular coefficient.
+    pub ks: f32,
+    /// Shininess exponent.
+    pub alpha: i32,
+}
+
+/// One evaluation of the lighting model at a point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Evaluation {
+    /// `"point"` (Phong: at p), `"centroid"` (Flat) or `"vertex"` (Gouraud).
+    pub at: &'static str,
+    /// For `"vertex"`: which entry of [`Explanation::vertices`].
+    pub vertex: Option<usize>,
+    /// The weight of this evaluation in the pixel's colour (1, or the
+    /// vertex's barycentric weight).
+    pub weight: f32,
+    /// The point evaluated.
+    pub p: [f32; 3],
+    /// The unit normal N used.
+    #[serde(rename = "N")]
+    pub n: [f32; 3],
+    /// V = normalize(eye − p).
+    #[serde(rename = "V")]
+    pub v: [f32; 3],
+    /// Every light's contribution, in scene order.
+    pub lights: Vec<LightContribution>,
+    /// The sum over all lights, unclamped.
+    pub sum: [f32; 3],
+    /// The sum with each channel clamped to [0, 1] (SPEC §6).
+    pub clamped: [f32; 3],
+}
+
+/// What one light contributes at one evaluation point.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LightContribution {
+    /// The light's index in the scene's `LightSource` list.
+    pub index: usize,
+    /// Its type, e.g. `point`.
+    #[serde(rename = "type")]
+    pub kind: LightType,
+    /// Its position p0 (point, spotlight).
+    pub position: Option<[f32; 3]>,
+    /// Its unit direction of travel (spotlight, directional).
+    pub direction: Option<[f32; 3]>,
+    /// Its colour Cl in 0..1.
+    pub colour: [f32; 3],
+    /// Its intensity I per channel.
+    pub intensity: [f32; 3],
+    /// Its falloff (point, spotlight).
+    pub falloff: Option<Falloff>,
+    /// The SPEC §5 formula for i(p) for this light.
+    pub i_formula: String,
+    /// |p − p0| (point, spotlight).
+    pub distance: Option<f32>,
+    /// The spotlight cone factor (spotlight).
+    pub cone: Option<f32>,
+    /// i(p) per channel; for an ambient light i = I. Zero when the light
+    /// delivers nothing (a point light exactly at p).
+    pub i: [f32; 3],
+    /// L, the unit vector from p towards the light (not for ambient lights).
+    #[serde(rename = "L")]
+    pub l: Option<[f32; 3]>,
+    /// N·L.
+    pub n_dot_l: Option<f32>,
+    /// R = 2(N·L)N − L.
+    #[serde(rename = "R")]
+    pub r: Option<[f32; 3]>,
+    /// R·V.
+    pub r_dot_v: Option<f32>,
+    /// H = normalize(L + V).
+    #[serde(rename = "H")]
+    pub h: Option<[f32; 3]>,
+    /// N·H.
+    pub n_dot_h: Option<f32>,
+    /// The vector the specular term uses: `"R"` (Phong), `"H"`
+    /// (Blinn-Phong) or `None`.
+    pub specular_vector: Option<&'static str>,
+    /// The three terms.
+    pub terms: Terms,
+    /// ambient + diffuse + specular.
+    pub sum: [f32; 3],
+}
+
+/// The ambient, diffuse and specular terms of one light.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Terms {
+    /// The ambient term.
+    pub ambient: Term,
+    /// The diffuse term.
+    pub diffuse: Term,
+    /// The specular term.
+    pub specular: Term,
+}
+
+/// One term of a lighting model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Term {
+    /// Whether the model (for this light) has this term at all.
+    pub used: bool,
+    /// The SPEC §6 formula; `None` when unused.
+    pub formula: Option<String>,
+    /// The formula with this point's scalars substituted; `None` when unused.
+    pub substituted: Option<String>,
+    /// A remark, e.g. why the term is zero.
+    pub note: Option<String>,
+    /// The term's value per channel (includes i(p) and ⊙ Cl).
+    pub value: [f32; 3],
+}
+
+/// How the evaluations make the pixel's colour.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Combine {
+    /// The formula in words.
+    pub formula: String,
+    /// The weights, one per evaluation.
+    pub weights: Vec<f32>,
+    /// The result in 0..1.
+    pub value: [f32; 3],
+}
+
+/// Records every light's terms as the lighting model computes them.
+#[derive(Debug, Default)]
+struct Recorder {
+    lights: Vec<(usize, LightTerms, Option<LightSample>)>,
+}
+
+impl Trace for Recorder {
+    fn light(&mut self, index: usize, terms: &LightTerms, sample: Option<&LightSample>) {
+        self.lights.push((index, *terms, sample.copied()));
+    }
+}
+
+/// Explains pixel (x, y) of `scene` rendered with `options`: renders the
+/// scene, then [`explain_rendered`].
 pub fn explain(scene: &Scene, options: &RenderOptions, x: u32, y: u32) -> Result<Explanation> {
-    let img = render(scene, options)?;
-    let c = img.pixel(x.min(img.width - 1), y.min(img.height - 1));
-    Ok(Explanation {
+    check_pixel(options, x, y)?;
+    let mut renderer = Renderer::new();
+    renderer.render(scene, options)?;
+    explain_rendered(&renderer, scene, options, x, y)
+}
+
+/// Refuses a pixel outside the image.
+fn check_pixel(options: &RenderOptions, x: u32, y: u32) -> Result<()> {
+    options.check()?;
+    if x >= options.width || y >= options.height {
+        return Err(Error::one(
+            Problem::new(
+                ErrorCode::TypeMismatch,
+                format!(
+                    "the pixel must lie in the {}x{} image: 0 ≤ X < {}, 0 ≤ Y < {}",
+                    options.width, options.height, options.width, options.height
+                ),
+            )
+            .field("pixel")
+            .value(format!("{x},{y}")),
+        ));
+    }
+    Ok(())
+}
+
+/// Explains pixel (x, y) of the frame `renderer` has just rendered of
+/// `scene` with `options` (they must be the scene and options of that frame:
+/// the object shapes, the size and the gamma setting are read from them).
+pub fn explain_rendered(
+    renderer: &Renderer,
+    scene: &Scene,
+    options: &RenderOptions,
+    x: u32,
+    y: u32,
+) -> Result<Explanation> {
+    check_pixel(options, x, y)?;
+    let image = renderer.image();
+    let camera = match renderer.camera() {
+        Some(c) if image.width == options.width && image.height == options.height => *c,
+        _ => {
+            return Err(Error::new(
+                ErrorCode::NoDataToWrite,
+                "the renderer has no frame of the requested size to explain",
+            ))
+        }
+    };
+    let g = renderer.geometry();
+    let l = renderer.lighting();
+    let ray = camera.pixel_ray(x, y);
+    let mut e = Explanation {
+        version: FORMAT_VERSION,
         pixel: [x, y],
-        hit: c != [0, 0, 0],
-        final_colour: c,
-    })
+        size: [options.width, options.height],
+        lighting: l.model,
+        shading: l.shading,
+        gamma: options.gamma,
+        eye: l.eye.to_array(),
+        ray: RayInfo {
+            origin: ray.origin.to_array(),
+            direction: ray.direction.to_array(),
+        },
+        hit: false,
+        background: BACKGROUND,
+        surface: None,
+        polygon: None,
+        p: None,
+        distance: None,
+        barycentrics: None,
+        vertices: Vec::new(),
+        normal: None,
+        material: None,
+        evaluations: Vec::new(),
+        combine: None,
+        colour: None,
+        output: "nothing is hit: the background colour".to_string(),
+        final_colour: BACKGROUND,
+    };
+    let Some(f) = renderer.fragment_at(x, y) else {
+        return Ok(e);
+    };
+    let tri = f.triangle;
+    let surface = &g.surfaces[tri.surface as usize];
+    let m = &surface.material;
+    let polygon = tri.polygon as usize;
+    let local_polygon = tri.polygon - surface.first_polygon;
+    let p = f.position(g);
+    let bary = f.bary;
+    let weights = [bary.x, bary.y, bary.z];
+
+    e.hit = true;
+    e.surface = Some(surface_info(surface.kind, scene));
+    let corners = surface.mesh.polygon_indices(local_polygon as usize);
+    let local: Vec<u32> = tri.v.iter().map(|&v| v - surface.first_vertex).collect();
+    let part = u32::from(corners.len() == 4 && local[1] == corners[2]);
+    e.polygon = Some(PolygonInfo {
+        index: local_polygon,
+        kind: if corners.len() == 4 {
+            "quad"
+        } else {
+            "triangle"
+        },
+        part,
+        triangle: f.triangle_index,
+        face_normal: g.polygon_normals[polygon].to_array(),
+        centroid: g.centroids[polygon].to_array(),
+    });
+    e.p = Some(p.to_array());
+    e.distance = Some((p - l.eye).length());
+    e.barycentrics = Some(weights);
+    e.vertices = (0..3)
+        .map(|k| VertexInfo {
+            index: local[k],
+            position: g.positions[tri.v[k] as usize].to_array(),
+            normal: g.normals[tri.v[k] as usize].to_array(),
+            weight: weights[k],
+        })
+        .collect();
+    e.material = Some(MaterialInfo {
+        base: m.base.to_array(),
+        spec: m.spec.to_array(),
+        ka: m.ka,
+        kd: m.kd,
+        ks: m.ks,
+        alpha: m.alpha,
+    });
+
+    let lights = &l.lights[..];
+    let colour = match l.shading {
+        ShadingModel::Flat => {
+            // SPEC §4: lit once at the centroid with the surface normal.
+            let (c, n) = (g.centroids[polygon], g.polygon_normals[polygon]);
+            let mut rec = Recorder::default();
+            let clamped = shade_traced(l.model, m, lights, l.eye, c, n, &mut rec);
+            e.normal = Some(NormalInfo {
+                source: "face",
+                description: format!(
+                    "Flat shading: the polygon's surface normal, one colour per polygon, \
+                     lit once at its centroid (polygon {local_polygon})"
+                ),
+                n: Some(n.to_array()),
+            });
+            e.evaluations.push(evaluation(
+                "centroid", None, 1.0, c, n, l.eye, l.model, m, lights, &rec, clamped,
+            ));
+            e.combine = Some(Combine {
+                formula: "the polygon's colour, the same at every pixel of the polygon".into(),
+                weights: vec![1.0],
+                value: clamped.to_array(),
+            });
+            clamped
+        }
+        ShadingModel::Gouraud => {
+            // SPEC §4: lit at each vertex with its vertex normal; the clamped
+            // colours interpolated perspective-correctly (in the renderer's order).
+            let mut vc = [Vec3::ZERO; 3];
+            for k in 0..3 {
+                let v = tri.v[k] as usize;
+                let (pv, nv) = (g.positions[v], g.normals[v]);
+                let mut rec = Recorder::default();
+                vc[k] = shade_traced(l.model, m, lights, l.eye, pv, nv, &mut rec);
+                e.evaluations.push(evaluation(
+                    "vertex",
+                    Some(k),
+                    weights[k],
+                    pv,
+                    nv,
+                    l.eye,
+                    l.model,
+                    m,
+                    lights,
+                    &rec,
+                    vc[k],
+                ));
+            }
+            e.normal = Some(NormalInfo {
+                source: "vertex",
+                description: "Gouraud shading: each vertex lit with its vertex normal (the \
+                              normalised sum of the surface normals of the polygons sharing \
+                              its position); the clamped vertex colours interpolated \
+                              perspective-correctly with the barycentric weights"
+                    .into(),
+                n: None,
+            });
+            let c = vc[0] * bary.x + vc[1] * bary.y + vc[2] * bary.z;
+            e.combine = Some(Combine {
+                formula: "colour = w0·c0 + w1·c1 + w2·c2 (the clamped vertex colours, \
+                          perspective-correct barycentric weights)"
+                    .into(),
+                weights: weights.to_vec(),
+                value: c.to_array(),
+            });
+            c
+        }
+        ShadingModel::Phong => {
+            // SPEC §4: the interpolated position and renormalised normal,
+            // evaluated by the renderer's own fragment function.
+            let n = f.phong_normal(g);
+            let mut rec = Recorder::default();
+            let clamped = phong_fragment(&f, g, l, &mut rec);
+            e.normal = Some(NormalInfo {
+                source: "interpolated",
+                description: "Phong shading: the vertex normals interpolated \
+                              perspective-correctly with the barycentric weights and \
+                              renormalised, N = normalize(w0·N0 + w1·N1 + w2·N2)"
+                    .into(),
+                n: Some(n.to_array()),
+            });
+            e.evaluations.push(evaluation(
+                "point", None, 1.0, p, n, l.eye, l.model, m, lights, &rec, clamped,
+            ));
+            e.combine = Some(Combine {
+                formula: "the colour evaluated at p".into(),
+                weights: vec![1.0],
+                value: clamped.to_array(),
+            });
+            clamped
+        }
+    };
+    e.colour = Some(colour.to_array());
+    e.output = if options.gamma {
+        "final = round(255 · srgb(clamp(colour, 0, 1))) per channel (SPEC §1, --gamma)".into()
+    } else {
+        "final = round(255 · clamp(colour, 0, 1)) per channel (SPEC §1)".into()
+    };
+    e.final_colour = to_rgb8(colour, options.gamma);
+    Ok(e)
+}
+
+fn surface_info(kind: SurfaceKind, scene: &Scene) -> SurfaceInfo {
+    match kind {
+        SurfaceKind::Object(i) => {
+            let shape = scene.objects.get(i).map_or("object", |o| o.shape.name());
+            SurfaceInfo {
+                kind: "object",
+                object: Some(i),
+                shape: Some(shape),
+                wall: None,
+                name: format!("{shape} (object {i})"),
+            }
+        }
+        SurfaceKind::Room(w) => SurfaceInfo {
+            kind: "room",
+            object: None,
+            shape: None,
+            wall: Some(w.name()),
+            name: w.name().to_string(),
+        },
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn evaluation(
+    at: &'static str,
+    vertex: Option<usize>,
+    weight: f32,
+    p: Vec3,
+    n: Vec3,
+    eye: Vec3,
+    model: LightingModel,
+    m: &PreparedMaterial,
+    lights: &[PreparedLight],
+    rec: &Recorder,
+    clamped: Vec3,
+) -> Evaluation {
+    // V exactly as shade_traced computes it.
+    let v = (eye - p).normalize_or_zero();
+    let mut sum = Vec3::ZERO;
+    let contributions = rec
+        .lights
+        .iter()
+        .map(|(k, terms, sample)| {
+            sum += terms.sum();
+            contribution(*k, &lights[*k], terms, sample.as_ref(), n, v, model, m)
+        })
+        .collect();
+    Evaluation {
+        at,
+        vertex,
+        weight,
+        p: p.to_array(),
+        n: n.to_array(),
+        v: v.to_array(),
+        lights: contributions,
+        sum: sum.to_array(),
+        clamped: clamped.to_array(),
+    }
+}
+
+/// The SPEC §5 formula for i(p).
+fn i_formula(light: &PreparedLight) -> String {
+    let base = match light.falloff {
+        Falloff::InverseSquare => "I / |p − p0|²",
+        Falloff::InverseLinear => "I / |p − p0|",
+        Falloff::None => "I",
+    };
+    match light.kind {
+        LightType::Point => format!("i = {base}"),
+        LightType::Spotlight => format!(
+            "i = {base} · clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1), \
+             θ the angle between the spot direction and p − p0, inner = 0.8·outer"
+        ),
+        LightType::Directional => "i = I (everywhere)".into(),
+        LightType::Ambient => "i = I (everywhere, no direction)".into(),
+    }
+}
+
+fn unused() -> Term {
+    Term {
+        used: false,
+        formula: None,
+        substituted: None,
+        note: None,
+        value: [0.0; 3],
+    }
+}
+
+fn term(formula: &str, substituted: String, note: Option<String>, value: Vec3) -> Term {
+    Term {
+        used: true,
+        formula: Some(formula.to_string()),
+        substituted: Some(substituted),
+        note,
+        value: value.to_array(),
+    }
+}
+
+/// Formats a scalar for the substituted formulas.
+pub(crate) fn num(x: f32) -> String {
+    if x == 0.0 {
+        return "0".into();
+    }
+    if !x.is_finite() {
+        return format!("{x}");
+    }
+    if x.abs() < 1e-3 {
+        return format!("{x:.3e}");
+    }
+    let s = format!("{x:.4}");
+    s.trim_end_matches('0').trim_end_matches('.').to_string()
+}
+
+/// Formats a per-channel value compactly: one number if all are equal.
+pub(crate) fn rgb(c: [f32; 3]) -> String {
+    if c[0] == c[1] && c[1] == c[2] {
+        num(c[0])
+    } else {
+        format!("({}, {}, {})", num(c[0]), num(c[1]), num(c[2]))
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn contribution(
+    index: usize,
+    light: &PreparedLight,
+    terms: &LightTerms,
+    sample: Option<&LightSample>,
+    n: Vec3,
+    v: Vec3,
+    model: LightingModel,
+    m: &PreparedMaterial,
+) -> LightContribution {
+    let positional = light.kind.is_positional();
+    let cb_cl = format!(
+        "({} ⊙ {})",
+        rgb(m.base.to_array()),
+        rgb(light.colour.to_array())
+    );
+    let cs_cl = format!(
+        "({} ⊙ {})",
+        rgb(m.spec.to_array()),
+        rgb(light.colour.to_array())
+    );
+    let mut c = LightContribution {
+        index,
+        kind: light.kind,
+        position: positional.then(|| light.position.to_array()),
+        direction: light.kind.is_directed().then(|| light.direction.to_array()),
+        colour: light.colour.to_array(),
+        intensity: light.intensity.to_array(),
+        falloff: positional.then_some(light.falloff),
+        i_formula: i_formula(light),
+        distance: None,
+        cone: None,
+        i: [0.0; 3],
+        l: None,
+        n_dot_l: None,
+        r: None,
+        r_dot_v: None,
+        h: None,
+        n_dot_h: None,
+        specular_vector: None,
+        terms: Terms {
+            ambient: unused(),
+            diffuse: unused(),
+            specular: unused(),
+        },
+        sum: terms.sum().to_array(),
+    };
+    if light.kind == LightType::Ambient {
+        // SPEC §6: an ambient light adds ka · i · Cb ⊙ Cl in every model.
+        c.i = light.intensity.to_array();
+        c.terms.ambient = term(
+            "ka · i · Cb ⊙ Cl",
+            format!("{} · {} · {cb_cl}", num(m.ka), rgb(c.i)),
+            Some("an ambient light adds this in every lighting model".into()),
+            terms.ambient,
+        );
+        return c;
+    }
+    let Some(s) = sample else {
+        c.terms.diffuse = Term {
+            note: Some("the light sits at p: no direction is defined, it adds nothing".into()),
+            ..unused()
+        };
+        return c;
+    };
+    c.i = s.i.to_array();
+    if positional {
+        c.distance = Some(s.distance);
+    }
+    if light.kind == LightType::Spotlight {
+        c.cone = Some(s.cone);
+    }
+    // The vectors of SPEC §6, through the same functions the models use.
+    let n_dot_l = n.dot(s.l);
+    let r = reflect(n, s.l);
+    let h = half_vector(s.l, v);
+    c.l = Some(s.l.to_array());
+    c.n_dot_l = Some(n_dot_l);
+    c.r = Some(r.to_array());
+    c.r_dot_v = Some(r.dot(v));
+    c.h = Some(h.to_array());
+    c.n_dot_h = Some(n.dot(h));
+    let i = rgb(c.i);
+    match model {
+        LightingModel::Lambert => {
+            c.terms.diffuse = term(
+                "max(0, N·L) · i · Cb ⊙ Cl",
+                format!("max(0, {}) · {i} · {cb_cl}", num(n_dot_l)),
+                (n_dot_l <= 0.0).then(|| "0 because N·L ≤ 0 (the far side)".to_string()),
+                terms.diffuse,
+            );
+        }
+        LightingModel::HalfLambert => {
+            let wrap = n_dot_l * m.kd + (1.0 - m.kd);
+            c.terms.diffuse = term(
+                "[(N·L)·kd + (1 − kd)]² · i · Cb ⊙ Cl",
+                format!(
+                    "[({})·{} + (1 − {})]² · {i} · {cb_cl}",
+                    num(n_dot_l),
+                    num(m.kd),
+                    num(m.kd)
+                ),
+                (wrap < 0.0).then(|| {
+                    "the wrapped value (N·L)·kd + (1 − kd) is negative, taken as 0".to_string()
+                }),
+                terms.diffuse,
+            );
+        }
+        LightingModel::Phong | LightingModel::BlinnPhong => {
+            let phong = model == LightingModel::Phong;
+            c.specular_vector = Some(if phong { "R" } else { "H" });
+            c.terms.ambient = term(
+                "ka · i · Cb ⊙ Cl",
+                format!("{} · {i} · {cb_cl}", num(m.ka)),
+                None,
+                terms.ambient,
+            );
+            c.terms.diffuse = term(
+                "kd · max(0, N·L) · i · Cb ⊙ Cl",
+                format!("{} · max(0, {}) · {i} · {cb_cl}", num(m.kd), num(n_dot_l)),
+                (n_dot_l <= 0.0).then(|| "0 because N·L ≤ 0 (the far side)".to_string()),
+                terms.diffuse,
+            );
+            let (formula, dot) = if phong {
+                ("ks · max(0, R·V)^alpha · i · Cs ⊙ Cl", r.dot(v))
+            } else {
+                ("ks · max(0, N·H)^alpha · i · Cs ⊙ Cl", n.dot(h))
+            };
+            let note = if n_dot_l <= 0.0 {
+                Some("0 because N·L ≤ 0: no highlight on the far side (SPEC §6)".to_string())
+            } else if m.alpha == 0 {
+                Some("alpha = 0: the power counts as 1 (0^0 = 1, SPEC §6)".to_string())
+            } else {
+                None
+            };
+            c.terms.specular = term(
+                formula,
+                format!(
+                    "{} · max(0, {})^{} · {i} · {cs_cl}",
+                    num(m.ks),
+                    num(dot),
+                    m.alpha
+                ),
+                note,
+                terms.specular,
+            );
+        }
+    }
+    c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_are_short() {
+        assert_eq!(num(0.5), "0.5");
+        assert_eq!(num(1.0), "1");
+        assert_eq!(num(0.0), "0");
+        assert_eq!(num(0.123456), "0.1235");
+        assert_eq!(num(2e-5), "2.000e-5");
+        assert_eq!(rgb([0.5, 0.5, 0.5]), "0.5");
+        assert_eq!(rgb([1.0, 0.5, 0.0]), "(1, 0.5, 0)");
+    }
 }

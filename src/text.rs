@@ -1,0 +1,83 @@
+//! Legible label text on an [`Image`]: the public-domain 8×8 bitmap font
+//! (`font8x8`, ASCII), scaled by whole pixels.
+
+use crate::render::Image;
+
+/// Width and height of one glyph cell at scale 1.
+pub const GLYPH: u32 = 8;
+
+/// The 8×8 bitmap of `c` (rows from the top, bit 0 the leftmost pixel);
+/// characters outside ASCII are drawn as `?`.
+pub fn glyph(c: char) -> [u8; 8] {
+    let code = if c.is_ascii() {
+        c as usize
+    } else {
+        '?' as usize
+    };
+    font8x8::legacy::BASIC_LEGACY[code]
+}
+
+/// The width in pixels of `text` at `scale`.
+pub fn text_width(text: &str, scale: u32) -> u32 {
+    text.chars().count() as u32 * GLYPH * scale.max(1)
+}
+
+/// Draws `text` with its top-left corner at (x, y), each font pixel a
+/// `scale`×`scale` square in colour `c`; returns the width drawn. Pixels
+/// outside the image are skipped.
+pub fn draw_text(img: &mut Image, x: i64, y: i64, text: &str, scale: u32, c: [u8; 3]) -> u32 {
+    let s = scale.max(1) as i64;
+    let mut cx = x;
+    for ch in text.chars() {
+        let g = glyph(ch);
+        for (row, bits) in g.iter().enumerate() {
+            for col in 0..8 {
+                if bits & (1 << col) != 0 {
+                    let px = cx + col * s;
+                    let py = y + row as i64 * s;
+                    crate::explain::draw::fill_rect(img, px, py, s, s, c);
+                }
+            }
+        }
+        cx += 8 * s;
+    }
+    text_width(text, scale)
+}
+
+/// The largest scale, at most `max_scale`, at which `text` fits in `width`
+/// pixels, or `None` if it does not fit even at scale 1.
+pub fn fitting_scale(text: &str, width: u32, max_scale: u32) -> Option<u32> {
+    (1..=max_scale.max(1))
+        .rev()
+        .find(|&s| text_width(text, s) <= width)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn letters_have_ink_and_space_has_none() {
+        assert!(glyph('A').iter().any(|&b| b != 0));
+        assert!(glyph(' ').iter().all(|&b| b == 0));
+        assert_eq!(glyph('⊙'), glyph('?'));
+    }
+
+    #[test]
+    fn text_is_drawn_at_scale() {
+        let mut img = Image::new(40, 20);
+        let w = draw_text(&mut img, 2, 2, "Hi", 2, [255, 255, 255]);
+        assert_eq!(w, 32);
+        let ink = img.data.chunks(3).filter(|p| p[0] == 255).count();
+        assert!(ink > 20, "ink {ink}");
+        // Nothing right of the text.
+        for y in 0..20 {
+            for x in 34..40 {
+                assert_eq!(img.pixel(x, y), [0, 0, 0]);
+            }
+        }
+        assert_eq!(fitting_scale("Hi", 32, 2), Some(2));
+        assert_eq!(fitting_scale("Hi", 31, 2), Some(1));
+        assert_eq!(fitting_scale("Hi", 15, 2), None);
+    }
+}
