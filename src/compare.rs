@@ -1,9 +1,34 @@
-//! `compare`: one scene under several models, as a contact sheet
-//! (placeholder until implemented).
+//! `compare`: one scene under several models, as a contact sheet.
+//!
+//! The sheet is a grid of cells, each a label strip of [`LABEL_HEIGHT`]
+//! pixels naming the panel's models above a panel of the requested size
+//! holding the render itself, untouched. Cells are [`GAP`] pixels apart and
+//! the sheet has no outer margin:
+//!
+//! - [`CompareBy::Lighting`]: one row of 4 panels (Lambert, Half-Lambert,
+//!   Phong, Blinn-Phong);
+//! - [`CompareBy::Shading`]: one row of 3 panels (Flat, Gouraud, Phong);
+//! - [`CompareBy::Both`]: 3 rows (shading) × 4 columns (lighting).
+//!
+//! The model not varied is the one `options` overrides or the scene's own.
 
 use crate::error::Result;
-use crate::render::{render, Image, RenderOptions};
-use crate::scene::Scene;
+use crate::explain::draw::fill_rect;
+use crate::explain::{explain_rendered, overlay};
+use crate::render::{Image, RenderOptions, Renderer};
+use crate::scene::{LightingModel, Scene, ShadingModel};
+use crate::text::{draw_text, fitting_scale, text_width, GLYPH};
+
+/// Height of the label strip above each panel, in pixels.
+pub const LABEL_HEIGHT: u32 = 24;
+/// Space between neighbouring cells, in pixels.
+pub const GAP: u32 = 4;
+/// Colour of the gaps between cells.
+pub const SHEET_BACKGROUND: [u8; 3] = [24, 24, 24];
+/// Colour of the label strips.
+pub const LABEL_BACKGROUND: [u8; 3] = [48, 48, 56];
+/// Colour of the label text.
+pub const LABEL_TEXT: [u8; 3] = [255, 255, 255];
 
 /// Which models a contact sheet varies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -16,8 +41,211 @@ pub enum CompareBy {
     Both,
 }
 
+impl CompareBy {
+    /// (columns, rows) of the sheet.
+    pub fn grid(self) -> (u32, u32) {
+        match self {
+            CompareBy::Lighting => (4, 1),
+            CompareBy::Shading => (3, 1),
+            CompareBy::Both => (4, 3),
+        }
+    }
+}
+
+/// One panel of a sheet: its models and where it sits.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Panel {
+    /// The lighting model rendered.
+    pub lighting: LightingModel,
+    /// The shading model rendered.
+    pub shading: ShadingModel,
+    /// Column in the grid.
+    pub column: u32,
+    /// Row in the grid.
+    pub row: u32,
+    /// Left edge of the cell (label strip and panel) in the sheet.
+    pub x: u32,
+    /// Top of the label strip.
+    pub label_y: u32,
+    /// Top of the panel (the render), `label_y + LABEL_HEIGHT`.
+    pub y: u32,
+    /// The label text.
+    pub label: String,
+}
+
+/// The layout of a sheet.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Layout {
+    /// Sheet width in pixels.
+    pub width: u32,
+    /// Sheet height in pixels.
+    pub height: u32,
+    /// Panel width (each render).
+    pub panel_width: u32,
+    /// Panel height (each render).
+    pub panel_height: u32,
+    /// The panels, row by row.
+    pub panels: Vec<Panel>,
+}
+
+/// The layout of the sheet for `by` with panels of `width`×`height`, the
+/// fixed model being `lighting` / `shading`.
+pub fn layout(
+    by: CompareBy,
+    width: u32,
+    height: u32,
+    lighting: LightingModel,
+    shading: ShadingModel,
+) -> Layout {
+    let (cols, rows) = by.grid();
+    let mut panels = Vec::new();
+    for row in 0..rows {
+        for column in 0..cols {
+            let (l, s, label) = match by {
+                CompareBy::Lighting => {
+                    let l = LightingModel::ALL[column as usize];
+                    (l, shading, l.title().to_string())
+                }
+                CompareBy::Shading => {
+                    let s = ShadingModel::ALL[column as usize];
+                    (lighting, s, s.title().to_string())
+                }
+                CompareBy::Both => {
+                    let l = LightingModel::ALL[column as usize];
+                    let s = ShadingModel::ALL[row as usize];
+                    (l, s, format!("{}, {}", l.title(), s.title()))
+                }
+            };
+            let x = column * (width + GAP);
+            let label_y = row * (LABEL_HEIGHT + height + GAP);
+            panels.push(Panel {
+                lighting: l,
+                shading: s,
+                column,
+                row,
+                x,
+                label_y,
+                y: label_y + LABEL_HEIGHT,
+                label,
+            });
+        }
+    }
+    Layout {
+        width: cols * width + (cols - 1) * GAP,
+        height: rows * (LABEL_HEIGHT + height) + (rows - 1) * GAP,
+        panel_width: width,
+        panel_height: height,
+        panels,
+    }
+}
+
 /// Renders the contact sheet; `options` gives the size of each panel.
 pub fn compare(scene: &Scene, options: &RenderOptions, by: CompareBy) -> Result<Image> {
-    let _ = by;
-    render(scene, options)
+    compare_with_overlay(scene, options, by, None)
+}
+
+/// [`compare`], optionally drawing on every panel the overlay of pixel
+/// (x, y) of that panel ([`crate::explain::overlay`]: the lights and the
+/// vectors of the explained point).
+pub fn compare_with_overlay(
+    scene: &Scene,
+    options: &RenderOptions,
+    by: CompareBy,
+    overlay_pixel: Option<(u32, u32)>,
+) -> Result<Image> {
+    options.check()?;
+    let (w, h) = (options.width, options.height);
+    let lay = layout(
+        by,
+        w,
+        h,
+        options.lighting.unwrap_or(scene.lighting),
+        options.shading.unwrap_or(scene.shading),
+    );
+    crate::render::check_size(lay.width, lay.height)?;
+    let mut sheet = Image::new(lay.width, lay.height);
+    fill_rect(
+        &mut sheet,
+        0,
+        0,
+        lay.width as i64,
+        lay.height as i64,
+        SHEET_BACKGROUND,
+    );
+    let mut renderer = Renderer::new();
+    for panel in &lay.panels {
+        let opts = RenderOptions {
+            lighting: Some(panel.lighting),
+            shading: Some(panel.shading),
+            ..*options
+        };
+        renderer.render(scene, &opts)?;
+        let mut img = renderer.image().clone();
+        if let Some((x, y)) = overlay_pixel {
+            let e = explain_rendered(&renderer, scene, &opts, x, y)?;
+            overlay(&mut img, scene, Some(&e));
+        }
+        blit(&mut sheet, &img, panel.x, panel.y);
+    }
+    // One text style for the whole sheet: one line at scale 2 when every
+    // label fits, else one line at scale 1, else two lines at scale 1.
+    let room = w.saturating_sub(8);
+    let all_fit = |s: u32| {
+        lay.panels
+            .iter()
+            .all(|p| fitting_scale(&p.label, room, s) == Some(s))
+    };
+    let (scale, split) = if all_fit(2) {
+        (2, false)
+    } else {
+        (1, !all_fit(1))
+    };
+    for panel in &lay.panels {
+        draw_label(&mut sheet, panel, w, scale, split);
+    }
+    Ok(sheet)
+}
+
+/// Copies `src` into `dst` with its top-left corner at (x, y).
+fn blit(dst: &mut Image, src: &Image, x: u32, y: u32) {
+    let row = src.width as usize * 3;
+    for j in 0..src.height as usize {
+        let s = j * row;
+        let d = ((y as usize + j) * dst.width as usize + x as usize) * 3;
+        dst.data[d..d + row].copy_from_slice(&src.data[s..s + row]);
+    }
+}
+
+/// The label strip: the model names on one line at `scale`, or (`split`)
+/// on two lines at scale 1, split at the comma; cut to fit if even that is
+/// too wide.
+fn draw_label(sheet: &mut Image, panel: &Panel, width: u32, scale: u32, split: bool) {
+    let room = width.saturating_sub(8);
+    let cut = |t: &str| -> String { t.chars().take((room / GLYPH) as usize).collect() };
+    let (lines, scale): (Vec<String>, u32) = match (split, panel.label.split_once(", ")) {
+        (true, Some((a, b))) => (vec![cut(a), cut(b)], 1),
+        _ => match fitting_scale(&panel.label, room, scale) {
+            Some(s) => (vec![panel.label.clone()], s),
+            None => (vec![cut(&panel.label)], 1),
+        },
+    };
+    // Draw into a strip-sized image first, so nothing spills out.
+    let mut strip = Image::new(width, LABEL_HEIGHT);
+    fill_rect(
+        &mut strip,
+        0,
+        0,
+        width as i64,
+        LABEL_HEIGHT as i64,
+        LABEL_BACKGROUND,
+    );
+    let line_h = GLYPH * scale + 2;
+    let total = line_h * lines.len() as u32 - 2;
+    let mut y = (LABEL_HEIGHT.saturating_sub(total) / 2) as i64;
+    for line in &lines {
+        let x = (width.saturating_sub(text_width(line, scale)) / 2) as i64;
+        draw_text(&mut strip, x, y, line, scale, LABEL_TEXT);
+        y += line_h as i64;
+    }
+    blit(sheet, &strip, panel.x, panel.label_y);
 }

@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 mod bench;
 mod check;
 mod common;
+mod compare;
 mod explain;
 mod init;
 mod render;
@@ -33,6 +34,8 @@ pub enum Command {
     Init(init::InitArgs),
     /// Explain how one pixel got its colour, term by term.
     Explain(explain::ExplainArgs),
+    /// Render the scene under every lighting and/or shading model into one labelled sheet.
+    Compare(compare::CompareArgs),
 }
 
 /// Parses the arguments, runs the subcommand and returns the exit code.
@@ -51,6 +54,7 @@ pub fn main() -> i32 {
         Command::Check(args) => check::run(args),
         Command::Init(args) => init::run(args),
         Command::Explain(args) => explain::run(args),
+        Command::Compare(args) => compare::run(args),
     }
 }
 

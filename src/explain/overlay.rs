@@ -160,7 +160,7 @@ pub fn overlay(image: &mut Image, scene: &Scene, explanation: Option<&Explanatio
     let Some(origin) = cam.project(q) else {
         return;
     };
-    let len = world_length(&cam, q, 0.14);
+    let len = world_length(&cam, q, 0.2);
     let mut vector = |d: [f32; 3], colour: [u8; 3], label: &str| {
         let tip = q + Vec3::from(d) * len;
         let Some(t) = cam.project(tip) else {

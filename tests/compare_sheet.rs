@@ -1,0 +1,179 @@
+//! The contact sheet: layout, labels, and every panel equal to the separate
+//! render of its models.
+
+use lightlab::compare::{
+    compare, compare_with_overlay, CompareBy, GAP, LABEL_BACKGROUND, LABEL_HEIGHT,
+};
+use lightlab::scene::{LightingModel, ShadingModel};
+use lightlab::{render, Image, RenderOptions, Scene};
+
+const W: u32 = 120;
+const H: u32 = 90;
+
+fn crop(img: &Image, x: u32, y: u32, w: u32, h: u32) -> Image {
+    let mut out = Image::new(w, h);
+    for j in 0..h {
+        for i in 0..w {
+            out.set_pixel(i, j, img.pixel(x + i, y + j));
+        }
+    }
+    out
+}
+
+/// (lighting, shading) of the panel at (column, row), as the layout is
+/// documented: lighting across, shading down.
+fn models(by: CompareBy, col: u32, row: u32, scene: &Scene) -> (LightingModel, ShadingModel) {
+    match by {
+        CompareBy::Lighting => (LightingModel::ALL[col as usize], scene.shading),
+        CompareBy::Shading => (scene.lighting, ShadingModel::ALL[col as usize]),
+        CompareBy::Both => (
+            LightingModel::ALL[col as usize],
+            ShadingModel::ALL[row as usize],
+        ),
+    }
+}
+
+#[test]
+fn sheets_have_the_documented_layout_labels_and_panels() {
+    const { assert!(LABEL_HEIGHT >= 16, "room for 2x text") };
+    let scene = Scene::default();
+    let opts = RenderOptions::sized(W, H);
+    for (by, cols, rows) in [
+        (CompareBy::Lighting, 4, 1),
+        (CompareBy::Shading, 3, 1),
+        (CompareBy::Both, 4, 3),
+    ] {
+        let sheet = compare(&scene, &opts, by).unwrap();
+        assert_eq!(sheet.width, cols * W + (cols - 1) * GAP, "{by:?}");
+        assert_eq!(
+            sheet.height,
+            rows * (LABEL_HEIGHT + H) + (rows - 1) * GAP,
+            "{by:?}"
+        );
+        let mut strips = Vec::new();
+        for row in 0..rows {
+            for col in 0..cols {
+                let x = col * (W + GAP);
+                let label_y = row * (LABEL_HEIGHT + H + GAP);
+                // The label strip carries text: pixels other than its background.
+                let strip = crop(&sheet, x, label_y, W, LABEL_HEIGHT);
+                let ink = strip
+                    .data
+                    .chunks(3)
+                    .filter(|p| *p != LABEL_BACKGROUND)
+                    .count();
+                assert!(ink > 40, "{by:?} ({col},{row}): {ink} label pixels");
+                // Its corner is the strip background, not render or text.
+                assert_eq!(strip.pixel(0, 0), LABEL_BACKGROUND);
+                strips.push(strip);
+                // The panel is the render of its models, pixel for pixel.
+                let (l, s) = models(by, col, row, &scene);
+                let single = render(
+                    &scene,
+                    &RenderOptions {
+                        lighting: Some(l),
+                        shading: Some(s),
+                        ..opts
+                    },
+                )
+                .unwrap();
+                let panel = crop(&sheet, x, label_y + LABEL_HEIGHT, W, H);
+                assert!(panel == single, "{by:?} panel ({col},{row}) = {l:?}/{s:?}");
+            }
+        }
+        // Every label is different (each names its own models).
+        for a in 0..strips.len() {
+            for b in a + 1..strips.len() {
+                assert!(strips[a] != strips[b], "{by:?}: labels {a} and {b} alike");
+            }
+        }
+    }
+}
+
+#[test]
+fn the_fixed_model_comes_from_the_options() {
+    let scene = Scene::default();
+    let opts = RenderOptions {
+        shading: Some(ShadingModel::Flat),
+        ..RenderOptions::sized(W, H)
+    };
+    let sheet = compare(&scene, &opts, CompareBy::Lighting).unwrap();
+    let phong = render(
+        &scene,
+        &RenderOptions {
+            lighting: Some(LightingModel::Phong),
+            ..opts
+        },
+    )
+    .unwrap();
+    let x = 2 * (W + GAP);
+    assert!(crop(&sheet, x, LABEL_HEIGHT, W, H) == phong);
+}
+
+#[test]
+fn tiny_panels_and_huge_sheets_are_handled() {
+    let scene = Scene::default();
+    // Labels too wide for the panel are cut, not a panic.
+    let sheet = compare(&scene, &RenderOptions::sized(20, 10), CompareBy::Both).unwrap();
+    assert_eq!(sheet.width, 4 * 20 + 3 * GAP);
+    // A sheet beyond the size limit is refused with IMAGE_TOO_LARGE.
+    let err = compare(&scene, &RenderOptions::sized(4000, 100), CompareBy::Both).unwrap_err();
+    assert_eq!(err.problems[0].code, lightlab::ErrorCode::ImageTooLarge);
+}
+
+#[test]
+fn the_overlay_draws_on_panels_only() {
+    let scene = Scene::default();
+    let opts = RenderOptions::sized(W, H);
+    let plain = compare(&scene, &opts, CompareBy::Shading).unwrap();
+    let over =
+        compare_with_overlay(&scene, &opts, CompareBy::Shading, Some((W / 2, H / 2))).unwrap();
+    assert_eq!((plain.width, plain.height), (over.width, over.height));
+    for col in 0..3 {
+        let x = col * (W + GAP);
+        assert!(crop(&plain, x, 0, W, LABEL_HEIGHT) == crop(&over, x, 0, W, LABEL_HEIGHT));
+        let a = crop(&plain, x, LABEL_HEIGHT, W, H);
+        let b = crop(&over, x, LABEL_HEIGHT, W, H);
+        let changed = a
+            .data
+            .chunks(3)
+            .zip(b.data.chunks(3))
+            .filter(|(p, q)| p != q)
+            .count();
+        assert!(changed > 30, "panel {col}: {changed} overlay pixels");
+    }
+    // A pixel outside the panel is an error.
+    assert!(compare_with_overlay(&scene, &opts, CompareBy::Shading, Some((W, 0))).is_err());
+}
+
+#[test]
+fn the_command_writes_the_sheet_and_never_overwrites() {
+    let dir = std::env::temp_dir().join(format!("lightlab-compare-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("grid.png");
+    let _ = std::fs::remove_file(&out);
+    let run = |extra: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+            .args(["compare", "-o"])
+            .arg(&out)
+            .args(["--by", "shading", "--size", "40x30"])
+            .args(extra)
+            .output()
+            .unwrap()
+    };
+    let first = run(&[]);
+    assert!(
+        first.status.success(),
+        "{}",
+        String::from_utf8_lossy(&first.stderr)
+    );
+    let bytes = std::fs::read(&out).unwrap();
+    assert_eq!(&bytes[1..4], b"PNG");
+    let second = run(&[]);
+    assert_eq!(second.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&second.stderr).contains("INVALID_FILE_NAME"));
+    assert!(run(&["--force"]).status.success());
+    let bad = run(&["--force", "--overlay", "nope"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
+}
