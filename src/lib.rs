@@ -19,6 +19,7 @@ pub mod explain;
 pub mod geometry;
 pub mod io;
 pub mod lighting;
+pub mod lobe;
 pub mod render;
 pub mod scene;
 pub mod text;

@@ -10,6 +10,7 @@ mod common;
 mod compare;
 mod explain;
 mod init;
+mod lobe;
 mod render;
 pub mod scene_arg;
 
@@ -36,6 +37,8 @@ pub enum Command {
     Explain(explain::ExplainArgs),
     /// Render the scene under every lighting and/or shading model into one labelled sheet.
     Compare(compare::CompareArgs),
+    /// Plot each lighting model's reflected intensity in the plane of incidence (polar lobe plot).
+    Lobe(lobe::LobeArgs),
 }
 
 /// Parses the arguments, runs the subcommand and returns the exit code.
@@ -55,6 +58,7 @@ pub fn main() -> i32 {
         Command::Init(args) => init::run(args),
         Command::Explain(args) => explain::run(args),
         Command::Compare(args) => compare::run(args),
+        Command::Lobe(args) => lobe::run(args),
     }
 }
 

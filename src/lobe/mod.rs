@@ -1,0 +1,200 @@
+//! Lobe plots: the reflected intensity of each lighting model as a function
+//! of the outgoing direction, in the plane of incidence, drawn as a polar
+//! plot the way BRDF explorers draw them.
+//!
+//! The set-up: a surface point at the origin with normal N = +y, lit by one
+//! directional light of intensity 1 and white colour arriving at
+//! `incidence` degrees from the normal, from the −x side:
+//! L = (−sin θi, cos θi, 0). The outgoing (view) direction sweeps the plane
+//! of incidence, V(θo) = (sin θo, cos θo, 0) for θo from −90° to 90°
+//! (positive towards the mirror side; the mirror direction is θo = θi).
+//! The material is white (Cb = Cs = 1) with the given ka, kd, ks and alpha.
+//! The intensity plotted at θo is the model's colour there before clamping
+//! (SPEC §6: every term, ambient included), computed by the same lighting
+//! code the renderer uses ([`crate::lighting::evaluate`]).
+
+mod plot;
+
+pub use plot::{lobe_png, lobe_svg, model_colour, PlotGeometry};
+
+use glam::Vec3;
+
+use crate::error::{Error, ErrorCode, Problem, Result};
+use crate::lighting::{evaluate, PreparedLight, PreparedMaterial};
+use crate::scene::{Colour, Falloff, LightSource, LightType, LightingModel, Material};
+
+/// The parameters of a lobe plot.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LobeParams {
+    /// Angle of the incoming light from the normal, degrees, 0..=90.
+    pub incidence: f32,
+    /// Ambient coefficient, 0..=1.
+    pub ka: f32,
+    /// Diffuse coefficient, 0.5..=1 (SPEC §3).
+    pub kd: f32,
+    /// Specular coefficient, 0..=1.
+    pub ks: f32,
+    /// Shininess exponent, 0..=1000.
+    pub alpha: u32,
+}
+
+impl Default for LobeParams {
+    /// Incidence 45°, and the SPEC §3 material defaults: ka 0.1, kd 1,
+    /// ks 0.5, alpha 10.
+    fn default() -> Self {
+        let m = Material::default();
+        LobeParams {
+            incidence: 45.0,
+            ka: m.ka,
+            kd: m.kd,
+            ks: m.ks,
+            alpha: m.alpha,
+        }
+    }
+}
+
+impl LobeParams {
+    /// Checks every parameter against its range, reporting all problems.
+    pub fn check(&self) -> Result<()> {
+        let mut problems = Vec::new();
+        let mut range = |field: &str, v: f32, lo: f32, hi: f32, code_lo, code_hi| {
+            if !v.is_finite() || v < lo {
+                problems.push(
+                    Problem::new(code_lo, format!("{lo} ≤ {field} ≤ {hi}"))
+                        .field(format!("--{field}"))
+                        .value(v.to_string()),
+                );
+            } else if v > hi {
+                problems.push(
+                    Problem::new(code_hi, format!("{lo} ≤ {field} ≤ {hi}"))
+                        .field(format!("--{field}"))
+                        .value(v.to_string()),
+                );
+            }
+        };
+        use ErrorCode::{CoefficientTooHigh as High, CoefficientTooLow as Low};
+        range("ka", self.ka, 0.0, 1.0, Low, High);
+        range("kd", self.kd, 0.5, 1.0, Low, High);
+        range("ks", self.ks, 0.0, 1.0, Low, High);
+        range("alpha", self.alpha as f32, 0.0, 1000.0, Low, High);
+        let dir = ErrorCode::InvalidDirection;
+        range("incidence", self.incidence, 0.0, 90.0, dir, dir);
+        if problems.is_empty() {
+            Ok(())
+        } else {
+            Err(Error { problems })
+        }
+    }
+
+    /// The unit vector towards the light, L = (−sin θi, cos θi, 0).
+    pub fn light_vector(&self) -> Vec3 {
+        let t = self.incidence.to_radians();
+        Vec3::new(-t.sin(), t.cos(), 0.0)
+    }
+}
+
+/// One sample of a lobe.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LobePoint {
+    /// Outgoing angle θo from the normal, degrees, −90..=90 (positive on the
+    /// mirror side).
+    pub angle: f32,
+    /// Reflected intensity there.
+    pub intensity: f32,
+}
+
+impl LobePoint {
+    /// The point of the polar plot: intensity · (sin θo, cos θo), in the
+    /// plane of incidence with the surface along x and the normal along y.
+    pub fn polar(&self) -> (f32, f32) {
+        let t = self.angle.to_radians();
+        (self.intensity * t.sin(), self.intensity * t.cos())
+    }
+}
+
+/// One model's lobe.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LobeCurve {
+    /// The lighting model.
+    pub model: LightingModel,
+    /// Samples by increasing angle, from −90° to 90°.
+    pub points: Vec<LobePoint>,
+}
+
+impl LobeCurve {
+    /// The sample of largest intensity (the first of equal ones).
+    pub fn peak(&self) -> LobePoint {
+        self.points
+            .iter()
+            .copied()
+            .fold(None, |best: Option<LobePoint>, p| match best {
+                Some(b) if b.intensity >= p.intensity => Some(b),
+                _ => Some(p),
+            })
+            .unwrap_or(LobePoint {
+                angle: 0.0,
+                intensity: 0.0,
+            })
+    }
+
+    /// The largest intensity.
+    pub fn max(&self) -> f32 {
+        self.peak().intensity
+    }
+}
+
+/// The intensity of `model` reflected towards outgoing angle `angle`
+/// (degrees from the normal) under `params`.
+pub fn intensity(model: LightingModel, params: &LobeParams, angle: f32) -> f32 {
+    let light = PreparedLight::new(&LightSource {
+        kind: LightType::Directional,
+        position: Vec3::ZERO,
+        // The light travels along −L.
+        direction: -params.light_vector(),
+        colour: Colour::WHITE,
+        intensity: Vec3::ONE,
+        angle: 30.0,
+        falloff: Falloff::None,
+    });
+    let material = PreparedMaterial::new(&Material {
+        base_colour: Colour::WHITE,
+        spec_colour: Colour::WHITE,
+        ka: params.ka,
+        kd: params.kd,
+        ks: params.ks,
+        alpha: params.alpha,
+    });
+    let t = angle.to_radians();
+    let v = Vec3::new(t.sin(), t.cos(), 0.0);
+    let (terms, _) = evaluate(model, &material, &light, Vec3::ZERO, Vec3::Y, v);
+    terms.sum().x
+}
+
+/// The lobes of `models` under `params`, each sampled at `samples` evenly
+/// spaced outgoing angles from −90° to 90° (at least 2).
+pub fn lobe_curves(
+    models: &[LightingModel],
+    params: &LobeParams,
+    samples: usize,
+) -> Result<Vec<LobeCurve>> {
+    params.check()?;
+    let n = samples.max(2);
+    Ok(models
+        .iter()
+        .map(|&model| LobeCurve {
+            model,
+            points: (0..n)
+                .map(|k| {
+                    let angle = -90.0 + 180.0 * k as f32 / (n - 1) as f32;
+                    LobePoint {
+                        angle,
+                        intensity: intensity(model, params, angle),
+                    }
+                })
+                .collect(),
+        })
+        .collect())
+}
+
+/// The default number of samples of a plotted lobe (every half degree).
+pub const SAMPLES: usize = 361;
