@@ -88,6 +88,27 @@ fn final_equals_rendered_pixel_for_every_combination() {
                         let e = explain_rendered(&r, &scene, &opts, x, y).unwrap();
                         assert!(e.hit, "room on: every pixel hits something");
                         hits += 1;
+                        // The evaluations' colours are the ones the renderer lit.
+                        let lit = r.lighting();
+                        let poly = e.polygon.unwrap();
+                        let tri = r.geometry().triangles[poly.triangle as usize];
+                        for ev in &e.evaluations {
+                            let stored = match (shading, ev.vertex) {
+                                (ShadingModel::Flat, _) => {
+                                    lit.polygon_colours[tri.polygon as usize]
+                                }
+                                (ShadingModel::Gouraud, Some(k)) => {
+                                    lit.vertex_colours[tri.v[k] as usize]
+                                }
+                                _ => Vec3::from(e.colour.unwrap()),
+                            };
+                            assert_eq!(
+                                ev.clamped,
+                                stored.to_array(),
+                                "{shape:?} {shading:?} {lighting:?} ({x},{y})"
+                            );
+                        }
+                        assert_eq!(e.combine.as_ref().unwrap().value, e.colour.unwrap());
                         if e.final_colour != image.pixel(x, y) {
                             mismatches.push(format!(
                                 "{shape:?} {shading:?} {lighting:?} ({x},{y}): explain {:?} render {:?}",

@@ -31,7 +31,7 @@ use crate::lighting::light::LightSample;
 use crate::lighting::models::{half_vector, reflect};
 use crate::lighting::{shade_traced, LightTerms, PreparedLight, PreparedMaterial, Trace};
 use crate::render::prepare::SurfaceKind;
-use crate::render::shade::{phong_fragment, to_rgb8};
+use crate::render::shade::{flat_fragment, gouraud_fragment, phong_fragment, to_rgb8};
 use crate::render::{RenderOptions, Renderer};
 use crate::scene::{Falloff, LightType, LightingModel, Scene, ShadingModel};
 
@@ -454,26 +454,28 @@ pub fn explain_rendered(
             e.evaluations.push(evaluation(
                 "centroid", None, 1.0, c, n, l.eye, l.model, m, lights, &rec, clamped,
             ));
+            // The pixel's colour from the renderer's own fragment stage (the
+            // polygon colour it lit ahead of rasterisation, equal to `clamped`).
+            let colour = flat_fragment(&f, l);
             e.combine = Some(Combine {
                 formula: "the polygon's colour, the same at every pixel of the polygon".into(),
                 weights: vec![1.0],
-                value: clamped.to_array(),
+                value: colour.to_array(),
             });
-            clamped
+            colour
         }
         ShadingModel::Gouraud => {
             // SPEC §4: lit at each vertex with its vertex normal; the clamped
-            // colours interpolated perspective-correctly (in the renderer's order).
-            let mut vc = [Vec3::ZERO; 3];
-            for k in 0..3 {
-                let v = tri.v[k] as usize;
+            // colours interpolated perspective-correctly.
+            for (k, (&v, &weight)) in tri.v.iter().zip(&weights).enumerate() {
+                let v = v as usize;
                 let (pv, nv) = (g.positions[v], g.normals[v]);
                 let mut rec = Recorder::default();
-                vc[k] = shade_traced(l.model, m, lights, l.eye, pv, nv, &mut rec);
+                let clamped = shade_traced(l.model, m, lights, l.eye, pv, nv, &mut rec);
                 e.evaluations.push(evaluation(
                     "vertex",
                     Some(k),
-                    weights[k],
+                    weight,
                     pv,
                     nv,
                     l.eye,
@@ -481,7 +483,7 @@ pub fn explain_rendered(
                     m,
                     lights,
                     &rec,
-                    vc[k],
+                    clamped,
                 ));
             }
             e.normal = Some(NormalInfo {
@@ -493,7 +495,10 @@ pub fn explain_rendered(
                     .into(),
                 n: None,
             });
-            let c = vc[0] * bary.x + vc[1] * bary.y + vc[2] * bary.z;
+            // The interpolation by the renderer's own fragment stage, from
+            // the vertex colours it lit ahead of rasterisation (equal to the
+            // evaluations' `clamped`).
+            let c = gouraud_fragment(&f, l);
             e.combine = Some(Combine {
                 formula: "colour = w0·c0 + w1·c1 + w2·c2 (the clamped vertex colours, \
                           perspective-correct barycentric weights)"
