@@ -124,7 +124,8 @@ pub fn derivation(e: &Explanation) -> String {
     );
     if !e.hit {
         let _ = writeln!(out, "the ray hits nothing: the pixel shows the background");
-        let _ = writeln!(out, "final colour {:?}", e.final_colour);
+        let [r, g, b] = e.final_colour;
+        let _ = writeln!(out, "final colour ({r}, {g}, {b})");
         return out;
     }
     if let (Some(s), Some(poly)) = (&e.surface, &e.polygon) {

@@ -754,7 +754,7 @@ fn contribution(
             c.terms.diffuse = term(
                 "max(0, N·L) · i · Cb ⊙ Cl",
                 format!("max(0, {}) · {i} · {cb_cl}", num(n_dot_l)),
-                (n_dot_l <= 0.0).then(|| "0 because N·L ≤ 0 (the far side)".to_string()),
+                (n_dot_l <= 0.0).then(|| "0 because N·L ≤ 0: the far side".to_string()),
                 terms.diffuse,
             );
         }
@@ -786,7 +786,7 @@ fn contribution(
             c.terms.diffuse = term(
                 "kd · max(0, N·L) · i · Cb ⊙ Cl",
                 format!("{} · max(0, {}) · {i} · {cb_cl}", num(m.kd), num(n_dot_l)),
-                (n_dot_l <= 0.0).then(|| "0 because N·L ≤ 0 (the far side)".to_string()),
+                (n_dot_l <= 0.0).then(|| "0 because N·L ≤ 0: the far side".to_string()),
                 terms.diffuse,
             );
             let (formula, dot) = if phong {
