@@ -20,8 +20,10 @@ pub mod geometry;
 pub mod io;
 pub mod lanes;
 pub mod lighting;
+pub mod lobe;
 pub mod render;
 pub mod scene;
+pub mod text;
 
 pub use error::{Error, ErrorCode, Problem, Result};
 pub use render::{render, Image, RenderOptions};

@@ -7,7 +7,10 @@ use clap::{Parser, Subcommand};
 mod bench;
 mod check;
 mod common;
+mod compare;
+mod explain;
 mod init;
+mod lobe;
 mod render;
 pub mod scene_arg;
 
@@ -30,6 +33,12 @@ pub enum Command {
     Check(check::CheckArgs),
     /// Write the default scene as a scene file to start from.
     Init(init::InitArgs),
+    /// Explain how one pixel got its colour, term by term.
+    Explain(explain::ExplainArgs),
+    /// Render the scene under every lighting and/or shading model into one labelled sheet.
+    Compare(compare::CompareArgs),
+    /// Plot each lighting model's reflected intensity in the plane of incidence (polar lobe plot).
+    Lobe(lobe::LobeArgs),
 }
 
 /// Parses the arguments, runs the subcommand and returns the exit code.
@@ -47,6 +56,9 @@ pub fn main() -> i32 {
         Command::Bench(args) => bench::run(args),
         Command::Check(args) => check::run(args),
         Command::Init(args) => init::run(args),
+        Command::Explain(args) => explain::run(args),
+        Command::Compare(args) => compare::run(args),
+        Command::Lobe(args) => lobe::run(args),
     }
 }
 
