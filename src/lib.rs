@@ -17,6 +17,7 @@ pub mod error;
 pub mod explain;
 pub mod geometry;
 pub mod io;
+pub mod lab;
 pub mod lighting;
 pub mod render;
 pub mod scene;

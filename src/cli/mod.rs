@@ -5,6 +5,7 @@
 use clap::{Parser, Subcommand};
 
 mod render;
+mod serve;
 
 /// lightlab: classic lighting and shading models, rendered in software.
 #[derive(Parser, Debug)]
@@ -19,6 +20,8 @@ pub struct Cli {
 pub enum Command {
     /// Render a scene (or the built-in default scene) to a PNG file.
     Render(render::RenderArgs),
+    /// Serve the interactive lab page on this machine.
+    Serve(serve::ServeArgs),
 }
 
 /// Parses the arguments, runs the subcommand and returns the exit code.
@@ -33,6 +36,7 @@ pub fn main() -> i32 {
     };
     match cli.command {
         Command::Render(args) => render::run(args),
+        Command::Serve(args) => serve::run(args),
     }
 }
 

@@ -1,0 +1,600 @@
+//! The lab's routes and JSON API.
+
+use serde::{Deserialize, Serialize};
+use serde_json::value::RawValue;
+
+use super::assets;
+use super::http::{Body, Request, Response};
+use super::Shared;
+use crate::error::{Error, ErrorCode, Problem};
+use crate::explain::explain;
+use crate::io::{parse_scene, scene_to_json, Missing};
+use crate::render::{check_size, render, RenderOptions};
+use crate::scene::{LightingModel, Scene, ShadingModel};
+
+/// Buffers a connection keeps from request to request.
+#[derive(Default)]
+pub(crate) struct Buffers {
+    /// The request body.
+    pub body: Vec<u8>,
+    /// The RGBA picture being sent.
+    pub out: Vec<u8>,
+}
+
+/// `POST /api/render`: a scene and how to draw it.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RenderRequest<'a> {
+    /// The scene, as a scene-file JSON object (or a string holding a scene file).
+    #[serde(borrow)]
+    pub scene: &'a RawValue,
+    /// Width of one panel in pixels (default 800).
+    #[serde(default = "default_width")]
+    pub width: u64,
+    /// Height of one panel in pixels (default 600).
+    #[serde(default = "default_height")]
+    pub height: u64,
+    /// Overrides the scene's lighting model.
+    #[serde(default)]
+    pub lighting: Option<String>,
+    /// Overrides the scene's shading model.
+    #[serde(default)]
+    pub shading: Option<String>,
+    /// `lighting`, `shading` or `both`: a grid of panels, one per model.
+    #[serde(default)]
+    pub compare: Option<String>,
+    /// Apply the sRGB curve (SPEC §1).
+    #[serde(default)]
+    pub gamma: bool,
+    /// `rgba` (default: raw bytes) or `png`.
+    #[serde(default)]
+    pub format: Option<String>,
+}
+
+/// `POST /api/explain`: which pixel of which picture.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ExplainRequest<'a> {
+    /// The scene, as for [`RenderRequest::scene`].
+    #[serde(borrow)]
+    pub scene: &'a RawValue,
+    /// Width of the picture in pixels (default 800).
+    #[serde(default = "default_width")]
+    pub width: u64,
+    /// Height of the picture in pixels (default 600).
+    #[serde(default = "default_height")]
+    pub height: u64,
+    /// Pixel column, 0 at the left.
+    pub x: u64,
+    /// Pixel row, 0 at the top.
+    pub y: u64,
+    /// Overrides the scene's lighting model.
+    #[serde(default)]
+    pub lighting: Option<String>,
+    /// Overrides the scene's shading model.
+    #[serde(default)]
+    pub shading: Option<String>,
+    /// Apply the sRGB curve.
+    #[serde(default)]
+    pub gamma: bool,
+}
+
+/// `POST /api/check`: the text of a scene file to validate.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CheckRequest {
+    /// The scene file's text (comments and trailing commas allowed).
+    pub text: String,
+    /// Apply the defaults for a missing room size or model.
+    #[serde(default)]
+    pub defaults: bool,
+    /// The file's name, used in the problems.
+    #[serde(default)]
+    pub file: Option<String>,
+}
+
+/// The answer of `POST /api/check`.
+#[derive(Debug, Serialize)]
+pub struct CheckAnswer {
+    /// Whether the scene is valid.
+    pub ok: bool,
+    /// The scene as scene-file JSON (when valid).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub scene: Option<Box<RawValue>>,
+    /// Everything wrong with it (when invalid).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub problems: Vec<Problem>,
+    /// The fields of its MISSING_FIELD problems.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub missing: Vec<String>,
+    /// Whether asking for the defaults would make it valid.
+    pub defaults_would_fix: bool,
+}
+
+fn default_width() -> u64 {
+    800
+}
+
+fn default_height() -> u64 {
+    600
+}
+
+/// Routes one request.
+pub(crate) fn handle<'b>(req: &Request<'_>, shared: &Shared, bufs: &'b mut Buffers) -> Response<'b> {
+    let get = matches!(req.method, "GET" | "HEAD");
+    let post = req.method == "POST";
+    match req.path {
+        "/" | "/index.html" if get => Response::ok(
+            "text/html; charset=utf-8",
+            Body::Static(assets::INDEX_HTML.as_bytes()),
+        ),
+        "/app.js" if get => Response::ok(
+            "text/javascript; charset=utf-8",
+            Body::Static(assets::APP_JS.as_bytes()),
+        ),
+        "/style.css" if get => Response::ok(
+            "text/css; charset=utf-8",
+            Body::Static(assets::STYLE_CSS.as_bytes()),
+        ),
+        "/favicon.ico" if get => Response::ok(
+            "image/svg+xml",
+            Body::Static(assets::FAVICON_SVG.as_bytes()),
+        ),
+        "/api/scene" if get => Response::json(200, shared.scene_json.clone().into_bytes()),
+        "/api/render" if post => api_render(req.body, &mut bufs.out),
+        "/api/explain" if post => api_explain(req.body),
+        "/api/check" if post => api_check(req.body),
+        "/" | "/index.html" | "/app.js" | "/style.css" | "/favicon.ico" | "/api/scene" => {
+            wrong_method(req, "GET, HEAD")
+        }
+        "/api/render" | "/api/explain" | "/api/check" => wrong_method(req, "POST"),
+        _ => Response::problem(
+            404,
+            Problem::new(
+                ErrorCode::InvalidFileName,
+                "no such page; the lab serves /, /app.js, /style.css, /api/scene, /api/render, /api/explain and /api/check",
+            )
+            .field("path")
+            .value(short(req.path)),
+        ),
+    }
+}
+
+fn wrong_method(req: &Request<'_>, allow: &'static str) -> Response<'static> {
+    Response::problem(
+        405,
+        Problem::new(
+            ErrorCode::InvalidFileName,
+            format!("{} accepts {allow}", short(req.path)),
+        )
+        .field("method")
+        .value(short(req.method)),
+    )
+    .header("Allow", allow)
+}
+
+/// At most 200 characters of `s`, for echoing back in problems.
+fn short(s: &str) -> String {
+    if s.chars().count() <= 200 {
+        s.to_string()
+    } else {
+        let mut t: String = s.chars().take(200).collect();
+        t.push('…');
+        t
+    }
+}
+
+/// Parses a JSON request body; a failure is a 400 answer.
+fn parse_body<'a, T: Deserialize<'a>>(body: &'a [u8]) -> Result<T, Response<'static>> {
+    if body.iter().all(|b| b.is_ascii_whitespace()) {
+        return Err(Response::problem(
+            400,
+            Problem::new(ErrorCode::FileEmpty, "the request body must be a JSON object")
+                .field("body"),
+        ));
+    }
+    serde_json::from_slice(body).map_err(|e| Response::problem(400, body_problem(&e)))
+}
+
+/// A serde_json error as a problem in the request body.
+fn body_problem(e: &serde_json::Error) -> Problem {
+    use serde_json::error::Category;
+    let full = e.to_string();
+    // serde_json appends " at line L column C"; the problem has its own place.
+    let msg = match full.rfind(" at line ") {
+        Some(i) => full[..i].to_string(),
+        None => full,
+    };
+    let quoted = || msg.split('`').nth(1).map(str::to_string);
+    let (code, field) = match e.classify() {
+        Category::Syntax | Category::Eof | Category::Io => (ErrorCode::ParseError, None),
+        Category::Data if msg.starts_with("missing field") => (ErrorCode::MissingField, quoted()),
+        Category::Data if msg.starts_with("unknown field") => (ErrorCode::UnknownField, quoted()),
+        Category::Data => (ErrorCode::TypeMismatch, None),
+    };
+    let mut p = Problem::new(code, format!("request body: {msg}"))
+        .field(field.unwrap_or_else(|| "body".into()));
+    if e.line() > 0 {
+        p = p.at(e.line(), e.column());
+    }
+    p
+}
+
+/// The scene sent with a request: an object goes to `parse_scene` as it was
+/// written; a string is taken as a scene file's text.
+fn request_scene(raw: &RawValue, missing: Missing) -> Result<Scene, Error> {
+    let text = raw.get();
+    if text.starts_with('"') {
+        let file: String = serde_json::from_str(text).map_err(|e| Error::one(body_problem(&e)))?;
+        parse_scene(&file, Some("scene"), missing)
+    } else {
+        parse_scene(text, Some("scene"), missing)
+    }
+}
+
+/// Normalises a model name as scene files do (SPEC §3): case-insensitive,
+/// ignoring '-', '_' and spaces.
+fn normalise(name: &str) -> String {
+    name.chars()
+        .filter(|c| !matches!(c, '-' | '_' | ' '))
+        .flat_map(char::to_lowercase)
+        .collect()
+}
+
+/// A lighting model by name or alias.
+pub(crate) fn lighting_by_name(name: &str) -> Option<LightingModel> {
+    match normalise(name).as_str() {
+        "lambert" | "diffuse" | "lambertian" => Some(LightingModel::Lambert),
+        "halflambert" | "modlambert" | "diffusewrap" => Some(LightingModel::HalfLambert),
+        "phong" => Some(LightingModel::Phong),
+        "blinnphong" => Some(LightingModel::BlinnPhong),
+        _ => None,
+    }
+}
+
+/// A shading model by name.
+pub(crate) fn shading_by_name(name: &str) -> Option<ShadingModel> {
+    ShadingModel::ALL
+        .into_iter()
+        .find(|m| normalise(m.name()) == normalise(name))
+}
+
+/// The model overrides of a request, or the problems with them.
+fn overrides(
+    lighting: Option<&str>,
+    shading: Option<&str>,
+) -> Result<(Option<LightingModel>, Option<ShadingModel>), Error> {
+    let mut problems = Vec::new();
+    let l = match lighting {
+        None => None,
+        Some(name) => match lighting_by_name(name) {
+            Some(m) => Some(m),
+            None => {
+                problems.push(
+                    Problem::new(
+                        ErrorCode::InvalidLightingModel,
+                        "one of Lambert, Half-Lambert, Phong, Blinn-Phong",
+                    )
+                    .field("lighting")
+                    .value(short(name)),
+                );
+                None
+            }
+        },
+    };
+    let s = match shading {
+        None => None,
+        Some(name) => match shading_by_name(name) {
+            Some(m) => Some(m),
+            None => {
+                problems.push(
+                    Problem::new(ErrorCode::InvalidShadingModel, "one of Flat, Gouraud, Phong")
+                        .field("shading")
+                        .value(short(name)),
+                );
+                None
+            }
+        },
+    };
+    if problems.is_empty() {
+        Ok((l, s))
+    } else {
+        Err(Error { problems })
+    }
+}
+
+/// A size from a request as a `u32` (anything larger is refused by
+/// `check_size` just the same).
+fn side(v: u64) -> u32 {
+    u32::try_from(v).unwrap_or(u32::MAX)
+}
+
+/// The panels of a picture: columns, rows, and each panel's models.
+struct Layout {
+    columns: u32,
+    rows: u32,
+    panels: Vec<(LightingModel, ShadingModel)>,
+}
+
+fn layout(
+    compare: Option<&str>,
+    scene: &Scene,
+    lighting: Option<LightingModel>,
+    shading: Option<ShadingModel>,
+) -> Result<Layout, Error> {
+    let l0 = lighting.unwrap_or(scene.lighting);
+    let s0 = shading.unwrap_or(scene.shading);
+    let by = compare.map(normalise);
+    Ok(match by.as_deref() {
+        None | Some("") | Some("none") | Some("off") => Layout {
+            columns: 1,
+            rows: 1,
+            panels: vec![(l0, s0)],
+        },
+        Some("lighting") => Layout {
+            columns: 2,
+            rows: 2,
+            panels: LightingModel::ALL.iter().map(|&l| (l, s0)).collect(),
+        },
+        Some("shading") => Layout {
+            columns: 3,
+            rows: 1,
+            panels: ShadingModel::ALL.iter().map(|&s| (l0, s)).collect(),
+        },
+        Some("both") => Layout {
+            columns: 3,
+            rows: 4,
+            panels: LightingModel::ALL
+                .iter()
+                .flat_map(|&l| ShadingModel::ALL.iter().map(move |&s| (l, s)))
+                .collect(),
+        },
+        Some(_) => {
+            return Err(Error::one(
+                Problem::new(ErrorCode::TypeMismatch, "one of lighting, shading, both")
+                    .field("compare")
+                    .value(short(compare.unwrap_or_default())),
+            ))
+        }
+    })
+}
+
+fn api_render<'b>(body: &[u8], out: &'b mut Vec<u8>) -> Response<'b> {
+    let req: RenderRequest<'_> = match parse_body(body) {
+        Ok(r) => r,
+        Err(resp) => return resp,
+    };
+    match render_request(&req, out) {
+        Ok(resp) => resp,
+        Err(err) => Response::problems(422, &err),
+    }
+}
+
+fn render_request<'b>(req: &RenderRequest<'_>, out: &'b mut Vec<u8>) -> Result<Response<'b>, Error> {
+    let (pw, ph) = (side(req.width), side(req.height));
+    check_size(pw, ph)?;
+    let png = match req.format.as_deref().map(normalise).as_deref() {
+        None | Some("rgba") | Some("raw") => false,
+        Some("png") => true,
+        Some(_) => {
+            return Err(Error::one(
+                Problem::new(ErrorCode::InvalidFileType, "one of rgba, png")
+                    .field("format")
+                    .value(short(req.format.as_deref().unwrap_or_default())),
+            ))
+        }
+    };
+    let (lighting, shading) = overrides(req.lighting.as_deref(), req.shading.as_deref())?;
+    let scene = request_scene(req.scene, Missing::UseDefaults)?;
+    let layout = layout(req.compare.as_deref(), &scene, lighting, shading)?;
+    let (w, h) = (pw.saturating_mul(layout.columns), ph.saturating_mul(layout.rows));
+    check_size(w, h)?;
+
+    let (w_us, pw_us, ph_us) = (w as usize, pw as usize, ph as usize);
+    out.clear();
+    out.resize(w_us * h as usize * 4, 255);
+    for (i, &(l, s)) in layout.panels.iter().enumerate() {
+        let opts = RenderOptions {
+            width: pw,
+            height: ph,
+            lighting: Some(l),
+            shading: Some(s),
+            gamma: req.gamma,
+        };
+        let img = render(&scene, &opts)?;
+        if img.width != pw || img.height != ph || img.data.len() != pw_us * ph_us * 3 {
+            return Err(Error::new(
+                ErrorCode::NoDataToWrite,
+                "the renderer returned a picture of the wrong size",
+            ));
+        }
+        let (col, row) = (i % layout.columns as usize, i / layout.columns as usize);
+        for y in 0..ph_us {
+            let src = &img.data[y * pw_us * 3..(y + 1) * pw_us * 3];
+            let start = ((row * ph_us + y) * w_us + col * pw_us) * 4;
+            let dst = &mut out[start..start + pw_us * 4];
+            for (d, s) in dst.chunks_exact_mut(4).zip(src.chunks_exact(3)) {
+                d[..3].copy_from_slice(s);
+            }
+        }
+    }
+    let panels: Vec<String> = layout
+        .panels
+        .iter()
+        .map(|(l, s)| format!("{}/{}", l.name(), s.name()))
+        .collect();
+
+    let body = if png {
+        let rgb: Vec<u8> = out
+            .chunks_exact(4)
+            .flat_map(|p| [p[0], p[1], p[2]])
+            .collect();
+        let img = crate::render::Image {
+            width: w,
+            height: h,
+            data: rgb,
+        };
+        Body::Owned(img.encode_png()?)
+    } else {
+        Body::Borrowed(out.as_slice())
+    };
+    let content_type = if png {
+        "image/png"
+    } else {
+        "application/octet-stream"
+    };
+    Ok(Response::ok(content_type, body)
+        .header("X-Width", w.to_string())
+        .header("X-Height", h.to_string())
+        .header("X-Columns", layout.columns.to_string())
+        .header("X-Rows", layout.rows.to_string())
+        .header("X-Panel-Width", pw.to_string())
+        .header("X-Panel-Height", ph.to_string())
+        .header("X-Panels", panels.join(",")))
+}
+
+fn api_explain(body: &[u8]) -> Response<'static> {
+    let req: ExplainRequest<'_> = match parse_body(body) {
+        Ok(r) => r,
+        Err(resp) => return resp,
+    };
+    let run = || -> Result<Vec<u8>, Error> {
+        let (w, h) = (side(req.width), side(req.height));
+        check_size(w, h)?;
+        let mut problems = Vec::new();
+        if req.x >= u64::from(w) {
+            problems.push(
+                Problem::new(ErrorCode::TypeMismatch, format!("0 ≤ x < {w} (the width)"))
+                    .field("x")
+                    .value(req.x.to_string()),
+            );
+        }
+        if req.y >= u64::from(h) {
+            problems.push(
+                Problem::new(ErrorCode::TypeMismatch, format!("0 ≤ y < {h} (the height)"))
+                    .field("y")
+                    .value(req.y.to_string()),
+            );
+        }
+        if !problems.is_empty() {
+            return Err(Error { problems });
+        }
+        let (lighting, shading) = overrides(req.lighting.as_deref(), req.shading.as_deref())?;
+        let scene = request_scene(req.scene, Missing::UseDefaults)?;
+        let opts = RenderOptions {
+            width: w,
+            height: h,
+            lighting,
+            shading,
+            gamma: req.gamma,
+        };
+        let explanation = explain(&scene, &opts, req.x as u32, req.y as u32)?;
+        serde_json::to_vec(&explanation)
+            .map_err(|e| Error::new(ErrorCode::NoDataToWrite, format!("JSON encoding failed: {e}")))
+    };
+    match run() {
+        Ok(json) => Response::json(200, json),
+        Err(err) => Response::problems(422, &err),
+    }
+}
+
+fn api_check(body: &[u8]) -> Response<'static> {
+    let req: CheckRequest = match parse_body(body) {
+        Ok(r) => r,
+        Err(resp) => return resp,
+    };
+    let file = req.file.as_deref().map(short);
+    let missing = if req.defaults {
+        Missing::UseDefaults
+    } else {
+        Missing::Refuse
+    };
+    let answer = match parse_scene(&req.text, file.as_deref(), missing) {
+        Ok(scene) => CheckAnswer {
+            ok: true,
+            scene: Some(scene_raw(&scene)),
+            problems: Vec::new(),
+            missing: Vec::new(),
+            defaults_would_fix: false,
+        },
+        Err(err) => {
+            let missing_fields: Vec<String> = err
+                .problems
+                .iter()
+                .filter(|p| p.code == ErrorCode::MissingField)
+                .filter_map(|p| p.field.clone())
+                .collect();
+            let defaults_would_fix = !req.defaults
+                && err.has(ErrorCode::MissingField)
+                && parse_scene(&req.text, file.as_deref(), Missing::UseDefaults).is_ok();
+            CheckAnswer {
+                ok: false,
+                scene: None,
+                problems: err.problems,
+                missing: missing_fields,
+                defaults_would_fix,
+            }
+        }
+    };
+    let status = if answer.ok { 200 } else { 422 };
+    match serde_json::to_vec(&answer) {
+        Ok(json) => Response::json(status, json),
+        Err(e) => Response::problem(
+            500,
+            Problem::new(ErrorCode::NoDataToWrite, format!("JSON encoding failed: {e}")),
+        ),
+    }
+}
+
+/// The scene as scene-file JSON, ready to embed in an answer.
+fn scene_raw(scene: &Scene) -> Box<RawValue> {
+    let json = scene_to_json(scene);
+    RawValue::from_string(json).unwrap_or_else(|_| {
+        RawValue::from_string("{}".into()).expect("an empty object is valid JSON")
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn model_names_follow_the_scene_file_rules() {
+        assert_eq!(lighting_by_name("Blinn_Phong"), Some(LightingModel::BlinnPhong));
+        assert_eq!(lighting_by_name("diffuse-wrap"), Some(LightingModel::HalfLambert));
+        assert_eq!(lighting_by_name("Lambertian"), Some(LightingModel::Lambert));
+        assert_eq!(lighting_by_name("toon"), None);
+        assert_eq!(shading_by_name("GOURAUD"), Some(ShadingModel::Gouraud));
+        assert_eq!(shading_by_name("smooth"), None);
+    }
+
+    #[test]
+    fn layouts_have_one_panel_per_model() {
+        let scene = Scene::default();
+        let one = layout(None, &scene, None, None).unwrap();
+        assert_eq!((one.columns, one.rows, one.panels.len()), (1, 1, 1));
+        let l = layout(Some("lighting"), &scene, None, None).unwrap();
+        assert_eq!((l.columns, l.rows, l.panels.len()), (2, 2, 4));
+        let s = layout(Some("Shading"), &scene, None, None).unwrap();
+        assert_eq!((s.columns, s.rows, s.panels.len()), (3, 1, 3));
+        let b = layout(Some("both"), &scene, None, None).unwrap();
+        assert_eq!((b.columns, b.rows, b.panels.len()), (3, 4, 12));
+        assert!(layout(Some("colour"), &scene, None, None).is_err());
+    }
+
+    #[test]
+    fn body_errors_name_the_field() {
+        let e = serde_json::from_str::<CheckRequest>("{}").unwrap_err();
+        let p = body_problem(&e);
+        assert_eq!(p.code, ErrorCode::MissingField);
+        assert_eq!(p.field.as_deref(), Some("text"));
+        let e = serde_json::from_str::<CheckRequest>("{\"text\": 1}").unwrap_err();
+        assert_eq!(body_problem(&e).code, ErrorCode::TypeMismatch);
+        let e = serde_json::from_str::<CheckRequest>("{\"text\": ").unwrap_err();
+        assert_eq!(body_problem(&e).code, ErrorCode::ParseError);
+        let e = serde_json::from_str::<CheckRequest>("{\"text\": \"\", \"txet\": 1}").unwrap_err();
+        let p = body_problem(&e);
+        assert_eq!(p.code, ErrorCode::UnknownField);
+        assert_eq!(p.field.as_deref(), Some("txet"));
+    }
+}
