@@ -4,8 +4,13 @@
 
 use clap::{Parser, Subcommand};
 
+mod bench;
+mod check;
+mod common;
+mod init;
 mod render;
 mod serve;
+pub mod scene_arg;
 
 /// lightlab: classic lighting and shading models, rendered in software.
 #[derive(Parser, Debug)]
@@ -22,6 +27,12 @@ pub enum Command {
     Render(render::RenderArgs),
     /// Serve the interactive lab page on this machine.
     Serve(serve::ServeArgs),
+    /// Measure rendering speed on the benchmark scenes.
+    Bench(bench::BenchArgs),
+    /// Load and validate a scene file; print `ok` and a summary or every problem.
+    Check(check::CheckArgs),
+    /// Write the default scene as a scene file to start from.
+    Init(init::InitArgs),
 }
 
 /// Parses the arguments, runs the subcommand and returns the exit code.
@@ -37,6 +48,9 @@ pub fn main() -> i32 {
     match cli.command {
         Command::Render(args) => render::run(args),
         Command::Serve(args) => serve::run(args),
+        Command::Bench(args) => bench::run(args),
+        Command::Check(args) => check::run(args),
+        Command::Init(args) => init::run(args),
     }
 }
 
