@@ -1,12 +1,10 @@
 //! `lightlab serve`: the interactive lab page.
 
-use std::io::{BufRead, IsTerminal, Write};
+use std::io::Write;
 use std::path::PathBuf;
 
 use clap::Args;
-use lightlab::io::{load_scene, Missing};
 use lightlab::lab::Lab;
-use lightlab::Scene;
 
 /// Arguments of `lightlab serve`.
 #[derive(Args, Debug)]
@@ -27,12 +25,11 @@ pub struct ServeArgs {
 
 /// Runs `lightlab serve`: prints the page's address and serves until stopped.
 pub fn run(args: ServeArgs) -> i32 {
-    let scene = match &args.scene {
-        None => Scene::default(),
-        Some(path) => match load(path, args.defaults) {
-            Ok(scene) => scene,
-            Err(code) => return code,
-        },
+    // The same loading as every subcommand: on a terminal a missing size
+    // or model is asked about (SPEC §7).
+    let scene = match super::scene_arg::load_scene_arg(args.scene.as_deref(), args.defaults) {
+        Ok(scene) => scene,
+        Err(code) => return code,
     };
     let host = args.host.trim_start_matches('[').trim_end_matches(']');
     let lab = match Lab::bind((host, args.port), &scene) {
@@ -53,42 +50,4 @@ pub fn run(args: ServeArgs) -> i32 {
             1
         }
     }
-}
-
-/// Loads the starting scene, asking on a terminal whether to use the
-/// defaults for a missing size or model (SPEC §7).
-fn load(path: &std::path::Path, defaults: bool) -> Result<Scene, i32> {
-    let missing = if defaults {
-        Missing::UseDefaults
-    } else {
-        Missing::Refuse
-    };
-    match load_scene(path, missing) {
-        Ok(scene) => Ok(scene),
-        Err(err) => {
-            let askable = !defaults
-                && err.has(lightlab::ErrorCode::MissingField)
-                && std::io::stdin().is_terminal();
-            if askable {
-                if let Ok(scene) = load_scene(path, Missing::UseDefaults) {
-                    eprintln!("{err}");
-                    if ask("Use the defaults for the missing values? [y/N] ") {
-                        return Ok(scene);
-                    }
-                    return Err(super::exit_code(&err));
-                }
-            }
-            Err(super::report(&err))
-        }
-    }
-}
-
-fn ask(question: &str) -> bool {
-    eprint!("{question}");
-    let _ = std::io::stderr().flush();
-    let mut line = String::new();
-    if std::io::stdin().lock().read_line(&mut line).is_err() {
-        return false;
-    }
-    matches!(line.trim().to_ascii_lowercase().as_str(), "y" | "yes")
 }

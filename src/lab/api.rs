@@ -8,8 +8,8 @@ use super::http::{Body, Request, Response};
 use super::Shared;
 use crate::error::{Error, ErrorCode, Problem};
 use crate::explain::explain;
-use crate::io::{parse_scene, scene_to_json, Missing};
-use crate::render::{check_size, render, RenderOptions};
+use crate::io::{asked_default, only_asked_keys_missing, parse_scene, scene_to_json, Missing};
+use crate::render::{check_size, RenderOptions};
 use crate::scene::{LightingModel, Scene, ShadingModel};
 
 /// Buffers a connection keeps from request to request.
@@ -17,8 +17,25 @@ use crate::scene::{LightingModel, Scene, ShadingModel};
 pub(crate) struct Buffers {
     /// The request body.
     pub body: Vec<u8>,
-    /// The RGBA picture being sent.
+    /// The picture being sent (RGBA, or RGB on its way to PNG).
     pub out: Vec<u8>,
+    /// The PNG being sent.
+    pub png: Vec<u8>,
+}
+
+impl Buffers {
+    /// Buffers over this many bytes are let go after the answer, so one
+    /// large picture does not keep its memory for the connection's life.
+    const KEEP_BYTES: usize = 8 << 20;
+
+    /// Lets go of any buffer that grew past [`Buffers::KEEP_BYTES`].
+    pub fn trim(&mut self) {
+        for b in [&mut self.body, &mut self.out, &mut self.png] {
+            if b.capacity() > Self::KEEP_BYTES {
+                *b = Vec::new();
+            }
+        }
+    }
 }
 
 /// `POST /api/render`: a scene and how to draw it.
@@ -104,11 +121,23 @@ pub struct CheckAnswer {
     /// Everything wrong with it (when invalid).
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub problems: Vec<Problem>,
-    /// The fields of its MISSING_FIELD problems.
+    /// When the only problems are a missing room size or model (the keys
+    /// SPEC §7 asks about): those keys. The page then asks whether to use
+    /// the defaults and, on yes, checks again with `defaults: true`.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub missing: Vec<String>,
-    /// Whether asking for the defaults would make it valid.
-    pub defaults_would_fix: bool,
+    /// The default each of `missing` would take.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub defaults: Vec<AskedDefault>,
+}
+
+/// A key the page asks about and the default it would take.
+#[derive(Debug, Serialize)]
+pub struct AskedDefault {
+    /// The key, e.g. `Width`.
+    pub key: String,
+    /// Its default, as shown to the user, e.g. `10` or `Gouraud`.
+    pub default: String,
 }
 
 fn default_width() -> u64 {
@@ -120,7 +149,11 @@ fn default_height() -> u64 {
 }
 
 /// Routes one request.
-pub(crate) fn handle<'b>(req: &Request<'_>, shared: &Shared, bufs: &'b mut Buffers) -> Response<'b> {
+pub(crate) fn handle<'b>(
+    req: &Request<'_>,
+    shared: &Shared,
+    bufs: &'b mut Buffers,
+) -> Response<'b> {
     let get = matches!(req.method, "GET" | "HEAD");
     let post = req.method == "POST";
     match req.path {
@@ -141,7 +174,7 @@ pub(crate) fn handle<'b>(req: &Request<'_>, shared: &Shared, bufs: &'b mut Buffe
             Body::Static(assets::FAVICON_SVG.as_bytes()),
         ),
         "/api/scene" if get => Response::json(200, shared.scene_json.clone().into_bytes()),
-        "/api/render" if post => api_render(req.body, &mut bufs.out),
+        "/api/render" if post => api_render(req.body, shared, bufs),
         "/api/explain" if post => api_explain(req.body),
         "/api/check" if post => api_check(req.body),
         "/" | "/index.html" | "/app.js" | "/style.css" | "/favicon.ico" | "/api/scene" => {
@@ -189,8 +222,11 @@ fn parse_body<'a, T: Deserialize<'a>>(body: &'a [u8]) -> Result<T, Response<'sta
     if body.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(Response::problem(
             400,
-            Problem::new(ErrorCode::FileEmpty, "the request body must be a JSON object")
-                .field("body"),
+            Problem::new(
+                ErrorCode::FileEmpty,
+                "the request body must be a JSON object",
+            )
+            .field("body"),
         ));
     }
     serde_json::from_slice(body).map_err(|e| Response::problem(400, body_problem(&e)))
@@ -288,9 +324,12 @@ fn overrides(
             Some(m) => Some(m),
             None => {
                 problems.push(
-                    Problem::new(ErrorCode::InvalidShadingModel, "one of Flat, Gouraud, Phong")
-                        .field("shading")
-                        .value(short(name)),
+                    Problem::new(
+                        ErrorCode::InvalidShadingModel,
+                        "one of Flat, Gouraud, Phong",
+                    )
+                    .field("shading")
+                    .value(short(name)),
                 );
                 None
             }
@@ -359,20 +398,63 @@ fn layout(
     })
 }
 
-fn api_render<'b>(body: &[u8], out: &'b mut Vec<u8>) -> Response<'b> {
+fn api_render<'b>(body: &[u8], shared: &Shared, bufs: &'b mut Buffers) -> Response<'b> {
     let req: RenderRequest<'_> = match parse_body(body) {
         Ok(r) => r,
         Err(resp) => return resp,
     };
-    match render_request(&req, out) {
+    match render_request(&req, shared, bufs) {
         Ok(resp) => resp,
         Err(err) => Response::problems(422, &err),
     }
 }
 
-fn render_request<'b>(req: &RenderRequest<'_>, out: &'b mut Vec<u8>) -> Result<Response<'b>, Error> {
+/// Checks the size of a whole picture: SPEC §2's limit, then the lab's own.
+fn check_lab_size(width: u32, height: u32) -> Result<(), Error> {
+    check_size(width, height)?;
+    if width > super::MAX_SIDE || height > super::MAX_SIDE {
+        return Err(Error::one(
+            Problem::new(
+                ErrorCode::ImageTooLarge,
+                format!(
+                    "the lab draws pictures of at most {0}x{0} pixels (a whole compare grid included)",
+                    super::MAX_SIDE
+                ),
+            )
+            .field("size")
+            .value(format!("{width}x{height}")),
+        ));
+    }
+    Ok(())
+}
+
+/// Encodes 8-bit RGB pixels as PNG into `out`, with the fastest settings
+/// (rendered pictures compress well with a cheap filter).
+fn encode_png(rgb: &[u8], width: u32, height: u32, out: &mut Vec<u8>) -> Result<(), Error> {
+    let failed = |e: png::EncodingError| {
+        Error::new(
+            ErrorCode::NoDataToWrite,
+            format!("PNG encoding failed: {e}"),
+        )
+    };
+    out.clear();
+    let mut enc = png::Encoder::new(&mut *out, width, height);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.set_compression(png::Compression::Fast);
+    enc.set_filter(png::FilterType::Sub);
+    let mut writer = enc.write_header().map_err(failed)?;
+    writer.write_image_data(rgb).map_err(failed)?;
+    writer.finish().map_err(failed)
+}
+
+fn render_request<'b>(
+    req: &RenderRequest<'_>,
+    shared: &Shared,
+    bufs: &'b mut Buffers,
+) -> Result<Response<'b>, Error> {
     let (pw, ph) = (side(req.width), side(req.height));
-    check_size(pw, ph)?;
+    check_lab_size(pw, ph)?;
     let png = match req.format.as_deref().map(normalise).as_deref() {
         None | Some("rgba") | Some("raw") => false,
         Some("png") => true,
@@ -387,12 +469,20 @@ fn render_request<'b>(req: &RenderRequest<'_>, out: &'b mut Vec<u8>) -> Result<R
     let (lighting, shading) = overrides(req.lighting.as_deref(), req.shading.as_deref())?;
     let scene = request_scene(req.scene, Missing::UseDefaults)?;
     let layout = layout(req.compare.as_deref(), &scene, lighting, shading)?;
-    let (w, h) = (pw.saturating_mul(layout.columns), ph.saturating_mul(layout.rows));
-    check_size(w, h)?;
+    let (w, h) = (
+        pw.saturating_mul(layout.columns),
+        ph.saturating_mul(layout.rows),
+    );
+    check_lab_size(w, h)?;
 
+    let mut renderer = shared.renderers.take();
     let (w_us, pw_us, ph_us) = (w as usize, pw as usize, ph as usize);
-    out.clear();
-    out.resize(w_us * h as usize * 4, 255);
+    let channels = if png { 3 } else { 4 };
+    let direct_png = png && layout.panels.len() == 1;
+    if !direct_png {
+        bufs.out.clear();
+        bufs.out.resize(w_us * h as usize * channels, 255);
+    }
     for (i, &(l, s)) in layout.panels.iter().enumerate() {
         let opts = RenderOptions {
             width: pw,
@@ -401,47 +491,47 @@ fn render_request<'b>(req: &RenderRequest<'_>, out: &'b mut Vec<u8>) -> Result<R
             shading: Some(s),
             gamma: req.gamma,
         };
-        let img = render(&scene, &opts)?;
+        let img = renderer.render(&scene, &opts)?;
         if img.width != pw || img.height != ph || img.data.len() != pw_us * ph_us * 3 {
             return Err(Error::new(
                 ErrorCode::NoDataToWrite,
                 "the renderer returned a picture of the wrong size",
             ));
         }
+        if direct_png {
+            encode_png(&img.data, pw, ph, &mut bufs.png)?;
+            continue;
+        }
         let (col, row) = (i % layout.columns as usize, i / layout.columns as usize);
         for y in 0..ph_us {
             let src = &img.data[y * pw_us * 3..(y + 1) * pw_us * 3];
-            let start = ((row * ph_us + y) * w_us + col * pw_us) * 4;
-            let dst = &mut out[start..start + pw_us * 4];
-            for (d, s) in dst.chunks_exact_mut(4).zip(src.chunks_exact(3)) {
-                d[..3].copy_from_slice(s);
+            let start = ((row * ph_us + y) * w_us + col * pw_us) * channels;
+            let dst = &mut bufs.out[start..start + pw_us * channels];
+            if channels == 3 {
+                dst.copy_from_slice(src);
+            } else {
+                for (d, s) in dst.chunks_exact_mut(4).zip(src.chunks_exact(3)) {
+                    d[..3].copy_from_slice(s);
+                }
             }
         }
+    }
+    drop(renderer);
+    if png && !direct_png {
+        encode_png(&bufs.out, w, h, &mut bufs.png)?;
     }
     let panels: Vec<String> = layout
         .panels
         .iter()
         .map(|(l, s)| format!("{}/{}", l.name(), s.name()))
         .collect();
-
-    let body = if png {
-        let rgb: Vec<u8> = out
-            .chunks_exact(4)
-            .flat_map(|p| [p[0], p[1], p[2]])
-            .collect();
-        let img = crate::render::Image {
-            width: w,
-            height: h,
-            data: rgb,
-        };
-        Body::Owned(img.encode_png()?)
+    let (content_type, body) = if png {
+        ("image/png", Body::Borrowed(bufs.png.as_slice()))
     } else {
-        Body::Borrowed(out.as_slice())
-    };
-    let content_type = if png {
-        "image/png"
-    } else {
-        "application/octet-stream"
+        (
+            "application/octet-stream",
+            Body::Borrowed(bufs.out.as_slice()),
+        )
     };
     Ok(Response::ok(content_type, body)
         .header("X-Width", w.to_string())
@@ -460,7 +550,7 @@ fn api_explain(body: &[u8]) -> Response<'static> {
     };
     let run = || -> Result<Vec<u8>, Error> {
         let (w, h) = (side(req.width), side(req.height));
-        check_size(w, h)?;
+        check_lab_size(w, h)?;
         let mut problems = Vec::new();
         if req.x >= u64::from(w) {
             problems.push(
@@ -489,8 +579,12 @@ fn api_explain(body: &[u8]) -> Response<'static> {
             gamma: req.gamma,
         };
         let explanation = explain(&scene, &opts, req.x as u32, req.y as u32)?;
-        serde_json::to_vec(&explanation)
-            .map_err(|e| Error::new(ErrorCode::NoDataToWrite, format!("JSON encoding failed: {e}")))
+        serde_json::to_vec(&explanation).map_err(|e| {
+            Error::new(
+                ErrorCode::NoDataToWrite,
+                format!("JSON encoding failed: {e}"),
+            )
+        })
     };
     match run() {
         Ok(json) => Response::json(200, json),
@@ -515,24 +609,34 @@ fn api_check(body: &[u8]) -> Response<'static> {
             scene: Some(scene_raw(&scene)),
             problems: Vec::new(),
             missing: Vec::new(),
-            defaults_would_fix: false,
+            defaults: Vec::new(),
         },
         Err(err) => {
-            let missing_fields: Vec<String> = err
-                .problems
+            // SPEC §7: when only the size or the models are missing, the
+            // page asks whether to use the defaults.
+            let asked = if req.defaults {
+                None
+            } else {
+                only_asked_keys_missing(&err)
+            };
+            let defaults = asked
                 .iter()
-                .filter(|p| p.code == ErrorCode::MissingField)
-                .filter_map(|p| p.field.clone())
+                .flatten()
+                .map(|k| AskedDefault {
+                    key: (*k).to_string(),
+                    default: asked_default(k),
+                })
                 .collect();
-            let defaults_would_fix = !req.defaults
-                && err.has(ErrorCode::MissingField)
-                && parse_scene(&req.text, file.as_deref(), Missing::UseDefaults).is_ok();
             CheckAnswer {
                 ok: false,
                 scene: None,
                 problems: err.problems,
-                missing: missing_fields,
-                defaults_would_fix,
+                missing: asked
+                    .unwrap_or_default()
+                    .into_iter()
+                    .map(str::to_string)
+                    .collect(),
+                defaults,
             }
         }
     };
@@ -541,7 +645,10 @@ fn api_check(body: &[u8]) -> Response<'static> {
         Ok(json) => Response::json(status, json),
         Err(e) => Response::problem(
             500,
-            Problem::new(ErrorCode::NoDataToWrite, format!("JSON encoding failed: {e}")),
+            Problem::new(
+                ErrorCode::NoDataToWrite,
+                format!("JSON encoding failed: {e}"),
+            ),
         ),
     }
 }
@@ -560,8 +667,14 @@ mod tests {
 
     #[test]
     fn model_names_follow_the_scene_file_rules() {
-        assert_eq!(lighting_by_name("Blinn_Phong"), Some(LightingModel::BlinnPhong));
-        assert_eq!(lighting_by_name("diffuse-wrap"), Some(LightingModel::HalfLambert));
+        assert_eq!(
+            lighting_by_name("Blinn_Phong"),
+            Some(LightingModel::BlinnPhong)
+        );
+        assert_eq!(
+            lighting_by_name("diffuse-wrap"),
+            Some(LightingModel::HalfLambert)
+        );
         assert_eq!(lighting_by_name("Lambertian"), Some(LightingModel::Lambert));
         assert_eq!(lighting_by_name("toon"), None);
         assert_eq!(shading_by_name("GOURAUD"), Some(ShadingModel::Gouraud));

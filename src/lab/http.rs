@@ -189,14 +189,14 @@ pub(crate) fn serve_connection(stream: TcpStream, shared: &Shared) {
             }
             return;
         }
-        if head.expect_continue && head.content_length > 0 {
-            if conn
+        if head.expect_continue
+            && head.content_length > 0
+            && conn
                 .stream
                 .write_all(b"HTTP/1.1 100 Continue\r\n\r\n")
                 .is_err()
-            {
-                return;
-            }
+        {
+            return;
         }
         if read_body(&mut conn, head.content_length).is_err() {
             return;
@@ -220,6 +220,7 @@ pub(crate) fn serve_connection(stream: TcpStream, shared: &Shared) {
         }));
         body.clear();
         bufs.body = body;
+        bufs.trim();
         let keep = match outcome {
             Ok(Ok(())) => head.keep_alive,
             Ok(Err(_)) => false,
@@ -253,9 +254,10 @@ fn read_head(conn: &mut Conn) -> HeadResult {
             let mut headers = [httparse::EMPTY_HEADER; MAX_HEADERS];
             let mut req = httparse::Request::new(&mut headers);
             match req.parse(&conn.inbuf) {
-                Ok(httparse::Status::Complete(head_len)) => {
+                Ok(httparse::Status::Complete(head_len)) if head_len <= MAX_HEAD => {
                     return parse_head(&req, head_len);
                 }
+                Ok(httparse::Status::Complete(_)) => return head_too_large(),
                 Ok(httparse::Status::Partial) => {}
                 Err(httparse::Error::TooManyHeaders) => {
                     return HeadResult::Refuse(
@@ -270,21 +272,17 @@ fn read_head(conn: &mut Conn) -> HeadResult {
                 Err(e) => {
                     return HeadResult::Refuse(
                         400,
-                        Problem::new(ErrorCode::ParseError, format!("malformed HTTP request: {e}"))
-                            .field("head"),
+                        Problem::new(
+                            ErrorCode::ParseError,
+                            format!("malformed HTTP request: {e}"),
+                        )
+                        .field("head"),
                     );
                 }
             }
         }
         if conn.inbuf.len() > MAX_HEAD {
-            return HeadResult::Refuse(
-                431,
-                Problem::new(
-                    ErrorCode::TooManyEntries,
-                    format!("the request head must be at most {MAX_HEAD} bytes"),
-                )
-                .field("head"),
-            );
+            return head_too_large();
         }
         match conn.stream.read(&mut chunk) {
             Ok(0) => return HeadResult::Closed,
@@ -295,10 +293,25 @@ fn read_head(conn: &mut Conn) -> HeadResult {
     }
 }
 
+fn head_too_large() -> HeadResult {
+    HeadResult::Refuse(
+        431,
+        Problem::new(
+            ErrorCode::TooManyEntries,
+            format!("the request head must be at most {MAX_HEAD} bytes"),
+        )
+        .field("head"),
+    )
+}
+
 fn parse_head(req: &httparse::Request<'_, '_>, head_len: usize) -> HeadResult {
     let method = req.method.unwrap_or("GET").to_string();
     let full_path = req.path.unwrap_or("/");
-    let path = full_path.split(['?', '#']).next().unwrap_or("/").to_string();
+    let path = full_path
+        .split(['?', '#'])
+        .next()
+        .unwrap_or("/")
+        .to_string();
     let http10 = req.version == Some(0);
     let mut content_length = 0usize;
     let mut chunked = false;

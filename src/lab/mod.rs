@@ -47,8 +47,15 @@
 //!
 //! A scene in `/api/render` and `/api/explain` that leaves out the room size
 //! or the models gets the defaults (the page always sends whole scenes);
-//! `/api/check` refuses such a scene unless asked for the defaults, and says
-//! whether the defaults would fix it.
+//! `/api/check` refuses such a scene unless asked for the defaults, and when
+//! those keys are all that is wrong lists them in `missing` (with their
+//! `defaults`) so the page can ask.
+//!
+//! Pictures are drawn by [`crate::render::Renderer`]s kept in a pool and
+//! reused from request to request: after a tab's first frame, its next
+//! frames of the same size allocate no picture buffers and re-tessellate
+//! nothing unless the shapes changed. A picture is at most [`MAX_SIDE`]
+//! pixels on a side.
 //!
 //! ```no_run
 //! use lightlab::{lab::Lab, Scene};
@@ -61,8 +68,9 @@
 mod api;
 mod assets;
 mod http;
+mod pool;
 
-pub use api::{CheckAnswer, CheckRequest, ExplainRequest, RenderRequest};
+pub use api::{AskedDefault, CheckAnswer, CheckRequest, ExplainRequest, RenderRequest};
 
 use std::io;
 use std::net::{SocketAddr, TcpListener, TcpStream, ToSocketAddrs};
@@ -79,17 +87,24 @@ pub const MAX_BODY: usize = 1 << 20;
 /// The largest request head (request line and headers) accepted, in bytes.
 pub const MAX_HEAD: usize = 16 << 10;
 
+/// The largest side of a picture the lab draws, in pixels (a whole compare
+/// grid included). Smaller than the renderer's own limit, so a request
+/// cannot make the server hold gigabytes.
+pub const MAX_SIDE: u32 = 4096;
+
 /// The most connections served at once; more are answered 503 and closed.
 pub const MAX_CONNECTIONS: usize = 128;
 
 /// How long an idle keep-alive connection stays open.
 const IDLE_TIMEOUT: Duration = Duration::from_secs(60);
 
-/// What every connection shares: the starting scene, the stop flag and the
-/// connection count.
+/// What every connection shares: the starting scene, the renderers, the
+/// stop flag and the connection count.
 pub(crate) struct Shared {
     /// The starting scene as scene-file JSON.
     pub(crate) scene_json: String,
+    /// Renderers reused from request to request.
+    pub(crate) renderers: pool::RendererPool,
     stop: AtomicBool,
     connections: AtomicUsize,
 }
@@ -109,6 +124,7 @@ impl Lab {
             listener,
             shared: Arc::new(Shared {
                 scene_json: crate::io::scene_to_json(scene),
+                renderers: pool::RendererPool::for_machine(),
                 stop: AtomicBool::new(false),
                 connections: AtomicUsize::new(0),
             }),
@@ -158,6 +174,18 @@ impl Lab {
             thread: Some(thread),
         })
     }
+}
+
+/// Starts a lab server on a background thread, bound to `addr` (port 0
+/// picks a free port; [`LabHandle::local_addr`] tells which).
+///
+/// ```no_run
+/// let lab = lightlab::lab::start("127.0.0.1:0", &lightlab::Scene::default()).unwrap();
+/// println!("serving on {}", lab.local_addr());
+/// lab.stop();
+/// ```
+pub fn start(addr: impl ToSocketAddrs, scene: &Scene) -> io::Result<LabHandle> {
+    Lab::bind(addr, scene)?.spawn()
 }
 
 /// A lab server running on a background thread.

@@ -17,6 +17,9 @@
     latencies: [],      // change-to-picture times, ms
     shown: null,        // what the canvas shows: scene, panels, sizes
     errors: 0,          // render requests refused
+    // How pictures travel: raw RGBA bytes for putImageData (the default:
+    // no encoding or decoding on either side) or PNG (?format=png).
+    format: new URLSearchParams(location.search).get('format') === 'png' ? 'png' : 'rgba',
   };
   window.__lab = lab;   // for the page's tests and the curious
 
@@ -444,6 +447,7 @@
     const sceneText = JSON.stringify(lab.scene);
     const req = { scene: lab.scene, width: pw, height: ph };
     if (lab.compare !== 'off') req.compare = lab.compare;
+    if (lab.format === 'png') req.format = 'png';
     try {
       const res = await fetch('/api/render', {
         method: 'POST',
@@ -454,15 +458,29 @@
         lab.errors++;
         showProblems('This scene cannot be drawn:', await problemsOf(res));
       } else {
-        const buf = await res.arrayBuffer();
         const w = Number(res.headers.get('X-Width'));
         const h = Number(res.headers.get('X-Height'));
-        if (buf.byteLength !== w * h * 4) throw new Error('the picture has the wrong size');
+        let picture;
+        if (lab.format === 'png') {
+          // Exact pixels: no colour conversion, no premultiplication.
+          picture = await createImageBitmap(await res.blob(),
+            { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+          if (picture.width !== w || picture.height !== h) throw new Error('the picture has the wrong size');
+        } else {
+          const buf = await res.arrayBuffer();
+          if (buf.byteLength !== w * h * 4) throw new Error('the picture has the wrong size');
+          picture = new ImageData(new Uint8ClampedArray(buf), w, h);
+        }
         if (canvas.width !== w || canvas.height !== h) {
           canvas.width = w;
           canvas.height = h;
         }
-        ctx.putImageData(new ImageData(new Uint8ClampedArray(buf), w, h), 0, 0);
+        if (lab.format === 'png') {
+          ctx.drawImage(picture, 0, 0);
+          picture.close();
+        } else {
+          ctx.putImageData(picture, 0, 0);
+        }
         lab.shown = {
           scene: sceneText,
           width: w, height: h, pw, ph,
@@ -478,6 +496,7 @@
           if (lab.latencies.length > 1000) lab.latencies.shift();
         }
         if (!$('problems').dataset.file) clearProblems();
+        window.dispatchEvent(new CustomEvent('lab:drawn', { detail: { renders: lab.renders } }));
       }
     } catch (err) {
       lab.errors++;
@@ -711,10 +730,11 @@
       return;
     }
     const problems = (answer && answer.problems) || [];
-    if (answer && answer.defaults_would_fix) {
+    if (answer && Array.isArray(answer.missing) && answer.missing.length) {
       pendingFile = { name, text };
-      const missing = (answer.missing || []).join(', ') || 'some values';
-      $('ask-text').textContent = `${name} leaves out ${missing}. Use the defaults for them?`;
+      const listed = (answer.defaults || []).map((d) => `${d.key} = ${d.default}`).join(', ');
+      $('ask-text').textContent = `${name} leaves out ${answer.missing.join(', ')}. `
+        + `Use the defaults${listed ? ` (${listed})` : ''}?`;
       $('ask').hidden = false;
       clearProblems();
       $('ask-yes').focus();

@@ -1,0 +1,721 @@
+//! The lab's HTTP interface, tested over real connections to a server on an
+//! ephemeral port: the page is served, pictures have the asked size and
+//! change with the model, explain and check answer with the documented JSON,
+//! bad requests get 4xx with structured problems and the server goes on
+//! serving, and concurrent clients each get their own scene's picture.
+
+use std::collections::HashMap;
+use std::io::{BufRead, BufReader, Write};
+use std::net::{SocketAddr, TcpStream};
+use std::time::Duration;
+
+use lightlab::lab::{self, LabHandle};
+use lightlab::Scene;
+use serde_json::{json, Value};
+
+// ------------------------------------------------------------- a client
+
+/// An HTTP answer.
+struct Answer {
+    status: u16,
+    headers: HashMap<String, String>,
+    body: Vec<u8>,
+}
+
+impl Answer {
+    fn header(&self, name: &str) -> &str {
+        self.headers
+            .get(&name.to_ascii_lowercase())
+            .map(String::as_str)
+            .unwrap_or("")
+    }
+    fn json(&self) -> Value {
+        serde_json::from_slice(&self.body).unwrap_or_else(|e| {
+            panic!(
+                "not JSON ({e}): {}",
+                String::from_utf8_lossy(&self.body[..self.body.len().min(300)])
+            )
+        })
+    }
+    /// `(code, field)` of every problem in a `{"problems": [...]}` body.
+    fn problems(&self) -> Vec<(String, String)> {
+        let v = self.json();
+        let list = v["problems"].as_array().expect("a problems array").clone();
+        list.iter()
+            .map(|p| {
+                (
+                    p["code"].as_str().expect("a code").to_string(),
+                    p["field"].as_str().unwrap_or("").to_string(),
+                )
+            })
+            .collect()
+    }
+    fn codes(&self) -> Vec<String> {
+        self.problems().into_iter().map(|(c, _)| c).collect()
+    }
+}
+
+/// Reads one answer (head and `Content-Length` body) from `reader`.
+fn read_answer(reader: &mut impl BufRead) -> Answer {
+    let mut line = String::new();
+    reader.read_line(&mut line).expect("status line");
+    let status: u16 = line
+        .split_whitespace()
+        .nth(1)
+        .and_then(|s| s.parse().ok())
+        .unwrap_or_else(|| panic!("bad status line {line:?}"));
+    let mut headers = HashMap::new();
+    loop {
+        line.clear();
+        reader.read_line(&mut line).expect("header line");
+        let l = line.trim_end();
+        if l.is_empty() {
+            break;
+        }
+        let (k, v) = l.split_once(':').expect("a header");
+        headers.insert(k.trim().to_ascii_lowercase(), v.trim().to_string());
+    }
+    let len: usize = headers
+        .get("content-length")
+        .map(|v| v.parse().expect("a number"))
+        .expect("every answer has a Content-Length");
+    let mut body = vec![0; len];
+    reader.read_exact(&mut body).expect("the body");
+    Answer {
+        status,
+        headers,
+        body,
+    }
+}
+
+fn connect(addr: SocketAddr) -> TcpStream {
+    let s = TcpStream::connect(addr).expect("connect");
+    s.set_read_timeout(Some(Duration::from_secs(60))).unwrap();
+    s
+}
+
+/// One request on a new connection.
+fn request(addr: SocketAddr, method: &str, path: &str, body: &[u8]) -> Answer {
+    let mut s = connect(addr);
+    let head = format!(
+        "{method} {path} HTTP/1.1\r\nHost: test\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        body.len()
+    );
+    s.write_all(head.as_bytes()).unwrap();
+    s.write_all(body).unwrap();
+    read_answer(&mut BufReader::new(s))
+}
+
+fn get(addr: SocketAddr, path: &str) -> Answer {
+    request(addr, "GET", path, b"")
+}
+
+fn post(addr: SocketAddr, path: &str, body: &Value) -> Answer {
+    request(addr, "POST", path, body.to_string().as_bytes())
+}
+
+fn server() -> LabHandle {
+    lab::start("127.0.0.1:0", &Scene::default()).expect("the lab starts on an ephemeral port")
+}
+
+/// The default scene as the page holds it (scene-file JSON).
+fn default_scene(addr: SocketAddr) -> Value {
+    let a = get(addr, "/api/scene");
+    assert_eq!(a.status, 200);
+    a.json()
+}
+
+/// An RGBA picture as RGB triples.
+fn rgb_of(rgba: &[u8]) -> Vec<[u8; 3]> {
+    rgba.chunks_exact(4).map(|p| [p[0], p[1], p[2]]).collect()
+}
+
+fn render_rgba(addr: SocketAddr, req: &Value) -> (u32, u32, Vec<[u8; 3]>) {
+    let a = post(addr, "/api/render", req);
+    assert_eq!(
+        a.status,
+        200,
+        "render refused: {}",
+        String::from_utf8_lossy(&a.body)
+    );
+    assert_eq!(a.header("content-type"), "application/octet-stream");
+    let w: u32 = a.header("x-width").parse().unwrap();
+    let h: u32 = a.header("x-height").parse().unwrap();
+    assert_eq!(a.body.len(), (w * h * 4) as usize);
+    assert!(
+        a.body.chunks_exact(4).all(|p| p[3] == 255),
+        "every pixel is opaque"
+    );
+    (w, h, rgb_of(&a.body))
+}
+
+// ------------------------------------------------------------------ tests
+
+#[test]
+fn page_script_and_style_are_served() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let page = get(addr, "/");
+    assert_eq!(page.status, 200);
+    assert!(page.header("content-type").starts_with("text/html"));
+    let html = String::from_utf8(page.body).unwrap();
+    for needle in [
+        "<canvas",
+        "/app.js",
+        "/style.css",
+        "id=\"lighting\"",
+        "id=\"compare\"",
+    ] {
+        assert!(html.contains(needle), "the page has {needle}");
+    }
+    let js = get(addr, "/app.js");
+    assert_eq!(js.status, 200);
+    assert!(js.header("content-type").starts_with("text/javascript"));
+    assert!(String::from_utf8(js.body).unwrap().contains("/api/render"));
+    let css = get(addr, "/style.css");
+    assert_eq!(css.status, 200);
+    assert!(css.header("content-type").starts_with("text/css"));
+    assert!(css.body.len() > 100, "the style is not empty");
+    // The page needs nothing from elsewhere: no absolute URLs.
+    assert!(!html.contains("http://") && !html.contains("https://"));
+}
+
+#[test]
+fn the_starting_scene_is_the_one_served() {
+    let mut scene = Scene::default();
+    scene.objects[0].shape = lightlab::scene::Shape::Torus;
+    let lab = lab::start("127.0.0.1:0", &scene).unwrap();
+    let served = get(lab.local_addr(), "/api/scene");
+    assert_eq!(served.status, 200);
+    let text = String::from_utf8(served.body).unwrap();
+    assert_eq!(Scene::from_json_str(&text).unwrap(), scene);
+}
+
+#[test]
+fn render_has_the_asked_size_and_changes_with_the_lighting_model() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+
+    // The default size is 800×600 (SPEC §2).
+    let (w, h, _) = render_rgba(addr, &json!({ "scene": scene }));
+    assert_eq!((w, h), (800, 600));
+
+    let (w, h, lambert) = render_rgba(
+        addr,
+        &json!({ "scene": scene, "width": 160, "height": 120, "lighting": "Lambert" }),
+    );
+    assert_eq!((w, h), (160, 120));
+    let (_, _, phong) = render_rgba(
+        addr,
+        &json!({ "scene": scene, "width": 160, "height": 120, "lighting": "Phong" }),
+    );
+    assert_ne!(
+        lambert, phong,
+        "the picture changes with the lighting model"
+    );
+    // SPEC §6 with the default material (kd = 1): Phong adds an ambient and a
+    // specular term to Lambert's diffuse, so no pixel gets darker and the
+    // picture as a whole gets brighter.
+    let sum = |img: &[[u8; 3]]| -> u64 { img.iter().flatten().map(|&c| u64::from(c)).sum() };
+    for (i, (l, p)) in lambert.iter().zip(&phong).enumerate() {
+        for c in 0..3 {
+            assert!(
+                u16::from(p[c]) + 1 >= u16::from(l[c]),
+                "pixel {i}: Phong {p:?} darker than Lambert {l:?}"
+            );
+        }
+    }
+    assert!(sum(&phong) > sum(&lambert));
+
+    // The same scene with the model set in the scene itself, not as an
+    // override, gives the same picture.
+    let mut as_phong = scene.clone();
+    as_phong["LightingModel"] = json!("Phong");
+    let (_, _, phong2) = render_rgba(
+        addr,
+        &json!({ "scene": as_phong, "width": 160, "height": 120 }),
+    );
+    assert_eq!(phong, phong2);
+}
+
+#[test]
+fn png_and_rgba_carry_the_same_pixels() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+    let (_, _, raw) = render_rgba(
+        addr,
+        &json!({ "scene": scene, "width": 200, "height": 150 }),
+    );
+    let a = post(
+        addr,
+        "/api/render",
+        &json!({ "scene": scene, "width": 200, "height": 150, "format": "png" }),
+    );
+    assert_eq!(a.status, 200);
+    assert_eq!(a.header("content-type"), "image/png");
+    let decoder = png::Decoder::new(a.body.as_slice());
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    assert_eq!((info.width, info.height), (200, 150));
+    assert_eq!(info.color_type, png::ColorType::Rgb);
+    let decoded: Vec<[u8; 3]> = buf[..info.buffer_size()]
+        .chunks_exact(3)
+        .map(|p| [p[0], p[1], p[2]])
+        .collect();
+    assert_eq!(decoded, raw);
+}
+
+#[test]
+fn compare_gives_one_labelled_panel_per_model_each_equal_to_its_own_render() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+    let (pw, ph) = (120u32, 90u32);
+    let cases = [
+        (
+            "lighting",
+            2u32,
+            2u32,
+            vec![
+                "lambert/gouraud",
+                "half-lambert/gouraud",
+                "phong/gouraud",
+                "blinn-phong/gouraud",
+            ],
+        ),
+        (
+            "shading",
+            3,
+            1,
+            vec!["lambert/flat", "lambert/gouraud", "lambert/phong"],
+        ),
+    ];
+    for (by, cols, rows, panels) in cases {
+        let a = post(
+            addr,
+            "/api/render",
+            &json!({ "scene": scene, "width": pw, "height": ph, "compare": by }),
+        );
+        assert_eq!(a.status, 200);
+        assert_eq!(a.header("x-columns"), cols.to_string());
+        assert_eq!(a.header("x-rows"), rows.to_string());
+        assert_eq!(a.header("x-panel-width"), pw.to_string());
+        let names: Vec<String> = a
+            .header("x-panels")
+            .split(',')
+            .map(str::to_lowercase)
+            .collect();
+        assert_eq!(names, panels, "the panels of compare={by}");
+        let (w, h) = (pw * cols, ph * rows);
+        assert_eq!(a.body.len(), (w * h * 4) as usize);
+        let sheet = rgb_of(&a.body);
+        for (i, name) in panels.iter().enumerate() {
+            let (l, s) = name.split_once('/').unwrap();
+            let (_, _, alone) = render_rgba(
+                addr,
+                &json!({ "scene": scene, "width": pw, "height": ph, "lighting": l, "shading": s }),
+            );
+            let (col, row) = (i as u32 % cols, i as u32 / cols);
+            for y in 0..ph {
+                for x in 0..pw {
+                    let got = sheet[((row * ph + y) * w + col * pw + x) as usize];
+                    assert_eq!(
+                        got,
+                        alone[(y * pw + x) as usize],
+                        "{by} panel {name} at ({x}, {y})"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn explain_answers_with_the_final_colour_of_the_rendered_pixel() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+    let (w, h) = (160u32, 120u32);
+    let (_, _, img) = render_rgba(
+        addr,
+        &json!({ "scene": scene, "width": w, "height": h, "lighting": "Blinn-Phong" }),
+    );
+    // The image centre is the sphere's centre (the default observer looks
+    // at it, SPEC §8), and a corner is the room.
+    for (x, y) in [(w / 2, h / 2), (3, 3), (w - 1, h - 1)] {
+        let a = post(
+            addr,
+            "/api/explain",
+            &json!({ "scene": scene, "width": w, "height": h, "x": x, "y": y, "lighting": "Blinn-Phong" }),
+        );
+        assert_eq!(
+            a.status,
+            200,
+            "explain refused: {}",
+            String::from_utf8_lossy(&a.body)
+        );
+        assert_eq!(a.header("content-type"), "application/json");
+        let v = a.json();
+        let fin: Vec<u8> = v["final"]
+            .as_array()
+            .expect("a final colour")
+            .iter()
+            .map(|c| c.as_u64().unwrap() as u8)
+            .collect();
+        assert_eq!(
+            fin,
+            img[(y * w + x) as usize].to_vec(),
+            "final colour at ({x}, {y})"
+        );
+    }
+    // A pixel outside the picture is refused.
+    let a = post(
+        addr,
+        "/api/explain",
+        &json!({ "scene": scene, "width": w, "height": h, "x": w, "y": 0 }),
+    );
+    assert_eq!(a.status, 422);
+    assert!(a.problems().iter().any(|(_, f)| f == "x"));
+}
+
+/// `(code, field)` of each problem `lightlab check` prints for `path`.
+fn cli_check(path: &std::path::Path) -> Vec<(String, String)> {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+        .arg("check")
+        .arg(path)
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    String::from_utf8_lossy(&out.stderr)
+        .lines()
+        .filter(|l| l.starts_with(|c: char| c.is_ascii_uppercase()))
+        .map(|l| {
+            let mut words = l.split_whitespace();
+            let code = words.next().unwrap().to_string();
+            let _file = words.next();
+            let field = words.next().unwrap_or("").trim_end_matches(':').to_string();
+            (code, field)
+        })
+        .collect()
+}
+
+#[test]
+fn check_reports_the_same_codes_and_fields_as_the_command() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let text = r#"{ "Height": 10, "Width": 10, "Depth": 10, "LightingModel": "Phong", "ShadingModel": "Flat",
+  "Object": [{ "type": "sphere", "ka": 2, "base_colour": [300, 0, 0] }],
+  // a comment, as scene files may have
+  "LightSource": [{ "type": "lazer" }], }"#;
+    let a = post(
+        addr,
+        "/api/check",
+        &json!({ "text": text, "file": "bad.json" }),
+    );
+    assert_eq!(a.status, 422);
+    let v = a.json();
+    assert_eq!(v["ok"], json!(false));
+    assert!(
+        v.get("missing").is_none(),
+        "defaults would not help this file"
+    );
+    let got = a.problems();
+    for want in [
+        ("COEFFICIENT_TOO_HIGH", "Object[0].ka"),
+        ("INVALID_R", "Object[0].base_colour"),
+        ("INVALID_LIGHT_TYPE", "LightSource[0].type"),
+    ] {
+        assert!(
+            got.contains(&(want.0.to_string(), want.1.to_string())),
+            "{want:?} in {got:?}"
+        );
+    }
+    assert!(v["problems"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .all(|p| p["file"] == json!("bad.json") && p["line"].is_u64()));
+
+    let dir = std::env::temp_dir().join(format!("lab-http-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad.json");
+    std::fs::write(&path, text).unwrap();
+    let mut cli = cli_check(&path);
+    let mut lab_problems = got.clone();
+    cli.sort();
+    lab_problems.sort();
+    assert_eq!(lab_problems, cli, "the lab and `lightlab check` agree");
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+#[test]
+fn check_asks_about_a_missing_size_or_model_and_applies_the_defaults() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let text = r#"{ "Object": { "type": "cube" } }"#;
+    let a = post(
+        addr,
+        "/api/check",
+        &json!({ "text": text, "file": "m.json" }),
+    );
+    assert_eq!(a.status, 422);
+    let v = a.json();
+    let missing: Vec<&str> = v["missing"]
+        .as_array()
+        .expect("the keys to ask about")
+        .iter()
+        .map(|k| k.as_str().unwrap())
+        .collect();
+    let mut sorted = missing.clone();
+    sorted.sort();
+    assert_eq!(
+        sorted,
+        ["Depth", "Height", "LightingModel", "ShadingModel", "Width"]
+    );
+    let defaults: HashMap<&str, &str> = v["defaults"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|d| (d["key"].as_str().unwrap(), d["default"].as_str().unwrap()))
+        .collect();
+    // SPEC §3 defaults.
+    assert_eq!(defaults["Width"], "10");
+    assert_eq!(defaults["LightingModel"], "Lambert");
+    assert_eq!(defaults["ShadingModel"], "Gouraud");
+    assert!(a.codes().iter().all(|c| c == "MISSING_FIELD"));
+
+    let a = post(
+        addr,
+        "/api/check",
+        &json!({ "text": text, "file": "m.json", "defaults": true }),
+    );
+    assert_eq!(a.status, 200);
+    let v = a.json();
+    assert_eq!(v["ok"], json!(true));
+    let scene = Scene::from_json_str(&v["scene"].to_string()).unwrap();
+    assert_eq!((scene.width, scene.height, scene.depth), (10.0, 10.0, 10.0));
+    assert_eq!(scene.objects[0].shape, lightlab::scene::Shape::Cube);
+
+    // A missing size together with another problem: nothing to ask.
+    let a = post(
+        addr,
+        "/api/check",
+        &json!({ "text": r#"{ "Object": { "type": "cube", "ks": -1 } }"# }),
+    );
+    assert_eq!(a.status, 422);
+    assert!(a.json().get("missing").is_none());
+    assert!(a.codes().contains(&"COEFFICIENT_TOO_LOW".to_string()));
+}
+
+#[test]
+fn bad_requests_get_4xx_with_problems_and_the_server_goes_on() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+
+    // Malformed JSON.
+    let a = request(addr, "POST", "/api/render", b"{\"scene\": {");
+    assert_eq!(a.status, 400);
+    assert_eq!(a.codes(), ["PARSE_ERROR"]);
+    let a = request(addr, "POST", "/api/render", b"");
+    assert_eq!(a.status, 400);
+    // A request field of the wrong type, unknown, or missing.
+    let a = post(addr, "/api/render", &json!({ "scene": scene, "width": -5 }));
+    assert_eq!(a.status, 400);
+    assert_eq!(a.codes(), ["TYPE_MISMATCH"]);
+    let a = post(addr, "/api/render", &json!({ "scene": scene, "widht": 5 }));
+    assert_eq!(a.status, 400);
+    assert_eq!(a.problems(), [("UNKNOWN_FIELD".into(), "widht".into())]);
+    let a = post(addr, "/api/render", &json!({ "width": 5 }));
+    assert_eq!(a.problems(), [("MISSING_FIELD".into(), "scene".into())]);
+    // Out-of-range scene values: the scene's problems.
+    let mut bad = scene.clone();
+    bad["Object"][0]["ks"] = json!(5);
+    bad["Height"] = json!(1000);
+    let a = post(addr, "/api/render", &json!({ "scene": bad }));
+    assert_eq!(a.status, 422);
+    let got = a.problems();
+    assert!(got.contains(&("COEFFICIENT_TOO_HIGH".into(), "Object[0].ks".into())));
+    assert!(got.contains(&("HEIGHT_TOO_LARGE".into(), "Height".into())));
+    // Unknown model names.
+    let a = post(
+        addr,
+        "/api/render",
+        &json!({ "scene": scene, "lighting": "toon" }),
+    );
+    assert_eq!(a.status, 422);
+    assert_eq!(a.codes(), ["INVALID_LIGHTING_MODEL"]);
+    // Huge sizes: over SPEC §2's limit, over the lab's, and a whole compare
+    // grid over the lab's.
+    for req in [
+        json!({ "scene": scene, "width": 100000, "height": 600 }),
+        json!({ "scene": scene, "width": 5000, "height": 5000 }),
+        json!({ "scene": scene, "width": 4000, "height": 4000, "compare": "lighting" }),
+        json!({ "scene": scene, "width": 1u64 << 40, "height": 1u64 << 40 }),
+    ] {
+        let a = post(addr, "/api/render", &req);
+        assert_eq!(a.status, 422, "{req}");
+        assert_eq!(a.codes(), ["IMAGE_TOO_LARGE"]);
+    }
+    let a = post(
+        addr,
+        "/api/explain",
+        &json!({ "scene": scene, "width": 9000, "height": 10, "x": 0, "y": 0 }),
+    );
+    assert_eq!(a.status, 422);
+    assert_eq!(a.codes(), ["IMAGE_TOO_LARGE"]);
+    // Unknown path, wrong method.
+    let a = get(addr, "/secret/../../etc/passwd");
+    assert_eq!(a.status, 404);
+    assert_eq!(a.problems(), [("INVALID_FILE_NAME".into(), "path".into())]);
+    let a = get(addr, "/api/render");
+    assert_eq!(a.status, 405);
+    assert_eq!(a.header("allow"), "POST");
+    // An oversized body, sent in full.
+    let big = vec![b' '; lab::MAX_BODY + 1];
+    let a = request(addr, "POST", "/api/check", &big);
+    assert_eq!(a.status, 413);
+    assert_eq!(a.problems(), [("TOO_MANY_ENTRIES".into(), "body".into())]);
+    // An absurd Content-Length with no body behind it.
+    let mut s = connect(addr);
+    s.write_all(b"POST /api/render HTTP/1.1\r\nHost: t\r\nContent-Length: 999999999999999\r\n\r\n")
+        .unwrap();
+    let a = read_answer(&mut BufReader::new(s));
+    assert_eq!(a.status, 413);
+    // A malformed request head, and an oversized one.
+    let mut s = connect(addr);
+    s.write_all(b"\x01\x02 nonsense\r\n\r\n").unwrap();
+    assert_eq!(read_answer(&mut BufReader::new(s)).status, 400);
+    let mut s = connect(addr);
+    let long = format!(
+        "GET / HTTP/1.1\r\nX-Long: {}\r\n\r\n",
+        "a".repeat(lab::MAX_HEAD + 10)
+    );
+    let _ = s.write_all(long.as_bytes());
+    assert_eq!(read_answer(&mut BufReader::new(s)).status, 431);
+
+    // Still serving, pictures included.
+    assert_eq!(get(addr, "/").status, 200);
+    let (w, h, _) = render_rgba(addr, &json!({ "scene": scene, "width": 64, "height": 48 }));
+    assert_eq!((w, h), (64, 48));
+}
+
+#[test]
+fn one_connection_serves_many_requests() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+    let body = json!({ "scene": scene, "width": 80, "height": 60 }).to_string();
+    let mut s = connect(addr);
+    let mut reader = BufReader::new(s.try_clone().unwrap());
+    for i in 0..5 {
+        let head = format!(
+            "POST /api/render HTTP/1.1\r\nHost: t\r\nContent-Length: {}\r\n\r\n",
+            body.len()
+        );
+        s.write_all(head.as_bytes()).unwrap();
+        s.write_all(body.as_bytes()).unwrap();
+        let a = read_answer(&mut reader);
+        assert_eq!(a.status, 200, "request {i}");
+        assert_eq!(a.body.len(), 80 * 60 * 4);
+        assert_eq!(a.header("connection"), "keep-alive");
+    }
+}
+
+#[test]
+fn concurrent_clients_with_different_scenes_get_their_own_pictures() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let base = default_scene(addr);
+    let (w, h) = (120u32, 90u32);
+    // A red sphere and a blue cube: each client's own colour and shape.
+    let mut red = base.clone();
+    red["Object"][0]["base_colour"] = json!([255, 0, 0]);
+    let mut blue = base.clone();
+    blue["Object"][0]["base_colour"] = json!([0, 0, 255]);
+    blue["Object"][0]["type"] = json!("cube");
+    blue["Object"][0]["size"] = json!(1.2);
+    blue["Object"][0]["position"] = json!([5, 1.2, 5]);
+    let scenes = [red, blue];
+    let refs: Vec<Vec<[u8; 3]>> = scenes
+        .iter()
+        .map(|s| render_rgba(addr, &json!({ "scene": s, "width": w, "height": h })).2)
+        .collect();
+    assert_ne!(refs[0], refs[1]);
+    // The image centre shows the object (SPEC §8's observer looks at it):
+    // white light on a red or blue base gives only that channel.
+    let centre = ((h / 2) * w + w / 2) as usize;
+    assert!(refs[0][centre][0] > 0 && refs[0][centre][1] == 0 && refs[0][centre][2] == 0);
+    assert!(refs[1][centre][2] > 0 && refs[1][centre][0] == 0 && refs[1][centre][1] == 0);
+
+    let threads: Vec<_> = (0..4)
+        .map(|t| {
+            let scene = scenes[t % 2].clone();
+            let want = refs[t % 2].clone();
+            std::thread::spawn(move || {
+                for i in 0..6 {
+                    let (_, _, got) =
+                        render_rgba(addr, &json!({ "scene": scene, "width": w, "height": h }));
+                    assert!(got == want, "client {t}, picture {i} is its own scene's");
+                }
+            })
+        })
+        .collect();
+    for t in threads {
+        t.join().expect("a client failed");
+    }
+}
+
+#[test]
+fn serve_prints_the_address_and_serves_the_page() {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+        .args(["serve", "--port", "0", "--host", "127.0.0.1"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut line)
+        .unwrap();
+    let url = line
+        .split_whitespace()
+        .find(|w| w.starts_with("http://127.0.0.1:"))
+        .map(str::to_string);
+    let result = url.as_deref().map(|u| {
+        let hostport = u
+            .trim_start_matches("http://")
+            .trim_end_matches('/')
+            .to_string();
+        get(hostport.parse().unwrap(), "/").status
+    });
+    let _ = child.kill();
+    let _ = child.wait();
+    assert_eq!(
+        result,
+        Some(200),
+        "serve printed {line:?} and served the page"
+    );
+}
+
+#[test]
+fn serve_refuses_an_invalid_scene_file_like_check() {
+    let dir = std::env::temp_dir().join(format!("lab-serve-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("bad.json");
+    std::fs::write(&path, r#"{ "Object": { "type": "blob" } }"#).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+        .args(["serve", "--port", "0"])
+        .arg(&path)
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    std::fs::remove_dir_all(&dir).ok();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("INVALID_SHAPE"), "{err}");
+}
