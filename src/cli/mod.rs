@@ -9,8 +9,8 @@ mod check;
 mod common;
 mod init;
 mod render;
-mod serve;
 pub mod scene_arg;
+mod serve;
 
 /// lightlab: classic lighting and shading models, rendered in software.
 #[derive(Parser, Debug)]
