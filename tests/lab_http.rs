@@ -719,3 +719,52 @@ fn serve_refuses_an_invalid_scene_file_like_check() {
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("INVALID_SHAPE"), "{err}");
 }
+
+#[test]
+fn every_change_shows_even_when_the_renderer_is_reused() {
+    // One client, one connection after another: the server reuses its
+    // renderers, and each picture must still be that of the scene sent.
+    let lab = server();
+    let addr = lab.local_addr();
+    let base = default_scene(addr);
+    let (w, h) = (160u32, 120u32);
+    let mut previous: Option<Vec<[u8; 3]>> = None;
+    type Edit = Box<dyn Fn(&mut Value)>;
+    let mut edits: Vec<Edit> = vec![
+        Box::new(|s| s["LightingModel"] = json!("Phong")),
+        Box::new(|s| s["Object"][0]["ks"] = json!(0.9)),
+        Box::new(|s| s["Object"][0]["alpha"] = json!(100)),
+        Box::new(|s| s["Object"][0]["base_colour"] = json!([255, 0, 0])),
+        Box::new(|s| s["Object"][0]["kd"] = json!(0.5)),
+        Box::new(|s| s["LightSource"][0]["position"] = json!([2, 8, 8])),
+        Box::new(|s| s["ShadingModel"] = json!("Flat")),
+        Box::new(|s| s["Object"][0]["detail"] = json!(12)),
+    ];
+    let mut scene = base.clone();
+    for (i, edit) in edits.drain(..).enumerate() {
+        edit(&mut scene);
+        let (_, _, got) = render_rgba(addr, &json!({ "scene": scene, "width": w, "height": h }));
+        let parsed = Scene::from_json_str(&scene.to_string()).unwrap();
+        let fresh = lightlab::render(&parsed, &lightlab::RenderOptions::sized(w, h)).unwrap();
+        let want: Vec<[u8; 3]> = fresh
+            .data
+            .chunks_exact(3)
+            .map(|p| [p[0], p[1], p[2]])
+            .collect();
+        assert!(got == want, "edit {i}: the picture is the scene sent");
+        if let Some(prev) = &previous {
+            assert!(prev != &got, "edit {i} changed the picture");
+        }
+        previous = Some(got);
+    }
+    // SPEC §6: more ks, more specular light, never less.
+    let mut low = base.clone();
+    low["LightingModel"] = json!("Phong");
+    low["Object"][0]["ks"] = json!(0.1);
+    let mut high = low.clone();
+    high["Object"][0]["ks"] = json!(0.9);
+    let (_, _, a) = render_rgba(addr, &json!({ "scene": low, "width": w, "height": h }));
+    let (_, _, b) = render_rgba(addr, &json!({ "scene": high, "width": w, "height": h }));
+    assert!(a.iter().zip(&b).all(|(x, y)| (0..3).all(|c| y[c] >= x[c])));
+    assert!(a != b);
+}

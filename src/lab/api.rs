@@ -475,6 +475,7 @@ fn render_request<'b>(
     );
     check_lab_size(w, h)?;
 
+    let started = std::time::Instant::now();
     let mut renderer = shared.renderers.take();
     let (w_us, pw_us, ph_us) = (w as usize, pw as usize, ph as usize);
     let channels = if png { 3 } else { 4 };
@@ -520,6 +521,7 @@ fn render_request<'b>(
     if png && !direct_png {
         encode_png(&bufs.out, w, h, &mut bufs.png)?;
     }
+    let took = started.elapsed().as_secs_f64() * 1000.0;
     let panels: Vec<String> = layout
         .panels
         .iter()
@@ -540,7 +542,8 @@ fn render_request<'b>(
         .header("X-Rows", layout.rows.to_string())
         .header("X-Panel-Width", pw.to_string())
         .header("X-Panel-Height", ph.to_string())
-        .header("X-Panels", panels.join(",")))
+        .header("X-Panels", panels.join(","))
+        .header("Server-Timing", format!("render;dur={took:.1}")))
 }
 
 fn api_explain(body: &[u8]) -> Response<'static> {

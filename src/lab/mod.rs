@@ -27,7 +27,8 @@
 //! `compare` there is one panel; `"compare": "lighting"` gives the four
 //! lighting models in a 2×2 grid, `"shading"` the three shading models side by
 //! side, `"both"` all twelve (a row per lighting model, a column per shading
-//! model). `width` and `height` are the size of one panel.
+//! model). `width` and `height` are the size of one panel. `Server-Timing`
+//! gives the time spent drawing (and encoding) the picture.
 //!
 //! # Errors
 //!

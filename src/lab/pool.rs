@@ -8,14 +8,23 @@
 
 use std::sync::{Condvar, Mutex, MutexGuard};
 
-use crate::render::Renderer;
+use crate::error::Result;
+use crate::render::{Image, RenderOptions, Renderer};
+use crate::scene::{Material, Scene};
 
 /// A renderer that has drawn more pixels than this is dropped on return
 /// instead of kept, so one huge picture does not pin its buffers for good.
 const KEEP_PIXELS: usize = 4 << 20;
 
+/// A renderer and the object materials of the last scene it drew.
+#[derive(Default)]
+struct Slot {
+    renderer: Renderer,
+    materials: Vec<Material>,
+}
+
 struct State {
-    idle: Vec<Renderer>,
+    idle: Vec<Slot>,
     out: usize,
 }
 
@@ -57,11 +66,11 @@ impl RendererPool {
         while state.idle.is_empty() && state.out >= self.max {
             state = self.freed.wait(state).unwrap_or_else(|e| e.into_inner());
         }
-        let renderer = state.idle.pop().unwrap_or_default();
+        let slot = state.idle.pop().unwrap_or_default();
         state.out += 1;
         PooledRenderer {
             pool: self,
-            renderer: Some(renderer),
+            slot: Some(slot),
         }
     }
 
@@ -71,7 +80,7 @@ impl RendererPool {
         self.lock().idle.len()
     }
 
-    fn give_back(&self, renderer: Option<Renderer>) {
+    fn give_back(&self, renderer: Option<Slot>) {
         let mut state = self.lock();
         state.out = state.out.saturating_sub(1);
         if let Some(r) = renderer {
@@ -86,29 +95,41 @@ impl RendererPool {
 /// thrown away after a panic or a very large picture).
 pub(crate) struct PooledRenderer<'a> {
     pool: &'a RendererPool,
-    renderer: Option<Renderer>,
+    slot: Option<Slot>,
 }
 
-impl std::ops::Deref for PooledRenderer<'_> {
-    type Target = Renderer;
-    fn deref(&self) -> &Renderer {
-        self.renderer.as_ref().expect("present until dropped")
-    }
-}
-
-impl std::ops::DerefMut for PooledRenderer<'_> {
-    fn deref_mut(&mut self) -> &mut Renderer {
-        self.renderer.as_mut().expect("present until dropped")
+impl PooledRenderer<'_> {
+    /// Renders `scene` with the loaned renderer.
+    ///
+    /// A renderer keeps the materials of the scene it tessellated with its
+    /// geometry, and keeps that geometry while the shapes stay the same, so
+    /// it would draw a changed material with the old one. When a material
+    /// changed, a fresh renderer is used instead.
+    pub(crate) fn render(&mut self, scene: &Scene, options: &RenderOptions) -> Result<&Image> {
+        let slot = self.slot.as_mut().expect("present until dropped");
+        let same = slot.materials.len() == scene.objects.len()
+            && slot
+                .materials
+                .iter()
+                .zip(&scene.objects)
+                .all(|(m, o)| *m == o.material);
+        if !same {
+            slot.renderer = Renderer::new();
+            slot.materials.clear();
+            slot.materials
+                .extend(scene.objects.iter().map(|o| o.material));
+        }
+        slot.renderer.render(scene, options)
     }
 }
 
 impl Drop for PooledRenderer<'_> {
     fn drop(&mut self) {
-        let r = self.renderer.take().filter(|r| {
-            let img = r.image();
+        let slot = self.slot.take().filter(|s| {
+            let img = s.renderer.image();
             !std::thread::panicking() && (img.width as usize) * (img.height as usize) <= KEEP_PIXELS
         });
-        self.pool.give_back(r);
+        self.pool.give_back(slot);
     }
 }
 

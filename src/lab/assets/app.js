@@ -15,11 +15,13 @@
     since: null,        // when the oldest change not yet shown was made
     renders: 0,         // pictures drawn
     latencies: [],      // change-to-picture times, ms
+    serverMs: [],       // time the server spent on each picture, ms
     shown: null,        // what the canvas shows: scene, panels, sizes
     errors: 0,          // render requests refused
-    // How pictures travel: raw RGBA bytes for putImageData (the default:
-    // no encoding or decoding on either side) or PNG (?format=png).
-    format: new URLSearchParams(location.search).get('format') === 'png' ? 'png' : 'rgba',
+    // How pictures travel: PNG (the default: measured faster from input to
+    // picture than raw bytes, which are 10 times larger) or raw RGBA bytes
+    // for putImageData (?format=rgba).
+    format: new URLSearchParams(location.search).get('format') === 'rgba' ? 'rgba' : 'png',
   };
   window.__lab = lab;   // for the page's tests and the curious
 
@@ -411,6 +413,7 @@
     box.hidden = false;
   }
   function clearProblems() {
+    delete $('problems').dataset.file;
     $('problems').hidden = true;
     $('problems').innerHTML = '';
   }
@@ -446,6 +449,7 @@
     const [pw, ph] = panelSize();
     const sceneText = JSON.stringify(lab.scene);
     const req = { scene: lab.scene, width: pw, height: ph };
+    let drawn = false;
     if (lab.compare !== 'off') req.compare = lab.compare;
     if (lab.format === 'png') req.format = 'png';
     try {
@@ -458,6 +462,9 @@
         lab.errors++;
         showProblems('This scene cannot be drawn:', await problemsOf(res));
       } else {
+        const timing = /dur=([\d.]+)/.exec(res.headers.get('Server-Timing') || '');
+        if (timing) lab.serverMs.push(Number(timing[1]));
+        if (lab.serverMs.length > 1000) lab.serverMs.shift();
         const w = Number(res.headers.get('X-Width'));
         const h = Number(res.headers.get('X-Height'));
         let picture;
@@ -490,25 +497,36 @@
           compare: req.compare || 'off',
         };
         drawLabels();
+        if (lab.explainedScene !== sceneText || lab.shown.compare !== lab.explainedCompare) {
+          // The explanation belongs to an earlier picture.
+          $('marker').hidden = true;
+          $('overlay').innerHTML = '';
+          if (!$('explain').hidden) $('explain').classList.add('stale');
+        }
         lab.renders++;
         if (since !== null) {
           lab.latencies.push(performance.now() - since);
           if (lab.latencies.length > 1000) lab.latencies.shift();
         }
         if (!$('problems').dataset.file) clearProblems();
-        window.dispatchEvent(new CustomEvent('lab:drawn', { detail: { renders: lab.renders } }));
+        drawn = true;
       }
     } catch (err) {
       lab.errors++;
       showProblems('The lab server did not answer:', [{ code: 'NETWORK', rule: String(err.message || err) }]);
     } finally {
       lab.inflight = false;
+      // Tell whoever waits for pictures (the page's tests), then send the
+      // newest state if it changed meanwhile.
+      if (drawn) window.dispatchEvent(new CustomEvent('lab:drawn', { detail: { renders: lab.renders } }));
       if (lab.dirty) pump();
     }
   }
 
-  const TITLES = { lambert: 'Lambert', 'half-lambert': 'Half-Lambert', phong: 'Phong',
-    'blinn-phong': 'Blinn-Phong', flat: 'Flat', gouraud: 'Gouraud' };
+  // Model names as titles (any spelling the scene-file rules accept).
+  const TITLE_OF = { lambert: 'Lambert', halflambert: 'Half-Lambert', phong: 'Phong',
+    blinnphong: 'Blinn-Phong', flat: 'Flat', gouraud: 'Gouraud' };
+  const title = (name) => TITLE_OF[norm(name || '')] || name;
   function drawLabels() {
     const box = $('labels');
     box.innerHTML = '';
@@ -526,8 +544,8 @@
       div.style.width = (100 / s.columns) + '%';
       div.style.height = (100 / s.rows) + '%';
       const span = document.createElement('span');
-      const lt = TITLES[l] || l;
-      const st = l === 'phong' && sh === 'phong' ? 'Phong' : (TITLES[sh] || sh);
+      const lt = title(l);
+      const st = title(sh);
       span.textContent = s.compare === 'lighting' ? lt
         : s.compare === 'shading' ? st : `${lt} · ${st}`;
       if (s.compare === 'both' || s.compare === 'shading') span.title = `${lt} lighting, ${st} shading`;
@@ -553,6 +571,9 @@
     marker.style.left = (100 * (px + 0.5) / s.width) + '%';
     marker.style.top = (100 * (py + 0.5) / s.height) + '%';
     marker.hidden = false;
+    lab.explainAt = { col, row };
+    lab.explainedScene = s.scene;
+    lab.explainedCompare = s.compare;
     const body = { scene: JSON.parse(s.scene), width: s.pw, height: s.ph, x, y };
     if (lighting) body.lighting = lighting;
     if (shading) body.shading = shading;
@@ -607,92 +628,368 @@
     return table;
   }
 
-  function swatch(rgb) {
+  // A 0..1 colour (or 0..255 with `bytes`) as a CSS colour.
+  function swatch(rgb, bytes) {
     const s = el('span', 'swatch');
-    s.style.background = `rgb(${rgb.map(Number).join(',')})`;
+    if (isNumArray(rgb)) {
+      const c = rgb.map((v) => Math.max(0, Math.min(255, Math.round(bytes ? Number(v) : Number(v) * 255))));
+      s.style.background = `rgb(${c.join(',')})`;
+      s.title = bytes ? `(${c.join(', ')})` : vecText(rgb);
+    }
     return s;
   }
-
+  // A value for a table cell: vectors and colours as (x, y, z), the rest as a tree.
+  function cell(v, cls) {
+    const td = el('td', cls);
+    if (v === undefined || v === null) td.appendChild(el('span', 'null', '–'));
+    else if (typeof v === 'number' || isNumArray(v)) td.appendChild(el('span', 'num', termText(v)));
+    else td.appendChild(tree(v));
+    return td;
+  }
   function termText(t) {
     if (t === undefined || t === null) return '';
     if (typeof t === 'number') return fmt(t);
     if (isNumArray(t)) return vecText(t);
     return JSON.stringify(t);
   }
+  // Rows of `name: value` for the keys of `obj` given in `keys` ([key, title]).
+  function facts(obj, keys) {
+    const table = el('table', 'facts');
+    for (const [k, title] of keys) {
+      const v = get(obj, k, undefined);
+      if (v === undefined) continue;
+      const tr = el('tr');
+      tr.appendChild(el('th', null, title));
+      tr.appendChild(cell(v));
+      table.appendChild(tr);
+    }
+    return table;
+  }
+  function section(parent, title, cls) {
+    const sec = el('section', 'known' + (cls ? ' ' + cls : ''));
+    sec.appendChild(el('h3', null, title));
+    parent.appendChild(sec);
+    return sec;
+  }
+
+  // The fields of the explain document (its JSON format, version 1) that
+  // have their own place on the page; every other field is shown as a tree.
+  const KNOWN = new Set(['version', 'pixel', 'size', 'lighting', 'shading', 'gamma', 'eye', 'ray', 'hit',
+    'background', 'surface', 'polygon', 'p', 'distance', 'barycentrics', 'vertices', 'normal', 'material',
+    'evaluations', 'combine', 'colour', 'output', 'final']);
+  const LIGHT_KNOWN = new Set(['index', 'type', 'position', 'direction', 'colour', 'intensity', 'falloff',
+    'i_formula', 'distance', 'cone', 'i', 'L', 'n_dot_l', 'R', 'r_dot_v', 'H', 'n_dot_h', 'specular_vector',
+    'terms', 'sum']);
 
   function showExplanation(ex, where) {
+    lab.explained = ex;
+    lab.explains = (lab.explains || 0) + 1;
+    $('explain').classList.remove('stale');
     const sum = $('explain-summary');
     sum.innerHTML = '';
     const fin = get(ex, 'final', null);
     const head = el('p', 'final');
-    if (Array.isArray(fin)) head.appendChild(swatch(fin));
+    head.appendChild(swatch(fin, true));
     const px = get(ex, 'pixel', [where.x, where.y]);
-    head.appendChild(el('span', null,
-      ` Pixel (${px.join(', ')})${where.panel ? ` of the ${TITLES[where.lighting] || where.lighting} · ${TITLES[where.shading] || where.shading} panel` : ''}: `));
-    head.appendChild(el('strong', 'final-value', Array.isArray(fin) ? `final = (${fin.join(', ')})` : 'final = ?'));
+    const lighting = get(ex, 'lighting', where.lighting);
+    const shading = get(ex, 'shading', where.shading);
+    const models = lighting || shading
+      ? ` — ${title(lighting) || '?'} lighting, ${title(shading) || '?'} shading`
+      : '';
+    head.appendChild(el('span', null, ` Pixel (${Array.isArray(px) ? px.join(', ') : px})${models}: `));
+    head.appendChild(el('strong', 'final-value', isNumArray(fin) ? `final = (${fin.join(', ')})` : 'final = ?'));
     sum.appendChild(head);
     const hit = get(ex, 'hit', undefined);
-    if (hit !== undefined) {
-      sum.appendChild(el('p', 'hit', hit ? 'The camera ray hit a surface.' : 'The camera ray hit nothing: background.'));
+    const surface = get(ex, 'surface', null);
+    if (hit === false) {
+      sum.appendChild(el('p', 'hit', 'The camera ray through this pixel hits nothing: the background colour is shown.'));
+    } else if (hit === true) {
+      const name = surface && typeof surface === 'object' ? get(surface, 'name', get(surface, 'kind', 'a surface')) : 'a surface';
+      const poly = get(ex, 'polygon', null);
+      let text = `The camera ray hits ${name}`;
+      if (poly && typeof poly === 'object') {
+        const part = get(poly, 'kind', '') === 'quad' ? `, triangle ${get(poly, 'part', 0)} of it` : '';
+        text += `, ${get(poly, 'kind', 'polygon')} ${get(poly, 'index', '?')}${part}`;
+      }
+      const p = get(ex, 'p', null);
+      if (isNumArray(p)) text += `, at p = ${vecText(p)}`;
+      sum.appendChild(el('p', 'hit', text + '.'));
     }
 
     const known = $('explain-known');
     known.innerHTML = '';
-    for (const name of ['object', 'polygon']) {
-      const v = get(ex, name, undefined);
-      if (v === undefined) continue;
-      const sec = el('div', 'known');
-      sec.appendChild(el('h3', null, name === 'object' ? 'Object' : 'Polygon'));
-      sec.appendChild(tree(v));
-      known.appendChild(sec);
+    const grid = el('div', 'explain-grid');
+    known.appendChild(grid);
+    if (surface && typeof surface === 'object') {
+      section(grid, 'Surface').appendChild(tree(surface));
     }
-    const vectors = get(ex, 'vectors', undefined);
-    if (vectors && typeof vectors === 'object' && !Array.isArray(vectors)) {
-      const sec = el('div', 'known');
-      sec.appendChild(el('h3', null, 'Vectors'));
-      const table = el('table', 'vectors');
-      const hr = el('tr');
-      ['', 'x', 'y', 'z'].forEach((h) => hr.appendChild(el('th', null, h)));
-      table.appendChild(hr);
-      const names = { N: 'normal', L: 'to the light', V: 'to the eye', R: 'reflected L', H: 'half-vector' };
-      for (const [k, v] of Object.entries(vectors)) {
-        const tr = el('tr');
-        const th = el('th', null, k);
-        if (names[k]) th.title = names[k];
-        tr.appendChild(th);
-        if (isNumArray(v)) v.forEach((c) => tr.appendChild(el('td', 'num', fmt(c))));
-        else { const td = el('td'); td.colSpan = 3; td.appendChild(tree(v)); tr.appendChild(td); }
-        table.appendChild(tr);
+    const poly = get(ex, 'polygon', null);
+    if (poly && typeof poly === 'object') {
+      section(grid, 'Polygon').appendChild(tree(poly));
+    }
+    const geo = facts(ex, [['p', 'p (the point)'], ['distance', '|p − eye|'], ['eye', 'eye'],
+      ['barycentrics', 'barycentrics']]);
+    if (geo.rows.length) section(grid, 'Point').appendChild(geo);
+    const normal = get(ex, 'normal', null);
+    if (normal && typeof normal === 'object') {
+      const sec = section(grid, 'Normal');
+      const d = get(normal, 'description', null);
+      if (d) sec.appendChild(el('p', 'note', String(d)));
+      sec.appendChild(facts(normal, [['source', 'source'], ['N', 'N']]));
+    }
+    const material = get(ex, 'material', null);
+    if (material && typeof material === 'object') {
+      const sec = section(grid, 'Material');
+      const t = facts(material, [['base', 'Cb (base)'], ['spec', 'Cs (specular)'], ['ka', 'ka'], ['kd', 'kd'],
+        ['ks', 'ks'], ['alpha', 'alpha']]);
+      for (const k of ['base', 'spec']) {
+        const v = get(material, k, null);
+        const row = [...t.rows].find((r) => r.firstChild.textContent.includes(k === 'base' ? 'base' : 'specular'));
+        if (row && isNumArray(v)) row.lastChild.prepend(swatch(v));
       }
-      sec.appendChild(table);
-      known.appendChild(sec);
+      sec.appendChild(t);
     }
-    const lights = get(ex, 'lights', undefined);
-    if (Array.isArray(lights) && lights.length) {
-      const sec = el('div', 'known');
-      sec.appendChild(el('h3', null, 'Each light'));
-      const table = el('table', 'lights');
-      const hr = el('tr');
-      ['#', 'type', 'ambient', 'diffuse', 'specular', 'formula'].forEach((h) => hr.appendChild(el('th', null, h)));
-      table.appendChild(hr);
-      lights.forEach((l, i) => {
+
+    const evals = get(ex, 'evaluations', []);
+    if (Array.isArray(evals) && evals.length) {
+      const weights = evals.map((e) => Number(get(e, 'weight', 0)));
+      const top = weights.indexOf(Math.max(...weights));
+      evals.forEach((ev, j) => known.appendChild(evaluation(ev, j, evals.length, j === top)));
+    }
+    const combine = get(ex, 'combine', null);
+    if (combine && typeof combine === 'object') {
+      const sec = section(known, 'The pixel\'s colour');
+      sec.appendChild(facts(combine, [['formula', 'how'], ['weights', 'weights'], ['value', 'colour (0..1)']]));
+      const out = get(ex, 'output', null);
+      if (out) sec.appendChild(el('p', 'formula', String(out)));
+      const f = el('p', 'final');
+      f.appendChild(swatch(fin, true));
+      f.appendChild(el('strong', null, isNumArray(fin) ? ` final = (${fin.join(', ')})` : ''));
+      sec.appendChild(f);
+    }
+
+    // Fields this page has no place for (a newer explain): shown as they are.
+    const others = Object.keys(ex || {}).filter((k) => !KNOWN.has(k));
+    if (others.length) {
+      const sec = section(known, 'More');
+      const t = el('table', 'tree');
+      for (const k of others) {
         const tr = el('tr');
-        const terms = get(l, 'terms', {}) || {};
-        tr.appendChild(el('td', null, String(i)));
-        tr.appendChild(el('td', null, String(get(l, 'type', get(l, 'kind', '')))));
-        for (const t of ['ambient', 'diffuse', 'specular']) tr.appendChild(el('td', 'num', termText(get(terms, t, undefined))));
-        tr.appendChild(el('td', 'formula', String(get(l, 'formula', ''))));
-        table.appendChild(tr);
-      });
-      sec.appendChild(table);
-      known.appendChild(sec);
+        tr.appendChild(el('th', null, k));
+        tr.appendChild(cell(ex[k]));
+        t.appendChild(tr);
+      }
+      sec.appendChild(t);
     }
 
     const all = $('explain-tree');
     all.innerHTML = '';
     all.appendChild(tree(ex));
     $('explain').hidden = false;
+    drawOverlay(ex);
   }
+
+  // One lighting model evaluation: the vectors and each light's terms.
+  function evaluation(ev, j, count, open) {
+    const box = el('details', 'evaluation');
+    box.open = open;
+    const at = get(ev, 'at', 'point');
+    const where = at === 'vertex' ? `vertex ${get(ev, 'vertex', j)}` : at === 'centroid' ? 'the polygon\'s centroid' : 'p';
+    const w = get(ev, 'weight', null);
+    box.appendChild(el('summary', null,
+      `Lighting model at ${where}${count > 1 && w !== null ? ` (weight ${fmt(Number(w))})` : ''}`
+      + (isNumArray(get(ev, 'clamped', null)) ? ` = ${vecText(get(ev, 'clamped', null))}` : '')));
+    const vectors = el('table', 'vectors');
+    const hr = el('tr');
+    ['', 'x', 'y', 'z'].forEach((h) => hr.appendChild(el('th', null, h)));
+    vectors.appendChild(hr);
+    const vrow = (name, v, title) => {
+      if (!isNumArray(v)) return;
+      const tr = el('tr');
+      const th = el('th', null, name);
+      if (title) th.title = title;
+      tr.appendChild(th);
+      v.forEach((c) => tr.appendChild(el('td', 'num', fmt(c))));
+      vectors.appendChild(tr);
+    };
+    vrow('p', get(ev, 'p', null), 'the point evaluated');
+    vrow('N', get(ev, 'N', null), 'the unit normal');
+    vrow('V', get(ev, 'V', null), 'towards the eye');
+    box.appendChild(vectors);
+
+    const lights = get(ev, 'lights', []);
+    (Array.isArray(lights) ? lights : []).forEach((l, k) => box.appendChild(lightBlock(l, k)));
+    const tail = facts(ev, [['sum', 'sum of the lights'], ['clamped', 'clamped to [0, 1]']]);
+    const other = Object.keys(ev || {}).filter((k) => !['at', 'vertex', 'weight', 'p', 'N', 'V', 'lights', 'sum', 'clamped'].includes(k));
+    for (const k of other) {
+      const tr = el('tr');
+      tr.appendChild(el('th', null, k));
+      tr.appendChild(cell(ev[k]));
+      tail.appendChild(tr);
+    }
+    box.appendChild(tail);
+    return box;
+  }
+
+  function lightBlock(l, k) {
+    const div = el('div', 'light');
+    const type = get(l, 'type', '');
+    div.appendChild(el('h4', null, `Light ${get(l, 'index', k)}${type ? ` (${type})` : ''}`));
+    const iformula = get(l, 'i_formula', null);
+    const info = facts(l, [['i', 'i(p)'], ['distance', '|p − p0|'], ['cone', 'cone factor']]);
+    if (iformula) {
+      const tr = el('tr');
+      tr.appendChild(el('th', null, 'i formula'));
+      tr.appendChild(el('td', 'formula', String(iformula)));
+      info.prepend(tr);
+    }
+    div.appendChild(info);
+    const spec = get(l, 'specular_vector', null);
+    const vectors = el('table', 'vectors');
+    const names = { L: 'to the light', R: 'reflected L: 2(N·L)N − L', H: 'half-vector: normalize(L + V)' };
+    for (const [name, dot, dotName] of [['L', 'n_dot_l', 'N·L'], ['R', 'r_dot_v', 'R·V'], ['H', 'n_dot_h', 'N·H']]) {
+      const v = get(l, name, null);
+      if (!isNumArray(v)) continue;
+      const tr = el('tr');
+      if (spec && spec === name) tr.className = 'used';
+      const th = el('th', null, name + (spec === name ? ' ★' : ''));
+      th.title = names[name] + (spec === name ? ' (used by this model\'s specular term)' : '');
+      tr.appendChild(th);
+      v.forEach((c) => tr.appendChild(el('td', 'num', fmt(c))));
+      const d = get(l, dot, null);
+      tr.appendChild(el('td', 'dot', d === null ? '' : `${dotName} = ${fmt(Number(d))}`));
+      vectors.appendChild(tr);
+    }
+    if (vectors.rows.length) div.appendChild(vectors);
+
+    const terms = get(l, 'terms', null);
+    if (terms && typeof terms === 'object') {
+      const t = el('table', 'terms');
+      const hr = el('tr');
+      ['term', 'value', 'formula', 'with the numbers'].forEach((h) => hr.appendChild(el('th', null, h)));
+      t.appendChild(hr);
+      for (const [name, term] of Object.entries(terms)) {
+        const tr = el('tr');
+        const used = !(term && typeof term === 'object' && get(term, 'used', true) === false);
+        if (!used) tr.className = 'unused';
+        tr.appendChild(el('th', null, name));
+        if (term && typeof term === 'object' && !Array.isArray(term)) {
+          const value = get(term, 'value', null);
+          const td = cell(value, 'num');
+          if (isNumArray(value)) td.prepend(swatch(value));
+          tr.appendChild(td);
+          tr.appendChild(el('td', 'formula', used ? String(get(term, 'formula', '') || '') : 'not in this model'));
+          const note = get(term, 'note', null);
+          tr.appendChild(el('td', 'formula', String(get(term, 'substituted', '') || '') + (note ? ` (${note})` : '')));
+        } else {
+          tr.appendChild(cell(term, 'num'));
+          tr.appendChild(el('td'));
+          tr.appendChild(el('td'));
+        }
+        t.appendChild(tr);
+      }
+      div.appendChild(t);
+    }
+    const rest = facts(l, [['sum', 'this light\'s sum']]);
+    for (const key of Object.keys(l || {}).filter((x) => !LIGHT_KNOWN.has(x))) {
+      const tr = el('tr');
+      tr.appendChild(el('th', null, key));
+      tr.appendChild(cell(l[key]));
+      rest.appendChild(tr);
+    }
+    const more = facts(l, [['position', 'p0'], ['direction', 'direction'], ['colour', 'Cl'],
+      ['intensity', 'I'], ['falloff', 'falloff']]);
+    for (const r of [...more.rows]) rest.appendChild(r);
+    div.appendChild(rest);
+    return div;
+  }
+
+  // ------------------------------------------------------------ overlay
+  // The explained point's vectors drawn over the picture, projected with
+  // the SPEC §2 camera (N white, L amber, V cyan, R magenta, H green).
+  function project(eye, dir, fov, w, h, p) {
+    const f = normalize(dir);
+    const up = Math.abs(f[1]) > 1 - 1e-6 ? (f[1] > 0 ? [0, 0, -1] : [0, 0, 1]) : [0, 1, 0];
+    const r = normalize(cross(f, up));
+    const u = cross(r, f);
+    const d = [p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]];
+    const x = dotv(d, r); const y = dotv(d, u); const z = dotv(d, f);
+    if (z <= 1e-4) return null;
+    const t = Math.tan((fov * Math.PI / 180) / 2);
+    const nx = x / (z * t * (w / h));
+    const ny = y / (z * t);
+    return [(nx + 1) / 2 * w, (1 - ny) / 2 * h];
+  }
+  const dotv = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+  const normalize = (a) => { const l = Math.hypot(...a) || 1; return a.map((c) => c / l); };
+
+  function drawOverlay(ex) {
+    const svg = $('overlay');
+    svg.innerHTML = '';
+    const s = lab.shown;
+    if (!s || !ex || !$('show-vectors').checked || lab.explainedScene !== s.scene) return;
+    const evals = get(ex, 'evaluations', []);
+    if (!Array.isArray(evals) || !evals.length) return;
+    const ev = evals.reduce((a, b) => (Number(get(b, 'weight', 0)) > Number(get(a, 'weight', 0)) ? b : a));
+    const p = get(ev, 'p', null);
+    if (!isNumArray(p)) return;
+    const scene = JSON.parse(s.scene);
+    const obs = Array.isArray(get(scene, 'Observer', null)) ? get(scene, 'Observer')[0] : get(scene, 'Observer', {});
+    const eye = get(ex, 'eye', observer().position);
+    const dir = get(obs, 'direction', observer().direction);
+    const fov = Number(get(obs, 'fov', 60));
+    const size = get(ex, 'size', [s.pw, s.ph]);
+    const [pw, ph] = size;
+    const { col, row } = lab.explainAt || { col: 0, row: 0 };
+    svg.setAttribute('viewBox', `0 0 ${s.width} ${s.height}`);
+    const ox = col * pw; const oy = row * ph;
+    const p2 = project(eye, dir, fov, pw, ph, p);
+    if (!p2) return;
+    const len = Math.max(0.4, Number(get(ex, 'distance', 3)) * 0.12);
+    const arrow = (v, colour, name) => {
+      if (!isNumArray(v)) return;
+      const q = project(eye, dir, fov, pw, ph, [0, 1, 2].map((i) => p[i] + v[i] * len));
+      if (!q) return;
+      const line = document.createElementNS('http://www.w3.org/2000/svg', 'line');
+      line.setAttribute('x1', ox + p2[0]); line.setAttribute('y1', oy + p2[1]);
+      line.setAttribute('x2', ox + q[0]); line.setAttribute('y2', oy + q[1]);
+      line.setAttribute('stroke', colour);
+      line.setAttribute('stroke-width', Math.max(1.5, s.width / 400));
+      line.setAttribute('marker-end', 'url(#arrow-' + name + ')');
+      svg.appendChild(line);
+      const label = document.createElementNS('http://www.w3.org/2000/svg', 'text');
+      label.setAttribute('x', ox + q[0] + 3); label.setAttribute('y', oy + q[1] - 3);
+      label.setAttribute('fill', colour);
+      label.textContent = name;
+      svg.appendChild(label);
+    };
+    const defs = document.createElementNS('http://www.w3.org/2000/svg', 'defs');
+    const COLOURS = { N: '#ffffff', L: '#ffb000', V: '#00e5ff', R: '#ff40ff', H: '#40ff40' };
+    for (const [name, colour] of Object.entries(COLOURS)) {
+      const m = document.createElementNS('http://www.w3.org/2000/svg', 'marker');
+      m.setAttribute('id', 'arrow-' + name);
+      m.setAttribute('viewBox', '0 0 10 10'); m.setAttribute('refX', '9'); m.setAttribute('refY', '5');
+      m.setAttribute('markerWidth', '6'); m.setAttribute('markerHeight', '6'); m.setAttribute('orient', 'auto');
+      const path = document.createElementNS('http://www.w3.org/2000/svg', 'path');
+      path.setAttribute('d', 'M0,0 L10,5 L0,10 z');
+      path.setAttribute('fill', colour);
+      m.appendChild(path);
+      defs.appendChild(m);
+    }
+    svg.appendChild(defs);
+    arrow(get(ev, 'N', null), COLOURS.N, 'N');
+    arrow(get(ev, 'V', null), COLOURS.V, 'V');
+    const lights = get(ev, 'lights', []);
+    const l0 = Array.isArray(lights) ? lights.find((l) => isNumArray(get(l, 'L', null))) : null;
+    if (l0) {
+      arrow(get(l0, 'L', null), COLOURS.L, 'L');
+      const sv = get(l0, 'specular_vector', null);
+      if (sv === 'R' || sv === 'H') arrow(get(l0, sv, null), COLOURS[sv], sv);
+    }
+  }
+
+  $('show-vectors').addEventListener('change', () => drawOverlay(lab.explained));
 
   // ------------------------------------------------- load and save files
   let pendingFile = null;

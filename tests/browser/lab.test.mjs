@@ -1,0 +1,483 @@
+// The lab page in headless Chromium, against a real `lightlab serve`:
+// switching the lighting model, the arrow keys, a slider, compare, explain,
+// loading files, several tabs, and the input-to-picture latency (printed as
+// a figure, not asserted). Exits non-zero on any failure.
+//
+//   cargo build --release && (cd tests/browser && npm ci) && node tests/browser/lab.test.mjs
+import assert from 'node:assert/strict';
+import { startBrowser, startServer, stopServer } from './lib.mjs';
+
+// ------------------------------------------------------------- helpers
+
+// Helpers the page's tests run in the page: picture statistics computed
+// from the canvas pixels.
+function installHelpers() {
+  window.__t = {
+    pixels() {
+      const c = document.getElementById('view');
+      return { w: c.width, h: c.height, d: c.getContext('2d').getImageData(0, 0, c.width, c.height).data };
+    },
+    pixel(x, y) {
+      const c = document.getElementById('view');
+      return Array.from(c.getContext('2d').getImageData(x, y, 1, 1).data.slice(0, 3));
+    },
+    // Luminance sum, and the centroid of the brightest pixels (those within
+    // 2% of the brightest) in a region (default: the whole picture).
+    stats(region) {
+      const { w, h, d } = this.pixels();
+      const r = region || { x: 0, y: 0, w, h };
+      const lum = (i) => 0.2126 * d[i] + 0.7152 * d[i + 1] + 0.0722 * d[i + 2];
+      let max = 0;
+      let sum = 0;
+      for (let y = r.y; y < r.y + r.h; y++) {
+        for (let x = r.x; x < r.x + r.w; x++) {
+          const l = lum((y * w + x) * 4);
+          sum += l;
+          if (l > max) max = l;
+        }
+      }
+      let cx = 0; let cy = 0; let n = 0;
+      for (let y = r.y; y < r.y + r.h; y++) {
+        for (let x = r.x; x < r.x + r.w; x++) {
+          if (lum((y * w + x) * 4) >= max * 0.98) { cx += x; cy += y; n++; }
+        }
+      }
+      return { sum, max, cx: cx / n, cy: cy / n, n, w, h };
+    },
+    // A hash of a region, to tell pictures apart.
+    hash(region) {
+      const { w, d } = this.pixels();
+      const r = region;
+      let hsh = 2166136261;
+      for (let y = r.y; y < r.y + r.h; y++) {
+        for (let x = r.x; x < r.x + r.w; x++) {
+          const i = (y * w + x) * 4;
+          hsh = Math.imul(hsh ^ d[i], 16777619) ^ Math.imul(d[i + 1], 31) ^ d[i + 2];
+        }
+      }
+      return hsh >>> 0;
+    },
+  };
+}
+
+// Waits until the page has drawn the newest state (nothing in flight, no
+// change waiting) and at least one picture more than `after`.
+async function settled(page, after) {
+  await page.waitForFunction((n) => {
+    const lab = window.__lab;
+    return lab && !lab.inflight && !lab.dirty && lab.renders > n;
+  }, after, { timeout: 30000 });
+}
+const renders = (page) => page.evaluate(() => window.__lab.renders);
+const stats = (page, region) => page.evaluate((r) => window.__t.stats(r), region);
+
+// Does `action` and waits for the picture it causes.
+async function andDrawn(page, action) {
+  const n = await renders(page);
+  await action();
+  await settled(page, n);
+}
+
+// Sets a range input as a drag does: the value, then an input event.
+async function setSlider(page, id, value) {
+  await andDrawn(page, () => page.evaluate(([i, v]) => {
+    const s = document.getElementById(i);
+    s.value = String(v);
+    s.dispatchEvent(new Event('input', { bubbles: true }));
+  }, [id, value]));
+}
+
+async function openLab(context, url) {
+  const page = await context.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  // Script errors; refused requests (4xx the page shows) are expected.
+  page.on('console', (m) => {
+    if (m.type() === 'error' && !m.text().startsWith('Failed to load resource')) errors.push(m.text());
+  });
+  await page.addInitScript(installHelpers);
+  await page.goto(url);
+  await settled(page, 0);
+  page.errors = errors;
+  return page;
+}
+
+async function press(page, key, times = 1) {
+  for (let i = 0; i < times; i++) {
+    await andDrawn(page, () => page.keyboard.press(key));
+  }
+}
+
+const median = (xs) => {
+  const s = xs.slice().sort((a, b) => a - b);
+  return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+};
+const percentile = (xs, p) => {
+  const s = xs.slice().sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.ceil((p / 100) * s.length) - 1)];
+};
+
+// Input-to-picture latency: `count` slider changes, each timed from the
+// input event to the frame after the new picture is drawn.
+async function latency(page, count, id, values) {
+  return page.evaluate(async ([n, sliderId, vals]) => {
+    const slider = document.getElementById(sliderId);
+    window.__lab.serverMs.length = 0;
+    const times = [];
+    for (let i = 0; i < n; i++) {
+      const drawn = new Promise((resolve) => {
+        const on = () => {
+          const lab = window.__lab;
+          if (lab.inflight || lab.dirty) return;
+          window.removeEventListener('lab:drawn', on);
+          requestAnimationFrame(() => resolve(performance.now()));
+        };
+        window.addEventListener('lab:drawn', on);
+      });
+      const t0 = performance.now();
+      slider.value = String(vals[i % vals.length]);
+      slider.dispatchEvent(new Event('input', { bubbles: true }));
+      times.push((await drawn) - t0);
+    }
+    return { times, server: window.__lab.serverMs.slice() };
+  }, [count, id, values]);
+}
+
+// ------------------------------------------------------------ the test
+
+const EXPLAIN_EXAMPLE = {
+  version: 1,
+  pixel: [400, 300],
+  size: [800, 600],
+  lighting: 'phong',
+  shading: 'phong',
+  hit: true,
+  background: [0, 0, 0],
+  surface: { kind: 'object', object: 0, shape: 'sphere', wall: null, name: 'sphere (object 0)' },
+  polygon: { index: 1568, kind: 'triangle', part: 0, triangle: 1568, face_normal: [0.0462, 0.3365, 0.9405], centroid: [5.0453, 2.0278, 6.4001] },
+  p: [5.0031, 1.9709, 6.4226],
+  distance: 3.2449,
+  normal: { source: 'interpolated', description: 'Phong shading: the vertex normals interpolated', N: [0.0018, 0.3143, 0.9493] },
+  material: { base: [1, 1, 1], spec: [1, 1, 1], ka: 0.1, kd: 1, ks: 0.5, alpha: 10 },
+  evaluations: [{
+    at: 'point', vertex: null, weight: 1, p: [5.0031, 1.9709, 6.4226], N: [0.0018, 0.3143, 0.9493], V: [-0.00096, 0.3171, 0.9484],
+    lights: [{
+      index: 0, type: 'point', position: [7.5, 8, 8], direction: null, colour: [1, 1, 1], intensity: [40, 40, 40],
+      falloff: 'inverse-square', i_formula: 'i = I / |p − p0|²', distance: 6.7136, cone: null, i: [0.8875, 0.8875, 0.8875],
+      L: [0.3719, 0.898, 0.235], n_dot_l: 0.5059, R: [-0.3701, -0.5801, 0.7257], r_dot_v: 0.5046,
+      H: [0.2, 0.7, 0.68], n_dot_h: 0.93, specular_vector: 'R',
+      terms: {
+        ambient: { used: true, formula: 'ka · i · Cb ⊙ Cl', substituted: '0.1 · 0.8875 · (1 ⊙ 1)', note: null, value: [0.0887, 0.0887, 0.0887] },
+        diffuse: { used: true, formula: 'kd · max(0, N·L) · i · Cb ⊙ Cl', substituted: '1 · max(0, 0.5059) · 0.8875 · (1 ⊙ 1)', note: null, value: [0.449, 0.449, 0.449] },
+        specular: { used: true, formula: 'ks · max(0, R·V)^alpha · i · Cs ⊙ Cl', substituted: '0.5 · max(0, 0.5046)^10 · 0.8875 · (1 ⊙ 1)', note: null, value: [0.000475, 0.000475, 0.000475] },
+      },
+      sum: [0.5382, 0.5382, 0.5382],
+      glossiness_hint: 'a light field from a newer version',
+    }],
+    sum: [0.5382, 0.5382, 0.5382],
+    clamped: [0.5382, 0.5382, 0.5382],
+  }],
+  combine: { formula: 'the colour evaluated at p', weights: [1], value: [0.5382, 0.5382, 0.5382] },
+  colour: [0.5382, 0.5382, 0.5382],
+  output: 'final = round(255 · clamp(colour, 0, 1)) per channel (SPEC §1)',
+  final: [137, 137, 137],
+  future_field: { from: 'a newer explain', numbers: [1, 2, 3] },
+};
+
+async function main() {
+  const server = await startServer();
+  const browser = await startBrowser();
+  const results = [];
+  const step = async (name, fn) => {
+    const t = Date.now();
+    await fn();
+    results.push(name);
+    console.log(`ok - ${name} (${Date.now() - t} ms)`);
+  };
+  try {
+    const page = await openLab(browser.context, server.url);
+    const whole = { x: 0, y: 0, w: 800, h: 600 };
+
+    await step('the page opens on the served scene at 800x600', async () => {
+      const s = await stats(page);
+      assert.equal(s.w, 800);
+      assert.equal(s.h, 600);
+      assert.ok(s.max >= 200, `the default scene's lit side is bright (max ${s.max})`);
+      assert.equal(await page.inputValue('#lighting'), 'Lambert');
+      assert.equal(await page.inputValue('#shading'), 'Gouraud');
+    });
+
+    await step('switching the lighting model to Phong adds ambient and specular light', async () => {
+      const before = await stats(page);
+      const h0 = await page.evaluate((r) => window.__t.hash(r), whole);
+      await andDrawn(page, () => page.selectOption('#lighting', 'Phong'));
+      const after = await stats(page);
+      const h1 = await page.evaluate((r) => window.__t.hash(r), whole);
+      assert.notEqual(h0, h1, 'the picture changed');
+      // SPEC §6 with kd = 1: Phong = Lambert's diffuse + ambient + specular.
+      assert.ok(after.sum > before.sum, `brighter: ${after.sum} > ${before.sum}`);
+      const scene = await page.evaluate(() => window.__lab.shown.scene);
+      assert.match(scene, /"LightingModel":"Phong"/);
+    });
+
+    await step('arrow keys move the light, and the brightest region follows', async () => {
+      // Lambert: the brightest region is where N points at the light.
+      await andDrawn(page, () => page.selectOption('#lighting', 'Lambert'));
+      await page.focus('#frame');
+      const x0 = Number(await page.inputValue('#lx'));
+      const a = await stats(page);
+      await press(page, 'ArrowLeft', 8);
+      const x1 = Number(await page.inputValue('#lx'));
+      assert.ok(x1 < x0, `light x ${x0} -> ${x1}`);
+      const b = await stats(page);
+      assert.ok(b.cx < a.cx - 5, `the bright region moved left: ${a.cx.toFixed(1)} -> ${b.cx.toFixed(1)}`);
+      await press(page, 'ArrowRight', 12);
+      const c = await stats(page);
+      assert.ok(c.cx > b.cx + 5, `the bright region moved right: ${b.cx.toFixed(1)} -> ${c.cx.toFixed(1)}`);
+      const y0 = Number(await page.inputValue('#ly'));
+      await press(page, 'ArrowDown', 10);
+      const d = await stats(page);
+      assert.ok(Number(await page.inputValue('#ly')) < y0);
+      assert.ok(d.cy > c.cy + 5, `lower light, lower bright region: ${c.cy.toFixed(1)} -> ${d.cy.toFixed(1)}`);
+      const z0 = Number(await page.inputValue('#lz'));
+      await press(page, 'PageUp', 2);
+      assert.ok(Number(await page.inputValue('#lz')) < z0, 'PageUp moves the light away from the observer (towards -z)');
+      await press(page, 'PageDown', 2);
+      assert.equal(Number(await page.inputValue('#lz')), z0);
+    });
+
+    await step('a move out of the room stops at the wall and the page says so', async () => {
+      await press(page, 'ArrowRight', 30);
+      assert.equal(Number(await page.inputValue('#lx')), 10, 'the light stops at x = width');
+      const status = await page.textContent('#status');
+      assert.match(status, /stopped at the wall/);
+      await press(page, 'ArrowUp', 30);
+      assert.equal(Number(await page.inputValue('#ly')), 10);
+      assert.match(await page.textContent('#status'), /stopped at the ceiling/);
+    });
+
+    await step('p, s, d, a set the light type; + and - the intensity; r resets', async () => {
+      for (const [key, type] of [['s', 'spotlight'], ['d', 'directional'], ['a', 'ambient'], ['p', 'point']]) {
+        await press(page, key);
+        assert.equal(await page.inputValue('#light-type'), type);
+        const scene = JSON.parse(await page.evaluate(() => window.__lab.shown.scene));
+        assert.equal(scene.LightSource[0].type, type);
+      }
+      const i0 = Number(await page.textContent('#intensity-out'));
+      const s0 = await stats(page);
+      await press(page, '+');
+      const i1 = Number(await page.textContent('#intensity-out'));
+      assert.ok(i1 > i0, `intensity ${i0} -> ${i1}`);
+      assert.ok((await stats(page)).sum > s0.sum, 'a brighter light, a brighter picture');
+      await press(page, '-', 2);
+      assert.ok(Number(await page.textContent('#intensity-out')) < i1);
+      await press(page, 'r');
+      const start = await page.evaluate(() => JSON.stringify(window.__lab.start));
+      assert.equal(await page.evaluate(() => window.__lab.shown.scene), start, 'r restores the starting scene');
+      assert.equal(Number(await page.inputValue('#lx')), 7.5);
+    });
+
+    await step('raising ks brightens the Phong highlight', async () => {
+      await andDrawn(page, () => page.selectOption('#lighting', 'Phong'));
+      // A dark grey object, so the white highlight stands out.
+      await setSlider(page, 'base_colour', '#404040');
+      await setSlider(page, 'ks', 0.1);
+      const low = await stats(page);
+      await setSlider(page, 'ks', 0.9);
+      const high = await stats(page);
+      assert.equal(await page.textContent('#ks-out'), '0.9');
+      assert.ok(high.sum > low.sum, `brighter with more ks: ${high.sum} > ${low.sum}`);
+      // Around the highlight (the brightest spot at ks 0.9; its core is
+      // saturated either way, so take its surroundings too).
+      const box = { x: Math.max(0, Math.round(high.cx) - 50), y: Math.max(0, Math.round(high.cy) - 50), w: 100, h: 100 };
+      await setSlider(page, 'ks', 0.1);
+      const lowSpot = await stats(page, box);
+      await setSlider(page, 'ks', 0.9);
+      const highSpot = await stats(page, box);
+      assert.ok(highSpot.sum > lowSpot.sum * 1.2, `the highlight brightens: ${lowSpot.sum} -> ${highSpot.sum}`);
+      assert.ok(highSpot.max > lowSpot.max, `its peak too: ${lowSpot.max} -> ${highSpot.max}`);
+    });
+
+    await step('dragging a slider draws only the newest state', async () => {
+      const n = await renders(page);
+      await page.evaluate(() => {
+        const s = document.getElementById('ka');
+        for (let i = 1; i <= 50; i++) {
+          s.value = String(i / 100);
+          s.dispatchEvent(new Event('input', { bubbles: true }));
+        }
+      });
+      await settled(page, n);
+      const drawn = (await renders(page)) - n;
+      assert.ok(drawn <= 2, `50 inputs in one go, ${drawn} pictures drawn`);
+      const scene = JSON.parse(await page.evaluate(() => window.__lab.shown.scene));
+      assert.equal(scene.Object[0].ka, 0.5, 'the picture shows the last value');
+    });
+
+    await step('compare shows the four lighting models, labelled, then the three shading models', async () => {
+      await andDrawn(page, () => page.selectOption('#compare', 'lighting'));
+      const labels = await page.$$eval('#labels .panel span', (s) => s.map((e) => e.textContent));
+      assert.deepEqual(labels, ['Lambert', 'Half-Lambert', 'Phong', 'Blinn-Phong']);
+      const shown = await page.evaluate(() => window.__lab.shown);
+      assert.equal(shown.width, 800);
+      assert.equal(shown.height, 600);
+      const hashes = await page.evaluate(() => [0, 1, 2, 3].map((i) =>
+        window.__t.hash({ x: (i % 2) * 400, y: Math.floor(i / 2) * 300, w: 400, h: 300 })));
+      assert.equal(new Set(hashes).size, 4, 'four different panels');
+      // Each label sits over its own panel.
+      const boxes = await page.$$eval('#labels .panel', (ps) => ps.map((p) => {
+        const r = p.getBoundingClientRect();
+        return [Math.round(r.left), Math.round(r.top), Math.round(r.width), Math.round(r.height)];
+      }));
+      const frame = await page.$eval('#view', (c) => { const r = c.getBoundingClientRect(); return [r.left, r.top, r.width]; });
+      assert.equal(new Set(boxes.map((b) => `${b[0]},${b[1]}`)).size, 4);
+      assert.ok(Math.abs(boxes[3][0] - (frame[0] + frame[2] / 2)) <= 2, 'the fourth panel is the bottom right one');
+      await andDrawn(page, () => page.selectOption('#compare', 'shading'));
+      const labels3 = await page.$$eval('#labels .panel span', (s) => s.map((e) => e.textContent));
+      assert.deepEqual(labels3, ['Flat', 'Gouraud', 'Phong']);
+      await andDrawn(page, () => page.selectOption('#compare', 'off'));
+      assert.equal(await page.$$eval('#labels .panel', (p) => p.length), 0);
+    });
+
+    await step('clicking a pixel explains it; the final colour is the canvas pixel', async () => {
+      const canvas = await page.$('#view');
+      const box = await canvas.boundingBox();
+      for (const [x, y] of [[400, 300], [420, 260], [30, 580]]) {
+        const clicked = await page.evaluate(() => window.__lab.explains || 0);
+        await canvas.click({ position: { x: (x + 0.5) * box.width / 800, y: (y + 0.5) * box.height / 600 } });
+        await page.waitForFunction((n) => (window.__lab.explains || 0) > n, clicked);
+        assert.ok(await page.isVisible('#explain'));
+        const text = await page.textContent('#explain-summary');
+        const m = text.match(/final = \((\d+), (\d+), (\d+)\)/);
+        assert.ok(m, `final colour shown: ${text}`);
+        // The pixel under the pointer (mouse positions are whole CSS pixels,
+        // so allow one pixel of rounding).
+        const at = text.match(/Pixel \((\d+), (\d+)\)/);
+        assert.ok(at, `the pixel is named: ${text}`);
+        const [ex, ey] = [Number(at[1]), Number(at[2])];
+        assert.ok(Math.abs(ex - x) <= 1 && Math.abs(ey - y) <= 1, `clicked (${x}, ${y}), explained (${ex}, ${ey})`);
+        const pixel = await page.evaluate(([px, py]) => window.__t.pixel(px, py), [ex, ey]);
+        assert.deepEqual(m.slice(1).map(Number), pixel, `final colour at (${ex}, ${ey}) is the canvas pixel`);
+      }
+    });
+
+    await step('an explanation in the full explain format shows N, L, V, R, the terms and unknown fields', async () => {
+      await page.route('**/api/explain', (route) => route.fulfill({ json: EXPLAIN_EXAMPLE }));
+      const old = await page.evaluate(() => window.__lab.explains || 0);
+      await page.click('#view', { position: { x: 400.5, y: 300.5 } });
+      await page.waitForFunction((n) => (window.__lab.explains || 0) > n, old);
+      await page.unroute('**/api/explain');
+      const known = await page.textContent('#explain-known');
+      for (const want of ['sphere (object 0)', '1568', 'interpolated', 'Light 0', 'N·L = 0.5059', 'R·V = 0.5046',
+        'kd · max(0, N·L) · i · Cb ⊙ Cl', '1 · max(0, 0.5059) · 0.8875 · (1 ⊙ 1)', '(0.449, 0.449, 0.449)',
+        'future_field', 'a newer explain', 'glossiness_hint', 'i = I / |p − p0|²']) {
+        assert.ok(known.includes(want), `the explanation shows ${want}`);
+      }
+      const summary = await page.textContent('#explain-summary');
+      assert.match(summary, /final = \(137, 137, 137\)/);
+      assert.match(summary, /hits sphere \(object 0\), triangle 1568/);
+      const vectorRows = await page.$$eval('#explain-known table.vectors th', (t) => t.map((e) => e.textContent));
+      for (const v of ['N', 'V', 'L', 'R ★', 'H']) assert.ok(vectorRows.includes(v), `vector ${v} listed`);
+      const arrows = await page.$$eval('#overlay line', (l) => l.length);
+      assert.equal(arrows, 4, 'N, V, L and R drawn over the picture');
+    });
+
+    await step('loading an invalid file shows its problems with codes and fields', async () => {
+      const bad = '{ "Height": 10, "Width": 10, "Depth": 10, "LightingModel": "Phong", "ShadingModel": "Flat",\n'
+        + '  "Object": [{ "type": "sphere", "ka": 2, "base_colour": [300, 0, 0] }] }';
+      const before = await page.evaluate(() => window.__lab.shown.scene);
+      await page.setInputFiles('#file', { name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from(bad) });
+      await page.waitForSelector('#problems:not([hidden])');
+      const text = await page.textContent('#problems');
+      assert.match(text, /bad\.json was not loaded/);
+      assert.match(text, /COEFFICIENT_TOO_HIGH/);
+      assert.match(text, /Object\[0\]\.ka/);
+      assert.match(text, /INVALID_R/);
+      assert.match(text, /Object\[0\]\.base_colour/);
+      assert.match(text, /bad\.json:2:/, 'with the line');
+      assert.equal(await page.evaluate(() => window.__lab.shown.scene), before, 'the scene is unchanged');
+      const malformed = '{ "Height": 10, "Width": }';
+      await page.setInputFiles('#file', { name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from(malformed) });
+      await page.waitForFunction(() => /broken\.json was not loaded/.test(document.getElementById('problems').textContent));
+      assert.match(await page.textContent('#problems'), /PARSE_ERROR/);
+    });
+
+    await step('a file missing its size and models asks whether to use the defaults', async () => {
+      const text = '{ "Object": { "type": "cube", "position": [5, 1, 5] } }';
+      await page.setInputFiles('#file', { name: 'nosize.json', mimeType: 'application/json', buffer: Buffer.from(text) });
+      await page.waitForSelector('#ask:not([hidden])');
+      const q = await page.textContent('#ask-text');
+      for (const k of ['Height', 'Width', 'Depth', 'LightingModel', 'ShadingModel']) assert.match(q, new RegExp(k));
+      assert.match(q, /Width = 10/);
+      const n = await renders(page);
+      await page.click('#ask-yes');
+      await settled(page, n);
+      assert.equal(await page.inputValue('#shape'), 'cube');
+      assert.match(await page.textContent('#status'), /Loaded nosize\.json/);
+      const scene = JSON.parse(await page.evaluate(() => window.__lab.shown.scene));
+      assert.equal(scene.Width, 10);
+      assert.equal(scene.Object[0].type, 'cube');
+    });
+
+    await step('saving writes the current scene as a scene file', async () => {
+      const [download] = await Promise.all([page.waitForEvent('download'), page.click('#save')]);
+      assert.equal(download.suggestedFilename(), 'scene.json');
+      const stream = await download.createReadStream();
+      let text = '';
+      for await (const chunk of stream) text += chunk;
+      const saved = JSON.parse(text);
+      const shown = JSON.parse(await page.evaluate(() => window.__lab.shown.scene));
+      assert.deepEqual(saved, shown);
+    });
+
+    await step('two tabs keep their own scenes', async () => {
+      const other = await openLab(browser.context, server.url);
+      await andDrawn(other, () => other.selectOption('#shape', 'torus'));
+      const mine = await page.evaluate(() => window.__lab.shown.scene);
+      await andDrawn(page, () => page.selectOption('#lighting', 'Blinn-Phong'));
+      const theirs = JSON.parse(await other.evaluate(() => window.__lab.shown.scene));
+      assert.equal(theirs.Object[0].type, 'torus');
+      assert.equal(theirs.LightingModel, 'Lambert');
+      assert.notEqual(mine, await page.evaluate(() => window.__lab.shown.scene));
+      assert.equal(JSON.parse(await page.evaluate(() => window.__lab.shown.scene)).Object[0].type, 'cube');
+      assert.deepEqual(other.errors, []);
+      await other.close();
+    });
+
+    assert.deepEqual(page.errors, [], 'no script errors on the page');
+
+    // ------------------------------------------------------- latency
+    await step('input-to-picture latency at 800x600 (a figure, not asserted)', async () => {
+      const runs = [
+        // Moving the light: the renderer keeps its tessellation.
+        ['light x', 'lx', [4, 6]],
+        // A material change (see the note in the lab's renderer pool).
+        ['ks', 'ks', [0.3, 0.9]],
+      ];
+      for (const format of ['rgba', 'png']) {
+        const p = await openLab(browser.context, `${server.url}?format=${format}`);
+        await andDrawn(p, () => p.selectOption('#lighting', 'Phong'));
+        await andDrawn(p, () => p.selectOption('#shading', 'Phong'));
+        assert.equal((await stats(p)).w, 800);
+        for (const [name, id, values] of runs) {
+          await latency(p, 5, id, values); // warm up
+          const { times, server: srv } = await latency(p, 50, id, values);
+          console.log(`# latency ${format.toUpperCase()} 800x600 Phong lighting, Phong shading, 50 changes of ${name}: `
+            + `median ${median(times).toFixed(1)} ms, p95 ${percentile(times, 95).toFixed(1)} ms `
+            + `(server render median ${median(srv).toFixed(1)} ms)`);
+        }
+        assert.deepEqual(p.errors, []);
+        await p.close();
+      }
+    });
+    console.log(`# ${results.length} checks passed`);
+  } finally {
+    await browser.close();
+    stopServer(server);
+  }
+}
+
+main().catch((err) => {
+  console.error('not ok -', err && err.stack ? err.stack : err);
+  process.exitCode = 1;
+});
