@@ -568,6 +568,24 @@ fn bad_requests_get_4xx_with_problems_and_the_server_goes_on() {
     );
     assert_eq!(a.status, 422);
     assert_eq!(a.codes(), ["IMAGE_TOO_LARGE"]);
+    // Too many triangles in all: 64 spheres at their finest.
+    let mut heavy = scene.clone();
+    heavy["Object"] = json!((0..64)
+        .map(|i| json!({ "type": "sphere", "size": 0.3, "detail": 1400,
+            "position": [1 + i % 8, 1.5, 1 + i / 8] }))
+        .collect::<Vec<_>>());
+    let a = post(addr, "/api/render", &json!({ "scene": heavy }));
+    assert_eq!(a.status, 422);
+    assert_eq!(a.problems(), [("INVALID_MESH".into(), "Object".into())]);
+    // Nesting deep enough to overflow a naive recursive parser.
+    let deep = format!(
+        "{{\"scene\": {}{}}}",
+        "[".repeat(100_000),
+        "]".repeat(100_000)
+    );
+    let a = request(addr, "POST", "/api/render", deep.as_bytes());
+    assert!(a.status == 400 || a.status == 422, "{}", a.status);
+    assert_eq!(a.codes(), ["PARSE_ERROR"]);
     // Unknown path, wrong method.
     let a = get(addr, "/secret/../../etc/passwd");
     assert_eq!(a.status, 404);

@@ -6,6 +6,7 @@ use serde_json::value::RawValue;
 use super::assets;
 use super::http::{Body, Request, Response};
 use super::Shared;
+use crate::compare::CompareBy;
 use crate::error::{Error, ErrorCode, Problem};
 use crate::explain::explain;
 use crate::io::{asked_default, only_asked_keys_missing, parse_scene, scene_to_json, Missing};
@@ -355,6 +356,25 @@ struct Layout {
     panels: Vec<(LightingModel, ShadingModel)>,
 }
 
+/// The `compare` of a request: none, or which models the panels vary
+/// (the same choice as `lightlab compare --by`).
+fn compare_by(compare: Option<&str>) -> Result<Option<CompareBy>, Error> {
+    match compare.map(normalise).as_deref() {
+        None | Some("") | Some("none") | Some("off") => Ok(None),
+        Some("lighting") => Ok(Some(CompareBy::Lighting)),
+        Some("shading") => Ok(Some(CompareBy::Shading)),
+        Some("both") => Ok(Some(CompareBy::Both)),
+        Some(_) => Err(Error::one(
+            Problem::new(
+                ErrorCode::TypeMismatch,
+                "one of off, lighting, shading, both",
+            )
+            .field("compare")
+            .value(short(compare.unwrap_or_default())),
+        )),
+    }
+}
+
 fn layout(
     compare: Option<&str>,
     scene: &Scene,
@@ -363,24 +383,23 @@ fn layout(
 ) -> Result<Layout, Error> {
     let l0 = lighting.unwrap_or(scene.lighting);
     let s0 = shading.unwrap_or(scene.shading);
-    let by = compare.map(normalise);
-    Ok(match by.as_deref() {
-        None | Some("") | Some("none") | Some("off") => Layout {
+    Ok(match compare_by(compare)? {
+        None => Layout {
             columns: 1,
             rows: 1,
             panels: vec![(l0, s0)],
         },
-        Some("lighting") => Layout {
+        Some(CompareBy::Lighting) => Layout {
             columns: 2,
             rows: 2,
             panels: LightingModel::ALL.iter().map(|&l| (l, s0)).collect(),
         },
-        Some("shading") => Layout {
+        Some(CompareBy::Shading) => Layout {
             columns: 3,
             rows: 1,
             panels: ShadingModel::ALL.iter().map(|&s| (l0, s)).collect(),
         },
-        Some("both") => Layout {
+        Some(CompareBy::Both) => Layout {
             columns: 3,
             rows: 4,
             panels: LightingModel::ALL
@@ -388,13 +407,6 @@ fn layout(
                 .flat_map(|&l| ShadingModel::ALL.iter().map(move |&s| (l, s)))
                 .collect(),
         },
-        Some(_) => {
-            return Err(Error::one(
-                Problem::new(ErrorCode::TypeMismatch, "one of lighting, shading, both")
-                    .field("compare")
-                    .value(short(compare.unwrap_or_default())),
-            ))
-        }
     })
 }
 
@@ -423,6 +435,31 @@ fn check_lab_size(width: u32, height: u32) -> Result<(), Error> {
             )
             .field("size")
             .value(format!("{width}x{height}")),
+        ));
+    }
+    Ok(())
+}
+
+/// Checks the scene's size in triangles against the lab's budget, so one
+/// request cannot make the server tessellate gigabytes (each shape alone is
+/// already bounded by SPEC §3; 64 of them at their finest are not).
+fn check_triangles(scene: &Scene) -> Result<(), Error> {
+    let total: u64 = scene
+        .objects
+        .iter()
+        .map(|o| o.shape.triangle_count(o.effective_detail()))
+        .fold(0, u64::saturating_add);
+    if total > super::MAX_TRIANGLES {
+        return Err(Error::one(
+            Problem::new(
+                ErrorCode::InvalidMesh,
+                format!(
+                    "the lab draws scenes of at most {} triangles in all; lower the objects' detail",
+                    super::MAX_TRIANGLES
+                ),
+            )
+            .field("Object")
+            .value(format!("{total} triangles")),
         ));
     }
     Ok(())
@@ -468,6 +505,7 @@ fn render_request<'b>(
     };
     let (lighting, shading) = overrides(req.lighting.as_deref(), req.shading.as_deref())?;
     let scene = request_scene(req.scene, Missing::UseDefaults)?;
+    check_triangles(&scene)?;
     let layout = layout(req.compare.as_deref(), &scene, lighting, shading)?;
     let (w, h) = (
         pw.saturating_mul(layout.columns),
@@ -574,6 +612,7 @@ fn api_explain(body: &[u8]) -> Response<'static> {
         }
         let (lighting, shading) = overrides(req.lighting.as_deref(), req.shading.as_deref())?;
         let scene = request_scene(req.scene, Missing::UseDefaults)?;
+        check_triangles(&scene)?;
         let opts = RenderOptions {
             width: w,
             height: h,

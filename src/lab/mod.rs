@@ -42,7 +42,7 @@
 //! | 405 | known path, wrong method | INVALID_FILE_NAME (field `method`) |
 //! | 411 | a chunked body (send `Content-Length`) | TYPE_MISMATCH |
 //! | 413 | the body is over [`MAX_BODY`] bytes | TOO_MANY_ENTRIES (field `body`) |
-//! | 422 | the scene or a value is invalid, or the picture too large | as `lightlab check`; IMAGE_TOO_LARGE; INVALID_LIGHTING_MODEL, INVALID_SHADING_MODEL for the overrides |
+//! | 422 | the scene or a value is invalid, the picture or the scene too large | as `lightlab check`; IMAGE_TOO_LARGE; INVALID_MESH (field `Object`); INVALID_LIGHTING_MODEL, INVALID_SHADING_MODEL for the overrides |
 //! | 431 | the request head is over 16 KiB | TOO_MANY_ENTRIES (field `head`) |
 //! | 500 | an internal failure (the server goes on serving) | NO_DATA_TO_WRITE |
 //!
@@ -56,7 +56,7 @@
 //! reused from request to request: after a tab's first frame, its next
 //! frames of the same size allocate no picture buffers and re-tessellate
 //! nothing unless the shapes changed. A picture is at most [`MAX_SIDE`]
-//! pixels on a side.
+//! pixels on a side and a scene at most [`MAX_TRIANGLES`] triangles.
 //!
 //! ```no_run
 //! use lightlab::{lab::Lab, Scene};
@@ -92,6 +92,10 @@ pub const MAX_HEAD: usize = 16 << 10;
 /// grid included). Smaller than the renderer's own limit, so a request
 /// cannot make the server hold gigabytes.
 pub const MAX_SIDE: u32 = 4096;
+
+/// The most triangles a scene the lab draws may have, all objects together
+/// (the limit of one shape, SPEC §3).
+pub const MAX_TRIANGLES: u64 = crate::geometry::shapes::MAX_TRIANGLES;
 
 /// The most connections served at once; more are answered 503 and closed.
 pub const MAX_CONNECTIONS: usize = 128;

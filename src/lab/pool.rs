@@ -15,6 +15,8 @@ use crate::scene::{Material, Scene};
 /// A renderer that has drawn more pixels than this is dropped on return
 /// instead of kept, so one huge picture does not pin its buffers for good.
 const KEEP_PIXELS: usize = 4 << 20;
+/// Likewise for a renderer holding a scene of more triangles than this.
+const KEEP_TRIANGLES: usize = 500_000;
 
 /// A renderer and the object materials of the last scene it drew.
 #[derive(Default)]
@@ -48,10 +50,12 @@ impl RendererPool {
         }
     }
 
-    /// A pool sized for this machine: one renderer per core, at least two.
+    /// A pool sized for this machine: one renderer per core, from two to
+    /// four (each renderer already draws on every core; more at once would
+    /// only add memory).
     pub(crate) fn for_machine() -> Self {
         let cores = std::thread::available_parallelism().map_or(2, |n| n.get());
-        RendererPool::new(cores.clamp(2, 16))
+        RendererPool::new(cores.clamp(2, 4))
     }
 
     fn lock(&self) -> MutexGuard<'_, State> {
@@ -127,7 +131,9 @@ impl Drop for PooledRenderer<'_> {
     fn drop(&mut self) {
         let slot = self.slot.take().filter(|s| {
             let img = s.renderer.image();
-            !std::thread::panicking() && (img.width as usize) * (img.height as usize) <= KEEP_PIXELS
+            !std::thread::panicking()
+                && (img.width as usize) * (img.height as usize) <= KEEP_PIXELS
+                && s.renderer.stats().triangles <= KEEP_TRIANGLES
         });
         self.pool.give_back(slot);
     }

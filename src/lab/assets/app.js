@@ -432,8 +432,9 @@
     const [w, h] = lab.size;
     switch (lab.compare) {
       case 'lighting': return [Math.floor(w / 2), Math.floor(h / 2)];
-      case 'shading':
-      case 'both': return [Math.floor(w / 3), Math.floor(h / 3)];
+      // Panels keep the picture's shape: 3 in a row, or 3 × 4 of a quarter size.
+      case 'shading': return [Math.floor(w / 3), Math.floor(h / 3)];
+      case 'both': return [Math.floor(w / 4), Math.floor(h / 4)];
       default: return [w, h];
     }
   }
