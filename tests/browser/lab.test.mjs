@@ -369,10 +369,13 @@ async function main() {
       await page.unroute('**/api/explain');
       const known = await page.textContent('#explain-known');
       for (const want of ['sphere (object 0)', '1568', 'interpolated', 'Light 0', 'N·L = 0.5059', 'R·V = 0.5046',
-        'kd · max(0, N·L) · i · Cb ⊙ Cl', '1 · max(0, 0.5059) · 0.8875 · (1 ⊙ 1)', '(0.449, 0.449, 0.449)',
+        'kd · max(0, N·L) · i · Cb ⊙ Cl', '1 · max(0, 0.5059) · 0.8875 · (1 ⊙ 1)', '(0.5382, 0.5382, 0.5382)',
         'future_field', 'a newer explain', 'glossiness_hint', 'i = I / |p − p0|²']) {
         assert.ok(known.includes(want), `the explanation shows ${want}`);
       }
+      const terms = await page.$$eval('#explain-known table.terms tr', (rows) => rows.map((r) => r.textContent));
+      assert.ok(terms.some((t) => t.startsWith('diffuse') && t.includes('0.449')), `the diffuse term's value: ${terms}`);
+      assert.ok(terms.some((t) => t.startsWith('specular') && t.includes('0.0005')), 'the specular term\'s value');
       const summary = await page.textContent('#explain-summary');
       assert.match(summary, /final = \(137, 137, 137\)/);
       assert.match(summary, /hits sphere \(object 0\), triangle 1568/);

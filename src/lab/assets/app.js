@@ -876,7 +876,10 @@
         tr.appendChild(el('th', null, name));
         if (term && typeof term === 'object' && !Array.isArray(term)) {
           const value = get(term, 'value', null);
-          const td = cell(value, 'num');
+          // A colour whose channels are equal reads best as one number.
+          const same = isNumArray(value) && value.every((c) => c === value[0]);
+          const td = same ? el('td', 'num') : cell(value, 'num');
+          if (same) td.appendChild(el('span', 'num', fmt(value[0])));
           if (isNumArray(value)) td.prepend(swatch(value));
           tr.appendChild(td);
           tr.appendChild(el('td', 'formula', used ? String(get(term, 'formula', '') || '') : 'not in this model'));
