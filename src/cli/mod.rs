@@ -13,6 +13,7 @@ mod init;
 mod lobe;
 mod render;
 pub mod scene_arg;
+mod serve;
 
 /// lightlab: classic lighting and shading models, rendered in software.
 #[derive(Parser, Debug)]
@@ -27,6 +28,8 @@ pub struct Cli {
 pub enum Command {
     /// Render a scene (or the built-in default scene) to a PNG file.
     Render(render::RenderArgs),
+    /// Serve the interactive lab page on this machine.
+    Serve(serve::ServeArgs),
     /// Measure rendering speed on the benchmark scenes.
     Bench(bench::BenchArgs),
     /// Load and validate a scene file; print `ok` and a summary or every problem.
@@ -53,6 +56,7 @@ pub fn main() -> i32 {
     };
     match cli.command {
         Command::Render(args) => render::run(args),
+        Command::Serve(args) => serve::run(args),
         Command::Bench(args) => bench::run(args),
         Command::Check(args) => check::run(args),
         Command::Init(args) => init::run(args),

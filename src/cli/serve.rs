@@ -1,0 +1,53 @@
+//! `lightlab serve`: the interactive lab page.
+
+use std::io::Write;
+use std::path::PathBuf;
+
+use clap::Args;
+use lightlab::lab::Lab;
+
+/// Arguments of `lightlab serve`.
+#[derive(Args, Debug)]
+pub struct ServeArgs {
+    /// The scene the page starts from; the built-in default scene when left out.
+    pub scene: Option<PathBuf>,
+    /// The port to listen on; 0 picks a free one (the address is printed).
+    #[arg(long, default_value_t = 7878)]
+    pub port: u16,
+    /// The address to listen on. The default serves this machine only.
+    #[arg(long, default_value = "127.0.0.1")]
+    pub host: String,
+    /// Use the defaults for a missing room size, shading or lighting model
+    /// without asking.
+    #[arg(long)]
+    pub defaults: bool,
+}
+
+/// Runs `lightlab serve`: prints the page's address and serves until stopped.
+pub fn run(args: ServeArgs) -> i32 {
+    // The same loading as every subcommand: on a terminal a missing size
+    // or model is asked about (SPEC §7).
+    let scene = match super::scene_arg::load_scene_arg(args.scene.as_deref(), args.defaults) {
+        Ok(scene) => scene,
+        Err(code) => return code,
+    };
+    let host = args.host.trim_start_matches('[').trim_end_matches(']');
+    let lab = match Lab::bind((host, args.port), &scene) {
+        Ok(lab) => lab,
+        Err(e) => {
+            eprintln!("cannot listen on {}:{}: {e}", args.host, args.port);
+            return 1;
+        }
+    };
+    let mut out = std::io::stdout();
+    let _ = writeln!(out, "lightlab lab: {}", lab.url());
+    let _ = writeln!(out, "Open it in a browser; press Ctrl+C to stop.");
+    let _ = out.flush();
+    match lab.run() {
+        Ok(()) => 0,
+        Err(e) => {
+            eprintln!("the lab stopped: {e}");
+            1
+        }
+    }
+}
