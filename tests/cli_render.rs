@@ -252,7 +252,6 @@ fn tessellation_over_the_bound_is_a_clear_error() {
 /// The run is confined to 4 GiB of address space, so a failure cannot hurt
 /// the machine.
 #[test]
-#[ignore = "renderer bug: no bound on a scene's total triangles; 64 teapots at detail 176 (127 million triangles) abort on a failed allocation (SIGABRT) instead of a clear error"]
 fn many_objects_at_the_largest_detail_are_refused_not_killed() {
     let dir = TempDir::new("total");
     let mut objects = Vec::new();

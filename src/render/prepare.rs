@@ -102,6 +102,7 @@ impl GeometryKey {
 impl Geometry {
     /// Tessellates every object and the room.
     pub fn build(scene: &Scene) -> Result<Geometry> {
+        shapes::check_scene_triangles(&scene.objects)?;
         let object_meshes: Vec<Mesh> = scene
             .objects
             .par_iter()

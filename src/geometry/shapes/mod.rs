@@ -14,6 +14,34 @@ use crate::scene::{Object, Shape};
 /// The most triangles one shape's mesh may have (SPEC §3).
 pub const MAX_TRIANGLES: u64 = 2_000_000;
 
+/// The most triangles all of a scene's objects together may have: keeps a
+/// render of 64 objects at their finest detail an error, not an
+/// out-of-memory kill (a scene at the limit renders in about 400 MB).
+pub const MAX_SCENE_TRIANGLES: u64 = 4_000_000;
+
+/// Checks the objects' total triangle count against [`MAX_SCENE_TRIANGLES`]
+/// before anything is tessellated (INVALID_MESH naming `Object`).
+pub fn check_scene_triangles(objects: &[Object]) -> Result<()> {
+    let total: u64 = objects
+        .iter()
+        .map(|o| o.shape.triangle_count(o.effective_detail().min(1 << 20)))
+        .fold(0u64, u64::saturating_add);
+    if total > MAX_SCENE_TRIANGLES {
+        return Err(Error::one(
+            crate::error::Problem::new(
+                ErrorCode::InvalidMesh,
+                format!(
+                    "the objects together would have {total} triangles; at most \
+                     {MAX_SCENE_TRIANGLES} are allowed in one scene (lower their detail)"
+                ),
+            )
+            .field("Object")
+            .value(total.to_string()),
+        ));
+    }
+    Ok(())
+}
+
 /// The unit-size mesh of `shape` at `detail`, centred on the origin.
 ///
 /// Errors: INVALID_MESH when `detail` is below [`Shape::min_detail`] or the
