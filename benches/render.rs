@@ -418,32 +418,41 @@ fn median_ms(warmup: usize, frames: usize, mut frame: impl FnMut()) -> f64 {
     t[t.len() / 2]
 }
 
-/// Mean absolute difference per channel (in 1/255), and the share of
-/// pixels with some channel off by more than 8/255.
-fn image_diff(a: &Image, b: &Image) -> (f64, f64) {
+/// How two pictures differ: mean absolute difference per channel (in
+/// 1/255), the number of pixels that differ at all, the largest difference.
+struct Diff {
+    mean: f64,
+    pixels: usize,
+    max: u8,
+}
+
+fn image_diff(a: &Image, b: &Image) -> Diff {
     assert_eq!((a.width, a.height), (b.width, b.height));
-    let (mut total, mut off) = (0u64, 0u64);
+    let (mut total, mut pixels, mut max) = (0u64, 0, 0);
     for (x, y) in a.data.chunks_exact(3).zip(b.data.chunks_exact(3)) {
         let d = [0, 1, 2].map(|k| x[k].abs_diff(y[k]));
         total += d.iter().map(|&v| u64::from(v)).sum::<u64>();
-        off += u64::from(d.iter().any(|&v| v > 8));
+        let m = d.into_iter().max().unwrap_or(0);
+        pixels += usize::from(m > 0);
+        max = max.max(m);
     }
-    (
-        total as f64 / a.data.len() as f64,
-        off as f64 / (a.data.len() / 3) as f64,
-    )
+    Diff {
+        mean: total as f64 / a.data.len() as f64,
+        pixels,
+        max,
+    }
 }
 
 /// Checks that the peer draws what we draw; writes both pictures to the
 /// folder named by `LIGHTLAB_BENCH_PNG` when it is set.
-fn check_peer(case: &Case, renderer: &mut Renderer, peer: &mut EucPeer) -> (f64, f64) {
+fn check_peer(case: &Case, renderer: &mut Renderer, peer: &mut EucPeer) -> Diff {
     let ours = renderer
         .render(&case.scene, &case.options)
         .expect("benchmark case renders")
         .clone();
     peer.render();
     let theirs = peer.image();
-    let (diff, off) = image_diff(&ours, &theirs);
+    let diff = image_diff(&ours, &theirs);
     if let Some(dir) = std::env::var_os("LIGHTLAB_BENCH_PNG") {
         let stem = case_id(case).replace('/', "-");
         for (who, img) in [("lightlab", &ours), ("euc", &theirs)] {
@@ -453,11 +462,12 @@ fn check_peer(case: &Case, renderer: &mut Renderer, peer: &mut EucPeer) -> (f64,
         }
     }
     assert!(
-        diff < MAX_MEAN_DIFF,
-        "{}: the peer's picture differs from ours by {diff:.2}/255 per channel on average",
-        case.label()
+        diff.mean < MAX_MEAN_DIFF,
+        "{}: the peer's picture differs from ours by {:.2}/255 per channel on average",
+        case.label(),
+        diff.mean
     );
-    (diff, off)
+    diff
 }
 
 fn criterion_groups(c: &mut Criterion, cases: &[Case]) {
@@ -531,15 +541,17 @@ fn main() {
             continue;
         }
         let mut peer = EucPeer::new(case);
-        let (diff, off) = check_peer(case, &mut renderer, &mut peer);
+        let diff = check_peer(case, &mut renderer, &mut peer);
         let theirs = median_ms(warmup, frames, || peer.render());
         let theirs_1 = one_thread.install(|| median_ms(warmup, frames, || peer.render()));
         rows.push(format!(
             "{} | {ours:.2} | {theirs:.2} | {:.2} | {theirs_1:.2}  \
-             (mean |diff| {diff:.3}/255, {:.3}% of pixels off by > 8/255)",
+             (picture: mean |diff| {:.4}/255, {} pixels differ, by at most {}/255)",
             case_id(case),
             theirs / ours,
-            off * 100.0
+            diff.mean,
+            diff.pixels,
+            diff.max
         ));
     }
     println!();
