@@ -9,7 +9,7 @@ use super::clip::ClipVertex;
 use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting};
 use super::raster::{draw_into_band, setup_triangle, RasterTriangle, NO_TRIANGLE};
-use super::shade::{FlatShader, Fragment, GouraudShader, PhongShader};
+use super::shade::{same_unit_normal, FlatShader, Fragment, GouraudShader, PhongShader};
 use super::RenderOptions;
 use crate::error::Result;
 use crate::lanes::LANES;
@@ -301,16 +301,28 @@ fn draw_band<'a>(frame: &Frame<'a>, b: usize, rgb: &mut [u8], depth: &mut [f32],
                 let lights = &l.lights[..];
                 let constants = l.constants_of(tri.surface);
                 let eye = l.eye;
+                let flat = same_unit_normal(&normals);
                 macro_rules! phong {
                     ($m:literal) => {
-                        draw!(PhongShader::<$m> {
-                            positions,
-                            normals,
-                            material,
-                            lights,
-                            constants,
-                            eye,
-                        })
+                        if flat {
+                            draw!(PhongShader::<$m, true> {
+                                positions,
+                                normals,
+                                material,
+                                lights,
+                                constants,
+                                eye,
+                            })
+                        } else {
+                            draw!(PhongShader::<$m, false> {
+                                positions,
+                                normals,
+                                material,
+                                lights,
+                                constants,
+                                eye,
+                            })
+                        }
                     };
                 }
                 match model {

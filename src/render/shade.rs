@@ -39,10 +39,22 @@ fn interpolate8(v: &[Vec3; 3], b: &[F8; 3]) -> V8 {
 }
 
 /// The Phong-shading normal from three vertex normals (SPEC §4): their
-/// interpolation, renormalised (zero if it vanishes).
+/// interpolation, renormalised (zero if it vanishes). Where the three are
+/// one and the same unit normal (a flat wall) that is the normal itself.
 #[inline(always)]
 pub fn phong_normal(n: [Vec3; 3], b: Vec3) -> Vec3 {
-    interpolate(n, b).normalize_or_zero()
+    if same_unit_normal(&n) {
+        n[0]
+    } else {
+        interpolate(n, b).normalize_or_zero()
+    }
+}
+
+/// Whether three vertex normals are bit-identical and of unit length (so
+/// interpolating and renormalising them gives the normal back).
+#[inline(always)]
+pub fn same_unit_normal(n: &[Vec3; 3]) -> bool {
+    n[0] == n[1] && n[1] == n[2] && n[0].length_squared() == 1.0
 }
 
 impl Fragment {
@@ -168,9 +180,10 @@ impl LaneShader for GouraudShader {
 }
 
 /// Phong shading on eight pixels: the lighting model `MODEL` (see
-/// [`shade8`]) per pixel.
+/// [`shade8`]) per pixel; `FLAT` when the triangle's three normals are one
+/// ([`same_unit_normal`]), so the normal needs no interpolation.
 #[derive(Debug, Clone, Copy)]
-pub struct PhongShader<'a, const MODEL: u8> {
+pub struct PhongShader<'a, const MODEL: u8, const FLAT: bool> {
     /// The three vertices' positions.
     pub positions: [Vec3; 3],
     /// The three vertices' normals.
@@ -185,12 +198,16 @@ pub struct PhongShader<'a, const MODEL: u8> {
     pub eye: Vec3,
 }
 
-impl<const MODEL: u8> LaneShader for PhongShader<'_, MODEL> {
+impl<const MODEL: u8, const FLAT: bool> LaneShader for PhongShader<'_, MODEL, FLAT> {
     const NEEDS_BARY: bool = true;
     #[inline(always)]
     fn shade(&self, b: &[F8; 3]) -> V8 {
         let p = interpolate8(&self.positions, b);
-        let n = interpolate8(&self.normals, b).normalize_or_zero();
+        let n = if FLAT {
+            V8::splat(self.normals[0])
+        } else {
+            interpolate8(&self.normals, b).normalize_or_zero()
+        };
         shade8::<MODEL>(self.material, self.lights, self.constants, self.eye, p, n)
     }
 }
