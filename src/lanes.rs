@@ -153,6 +153,26 @@ mod imp {
     pub fn bits(m: M) -> u32 {
         unsafe { (_mm_movemask_ps(m[0]) | (_mm_movemask_ps(m[1]) << 4)) as u32 }
     }
+    /// Truncates r, g, b (each in 0..256) to integers and packs each lane
+    /// as r | g << 8 | b << 16.
+    #[inline(always)]
+    pub fn pack_rgb(r: F, g: F, b: F) -> [u32; 8] {
+        let mut out = [0u32; 8];
+        for h in 0..2 {
+            // SAFETY: SSE2 (baseline); `out` has room for 8 u32.
+            unsafe {
+                let v = _mm_or_si128(
+                    _mm_cvttps_epi32(r[h]),
+                    _mm_or_si128(
+                        _mm_slli_epi32(_mm_cvttps_epi32(g[h]), 8),
+                        _mm_slli_epi32(_mm_cvttps_epi32(b[h]), 16),
+                    ),
+                );
+                _mm_storeu_si128(out.as_mut_ptr().add(4 * h).cast(), v);
+            }
+        }
+        out
+    }
     /// Truncates each lane to i32 (lanes must be in range).
     #[inline(always)]
     pub fn trunc_i32(a: F) -> [i32; 8] {
@@ -283,6 +303,14 @@ mod imp {
     #[inline(always)]
     pub fn trunc_i32(a: F) -> [i32; 8] {
         a.map(|v| v as i32)
+    }
+    #[inline(always)]
+    pub fn pack_rgb(r: F, g: F, b: F) -> [u32; 8] {
+        let mut out = [0u32; 8];
+        for i in 0..8 {
+            out[i] = (r[i] as u32) | ((g[i] as u32) << 8) | ((b[i] as u32) << 16);
+        }
+        out
     }
     /// f32 lanes as mask bits, and back.
     #[inline(always)]
@@ -417,6 +445,13 @@ impl F8 {
     #[inline(always)]
     pub fn trunc_i32(self) -> [i32; LANES] {
         imp::trunc_i32(self.0)
+    }
+
+    /// Truncates three channels (each lane in 0..256) and packs each lane as
+    /// the bytes r, g, b, 0 of a little-endian u32.
+    #[inline(always)]
+    pub fn pack_rgb(r: F8, g: F8, b: F8) -> [u32; LANES] {
+        imp::pack_rgb(r.0, g.0, b.0)
     }
 
     /// x^n for a non-negative integer n by repeated squaring, the same

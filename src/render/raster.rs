@@ -347,7 +347,7 @@ pub fn draw_into_band<S: LaneShader>(
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 fn store(
-    colours: &[[u8; 3]; LANES],
+    colours: &[u32; LANES],
     win: M8,
     n: usize,
     i0: usize,
@@ -361,7 +361,14 @@ fn store(
         // The common case inside a triangle: eight pixels at once.
         depth[i0..i0 + LANES].copy_from_slice(&z.to_array());
         ids[i0..i0 + LANES].fill(id);
-        rgb[3 * i0..3 * (i0 + LANES)].copy_from_slice(colours.as_flattened());
+        // Each pixel's 4-byte word overlaps the next pixel's first byte,
+        // which the next write replaces.
+        for (i, c) in colours.iter().enumerate().take(LANES - 1) {
+            let at = 3 * (i0 + i);
+            rgb[at..at + 4].copy_from_slice(&c.to_le_bytes());
+        }
+        let at = 3 * (i0 + LANES - 1);
+        rgb[at..at + 3].copy_from_slice(&colours[LANES - 1].to_le_bytes()[..3]);
     } else {
         let z = z.to_array();
         let bits = win.bits();
@@ -369,7 +376,7 @@ fn store(
             if bits >> i & 1 == 1 {
                 depth[i0 + i] = z[i];
                 ids[i0 + i] = id;
-                rgb[3 * (i0 + i)..3 * (i0 + i) + 3].copy_from_slice(&colours[i]);
+                rgb[3 * (i0 + i)..3 * (i0 + i) + 3].copy_from_slice(&colours[i].to_le_bytes()[..3]);
             }
         }
     }

@@ -117,9 +117,10 @@ pub fn srgb(x: f32) -> f32 {
     }
 }
 
-/// Eight colours to 8-bit output: [`to_rgb8`] lane by lane.
+/// Eight colours to 8-bit output: [`to_rgb8`] lane by lane, each pixel
+/// packed as the bytes r, g, b, 0 of a little-endian u32.
 #[inline(always)]
-pub fn to_rgb8_lanes(c: V8, gamma: bool) -> [[u8; 3]; LANES] {
+pub fn to_rgb8_lanes(c: V8, gamma: bool) -> [u32; LANES] {
     let mut c = c.clamp01();
     if gamma {
         for ch in [&mut c.x, &mut c.y, &mut c.z] {
@@ -128,17 +129,8 @@ pub fn to_rgb8_lanes(c: V8, gamma: bool) -> [[u8; 3]; LANES] {
     }
     // Clamped to 0..=1 (NaN became 0), so c·255 + 0.5 lies in 0.5..=255.5
     // and truncates to 0..=255, as `to_rgb8` does.
-    let q = |ch: F8| {
-        (ch * F8::splat(255.0) + F8::splat(0.5))
-            .trunc_i32()
-            .map(|v| v as u8)
-    };
-    let (r, g, b) = (q(c.x), q(c.y), q(c.z));
-    let mut out = [[0u8; 3]; LANES];
-    for i in 0..LANES {
-        out[i] = [r[i], g[i], b[i]];
-    }
-    out
+    let q = |ch: F8| ch * F8::splat(255.0) + F8::splat(0.5);
+    F8::pack_rgb(q(c.x), q(c.y), q(c.z))
 }
 
 /// A fragment shader on eight pixels of one triangle.
