@@ -181,6 +181,44 @@ fn setup_piece(
     });
 }
 
+/// A triangle's three edge functions at a pixel centre and their steps.
+struct Edges {
+    /// E_k at the pixel centre the edges were set up at.
+    e_row: [i64; 3],
+    /// E_k's change one pixel to the right.
+    step_x: [i64; 3],
+    /// E_k's change one pixel down.
+    step_y: [i64; 3],
+}
+
+impl Edges {
+    /// The edge functions of `tri` at the centre of pixel (x, y). Edge k runs
+    /// from vertex k to vertex k+1: E(p) = dx·(p.y − a.y) − dy·(p.x − a.x),
+    /// biased by the top-left rule (SPEC §2): a pixel centre exactly on an
+    /// edge is inside only if the edge is a left edge (dy < 0) or a top edge
+    /// (dy = 0, dx > 0).
+    #[inline(always)]
+    fn at(tri: &RasterTriangle, x: u32, y: u32) -> Edges {
+        let mut e = Edges {
+            e_row: [0; 3],
+            step_x: [0; 3],
+            step_y: [0; 3],
+        };
+        let px0 = ((x as i64) << SUB_BITS) + HALF;
+        let py0 = ((y as i64) << SUB_BITS) + HALF;
+        for k in 0..3 {
+            let (ax, ay) = (tri.fx[k], tri.fy[k]);
+            let (bx, by) = (tri.fx[(k + 1) % 3], tri.fy[(k + 1) % 3]);
+            let (dx, dy) = (bx - ax, by - ay);
+            let bias = if dy < 0 || (dy == 0 && dx > 0) { 0 } else { -1 };
+            e.e_row[k] = dx * (py0 - ay) - dy * (px0 - ax) + bias;
+            e.step_x[k] = -dy << SUB_BITS;
+            e.step_y[k] = dx << SUB_BITS;
+        }
+        e
+    }
+}
+
 /// Marks pixels not covered by any triangle in the id buffer.
 pub const NO_TRIANGLE: u32 = u32::MAX;
 
@@ -203,23 +241,11 @@ pub fn rasterize_into_band(
         return;
     }
     let (x_start, x_end) = (tri.min_x, tri.max_x);
-    // Edge k runs from vertex k to vertex k+1: E(p) = dx·(p.y − a.y) − dy·(p.x − a.x).
-    let mut e_row = [0i64; 3];
-    let mut step_x = [0i64; 3];
-    let mut step_y = [0i64; 3];
-    let px0 = ((x_start as i64) << SUB_BITS) + HALF;
-    let py0 = ((y_start as i64) << SUB_BITS) + HALF;
-    for k in 0..3 {
-        let (ax, ay) = (tri.fx[k], tri.fy[k]);
-        let (bx, by) = (tri.fx[(k + 1) % 3], tri.fy[(k + 1) % 3]);
-        let (dx, dy) = (bx - ax, by - ay);
-        // Top-left rule: a pixel centre exactly on an edge is inside only if
-        // the edge is a left edge (dy < 0) or a top edge (dy = 0, dx > 0).
-        let bias = if dy < 0 || (dy == 0 && dx > 0) { 0 } else { -1 };
-        e_row[k] = dx * (py0 - ay) - dy * (px0 - ax) + bias;
-        step_x[k] = -dy << SUB_BITS;
-        step_y[k] = dx << SUB_BITS;
-    }
+    let Edges {
+        mut e_row,
+        step_x,
+        step_y,
+    } = Edges::at(tri, x_start, y_start);
     let [da, db, dc] = tri.depth;
     for y in y_start..=y_end {
         let row = ((y - y0) * width) as usize;
@@ -271,21 +297,11 @@ pub fn draw_into_band<S: LaneShader>(
         return;
     }
     let (x_start, x_end) = (tri.min_x, tri.max_x);
-    let mut e_row = [0i64; 3];
-    let mut step_x = [0i64; 3];
-    let mut step_y = [0i64; 3];
-    let px0 = ((x_start as i64) << SUB_BITS) + HALF;
-    let py0 = ((y_start as i64) << SUB_BITS) + HALF;
-    for k in 0..3 {
-        let (ax, ay) = (tri.fx[k], tri.fy[k]);
-        let (bx, by) = (tri.fx[(k + 1) % 3], tri.fy[(k + 1) % 3]);
-        let (dx, dy) = (bx - ax, by - ay);
-        // Top-left rule, as in `rasterize_into_band`.
-        let bias = if dy < 0 || (dy == 0 && dx > 0) { 0 } else { -1 };
-        e_row[k] = dx * (py0 - ay) - dy * (px0 - ax) + bias;
-        step_x[k] = -dy << SUB_BITS;
-        step_y[k] = dx << SUB_BITS;
-    }
+    let Edges {
+        mut e_row,
+        step_x,
+        step_y,
+    } = Edges::at(tri, x_start, y_start);
     let [da, db, dc] = tri.depth;
     let [pa, pb, pc] = tri.bary;
     for y in y_start..=y_end {

@@ -305,24 +305,20 @@ fn draw_band<'a>(frame: &Frame<'a>, b: usize, rgb: &mut [u8], depth: &mut [f32],
                 macro_rules! phong {
                     ($m:literal) => {
                         if flat {
-                            draw!(PhongShader::<$m, true> {
-                                positions,
-                                normals,
-                                material,
-                                lights,
-                                constants,
-                                eye,
-                            })
+                            phong!($m, true)
                         } else {
-                            draw!(PhongShader::<$m, false> {
-                                positions,
-                                normals,
-                                material,
-                                lights,
-                                constants,
-                                eye,
-                            })
+                            phong!($m, false)
                         }
+                    };
+                    ($m:literal, $flat:literal) => {
+                        draw!(PhongShader::<$m, $flat> {
+                            positions,
+                            normals,
+                            material,
+                            lights,
+                            constants,
+                            eye,
+                        })
                     };
                 }
                 match model {
