@@ -39,10 +39,22 @@ fn interpolate8(v: &[Vec3; 3], b: &[F8; 3]) -> V8 {
 }
 
 /// The Phong-shading normal from three vertex normals (SPEC §4): their
-/// interpolation, renormalised (zero if it vanishes).
+/// interpolation, renormalised (zero if it vanishes). Where the three are
+/// one and the same unit normal (a flat wall) that is the normal itself.
 #[inline(always)]
 pub fn phong_normal(n: [Vec3; 3], b: Vec3) -> Vec3 {
-    interpolate(n, b).normalize_or_zero()
+    if same_unit_normal(&n) {
+        n[0]
+    } else {
+        interpolate(n, b).normalize_or_zero()
+    }
+}
+
+/// Whether three vertex normals are bit-identical and of unit length (so
+/// interpolating and renormalising them gives the normal back).
+#[inline(always)]
+pub fn same_unit_normal(n: &[Vec3; 3]) -> bool {
+    n[0] == n[1] && n[1] == n[2] && n[0].length_squared() == 1.0
 }
 
 impl Fragment {
@@ -105,9 +117,10 @@ pub fn srgb(x: f32) -> f32 {
     }
 }
 
-/// Eight colours to 8-bit output: [`to_rgb8`] lane by lane.
+/// Eight colours to 8-bit output: [`to_rgb8`] lane by lane, each pixel
+/// packed as the bytes r, g, b, 0 of a little-endian u32.
 #[inline(always)]
-pub fn to_rgb8_lanes(c: V8, gamma: bool) -> [[u8; 3]; LANES] {
+pub fn to_rgb8_lanes(c: V8, gamma: bool) -> [u32; LANES] {
     let mut c = c.clamp01();
     if gamma {
         for ch in [&mut c.x, &mut c.y, &mut c.z] {
@@ -116,17 +129,8 @@ pub fn to_rgb8_lanes(c: V8, gamma: bool) -> [[u8; 3]; LANES] {
     }
     // Clamped to 0..=1 (NaN became 0), so c·255 + 0.5 lies in 0.5..=255.5
     // and truncates to 0..=255, as `to_rgb8` does.
-    let q = |ch: F8| {
-        (ch * F8::splat(255.0) + F8::splat(0.5))
-            .trunc_i32()
-            .map(|v| v as u8)
-    };
-    let (r, g, b) = (q(c.x), q(c.y), q(c.z));
-    let mut out = [[0u8; 3]; LANES];
-    for i in 0..LANES {
-        out[i] = [r[i], g[i], b[i]];
-    }
-    out
+    let q = |ch: F8| ch * F8::splat(255.0) + F8::splat(0.5);
+    F8::pack_rgb(q(c.x), q(c.y), q(c.z))
 }
 
 /// A fragment shader on eight pixels of one triangle.
@@ -168,9 +172,10 @@ impl LaneShader for GouraudShader {
 }
 
 /// Phong shading on eight pixels: the lighting model `MODEL` (see
-/// [`shade8`]) per pixel.
+/// [`shade8`]) per pixel; `FLAT` when the triangle's three normals are one
+/// ([`same_unit_normal`]), so the normal needs no interpolation.
 #[derive(Debug, Clone, Copy)]
-pub struct PhongShader<'a, const MODEL: u8> {
+pub struct PhongShader<'a, const MODEL: u8, const FLAT: bool> {
     /// The three vertices' positions.
     pub positions: [Vec3; 3],
     /// The three vertices' normals.
@@ -185,12 +190,16 @@ pub struct PhongShader<'a, const MODEL: u8> {
     pub eye: Vec3,
 }
 
-impl<const MODEL: u8> LaneShader for PhongShader<'_, MODEL> {
+impl<const MODEL: u8, const FLAT: bool> LaneShader for PhongShader<'_, MODEL, FLAT> {
     const NEEDS_BARY: bool = true;
     #[inline(always)]
     fn shade(&self, b: &[F8; 3]) -> V8 {
         let p = interpolate8(&self.positions, b);
-        let n = interpolate8(&self.normals, b).normalize_or_zero();
+        let n = if FLAT {
+            V8::splat(self.normals[0])
+        } else {
+            interpolate8(&self.normals, b).normalize_or_zero()
+        };
         shade8::<MODEL>(self.material, self.lights, self.constants, self.eye, p, n)
     }
 }
