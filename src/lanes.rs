@@ -41,6 +41,39 @@ pub fn clamp01(x: f32) -> f32 {
     min1(max0(x))
 }
 
+/// 1/√x: the CPU's reciprocal-square-root estimate refined by one
+/// Newton-Raphson step, y·(1.5 − (x/2)·y·y) — within a few ulp of the exact
+/// value, and the same bits as [`F8::rsqrt`] gives for that lane.
+/// 0 gives NaN (callers test the result).
+#[inline(always)]
+pub fn rsqrt(x: f32) -> f32 {
+    let y = imp::rsqrt_estimate(x);
+    let h = 0.5 * x;
+    y * (1.5 - h * y * y)
+}
+
+/// 1/x: the CPU's reciprocal estimate refined by one Newton-Raphson step,
+/// y·(2 − x·y) — the same bits as [`F8::recip`] gives for that lane.
+#[inline(always)]
+pub fn recip(x: f32) -> f32 {
+    let y = imp::recip_estimate(x);
+    y * (2.0 - x * y)
+}
+
+/// v / |v| with [`rsqrt`], or zero where that is not finite and positive
+/// (as glam's `normalize_or_zero` decides) — the same bits as
+/// [`V8::normalize_or_zero`] gives for that lane.
+#[inline(always)]
+pub fn normalize_or_zero(v: Vec3) -> Vec3 {
+    let r = rsqrt(v.dot(v));
+    let b = r.to_bits() as i32;
+    if b > 0 && b < 0x7f80_0000 {
+        v * r
+    } else {
+        Vec3::ZERO
+    }
+}
+
 /// Eight f32 lanes: two SSE registers on x86-64 (the baseline every
 /// x86-64 CPU has; the compiler widens nothing by itself, so this is the
 /// layout that keeps values in registers), a plain array elsewhere.
@@ -120,6 +153,23 @@ mod imp {
     #[inline(always)]
     pub fn neg(a: F) -> F {
         xor(a, splat(-0.0))
+    }
+    #[inline(always)]
+    pub fn rsqrt(a: F) -> F {
+        unsafe { [_mm_rsqrt_ps(a[0]), _mm_rsqrt_ps(a[1])] }
+    }
+    #[inline(always)]
+    pub fn rcp(a: F) -> F {
+        unsafe { [_mm_rcp_ps(a[0]), _mm_rcp_ps(a[1])] }
+    }
+    /// The scalar estimates: the same instruction on one lane.
+    #[inline(always)]
+    pub fn rsqrt_estimate(x: f32) -> f32 {
+        unsafe { _mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ss(x))) }
+    }
+    #[inline(always)]
+    pub fn recip_estimate(x: f32) -> f32 {
+        unsafe { _mm_cvtss_f32(_mm_rcp_ss(_mm_set_ss(x))) }
     }
     /// Lanes whose bits, as i32, lie strictly between `lo` and `hi`.
     #[inline(always)]
@@ -267,6 +317,23 @@ mod imp {
     pub fn neg(a: F) -> F {
         a.map(|v| -v)
     }
+    /// Without an estimate instruction the exact value stands in for it.
+    #[inline(always)]
+    pub fn rsqrt_estimate(x: f32) -> f32 {
+        1.0 / x.sqrt()
+    }
+    #[inline(always)]
+    pub fn recip_estimate(x: f32) -> f32 {
+        1.0 / x
+    }
+    #[inline(always)]
+    pub fn rsqrt(a: F) -> F {
+        a.map(rsqrt_estimate)
+    }
+    #[inline(always)]
+    pub fn rcp(a: F) -> F {
+        a.map(recip_estimate)
+    }
     #[inline(always)]
     pub fn bits_between(a: F, lo: i32, hi: i32) -> M {
         a.map(|v| {
@@ -384,10 +451,19 @@ impl F8 {
         F8(imp::sqrt(self.0))
     }
 
-    /// Lane-wise 1/x.
+    /// Lane-wise [`recip`] (estimate and one Newton-Raphson step).
     #[inline(always)]
     pub fn recip(self) -> F8 {
-        F8::splat(1.0) / self
+        let y = F8(imp::rcp(self.0));
+        y * (F8::splat(2.0) - self * y)
+    }
+
+    /// Lane-wise [`rsqrt`] (estimate and one Newton-Raphson step).
+    #[inline(always)]
+    pub fn rsqrt(self) -> F8 {
+        let y = F8(imp::rsqrt(self.0));
+        let h = F8::splat(0.5) * self;
+        y * (F8::splat(1.5) - h * y * y)
     }
 
     /// Lane-wise [`max0`]: x where x > 0, else 0.
@@ -649,10 +725,10 @@ impl V8 {
     }
 
     /// Unit length, or zero where the length's reciprocal is not finite and
-    /// positive — glam's `normalize_or_zero`, lane by lane.
+    /// positive: [`normalize_or_zero`] lane by lane.
     #[inline(always)]
     pub fn normalize_or_zero(self) -> V8 {
-        let rcp = self.dot(self).sqrt().recip();
+        let rcp = self.dot(self).rsqrt();
         let ok = rcp.finite_positive();
         let zero = F8::splat(0.0);
         V8 {
@@ -734,7 +810,8 @@ mod tests {
         };
         let n = v.normalize_or_zero();
         for i in 0..LANES {
-            assert_eq!(n.lane(i), v.lane(i).normalize_or_zero());
+            assert_eq!(n.lane(i), normalize_or_zero(v.lane(i)));
+            assert!((n.lane(i) - v.lane(i).normalize()).length() < 1e-6);
         }
         let z = V8::splat(Vec3::ZERO).normalize_or_zero();
         assert_eq!(z.lane(0), Vec3::ZERO);

@@ -580,7 +580,7 @@ fn evaluation(
     clamped: Vec3,
 ) -> Evaluation {
     // V exactly as shade_traced computes it.
-    let v = (eye - p).normalize_or_zero();
+    let v = crate::lighting::models::view_vector(eye, p);
     let mut sum = Vec3::ZERO;
     let contributions = rec
         .lights

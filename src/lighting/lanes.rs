@@ -43,9 +43,9 @@ fn sample8(light: &PreparedLight, p: V8) -> (V8, F8, M8) {
         ),
         LightType::Point | LightType::Spotlight => {
             let to_light = V8::splat(light.position) - p;
-            let distance = to_light.dot(to_light).sqrt();
-            let defined = !distance.le(F8::splat(1e-6));
-            let r = distance.recip();
+            let d2 = to_light.dot(to_light);
+            let defined = !d2.le(F8::splat(1e-12));
+            let r = d2.rsqrt();
             let l = to_light.scale(r);
             // Point: i = I · att(d) (SPEC §5).
             let mut scale = match light.falloff {

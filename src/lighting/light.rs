@@ -2,7 +2,7 @@
 
 use glam::Vec3;
 
-use crate::lanes::clamp01;
+use crate::lanes::{clamp01, rsqrt};
 use crate::scene::{Falloff, LightSource, LightType};
 
 /// A light made ready for evaluation: directions normalised, colours as
@@ -138,11 +138,13 @@ impl PreparedLight {
             }),
             LightType::Point | LightType::Spotlight => {
                 let to_light = self.position - p;
-                let distance = to_light.dot(to_light).sqrt();
-                if distance <= 1e-6 {
+                let d2 = to_light.dot(to_light);
+                if d2 <= 1e-12 {
                     return None;
                 }
-                let r = 1.0 / distance;
+                // r = 1/d; d = d²·r.
+                let r = rsqrt(d2);
+                let distance = d2 * r;
                 let l = to_light * r;
                 // Point: i = I · att(d) (SPEC §5).
                 let mut scale = attenuation_recip(self.falloff, r);

@@ -8,7 +8,7 @@
 use glam::Vec3;
 
 use super::light::{LightSample, PreparedLight};
-use crate::lanes::{clamp01, max0};
+use crate::lanes::{clamp01, max0, normalize_or_zero};
 use crate::scene::{LightType, LightingModel, Material};
 
 /// A material made ready for evaluation: colours as 0..1.
@@ -93,7 +93,13 @@ pub fn reflect(n: Vec3, l: Vec3) -> Vec3 {
 /// The half vector H = normalize(L + V) (SPEC §6); zero when L = −V.
 #[inline]
 pub fn half_vector(l: Vec3, v: Vec3) -> Vec3 {
-    (l + v).normalize_or_zero()
+    normalize_or_zero(l + v)
+}
+
+/// The view vector V = normalize(eye − p) (SPEC §6).
+#[inline]
+pub fn view_vector(eye: Vec3, p: Vec3) -> Vec3 {
+    normalize_or_zero(eye - p)
 }
 
 /// The parts of one light's terms that depend only on the material, the
@@ -271,7 +277,7 @@ pub fn shade_traced<T: Trace>(
     n: Vec3,
     trace: &mut T,
 ) -> Vec3 {
-    let v = (eye - p).normalize_or_zero();
+    let v = view_vector(eye, p);
     let mut sum = Vec3::ZERO;
     for (k, light) in lights.iter().enumerate() {
         let (terms, sample) = evaluate(model, m, light, p, n, v);

@@ -15,7 +15,7 @@ use glam::Vec3;
 
 use super::clip::{clip_triangle, inside_all, outside_frustum, ClipVertex};
 use super::shade::{to_rgb8_lanes, LaneShader};
-use crate::lanes::{F8, LANES, M8};
+use crate::lanes::{recip, F8, LANES, M8};
 
 /// Sub-pixel precision: vertices snap to 1/2^SUB_BITS of a pixel.
 pub const SUB_BITS: u32 = 8;
@@ -59,7 +59,7 @@ impl RasterTriangle {
             .map(|plane| plane.x * px + (plane.y * py + plane.z));
         let sum = n[0] + n[1] + n[2];
         if sum != 0.0 {
-            let r = 1.0 / sum;
+            let r = recip(sum);
             Vec3::new(n[0] * r, n[1] * r, n[2] * r)
         } else {
             Vec3::X

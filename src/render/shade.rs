@@ -10,7 +10,7 @@
 use glam::Vec3;
 
 use super::prepare::{Geometry, Lighting, Triangle};
-use crate::lanes::{clamp01, F8, LANES, V8};
+use crate::lanes::{clamp01, normalize_or_zero, F8, LANES, V8};
 use crate::lighting::lanes::shade8;
 use crate::lighting::{shade_traced, PreparedLight, PreparedMaterial, TermConstants, Trace};
 
@@ -46,7 +46,7 @@ pub fn phong_normal(n: [Vec3; 3], b: Vec3) -> Vec3 {
     if same_unit_normal(&n) {
         n[0]
     } else {
-        interpolate(n, b).normalize_or_zero()
+        normalize_or_zero(interpolate(n, b))
     }
 }
 
