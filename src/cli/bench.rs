@@ -58,7 +58,7 @@ pub fn run(args: BenchArgs) -> i32 {
         );
     }
     for case in &cases {
-        match measure(case, 5, args.frames) {
+        match measure(case, 10, args.frames) {
             Ok(m) => {
                 if !args.json {
                     println!(

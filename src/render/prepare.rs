@@ -80,22 +80,35 @@ impl GeometryKey {
     /// The key of a scene's geometry.
     pub fn of(scene: &Scene) -> Self {
         GeometryKey {
-            objects: scene
+            objects: scene.objects.iter().map(Self::object).collect(),
+            room: Self::room(scene),
+        }
+    }
+
+    /// Whether `scene` has this key, compared without allocating.
+    pub fn matches(&self, scene: &Scene) -> bool {
+        self.room == Self::room(scene)
+            && self.objects.len() == scene.objects.len()
+            && self
                 .objects
                 .iter()
-                .map(|o| {
-                    (
-                        o.shape,
-                        o.effective_detail(),
-                        o.position.to_array().map(f32::to_bits),
-                        o.size.to_bits(),
-                    )
-                })
-                .collect(),
-            room: scene
-                .room
-                .then(|| scene.room_size().to_array().map(f32::to_bits)),
-        }
+                .zip(&scene.objects)
+                .all(|(k, o)| *k == Self::object(o))
+    }
+
+    fn object(o: &Object) -> (crate::scene::Shape, u32, [u32; 3], u32) {
+        (
+            o.shape,
+            o.effective_detail(),
+            o.position.to_array().map(f32::to_bits),
+            o.size.to_bits(),
+        )
+    }
+
+    fn room(scene: &Scene) -> Option<[u32; 3]> {
+        scene
+            .room
+            .then(|| scene.room_size().to_array().map(f32::to_bits))
     }
 }
 

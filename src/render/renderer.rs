@@ -72,10 +72,9 @@ impl Renderer {
         let shading = options.shading.unwrap_or(scene.shading);
 
         // Prepare: tessellate only when the shapes or the room changed.
-        let key = GeometryKey::of(scene);
-        if self.key.as_ref() != Some(&key) {
+        if !self.key.as_ref().is_some_and(|k| k.matches(scene)) {
             self.geometry = Geometry::build(scene)?;
-            self.key = Some(key);
+            self.key = Some(GeometryKey::of(scene));
         } else {
             // Same shapes: only the materials may have changed.
             self.geometry.update_materials(scene);
