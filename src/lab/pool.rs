@@ -10,7 +10,7 @@ use std::sync::{Condvar, Mutex, MutexGuard};
 
 use crate::error::Result;
 use crate::render::{Image, RenderOptions, Renderer};
-use crate::scene::{Material, Scene};
+use crate::scene::Scene;
 
 /// A renderer that has drawn more pixels than this is dropped on return
 /// instead of kept, so one huge picture does not pin its buffers for good.
@@ -18,11 +18,10 @@ const KEEP_PIXELS: usize = 4 << 20;
 /// Likewise for a renderer holding a scene of more triangles than this.
 const KEEP_TRIANGLES: usize = 500_000;
 
-/// A renderer and the object materials of the last scene it drew.
+/// A pooled renderer.
 #[derive(Default)]
 struct Slot {
     renderer: Renderer,
-    materials: Vec<Material>,
 }
 
 struct State {
@@ -103,26 +102,11 @@ pub(crate) struct PooledRenderer<'a> {
 }
 
 impl PooledRenderer<'_> {
-    /// Renders `scene` with the loaned renderer.
-    ///
-    /// A renderer keeps the materials of the scene it tessellated with its
-    /// geometry, and keeps that geometry while the shapes stay the same, so
-    /// it would draw a changed material with the old one. When a material
-    /// changed, a fresh renderer is used instead.
+    /// Renders `scene` with the loaned renderer (which keeps its buffers,
+    /// and its tessellation while the shapes stay the same; materials,
+    /// lights and models are taken afresh every frame).
     pub(crate) fn render(&mut self, scene: &Scene, options: &RenderOptions) -> Result<&Image> {
         let slot = self.slot.as_mut().expect("present until dropped");
-        let same = slot.materials.len() == scene.objects.len()
-            && slot
-                .materials
-                .iter()
-                .zip(&scene.objects)
-                .all(|(m, o)| *m == o.material);
-        if !same {
-            slot.renderer = Renderer::new();
-            slot.materials.clear();
-            slot.materials
-                .extend(scene.objects.iter().map(|o| o.material));
-        }
         slot.renderer.render(scene, options)
     }
 }
