@@ -1,12 +1,12 @@
-//! Eight-lane values for the per-pixel stages: plain arrays with lane-wise
-//! operations written as loops the compiler turns into SIMD instructions
-//! (SSE, AVX2 or NEON, chosen at run time by the rasteriser's dispatch).
+//! Eight-lane values for the per-pixel stages, generic over a [`Backend`]:
+//! [`Avx`] (one 256-bit register, chosen at run time on CPUs with AVX2),
+//! [`Sse`] (two 128-bit registers, every x86-64) or [`Portable`] (arrays,
+//! other architectures).
 //!
 //! Every operation is the same IEEE operation per lane as its scalar
-//! counterpart (no fused multiply-add, no approximations), so a lane holds
-//! bit for bit what the scalar code computes for that pixel. The scalar
-//! helpers [`max0`] and [`min1`] are the one definition of the clamps both
-//! use.
+//! counterpart (no fused multiply-add), so a lane holds bit for bit what the
+//! scalar code computes for that pixel. The scalar helpers [`max0`], [`min1`],
+//! [`rsqrt`] and [`recip`] are the one definition both use.
 
 use std::ops::{Add, Div, Mul, Neg, Not, Sub};
 
@@ -47,7 +47,7 @@ pub fn clamp01(x: f32) -> f32 {
 /// 0 gives NaN (callers test the result).
 #[inline(always)]
 pub fn rsqrt(x: f32) -> f32 {
-    let y = imp::rsqrt_estimate(x);
+    let y = native::rsqrt_estimate(x);
     let h = 0.5 * x;
     y * (1.5 - h * y * y)
 }
@@ -56,7 +56,7 @@ pub fn rsqrt(x: f32) -> f32 {
 /// y·(2 − x·y) — the same bits as [`F8::recip`] gives for that lane.
 #[inline(always)]
 pub fn recip(x: f32) -> f32 {
-    let y = imp::recip_estimate(x);
+    let y = native::recip_estimate(x);
     y * (2.0 - x * y)
 }
 
@@ -74,20 +74,227 @@ pub fn normalize_or_zero(v: Vec3) -> Vec3 {
     }
 }
 
-/// Eight f32 lanes: two SSE registers on x86-64 (the baseline every
-/// x86-64 CPU has; the compiler widens nothing by itself, so this is the
-/// layout that keeps values in registers), a plain array elsewhere.
+/// Eight f32 lanes in the registers of backend `B`.
 #[derive(Debug, Clone, Copy)]
-#[repr(C, align(32))]
-pub struct F8(imp::F);
+pub struct F8<B: Backend = Native>(B::F);
 
-/// Eight lane masks (all bits set = true).
+/// Eight lane masks (all bits set = true) of backend `B`.
 #[derive(Debug, Clone, Copy)]
-#[repr(C, align(32))]
-pub struct M8(imp::M);
+pub struct M8<B: Backend = Native>(B::M);
+
+/// How eight lanes are held and computed: one implementation per
+/// instruction set. Every function is one lane-wise IEEE operation (or a
+/// bit operation on masks).
+pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
+    /// Eight f32 lanes.
+    type F: Copy + std::fmt::Debug;
+    /// Eight masks.
+    type M: Copy + std::fmt::Debug;
+    /// Every lane `v`.
+    fn splat(v: f32) -> Self::F;
+    /// From an array.
+    fn from_array(a: [f32; 8]) -> Self::F;
+    /// To an array.
+    fn to_array(f: Self::F) -> [f32; 8];
+    /// The first eight values of a slice.
+    fn load(s: &[f32]) -> Self::F;
+    /// a + b.
+    fn add(a: Self::F, b: Self::F) -> Self::F;
+    /// a − b.
+    fn sub(a: Self::F, b: Self::F) -> Self::F;
+    /// a · b.
+    fn mul(a: Self::F, b: Self::F) -> Self::F;
+    /// a / b.
+    fn div(a: Self::F, b: Self::F) -> Self::F;
+    /// a > b.
+    fn gt(a: Self::F, b: Self::F) -> Self::M;
+    /// a ≤ b.
+    fn le(a: Self::F, b: Self::F) -> Self::M;
+    /// a ≠ b.
+    fn ne(a: Self::F, b: Self::F) -> Self::M;
+    /// a & b.
+    fn and(a: Self::M, b: Self::M) -> Self::M;
+    /// !a & b.
+    fn andnot(a: Self::M, b: Self::M) -> Self::M;
+    /// a | b.
+    fn or(a: Self::M, b: Self::M) -> Self::M;
+    /// √a.
+    fn sqrt(a: Self::F) -> Self::F;
+    /// −a (the sign bit flipped).
+    fn neg(a: Self::F) -> Self::F;
+    /// The CPU's 1/√a estimate.
+    fn rsqrt(a: Self::F) -> Self::F;
+    /// The CPU's 1/a estimate.
+    fn rcp(a: Self::F) -> Self::F;
+    /// Lanes whose bits, as i32, lie strictly between `lo` and `hi`.
+    fn bits_between(a: Self::F, lo: i32, hi: i32) -> Self::M;
+    /// Every lane set if `c`.
+    fn uniform(c: bool) -> Self::M;
+    /// Lanes i < n set.
+    fn first(n: usize) -> Self::M;
+    /// One bit per lane.
+    fn bits(m: Self::M) -> u32;
+    /// Truncation to i32 (lanes in range).
+    fn trunc_i32(a: Self::F) -> [i32; 8];
+    /// r | g << 8 | b << 16 per lane, each truncated (lanes in 0..256).
+    fn pack_rgb(r: Self::F, g: Self::F, b: Self::F) -> [u32; 8];
+    /// The lanes' bits as a mask.
+    fn f_as_m(a: Self::F) -> Self::M;
+    /// A mask's bits as lanes.
+    fn m_as_f(a: Self::M) -> Self::F;
+}
+
+macro_rules! backend_impl {
+    ($name:ident, $module:ident) => {
+        impl Backend for $name {
+            type F = $module::F;
+            type M = $module::M;
+            #[inline(always)]
+            fn splat(v: f32) -> Self::F {
+                $module::splat(v)
+            }
+            #[inline(always)]
+            fn from_array(a: [f32; 8]) -> Self::F {
+                $module::from_array(a)
+            }
+            #[inline(always)]
+            fn to_array(f: Self::F) -> [f32; 8] {
+                $module::to_array(f)
+            }
+            #[inline(always)]
+            fn load(s: &[f32]) -> Self::F {
+                $module::load(s)
+            }
+            #[inline(always)]
+            fn add(a: Self::F, b: Self::F) -> Self::F {
+                $module::add(a, b)
+            }
+            #[inline(always)]
+            fn sub(a: Self::F, b: Self::F) -> Self::F {
+                $module::sub(a, b)
+            }
+            #[inline(always)]
+            fn mul(a: Self::F, b: Self::F) -> Self::F {
+                $module::mul(a, b)
+            }
+            #[inline(always)]
+            fn div(a: Self::F, b: Self::F) -> Self::F {
+                $module::div(a, b)
+            }
+            #[inline(always)]
+            fn gt(a: Self::F, b: Self::F) -> Self::M {
+                $module::gt(a, b)
+            }
+            #[inline(always)]
+            fn le(a: Self::F, b: Self::F) -> Self::M {
+                $module::le(a, b)
+            }
+            #[inline(always)]
+            fn ne(a: Self::F, b: Self::F) -> Self::M {
+                $module::ne(a, b)
+            }
+            #[inline(always)]
+            fn and(a: Self::M, b: Self::M) -> Self::M {
+                $module::and(a, b)
+            }
+            #[inline(always)]
+            fn andnot(a: Self::M, b: Self::M) -> Self::M {
+                $module::andnot(a, b)
+            }
+            #[inline(always)]
+            fn or(a: Self::M, b: Self::M) -> Self::M {
+                $module::or(a, b)
+            }
+            #[inline(always)]
+            fn sqrt(a: Self::F) -> Self::F {
+                $module::sqrt(a)
+            }
+            #[inline(always)]
+            fn neg(a: Self::F) -> Self::F {
+                $module::neg(a)
+            }
+            #[inline(always)]
+            fn rsqrt(a: Self::F) -> Self::F {
+                $module::rsqrt(a)
+            }
+            #[inline(always)]
+            fn rcp(a: Self::F) -> Self::F {
+                $module::rcp(a)
+            }
+            #[inline(always)]
+            fn bits_between(a: Self::F, lo: i32, hi: i32) -> Self::M {
+                $module::bits_between(a, lo, hi)
+            }
+            #[inline(always)]
+            fn uniform(c: bool) -> Self::M {
+                $module::uniform(c)
+            }
+            #[inline(always)]
+            fn first(n: usize) -> Self::M {
+                $module::first(n)
+            }
+            #[inline(always)]
+            fn bits(m: Self::M) -> u32 {
+                $module::bits(m)
+            }
+            #[inline(always)]
+            fn trunc_i32(a: Self::F) -> [i32; 8] {
+                $module::trunc_i32(a)
+            }
+            #[inline(always)]
+            fn pack_rgb(r: Self::F, g: Self::F, b: Self::F) -> [u32; 8] {
+                $module::pack_rgb(r, g, b)
+            }
+            #[inline(always)]
+            fn f_as_m(a: Self::F) -> Self::M {
+                $module::f_as_m(a)
+            }
+            #[inline(always)]
+            fn m_as_f(a: Self::M) -> Self::F {
+                $module::m_as_f(a)
+            }
+        }
+    };
+}
+
+/// Two SSE registers: every x86-64 CPU.
+#[cfg(target_arch = "x86_64")]
+#[derive(Debug, Clone, Copy)]
+pub struct Sse;
+#[cfg(target_arch = "x86_64")]
+backend_impl!(Sse, sse);
+
+/// One AVX register: x86-64 CPUs with AVX2. Its operations may only run
+/// inside functions compiled for AVX2 (`#[target_feature(enable = "avx2")]`)
+/// on a CPU that has it.
+#[cfg(target_arch = "x86_64")]
+#[derive(Debug, Clone, Copy)]
+pub struct Avx;
+#[cfg(target_arch = "x86_64")]
+backend_impl!(Avx, avx);
+
+/// Arrays and lane loops: architectures without a backend of their own.
+#[cfg(not(target_arch = "x86_64"))]
+#[derive(Debug, Clone, Copy)]
+pub struct Portable;
+#[cfg(not(target_arch = "x86_64"))]
+backend_impl!(Portable, portable);
+
+/// The backend every CPU of this architecture has (what the scalar
+/// estimates use).
+#[cfg(target_arch = "x86_64")]
+pub type Native = Sse;
+/// The backend every CPU of this architecture has.
+#[cfg(not(target_arch = "x86_64"))]
+pub type Native = Portable;
+
+#[cfg(not(target_arch = "x86_64"))]
+use portable as native;
+#[cfg(target_arch = "x86_64")]
+use sse as native;
 
 #[cfg(target_arch = "x86_64")]
-mod imp {
+mod sse {
     //! SSE2 implementation. SSE and SSE2 are part of the x86-64 baseline, so
     //! every CPU this code runs on has them: that is the safety argument of
     //! each `unsafe` block below (the intrinsics are marked unsafe only
@@ -203,6 +410,15 @@ mod imp {
     pub fn bits(m: M) -> u32 {
         unsafe { (_mm_movemask_ps(m[0]) | (_mm_movemask_ps(m[1]) << 4)) as u32 }
     }
+    /// Masks are float registers here: no conversion.
+    #[inline(always)]
+    pub fn f_as_m(a: F) -> M {
+        a
+    }
+    #[inline(always)]
+    pub fn m_as_f(a: M) -> F {
+        a
+    }
     /// Truncates r, g, b (each in 0..256) to integers and packs each lane
     /// as r | g << 8 | b << 16.
     #[inline(always)]
@@ -236,8 +452,142 @@ mod imp {
     }
 }
 
+#[cfg(target_arch = "x86_64")]
+mod avx {
+    //! AVX/AVX2 implementation: one 256-bit register. These functions are
+    //! only ever called, inlined, from functions compiled with
+    //! `#[target_feature(enable = "avx2")]` that run after a run-time check
+    //! that the CPU has AVX2: that is the safety argument of each `unsafe`
+    //! block below.
+    use core::arch::x86_64::*;
+
+    pub type F = __m256;
+    pub type M = __m256;
+
+    #[inline(always)]
+    pub fn splat(v: f32) -> F {
+        unsafe { _mm256_set1_ps(v) }
+    }
+    #[inline(always)]
+    pub fn from_array(a: [f32; 8]) -> F {
+        unsafe { _mm256_loadu_ps(a.as_ptr()) }
+    }
+    #[inline(always)]
+    pub fn to_array(f: F) -> [f32; 8] {
+        let mut out = [0.0f32; 8];
+        unsafe { _mm256_storeu_ps(out.as_mut_ptr(), f) };
+        out
+    }
+    #[inline(always)]
+    pub fn load(s: &[f32]) -> F {
+        assert!(s.len() >= 8);
+        unsafe { _mm256_loadu_ps(s.as_ptr()) }
+    }
+    macro_rules! bin {
+        ($name:ident, $op:ident) => {
+            #[inline(always)]
+            pub fn $name(a: F, b: F) -> F {
+                unsafe { $op(a, b) }
+            }
+        };
+    }
+    bin!(add, _mm256_add_ps);
+    bin!(sub, _mm256_sub_ps);
+    bin!(mul, _mm256_mul_ps);
+    bin!(div, _mm256_div_ps);
+    bin!(and, _mm256_and_ps);
+    bin!(andnot, _mm256_andnot_ps);
+    bin!(or, _mm256_or_ps);
+    bin!(xor, _mm256_xor_ps);
+    #[inline(always)]
+    pub fn gt(a: F, b: F) -> M {
+        unsafe { _mm256_cmp_ps::<_CMP_GT_OQ>(a, b) }
+    }
+    #[inline(always)]
+    pub fn le(a: F, b: F) -> M {
+        unsafe { _mm256_cmp_ps::<_CMP_LE_OQ>(a, b) }
+    }
+    #[inline(always)]
+    pub fn ne(a: F, b: F) -> M {
+        // Unordered: NaN ≠ anything, as in Rust.
+        unsafe { _mm256_cmp_ps::<_CMP_NEQ_UQ>(a, b) }
+    }
+    #[inline(always)]
+    pub fn sqrt(a: F) -> F {
+        unsafe { _mm256_sqrt_ps(a) }
+    }
+    #[inline(always)]
+    pub fn neg(a: F) -> F {
+        xor(a, splat(-0.0))
+    }
+    #[inline(always)]
+    pub fn rsqrt(a: F) -> F {
+        unsafe { _mm256_rsqrt_ps(a) }
+    }
+    #[inline(always)]
+    pub fn rcp(a: F) -> F {
+        unsafe { _mm256_rcp_ps(a) }
+    }
+    #[inline(always)]
+    pub fn bits_between(a: F, lo: i32, hi: i32) -> M {
+        unsafe {
+            let b = _mm256_castps_si256(a);
+            let m = _mm256_and_si256(
+                _mm256_cmpgt_epi32(b, _mm256_set1_epi32(lo)),
+                _mm256_cmpgt_epi32(_mm256_set1_epi32(hi), b),
+            );
+            _mm256_castsi256_ps(m)
+        }
+    }
+    #[inline(always)]
+    pub fn uniform(c: bool) -> M {
+        unsafe { _mm256_castsi256_ps(_mm256_set1_epi32(if c { -1 } else { 0 })) }
+    }
+    #[inline(always)]
+    pub fn first(n: usize) -> M {
+        unsafe {
+            let n = _mm256_set1_epi32(n.min(8) as i32);
+            let idx = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+            _mm256_castsi256_ps(_mm256_cmpgt_epi32(n, idx))
+        }
+    }
+    #[inline(always)]
+    pub fn bits(m: M) -> u32 {
+        unsafe { _mm256_movemask_ps(m) as u32 }
+    }
+    #[inline(always)]
+    pub fn trunc_i32(a: F) -> [i32; 8] {
+        let mut out = [0i32; 8];
+        unsafe { _mm256_storeu_si256(out.as_mut_ptr().cast(), _mm256_cvttps_epi32(a)) };
+        out
+    }
+    #[inline(always)]
+    pub fn pack_rgb(r: F, g: F, b: F) -> [u32; 8] {
+        let mut out = [0u32; 8];
+        unsafe {
+            let v = _mm256_or_si256(
+                _mm256_cvttps_epi32(r),
+                _mm256_or_si256(
+                    _mm256_slli_epi32::<8>(_mm256_cvttps_epi32(g)),
+                    _mm256_slli_epi32::<16>(_mm256_cvttps_epi32(b)),
+                ),
+            );
+            _mm256_storeu_si256(out.as_mut_ptr().cast(), v);
+        }
+        out
+    }
+    #[inline(always)]
+    pub fn f_as_m(a: F) -> M {
+        a
+    }
+    #[inline(always)]
+    pub fn m_as_f(a: M) -> F {
+        a
+    }
+}
+
 #[cfg(not(target_arch = "x86_64"))]
-mod imp {
+mod portable {
     //! Portable implementation: arrays and lane loops.
     pub type F = [f32; 8];
     pub type M = [u32; 8];
@@ -390,53 +740,38 @@ mod imp {
     }
 }
 
-/// Reinterprets f32 lanes as mask bits and back (no-ops on x86-64, where
-/// both are SSE registers).
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-fn f_as_m(a: imp::F) -> imp::M {
-    a
-}
-#[cfg(target_arch = "x86_64")]
-#[inline(always)]
-fn m_as_f(a: imp::M) -> imp::F {
-    a
-}
-#[cfg(not(target_arch = "x86_64"))]
-use imp::{f_as_m, m_as_f};
-
-impl F8 {
+impl<B: Backend> F8<B> {
     /// Every lane `v`.
     #[inline(always)]
-    pub fn splat(v: f32) -> F8 {
-        F8(imp::splat(v))
+    pub fn splat(v: f32) -> F8<B> {
+        F8(B::splat(v))
     }
 
     /// Lane i holding `base + i`.
     #[inline(always)]
-    pub fn ramp(base: f32) -> F8 {
-        F8(imp::add(
-            imp::splat(base),
-            imp::from_array([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]),
+    pub fn ramp(base: f32) -> F8<B> {
+        F8(B::add(
+            B::splat(base),
+            B::from_array([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]),
         ))
     }
 
     /// The lanes from an array.
     #[inline(always)]
-    pub fn from_array(a: [f32; LANES]) -> F8 {
-        F8(imp::from_array(a))
+    pub fn from_array(a: [f32; LANES]) -> F8<B> {
+        F8(B::from_array(a))
     }
 
     /// The lanes as an array.
     #[inline(always)]
     pub fn to_array(self) -> [f32; LANES] {
-        imp::to_array(self.0)
+        B::to_array(self.0)
     }
 
     /// The first eight values of `s` (which must hold at least eight).
     #[inline(always)]
-    pub fn load(s: &[f32]) -> F8 {
-        F8(imp::load(s))
+    pub fn load(s: &[f32]) -> F8<B> {
+        F8(B::load(s))
     }
 
     /// Lane `i`.
@@ -447,93 +782,96 @@ impl F8 {
 
     /// Lane-wise square root.
     #[inline(always)]
-    pub fn sqrt(self) -> F8 {
-        F8(imp::sqrt(self.0))
+    pub fn sqrt(self) -> F8<B> {
+        F8(B::sqrt(self.0))
     }
 
     /// Lane-wise [`recip`] (estimate and one Newton-Raphson step).
     #[inline(always)]
-    pub fn recip(self) -> F8 {
-        let y = F8(imp::rcp(self.0));
+    pub fn recip(self) -> F8<B> {
+        let y = F8(B::rcp(self.0));
         y * (F8::splat(2.0) - self * y)
     }
 
     /// Lane-wise [`rsqrt`] (estimate and one Newton-Raphson step).
     #[inline(always)]
-    pub fn rsqrt(self) -> F8 {
-        let y = F8(imp::rsqrt(self.0));
+    pub fn rsqrt(self) -> F8<B> {
+        let y = F8(B::rsqrt(self.0));
         let h = F8::splat(0.5) * self;
         y * (F8::splat(1.5) - h * y * y)
     }
 
     /// Lane-wise [`max0`]: x where x > 0, else 0.
     #[inline(always)]
-    pub fn max0(self) -> F8 {
-        F8(imp::and(imp::gt(self.0, imp::splat(0.0)), self.0))
+    pub fn max0(self) -> F8<B> {
+        F8(B::m_as_f(B::and(
+            B::gt(self.0, B::splat(0.0)),
+            B::f_as_m(self.0),
+        )))
     }
 
     /// Lane-wise [`min1`]: x where x < 1, else 1.
     #[inline(always)]
-    pub fn min1(self) -> F8 {
+    pub fn min1(self) -> F8<B> {
         let one = F8::splat(1.0);
         F8::select(one.gt(self), self, one)
     }
 
     /// Lane-wise [`clamp01`].
     #[inline(always)]
-    pub fn clamp01(self) -> F8 {
+    pub fn clamp01(self) -> F8<B> {
         self.max0().min1()
     }
 
     /// Lanes where `self > o`.
     #[inline(always)]
-    pub fn gt(self, o: F8) -> M8 {
-        M8(f_as_m(imp::gt(self.0, o.0)))
+    pub fn gt(self, o: F8<B>) -> M8<B> {
+        M8(B::gt(self.0, o.0))
     }
 
     /// Lanes where `self <= o`.
     #[inline(always)]
-    pub fn le(self, o: F8) -> M8 {
-        M8(f_as_m(imp::le(self.0, o.0)))
+    pub fn le(self, o: F8<B>) -> M8<B> {
+        M8(B::le(self.0, o.0))
     }
 
     /// Lanes where `self != o`.
     #[inline(always)]
-    pub fn ne(self, o: F8) -> M8 {
-        M8(f_as_m(imp::ne(self.0, o.0)))
+    pub fn ne(self, o: F8<B>) -> M8<B> {
+        M8(B::ne(self.0, o.0))
     }
 
     /// Lanes where `self` is finite and greater than zero: the bits, as a
     /// signed integer, lie strictly between +0 and +∞.
     #[inline(always)]
-    pub fn finite_positive(self) -> M8 {
-        M8(imp::bits_between(self.0, 0, 0x7f80_0000))
+    pub fn finite_positive(self) -> M8<B> {
+        M8(B::bits_between(self.0, 0, 0x7f80_0000))
     }
 
     /// `a` where `m`, else `b`, bit for bit.
     #[inline(always)]
-    pub fn select(m: M8, a: F8, b: F8) -> F8 {
-        let (a, b) = (f_as_m(a.0), f_as_m(b.0));
-        F8(m_as_f(imp::or(imp::and(m.0, a), imp::andnot(m.0, b))))
+    pub fn select(m: M8<B>, a: F8<B>, b: F8<B>) -> F8<B> {
+        let (a, b) = (B::f_as_m(a.0), B::f_as_m(b.0));
+        F8(B::m_as_f(B::or(B::and(m.0, a), B::andnot(m.0, b))))
     }
 
     /// Each lane truncated to i32; the lanes must be finite and in range.
     #[inline(always)]
     pub fn trunc_i32(self) -> [i32; LANES] {
-        imp::trunc_i32(self.0)
+        B::trunc_i32(self.0)
     }
 
     /// Truncates three channels (each lane in 0..256) and packs each lane as
     /// the bytes r, g, b, 0 of a little-endian u32.
     #[inline(always)]
-    pub fn pack_rgb(r: F8, g: F8, b: F8) -> [u32; LANES] {
-        imp::pack_rgb(r.0, g.0, b.0)
+    pub fn pack_rgb(r: F8<B>, g: F8<B>, b: F8<B>) -> [u32; LANES] {
+        B::pack_rgb(r.0, g.0, b.0)
     }
 
     /// x^n for a non-negative integer n by repeated squaring, the same
     /// sequence of products as [`crate::lighting::specular_power`].
     #[inline(always)]
-    pub fn powi(self, n: u32) -> F8 {
+    pub fn powi(self, n: u32) -> F8<B> {
         let mut base = self;
         let mut result = F8::splat(1.0);
         let mut e = n;
@@ -553,7 +891,7 @@ impl F8 {
     /// Π over set bits k of x^(2^k), multiplied in increasing k (a factor 1
     /// for clear bits is exact). Straight-line code.
     #[inline(always)]
-    pub fn powi_bits<const BITS: u32>(self, n: u32) -> F8 {
+    pub fn powi_bits<const BITS: u32>(self, n: u32) -> F8<B> {
         let one = F8::splat(1.0);
         let mut base = self;
         let mut result = one;
@@ -566,89 +904,89 @@ impl F8 {
     }
 }
 
-impl PartialEq for F8 {
-    fn eq(&self, o: &F8) -> bool {
+impl<B: Backend> PartialEq for F8<B> {
+    fn eq(&self, o: &F8<B>) -> bool {
         self.to_array() == o.to_array()
     }
 }
 
-impl Add for F8 {
-    type Output = F8;
+impl<B: Backend> Add for F8<B> {
+    type Output = F8<B>;
     #[inline(always)]
-    fn add(self, o: F8) -> F8 {
-        F8(imp::add(self.0, o.0))
+    fn add(self, o: F8<B>) -> F8<B> {
+        F8(B::add(self.0, o.0))
     }
 }
 
-impl Sub for F8 {
-    type Output = F8;
+impl<B: Backend> Sub for F8<B> {
+    type Output = F8<B>;
     #[inline(always)]
-    fn sub(self, o: F8) -> F8 {
-        F8(imp::sub(self.0, o.0))
+    fn sub(self, o: F8<B>) -> F8<B> {
+        F8(B::sub(self.0, o.0))
     }
 }
 
-impl Mul for F8 {
-    type Output = F8;
+impl<B: Backend> Mul for F8<B> {
+    type Output = F8<B>;
     #[inline(always)]
-    fn mul(self, o: F8) -> F8 {
-        F8(imp::mul(self.0, o.0))
+    fn mul(self, o: F8<B>) -> F8<B> {
+        F8(B::mul(self.0, o.0))
     }
 }
 
-impl Div for F8 {
-    type Output = F8;
+impl<B: Backend> Div for F8<B> {
+    type Output = F8<B>;
     #[inline(always)]
-    fn div(self, o: F8) -> F8 {
-        F8(imp::div(self.0, o.0))
+    fn div(self, o: F8<B>) -> F8<B> {
+        F8(B::div(self.0, o.0))
     }
 }
 
-impl Not for M8 {
-    type Output = M8;
+impl<B: Backend> Not for M8<B> {
+    type Output = M8<B>;
     #[inline(always)]
-    fn not(self) -> M8 {
-        M8(imp::andnot(self.0, imp::uniform(true)))
+    fn not(self) -> M8<B> {
+        M8(B::andnot(self.0, B::uniform(true)))
     }
 }
 
-impl Neg for F8 {
-    type Output = F8;
+impl<B: Backend> Neg for F8<B> {
+    type Output = F8<B>;
     #[inline(always)]
-    fn neg(self) -> F8 {
-        F8(imp::neg(self.0))
+    fn neg(self) -> F8<B> {
+        F8(B::neg(self.0))
     }
 }
 
-impl M8 {
+impl<B: Backend> M8<B> {
     /// Every lane set if `c`, none otherwise.
     #[inline(always)]
-    pub fn uniform(c: bool) -> M8 {
-        M8(imp::uniform(c))
+    pub fn uniform(c: bool) -> M8<B> {
+        M8(B::uniform(c))
     }
 
     /// The first `n` lanes set.
     #[inline(always)]
-    pub fn first(n: usize) -> M8 {
-        M8(imp::first(n))
+    pub fn first(n: usize) -> M8<B> {
+        M8(B::first(n))
     }
 
     /// Lane-wise and.
     #[inline(always)]
-    pub fn and(self, o: M8) -> M8 {
-        M8(imp::and(self.0, o.0))
+    pub fn and(self, o: M8<B>) -> M8<B> {
+        M8(B::and(self.0, o.0))
     }
 
     /// `a` where `m`, else `b`.
     #[inline(always)]
-    pub fn select(m: M8, a: M8, b: M8) -> M8 {
-        M8(imp::or(imp::and(m.0, a.0), imp::andnot(m.0, b.0)))
+    pub fn select(m: M8<B>, a: M8<B>, b: M8<B>) -> M8<B> {
+        M8(B::or(B::and(m.0, a.0), B::andnot(m.0, b.0)))
     }
 
     /// One bit per lane, lane i at bit i.
     #[inline(always)]
     pub fn bits(self) -> u32 {
-        imp::bits(self.0)
+        B::bits(self.0)
     }
 
     /// Whether every lane is set.
@@ -672,19 +1010,19 @@ impl M8 {
 
 /// Eight 3-vectors, one per lane (structure of arrays).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct V8 {
+pub struct V8<B: Backend = Native> {
     /// x of every lane.
-    pub x: F8,
+    pub x: F8<B>,
     /// y of every lane.
-    pub y: F8,
+    pub y: F8<B>,
     /// z of every lane.
-    pub z: F8,
+    pub z: F8<B>,
 }
 
-impl V8 {
+impl<B: Backend> V8<B> {
     /// Every lane `v`.
     #[inline(always)]
-    pub fn splat(v: Vec3) -> V8 {
+    pub fn splat(v: Vec3) -> V8<B> {
         V8 {
             x: F8::splat(v.x),
             y: F8::splat(v.y),
@@ -700,13 +1038,13 @@ impl V8 {
 
     /// Dot product per lane, `(x·x' + y·y') + z·z'` as glam computes it.
     #[inline(always)]
-    pub fn dot(self, o: V8) -> F8 {
+    pub fn dot(self, o: V8<B>) -> F8<B> {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
 
     /// Each component times `s`.
     #[inline(always)]
-    pub fn scale(self, s: F8) -> V8 {
+    pub fn scale(self, s: F8<B>) -> V8<B> {
         V8 {
             x: self.x * s,
             y: self.y * s,
@@ -716,7 +1054,7 @@ impl V8 {
 
     /// Component-wise product with a constant vector.
     #[inline(always)]
-    pub fn mul_vec(self, v: Vec3) -> V8 {
+    pub fn mul_vec(self, v: Vec3) -> V8<B> {
         V8 {
             x: self.x * F8::splat(v.x),
             y: self.y * F8::splat(v.y),
@@ -727,7 +1065,7 @@ impl V8 {
     /// Unit length, or zero where the length's reciprocal is not finite and
     /// positive: [`normalize_or_zero`] lane by lane.
     #[inline(always)]
-    pub fn normalize_or_zero(self) -> V8 {
+    pub fn normalize_or_zero(self) -> V8<B> {
         let rcp = self.dot(self).rsqrt();
         let ok = rcp.finite_positive();
         let zero = F8::splat(0.0);
@@ -740,7 +1078,7 @@ impl V8 {
 
     /// `a` where `m`, else `b`.
     #[inline(always)]
-    pub fn select(m: M8, a: V8, b: V8) -> V8 {
+    pub fn select(m: M8<B>, a: V8<B>, b: V8<B>) -> V8<B> {
         V8 {
             x: F8::select(m, a.x, b.x),
             y: F8::select(m, a.y, b.y),
@@ -750,7 +1088,7 @@ impl V8 {
 
     /// Each component clamped to [0, 1].
     #[inline(always)]
-    pub fn clamp01(self) -> V8 {
+    pub fn clamp01(self) -> V8<B> {
         V8 {
             x: self.x.clamp01(),
             y: self.y.clamp01(),
@@ -759,10 +1097,10 @@ impl V8 {
     }
 }
 
-impl Add for V8 {
-    type Output = V8;
+impl<B: Backend> Add for V8<B> {
+    type Output = V8<B>;
     #[inline(always)]
-    fn add(self, o: V8) -> V8 {
+    fn add(self, o: V8<B>) -> V8<B> {
         V8 {
             x: self.x + o.x,
             y: self.y + o.y,
@@ -771,10 +1109,10 @@ impl Add for V8 {
     }
 }
 
-impl Sub for V8 {
-    type Output = V8;
+impl<B: Backend> Sub for V8<B> {
+    type Output = V8<B>;
     #[inline(always)]
-    fn sub(self, o: V8) -> V8 {
+    fn sub(self, o: V8<B>) -> V8<B> {
         V8 {
             x: self.x - o.x,
             y: self.y - o.y,
@@ -789,7 +1127,7 @@ mod tests {
 
     #[test]
     fn powi_matches_repeated_products() {
-        let x = F8::ramp(0.5);
+        let x: F8 = F8::ramp(0.5);
         for n in [
             0u32, 1, 2, 3, 10, 15, 16, 100, 127, 128, 1000, 1023, 1024, 5000,
         ] {
@@ -803,7 +1141,7 @@ mod tests {
 
     #[test]
     fn normalize_matches_glam() {
-        let v = V8 {
+        let v: V8 = V8 {
             x: F8::ramp(-3.0),
             y: F8::splat(0.25),
             z: F8::ramp(1.0),
@@ -813,7 +1151,7 @@ mod tests {
             assert_eq!(n.lane(i), normalize_or_zero(v.lane(i)));
             assert!((n.lane(i) - v.lane(i).normalize()).length() < 1e-6);
         }
-        let z = V8::splat(Vec3::ZERO).normalize_or_zero();
+        let z: V8 = V8::splat(Vec3::ZERO).normalize_or_zero();
         assert_eq!(z.lane(0), Vec3::ZERO);
     }
 }

@@ -11,7 +11,7 @@ use glam::Vec3;
 
 use super::light::PreparedLight;
 use super::models::{PreparedMaterial, TermConstants};
-use crate::lanes::{F8, M8, V8};
+use crate::lanes::{Backend, F8, M8, V8};
 use crate::scene::{Falloff, LightType, LightingModel};
 
 /// The lighting model with index `MODEL` in [`LightingModel::ALL`]: the
@@ -33,7 +33,7 @@ pub fn model_index(model: LightingModel) -> u8 {
 /// L, the intensity scale (i = I·scale) and where the light is defined, for
 /// eight points: [`PreparedLight::sample`] lane by lane.
 #[inline(always)]
-fn sample8(light: &PreparedLight, p: V8) -> (V8, F8, M8) {
+fn sample8<B: Backend>(light: &PreparedLight, p: V8<B>) -> (V8<B>, F8<B>, M8<B>) {
     match light.kind {
         // Directional: L = −direction, i = I (SPEC §5).
         LightType::Directional | LightType::Ambient => (
@@ -69,18 +69,18 @@ fn sample8(light: &PreparedLight, p: V8) -> (V8, F8, M8) {
 /// lane for the model `MODEL` ([`model_of`]). `constants[k]` are the
 /// [`TermConstants`] of `lights[k]` on `m`.
 #[inline(always)]
-pub fn shade8<const MODEL: u8>(
+pub fn shade8<const MODEL: u8, B: Backend>(
     m: &PreparedMaterial,
     lights: &[PreparedLight],
     constants: &[TermConstants],
     eye: Vec3,
-    p: V8,
-    n: V8,
-) -> V8 {
+    p: V8<B>,
+    n: V8<B>,
+) -> V8<B> {
     let v = (V8::splat(eye) - p).normalize_or_zero();
     let mut sum = V8::splat(Vec3::ZERO);
     for (light, k) in lights.iter().zip(constants) {
-        sum = sum + light_terms8::<MODEL>(m, light, k, p, n, v);
+        sum = sum + light_terms8::<MODEL, B>(m, light, k, p, n, v);
     }
     sum.clamp01()
 }
@@ -88,14 +88,14 @@ pub fn shade8<const MODEL: u8>(
 /// One light's ambient + diffuse + specular at eight points, as
 /// [`super::models::evaluate`] and [`super::models::LightTerms::sum`] compute it.
 #[inline(always)]
-fn light_terms8<const MODEL: u8>(
+fn light_terms8<const MODEL: u8, B: Backend>(
     m: &PreparedMaterial,
     light: &PreparedLight,
     k: &TermConstants,
-    p: V8,
-    n: V8,
-    v: V8,
-) -> V8 {
+    p: V8<B>,
+    n: V8<B>,
+    v: V8<B>,
+) -> V8<B> {
     let zero = V8::splat(Vec3::ZERO);
     if light.kind == LightType::Ambient {
         // An ambient light: ka · I · Cb ⊙ Cl in every model (SPEC §6).
@@ -142,8 +142,15 @@ mod tests {
     use crate::lighting::shade;
     use crate::scene::{defaults, Colour, Material};
 
-    #[test]
-    fn every_lane_equals_the_scalar_shade() {
+    /// Lights of every kind, a coloured material, an eye and eight points
+    /// with normals.
+    fn fixture() -> (
+        Vec<PreparedLight>,
+        PreparedMaterial,
+        Vec3,
+        [Vec3; 8],
+        [Vec3; 8],
+    ) {
         let mut lights = Vec::new();
         for (kind, at) in [
             (LightType::Point, Vec3::new(7.0, 8.0, 8.0)),
@@ -163,32 +170,64 @@ mod tests {
         };
         let m = PreparedMaterial::new(&mat);
         let eye = Vec3::new(5.0, 3.0, 9.5);
-        let p = V8 {
-            x: F8::ramp(3.0) * F8::splat(0.5),
-            y: F8::splat(1.25),
-            z: F8::ramp(4.0) * F8::splat(0.3),
+        let p = std::array::from_fn(|i| {
+            Vec3::new((3.0 + i as f32) * 0.5, 1.25, (4.0 + i as f32) * 0.3)
+        });
+        let n = std::array::from_fn(|i| {
+            crate::lanes::normalize_or_zero(Vec3::new(
+                (i as f32 - 4.0) * 0.2,
+                0.8,
+                (i as f32 - 1.0) * 0.1,
+            ))
+        });
+        (lights, m, eye, p, n)
+    }
+
+    /// shade8 on backend `B` for every model, each lane against the scalar shade.
+    #[inline(always)]
+    fn check<B: Backend>() {
+        let (lights, m, eye, p, n) = fixture();
+        let lanes = |v: &[Vec3; 8]| V8::<B> {
+            x: F8::from_array(v.map(|v| v.x)),
+            y: F8::from_array(v.map(|v| v.y)),
+            z: F8::from_array(v.map(|v| v.z)),
         };
-        let n = V8 {
-            x: F8::ramp(-4.0) * F8::splat(0.2),
-            y: F8::splat(0.8),
-            z: F8::ramp(-1.0) * F8::splat(0.1),
-        }
-        .normalize_or_zero();
+        let (pl, nl) = (lanes(&p), lanes(&n));
         for model in LightingModel::ALL {
             let k: Vec<_> = lights
                 .iter()
                 .map(|l| TermConstants::new(model, &m, l))
                 .collect();
             let c = match model_index(model) {
-                0 => shade8::<0>(&m, &lights, &k, eye, p, n),
-                1 => shade8::<1>(&m, &lights, &k, eye, p, n),
-                2 => shade8::<2>(&m, &lights, &k, eye, p, n),
-                _ => shade8::<3>(&m, &lights, &k, eye, p, n),
+                0 => shade8::<0, B>(&m, &lights, &k, eye, pl, nl),
+                1 => shade8::<1, B>(&m, &lights, &k, eye, pl, nl),
+                2 => shade8::<2, B>(&m, &lights, &k, eye, pl, nl),
+                _ => shade8::<3, B>(&m, &lights, &k, eye, pl, nl),
             };
             for i in 0..8 {
-                let want = shade(model, &m, &lights, eye, p.lane(i), n.lane(i));
+                let want = shade(model, &m, &lights, eye, p[i], n[i]);
                 assert_eq!(c.lane(i), want, "{model:?} lane {i}");
             }
+        }
+    }
+
+    #[test]
+    fn every_lane_equals_the_scalar_shade() {
+        check::<crate::lanes::Native>();
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn every_avx_lane_equals_the_scalar_shade() {
+        #[target_feature(enable = "avx2")]
+        unsafe fn on_avx() {
+            check::<crate::lanes::Avx>();
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2.
+            unsafe { on_avx() };
+        } else {
+            eprintln!("no AVX2 here: the AVX lanes are not tested");
         }
     }
 }

@@ -15,7 +15,7 @@ use glam::Vec3;
 
 use super::clip::{clip_triangle, inside_all, outside_frustum, ClipVertex};
 use super::shade::{to_rgb8_lanes, LaneShader};
-use crate::lanes::{recip, F8, LANES, M8};
+use crate::lanes::{recip, Backend, F8, LANES, M8};
 
 /// Sub-pixel precision: vertices snap to 1/2^SUB_BITS of a pixel.
 pub const SUB_BITS: u32 = 8;
@@ -279,7 +279,7 @@ pub fn rasterize_into_band(
 /// past the band's pixels; `ids` is written only where `depth` is.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub fn draw_into_band<S: LaneShader>(
+pub fn draw_into_band<B: Backend, S: LaneShader>(
     tri: &RasterTriangle,
     id: u32,
     shader: &S,
@@ -315,7 +315,7 @@ pub fn draw_into_band<S: LaneShader>(
         }
         let row = ((y - y0) * width) as usize;
         let fy = y as f32 + 0.5;
-        let z_row = F8::splat(db * fy + dc);
+        let z_row = F8::<B>::splat(db * fy + dc);
         let n_row = [
             F8::splat(pa.y * fy + pa.z),
             F8::splat(pb.y * fy + pb.z),
@@ -362,13 +362,13 @@ pub fn draw_into_band<S: LaneShader>(
 /// Writes the winning lanes of a block: depth, triangle id and colour.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-fn store(
+fn store<B: Backend>(
     colours: &[u32; LANES],
-    win: M8,
+    win: M8<B>,
     n: usize,
     i0: usize,
     id: u32,
-    z: &F8,
+    z: &F8<B>,
     depth: &mut [f32],
     ids: &mut [u32],
     rgb: &mut [u8],
@@ -425,7 +425,7 @@ fn row_span(e: &[i64; 3], step: &[i64; 3], x_start: u32, x_end: u32) -> (u32, u3
 /// [`RasterTriangle::barycentrics`] on eight pixels of a row whose
 /// `b_j·py + c_j` parts are `n_row`.
 #[inline(always)]
-fn lane_barycentrics(planes: &[Vec3; 3], n_row: &[F8; 3], px: F8) -> [F8; 3] {
+fn lane_barycentrics<B: Backend>(planes: &[Vec3; 3], n_row: &[F8<B>; 3], px: F8<B>) -> [F8<B>; 3] {
     let n = [
         F8::splat(planes[0].x) * px + n_row[0],
         F8::splat(planes[1].x) * px + n_row[1],
@@ -510,7 +510,7 @@ mod tests {
     struct Mark;
     impl LaneShader for Mark {
         const NEEDS_BARY: bool = false;
-        fn shade(&self, _: &[F8; 3]) -> crate::lanes::V8 {
+        fn shade<B: crate::lanes::Backend>(&self, _: &[F8<B>; 3]) -> crate::lanes::V8<B> {
             crate::lanes::V8::splat(Vec3::X)
         }
     }
@@ -555,7 +555,7 @@ mod tests {
                     // A band's depth with its padding.
                     let mut band = d2[r.clone()].to_vec();
                     band.extend([0.0; LANES]);
-                    draw_into_band(
+                    draw_into_band::<crate::lanes::Native, _>(
                         rt,
                         k as u32,
                         &Mark,

@@ -12,10 +12,9 @@ use super::raster::{draw_into_band, setup_triangle, RasterTriangle, NO_TRIANGLE}
 use super::shade::{same_unit_normal, FlatShader, Fragment, GouraudShader, PhongShader};
 use super::RenderOptions;
 use crate::error::Result;
-use crate::lanes::LANES;
+use crate::lanes::{Backend, LANES};
 use crate::lighting::lanes::model_index;
 use crate::scene::{Scene, ShadingModel};
-use multiversion::multiversion;
 
 /// Image rows per band: the unit of parallel work in scan conversion.
 const BAND_ROWS: u32 = 16;
@@ -261,10 +260,44 @@ struct Frame<'a> {
 }
 
 /// Clears band `b` and draws every triangle binned to it with the frame's
-/// shading model. Compiled for several instruction sets (AVX2, SSE4.1,
-/// NEON, baseline) and dispatched at run time to the best the CPU has.
-#[multiversion(targets("x86_64+avx+avx2", "x86_64+sse4.1", "aarch64+neon"))]
-fn draw_band<'a>(frame: &Frame<'a>, b: usize, rgb: &mut [u8], depth: &mut [f32], ids: &mut [u32]) {
+/// shading model, with the widest lanes the CPU has: 256-bit AVX2 lanes
+/// where the CPU reports AVX2 at run time, else the architecture's baseline
+/// (SSE2 on x86-64, arrays elsewhere). Both compute the same bits.
+fn draw_band(frame: &Frame<'_>, b: usize, rgb: &mut [u8], depth: &mut [f32], ids: &mut [u32]) {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        // SAFETY: the CPU has AVX2, checked just above.
+        unsafe { draw_band_avx2(frame, b, rgb, depth, ids) };
+        return;
+    }
+    draw_band_with::<crate::lanes::Native>(frame, b, rgb, depth, ids);
+}
+
+/// [`draw_band_with`] compiled for AVX2, on [`crate::lanes::Avx`] lanes.
+///
+/// # Safety
+/// The CPU must have AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn draw_band_avx2(
+    frame: &Frame<'_>,
+    b: usize,
+    rgb: &mut [u8],
+    depth: &mut [f32],
+    ids: &mut [u32],
+) {
+    draw_band_with::<crate::lanes::Avx>(frame, b, rgb, depth, ids);
+}
+
+/// The band loop on lanes of backend `B`.
+#[inline(always)]
+fn draw_band_with<B: Backend>(
+    frame: &Frame<'_>,
+    b: usize,
+    rgb: &mut [u8],
+    depth: &mut [f32],
+    ids: &mut [u32],
+) {
     let width = frame.width;
     let y0 = b as u32 * BAND_ROWS;
     let rows = (rgb.len() / (3 * width as usize)) as u32;
@@ -279,7 +312,7 @@ fn draw_band<'a>(frame: &Frame<'a>, b: usize, rgb: &mut [u8], depth: &mut [f32],
         let v = [tri.v[0] as usize, tri.v[1] as usize, tri.v[2] as usize];
         macro_rules! draw {
             ($shader:expr) => {
-                draw_into_band(rt, t, &$shader, width, y0, rows, depth, ids, rgb, gamma)
+                draw_into_band::<B, _>(rt, t, &$shader, width, y0, rows, depth, ids, rgb, gamma)
             };
         }
         match l.shading {

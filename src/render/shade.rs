@@ -10,7 +10,7 @@
 use glam::Vec3;
 
 use super::prepare::{Geometry, Lighting, Triangle};
-use crate::lanes::{clamp01, normalize_or_zero, F8, LANES, V8};
+use crate::lanes::{clamp01, normalize_or_zero, Backend, F8, LANES, V8};
 use crate::lighting::lanes::shade8;
 use crate::lighting::{shade_traced, PreparedLight, PreparedMaterial, TermConstants, Trace};
 
@@ -34,7 +34,7 @@ pub fn interpolate(v: [Vec3; 3], b: Vec3) -> Vec3 {
 
 /// [`interpolate`] on eight lanes.
 #[inline(always)]
-fn interpolate8(v: &[Vec3; 3], b: &[F8; 3]) -> V8 {
+fn interpolate8<B: Backend>(v: &[Vec3; 3], b: &[F8<B>; 3]) -> V8<B> {
     V8::splat(v[0]).scale(b[0]) + V8::splat(v[1]).scale(b[1]) + V8::splat(v[2]).scale(b[2])
 }
 
@@ -120,7 +120,7 @@ pub fn srgb(x: f32) -> f32 {
 /// Eight colours to 8-bit output: [`to_rgb8`] lane by lane, each pixel
 /// packed as the bytes r, g, b, 0 of a little-endian u32.
 #[inline(always)]
-pub fn to_rgb8_lanes(c: V8, gamma: bool) -> [u32; LANES] {
+pub fn to_rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [u32; LANES] {
     let mut c = c.clamp01();
     if gamma {
         for ch in [&mut c.x, &mut c.y, &mut c.z] {
@@ -129,7 +129,7 @@ pub fn to_rgb8_lanes(c: V8, gamma: bool) -> [u32; LANES] {
     }
     // Clamped to 0..=1 (NaN became 0), so c·255 + 0.5 lies in 0.5..=255.5
     // and truncates to 0..=255, as `to_rgb8` does.
-    let q = |ch: F8| ch * F8::splat(255.0) + F8::splat(0.5);
+    let q = |ch: F8<B>| ch * F8::splat(255.0) + F8::splat(0.5);
     F8::pack_rgb(q(c.x), q(c.y), q(c.z))
 }
 
@@ -138,7 +138,7 @@ pub trait LaneShader {
     /// Whether [`LaneShader::shade`] reads the barycentrics.
     const NEEDS_BARY: bool;
     /// The colours (0..1) of eight pixels with barycentrics `b`.
-    fn shade(&self, b: &[F8; 3]) -> V8;
+    fn shade<B: Backend>(&self, b: &[F8<B>; 3]) -> V8<B>;
 }
 
 /// Flat shading on eight pixels: one colour per polygon.
@@ -151,7 +151,7 @@ pub struct FlatShader {
 impl LaneShader for FlatShader {
     const NEEDS_BARY: bool = false;
     #[inline(always)]
-    fn shade(&self, _: &[F8; 3]) -> V8 {
+    fn shade<B: Backend>(&self, _: &[F8<B>; 3]) -> V8<B> {
         V8::splat(self.colour)
     }
 }
@@ -166,7 +166,7 @@ pub struct GouraudShader {
 impl LaneShader for GouraudShader {
     const NEEDS_BARY: bool = true;
     #[inline(always)]
-    fn shade(&self, b: &[F8; 3]) -> V8 {
+    fn shade<B: Backend>(&self, b: &[F8<B>; 3]) -> V8<B> {
         interpolate8(&self.colours, b)
     }
 }
@@ -193,13 +193,13 @@ pub struct PhongShader<'a, const MODEL: u8, const FLAT: bool> {
 impl<const MODEL: u8, const FLAT: bool> LaneShader for PhongShader<'_, MODEL, FLAT> {
     const NEEDS_BARY: bool = true;
     #[inline(always)]
-    fn shade(&self, b: &[F8; 3]) -> V8 {
+    fn shade<B: Backend>(&self, b: &[F8<B>; 3]) -> V8<B> {
         let p = interpolate8(&self.positions, b);
         let n = if FLAT {
             V8::splat(self.normals[0])
         } else {
             interpolate8(&self.normals, b).normalize_or_zero()
         };
-        shade8::<MODEL>(self.material, self.lights, self.constants, self.eye, p, n)
+        shade8::<MODEL, B>(self.material, self.lights, self.constants, self.eye, p, n)
     }
 }
