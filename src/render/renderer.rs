@@ -17,7 +17,7 @@ use crate::lighting::lanes::model_index;
 use crate::scene::{Scene, ShadingModel};
 
 /// Image rows per band: the unit of parallel work in scan conversion.
-const BAND_ROWS: u32 = 16;
+const BAND_ROWS: u32 = 32;
 /// Triangles per setup task.
 const SETUP_CHUNK: usize = 2048;
 
