@@ -110,6 +110,15 @@ pub fn target_cases() -> Vec<Case> {
         case("default", Scene::default(), 1280, 720, Flat, B),
         case("sphere-262k", default_with_detail(512), 1280, 720, Phong, B),
         case("teapot", teapot_scene(), 1280, 720, Phong, B),
+        // The default scene with its own models (Lambert, Gouraud).
+        case(
+            "default-own",
+            Scene::default(),
+            1280,
+            720,
+            Gouraud,
+            LightingModel::Lambert,
+        ),
     ]
 }
 
