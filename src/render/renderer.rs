@@ -43,7 +43,6 @@ pub struct Renderer {
     setup_chunks: Vec<Vec<RasterTriangle>>,
     raster: Vec<RasterTriangle>,
     bins: Vec<Vec<u32>>,
-    depth: Vec<f32>,
     ids: Vec<u32>,
     image: Image,
     band_stride: usize,
@@ -153,12 +152,12 @@ impl Renderer {
             }
         }
 
-        // Scan conversion and shading, one band per task.
-        // Depth and ids per band, each with LANES elements of padding so the
-        // scan converter can always read a whole block.
+        // Scan conversion and shading, one band per task. Ids per band; the
+        // depth buffer is each worker thread's own band-sized scratch (it
+        // stays in cache and never goes to memory), with LANES elements of
+        // padding so the scan converter can always read a whole block.
         let band_px = (BAND_ROWS * width) as usize;
         let band_stride = band_px + LANES;
-        self.depth.resize(bands * band_stride, 0.0);
         self.ids.resize(bands * band_stride, NO_TRIANGLE);
         self.band_stride = band_stride;
         if self.image.width != width || self.image.height != height {
@@ -175,11 +174,17 @@ impl Renderer {
         self.image
             .data
             .par_chunks_mut(band_px * 3)
-            .zip(self.depth.par_chunks_mut(band_stride))
             .zip(self.ids.par_chunks_mut(band_stride))
             .enumerate()
-            .for_each(|(b, ((rgb, depth), ids))| {
-                draw_band(&frame, b, rgb, depth, ids);
+            .for_each(|(b, (rgb, ids))| {
+                BAND_DEPTH.with(|depth| {
+                    let mut depth = depth.borrow_mut();
+                    let len = rgb.len() / 3 + LANES;
+                    if depth.len() < len {
+                        depth.resize(len, 0.0);
+                    }
+                    draw_band(&frame, b, rgb, &mut depth[..len], ids);
+                });
             });
         self.stats = FrameStats {
             triangles: tris.len(),
@@ -226,11 +231,10 @@ impl Renderer {
         }
         let (b, row) = (y / BAND_ROWS, y % BAND_ROWS);
         let i = b as usize * self.band_stride + (row * self.image.width + x) as usize;
-        // Ids are written only where a triangle won the depth test.
-        if self.depth[i] <= 0.0 {
+        let id = self.ids[i];
+        if id == NO_TRIANGLE {
             return None;
         }
-        let id = self.ids[i];
         Some(fragment(
             &self.raster[id as usize],
             x as f32 + 0.5,
@@ -247,6 +251,11 @@ fn fragment(rt: &RasterTriangle, x: f32, y: f32, g: &Geometry) -> Fragment {
         triangle_index: rt.triangle,
         bary: rt.barycentrics(x, y),
     }
+}
+
+thread_local! {
+    /// Each worker thread's depth buffer for the band it is drawing.
+    static BAND_DEPTH: std::cell::RefCell<Vec<f32>> = const { std::cell::RefCell::new(Vec::new()) };
 }
 
 /// What every band of a frame reads.
@@ -301,8 +310,8 @@ fn draw_band_with<B: Backend>(
     let width = frame.width;
     let y0 = b as u32 * BAND_ROWS;
     let rows = (rgb.len() / (3 * width as usize)) as u32;
-    // Ids need no clearing: they are read only where depth > 0.
     depth.fill(0.0);
+    ids.fill(NO_TRIANGLE);
     rgb.fill(0);
     let (g, l, gamma) = (frame.geometry, frame.lighting, frame.gamma);
     let model = model_index(l.model);
