@@ -118,8 +118,6 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
     fn andnot(a: Self::M, b: Self::M) -> Self::M;
     /// a | b.
     fn or(a: Self::M, b: Self::M) -> Self::M;
-    /// √a.
-    fn sqrt(a: Self::F) -> Self::F;
     /// −a (the sign bit flipped).
     fn neg(a: Self::F) -> Self::F;
     /// The CPU's 1/√a estimate.
@@ -134,8 +132,6 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
     fn first(n: usize) -> Self::M;
     /// One bit per lane.
     fn bits(m: Self::M) -> u32;
-    /// Truncation to i32 (lanes in range).
-    fn trunc_i32(a: Self::F) -> [i32; 8];
     /// r | g << 8 | b << 16 per lane, each truncated (lanes in 0..256).
     fn pack_rgb(r: Self::F, g: Self::F, b: Self::F) -> [u32; 8];
     /// The lanes' bits as a mask.
@@ -206,10 +202,6 @@ macro_rules! backend_impl {
                 $module::or(a, b)
             }
             #[inline(always)]
-            fn sqrt(a: Self::F) -> Self::F {
-                $module::sqrt(a)
-            }
-            #[inline(always)]
             fn neg(a: Self::F) -> Self::F {
                 $module::neg(a)
             }
@@ -236,10 +228,6 @@ macro_rules! backend_impl {
             #[inline(always)]
             fn bits(m: Self::M) -> u32 {
                 $module::bits(m)
-            }
-            #[inline(always)]
-            fn trunc_i32(a: Self::F) -> [i32; 8] {
-                $module::trunc_i32(a)
             }
             #[inline(always)]
             fn pack_rgb(r: Self::F, g: Self::F, b: Self::F) -> [u32; 8] {
@@ -352,10 +340,6 @@ mod sse {
     bin!(andnot, _mm_andnot_ps);
     bin!(or, _mm_or_ps);
     bin!(xor, _mm_xor_ps);
-    #[inline(always)]
-    pub fn sqrt(a: F) -> F {
-        unsafe { [_mm_sqrt_ps(a[0]), _mm_sqrt_ps(a[1])] }
-    }
     /// Flips the sign bit, as scalar negation does.
     #[inline(always)]
     pub fn neg(a: F) -> F {
@@ -439,17 +423,6 @@ mod sse {
         }
         out
     }
-    /// Truncates each lane to i32 (lanes must be in range).
-    #[inline(always)]
-    pub fn trunc_i32(a: F) -> [i32; 8] {
-        let mut out = [0i32; 8];
-        // SAFETY: `out` has room for 8 i32; unaligned stores.
-        unsafe {
-            _mm_storeu_si128(out.as_mut_ptr().cast(), _mm_cvttps_epi32(a[0]));
-            _mm_storeu_si128(out.as_mut_ptr().add(4).cast(), _mm_cvttps_epi32(a[1]));
-        }
-        out
-    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -513,10 +486,6 @@ mod avx {
         unsafe { _mm256_cmp_ps::<_CMP_NEQ_UQ>(a, b) }
     }
     #[inline(always)]
-    pub fn sqrt(a: F) -> F {
-        unsafe { _mm256_sqrt_ps(a) }
-    }
-    #[inline(always)]
     pub fn neg(a: F) -> F {
         xor(a, splat(-0.0))
     }
@@ -554,12 +523,6 @@ mod avx {
     #[inline(always)]
     pub fn bits(m: M) -> u32 {
         unsafe { _mm256_movemask_ps(m) as u32 }
-    }
-    #[inline(always)]
-    pub fn trunc_i32(a: F) -> [i32; 8] {
-        let mut out = [0i32; 8];
-        unsafe { _mm256_storeu_si256(out.as_mut_ptr().cast(), _mm256_cvttps_epi32(a)) };
-        out
     }
     #[inline(always)]
     pub fn pack_rgb(r: F, g: F, b: F) -> [u32; 8] {
@@ -660,10 +623,6 @@ mod portable {
     bits!(andnot, |x, y| !x & y);
     bits!(or, |x, y| x | y);
     #[inline(always)]
-    pub fn sqrt(a: F) -> F {
-        a.map(f32::sqrt)
-    }
-    #[inline(always)]
     pub fn neg(a: F) -> F {
         a.map(|v| -v)
     }
@@ -716,10 +675,6 @@ mod portable {
             *o = if b >> i & 1 == 1 { u32::MAX } else { 0 };
         }
         out
-    }
-    #[inline(always)]
-    pub fn trunc_i32(a: F) -> [i32; 8] {
-        a.map(|v| v as i32)
     }
     #[inline(always)]
     pub fn pack_rgb(r: F, g: F, b: F) -> [u32; 8] {
@@ -778,12 +733,6 @@ impl<B: Backend> F8<B> {
     #[inline(always)]
     pub fn get(self, i: usize) -> f32 {
         self.to_array()[i]
-    }
-
-    /// Lane-wise square root.
-    #[inline(always)]
-    pub fn sqrt(self) -> F8<B> {
-        F8(B::sqrt(self.0))
     }
 
     /// Lane-wise [`recip`] (estimate and one Newton-Raphson step).
@@ -855,12 +804,6 @@ impl<B: Backend> F8<B> {
         F8(B::m_as_f(B::or(B::and(m.0, a), B::andnot(m.0, b))))
     }
 
-    /// Each lane truncated to i32; the lanes must be finite and in range.
-    #[inline(always)]
-    pub fn trunc_i32(self) -> [i32; LANES] {
-        B::trunc_i32(self.0)
-    }
-
     /// Truncates three channels (each lane in 0..256) and packs each lane as
     /// the bytes r, g, b, 0 of a little-endian u32.
     #[inline(always)]
@@ -883,22 +826,6 @@ impl<B: Backend> F8<B> {
             if e > 0 {
                 base = base * base;
             }
-        }
-        result
-    }
-
-    /// [`F8::powi`] for n < 2^BITS (higher bits of n are ignored): result =
-    /// Π over set bits k of x^(2^k), multiplied in increasing k (a factor 1
-    /// for clear bits is exact). Straight-line code.
-    #[inline(always)]
-    pub fn powi_bits<const BITS: u32>(self, n: u32) -> F8<B> {
-        let one = F8::splat(1.0);
-        let mut base = self;
-        let mut result = one;
-        for k in 0..BITS {
-            let factor = F8::select(M8::uniform((n >> k) & 1 == 1), base, one);
-            result = result * factor;
-            base = base * base;
         }
         result
     }
@@ -977,12 +904,6 @@ impl<B: Backend> M8<B> {
         M8(B::and(self.0, o.0))
     }
 
-    /// `a` where `m`, else `b`.
-    #[inline(always)]
-    pub fn select(m: M8<B>, a: M8<B>, b: M8<B>) -> M8<B> {
-        M8(B::or(B::and(m.0, a.0), B::andnot(m.0, b.0)))
-    }
-
     /// One bit per lane, lane i at bit i.
     #[inline(always)]
     pub fn bits(self) -> u32 {
@@ -1049,16 +970,6 @@ impl<B: Backend> V8<B> {
             x: self.x * s,
             y: self.y * s,
             z: self.z * s,
-        }
-    }
-
-    /// Component-wise product with a constant vector.
-    #[inline(always)]
-    pub fn mul_vec(self, v: Vec3) -> V8<B> {
-        V8 {
-            x: self.x * F8::splat(v.x),
-            y: self.y * F8::splat(v.y),
-            z: self.z * F8::splat(v.z),
         }
     }
 

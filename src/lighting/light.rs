@@ -32,23 +32,6 @@ pub struct PreparedLight {
 }
 
 impl PreparedLight {
-    /// A light that adds nothing anywhere (an ambient light of intensity
-    /// zero): pads light lists for the renderer's unrolled loops.
-    pub fn none() -> Self {
-        PreparedLight {
-            kind: LightType::Ambient,
-            position: Vec3::ZERO,
-            direction: Vec3::NEG_Y,
-            colour: Vec3::ZERO,
-            intensity: Vec3::ZERO,
-            falloff: Falloff::None,
-            cos_outer: -1.0,
-            cos_inner: 1.0,
-            cone_scale: 0.5,
-            radiance: Vec3::ZERO,
-        }
-    }
-
     /// Prepares a scene light. A zero direction (refused by validation) is
     /// taken as straight down rather than producing NaN.
     pub fn new(light: &LightSource) -> Self {

@@ -192,6 +192,16 @@ struct Edges {
 }
 
 impl Edges {
+    /// The rows `y_start..=y_end` of the band `y0..y0 + rows` that `tri`'s
+    /// bounding box covers, and its edges at (min_x, y_start); `None` when
+    /// it misses the band.
+    #[inline(always)]
+    fn in_band(tri: &RasterTriangle, y0: u32, rows: u32) -> Option<(u32, u32, Edges)> {
+        let y_start = tri.min_y.max(y0);
+        let y_end = tri.max_y.min(y0 + rows - 1);
+        (y_start <= y_end).then(|| (y_start, y_end, Edges::at(tri, tri.min_x, y_start)))
+    }
+
     /// The edge functions of `tri` at the centre of pixel (x, y). Edge k runs
     /// from vertex k to vertex k+1: E(p) = dx·(p.y − a.y) − dy·(p.x − a.x),
     /// biased by the top-left rule (SPEC §2): a pixel centre exactly on an
@@ -235,17 +245,15 @@ pub fn rasterize_into_band(
     depth: &mut [f32],
     ids: &mut [u32],
 ) {
-    let y_start = tri.min_y.max(y0);
-    let y_end = tri.max_y.min(y0 + rows - 1);
-    if y_start > y_end {
+    let Some((y_start, y_end, edges)) = Edges::in_band(tri, y0, rows) else {
         return;
-    }
+    };
     let (x_start, x_end) = (tri.min_x, tri.max_x);
     let Edges {
         mut e_row,
         step_x,
         step_y,
-    } = Edges::at(tri, x_start, y_start);
+    } = edges;
     let [da, db, dc] = tri.depth;
     for y in y_start..=y_end {
         let row = ((y - y0) * width) as usize;
@@ -291,17 +299,15 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
     rgb: &mut [u8],
     gamma: bool,
 ) {
-    let y_start = tri.min_y.max(y0);
-    let y_end = tri.max_y.min(y0 + rows - 1);
-    if y_start > y_end {
+    let Some((y_start, y_end, edges)) = Edges::in_band(tri, y0, rows) else {
         return;
-    }
+    };
     let (x_start, x_end) = (tri.min_x, tri.max_x);
     let Edges {
         mut e_row,
         step_x,
         step_y,
-    } = Edges::at(tri, x_start, y_start);
+    } = edges;
     let [da, db, dc] = tri.depth;
     let [pa, pb, pc] = tri.bary;
     for y in y_start..=y_end {
