@@ -6,7 +6,7 @@ use std::time::Instant;
 use serde::Serialize;
 
 use crate::error::Result;
-use crate::render::{RenderOptions, Renderer};
+use crate::render::{InstructionSet, RenderOptions, Renderer};
 use crate::scene::{LightingModel, Scene, ShadingModel, Shape};
 
 /// One benchmark case: a named scene rendered at a size with given models.
@@ -58,6 +58,8 @@ pub struct Measurement {
     pub mtriangles_per_s: f64,
     /// Worker threads used.
     pub threads: usize,
+    /// The lanes' instruction set (`baseline`, `avx2` or `avx512`).
+    pub instruction_set: String,
     /// Frames measured.
     pub frames: usize,
 }
@@ -140,9 +142,22 @@ pub fn scaling_cases() -> Vec<Case> {
     out
 }
 
-/// Renders `case` `frames` times after `warmup` frames and measures each.
+/// Renders `case` `frames` times after `warmup` frames and measures each,
+/// with the widest instruction set the CPU has.
 pub fn measure(case: &Case, warmup: usize, frames: usize) -> Result<Measurement> {
+    measure_with(case, warmup, frames, InstructionSet::detect())
+}
+
+/// [`measure`] with the lanes compiled for `isa` (or the widest the CPU has,
+/// if that is narrower).
+pub fn measure_with(
+    case: &Case,
+    warmup: usize,
+    frames: usize,
+    isa: InstructionSet,
+) -> Result<Measurement> {
     let mut r = Renderer::new();
+    let isa = r.set_instruction_set(isa);
     for _ in 0..warmup {
         r.render(&case.scene, &case.options)?;
     }
@@ -170,6 +185,7 @@ pub fn measure(case: &Case, warmup: usize, frames: usize) -> Result<Measurement>
         mpixel_per_s: (o.width as f64 * o.height as f64) / (median * 1e3),
         mtriangles_per_s: stats.triangles as f64 / (median * 1e3),
         threads: rayon::current_num_threads(),
+        instruction_set: isa.name().to_string(),
         frames: times.len(),
     })
 }

@@ -74,6 +74,59 @@ pub fn normalize_or_zero(v: Vec3) -> Vec3 {
     }
 }
 
+/// The instruction sets the renderer's lanes can be compiled for, narrowest
+/// first. Every one computes the same bits; wider ones are faster.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum InstructionSet {
+    /// The architecture's baseline: SSE2 on x86-64, arrays elsewhere.
+    Baseline,
+    /// AVX2 (x86-64): one 256-bit register per eight lanes.
+    Avx2,
+    /// AVX-512 (x86-64: F, VL, BW, DQ): the same 256-bit lanes, compiled with
+    /// the AVX-512 encodings (mask registers, broadcast operands, 32 vector
+    /// registers).
+    Avx512,
+}
+
+impl InstructionSet {
+    /// Every instruction set, narrowest first.
+    pub const ALL: [InstructionSet; 3] = [
+        InstructionSet::Baseline,
+        InstructionSet::Avx2,
+        InstructionSet::Avx512,
+    ];
+
+    /// The widest instruction set this CPU has, detected at run time.
+    pub fn detect() -> InstructionSet {
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx2") && has!("bmi1") && has!("bmi2") && has!("lzcnt") {
+                if has!("avx512f") && has!("avx512vl") && has!("avx512bw") && has!("avx512dq") {
+                    return InstructionSet::Avx512;
+                }
+                return InstructionSet::Avx2;
+            }
+        }
+        InstructionSet::Baseline
+    }
+
+    /// The instruction sets this CPU can run, narrowest first.
+    pub fn available() -> impl Iterator<Item = InstructionSet> {
+        let best = Self::detect();
+        Self::ALL.into_iter().filter(move |&i| i <= best)
+    }
+
+    /// Its lower-case name: `baseline`, `avx2` or `avx512`.
+    pub fn name(self) -> &'static str {
+        match self {
+            InstructionSet::Baseline => "baseline",
+            InstructionSet::Avx2 => "avx2",
+            InstructionSet::Avx512 => "avx512",
+        }
+    }
+}
+
 /// Eight f32 lanes in the registers of backend `B`.
 #[derive(Debug, Clone, Copy)]
 pub struct F8<B: Backend = Native>(B::F);

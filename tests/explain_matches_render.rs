@@ -141,6 +141,54 @@ fn final_equals_rendered_pixel_for_every_combination() {
     );
 }
 
+/// The scalar code explain uses is one definition; the lanes are compiled
+/// for several instruction sets. Each one this CPU has must draw exactly the
+/// baseline's pixels (so explain, which matches the widest, matches all).
+#[test]
+fn every_instruction_set_draws_the_same_pixels() {
+    use lightlab::render::InstructionSet;
+    let available: Vec<_> = InstructionSet::available().collect();
+    assert_eq!(available[0], InstructionSet::Baseline);
+    for shape in Shape::ALL {
+        let scene = scene(shape);
+        for shading in ShadingModel::ALL {
+            for lighting in LightingModel::ALL {
+                let opts = RenderOptions {
+                    gamma: shape == Shape::Torus,
+                    ..RenderOptions::sized(160, 120)
+                };
+                let opts = RenderOptions {
+                    lighting: Some(lighting),
+                    shading: Some(shading),
+                    ..opts
+                };
+                let mut base = Renderer::new();
+                assert_eq!(
+                    base.set_instruction_set(InstructionSet::Baseline),
+                    InstructionSet::Baseline
+                );
+                let want = base.render(&scene, &opts).unwrap().data.clone();
+                for &isa in &available[1..] {
+                    let mut r = Renderer::new();
+                    assert_eq!(r.set_instruction_set(isa), isa);
+                    let got = &r.render(&scene, &opts).unwrap().data;
+                    let differ = want.iter().zip(got).filter(|(a, b)| a != b).count();
+                    assert_eq!(
+                        differ,
+                        0,
+                        "{} vs baseline: {shape:?} {shading:?} {lighting:?}",
+                        isa.name()
+                    );
+                }
+            }
+        }
+    }
+    eprintln!(
+        "instruction sets compared: {:?}",
+        available.iter().map(|i| i.name()).collect::<Vec<_>>()
+    );
+}
+
 #[test]
 fn the_object_is_reported_where_it_is_drawn() {
     for shape in Shape::ALL {

@@ -1,7 +1,8 @@
 //! `lightlab bench`: the speed-target scenes, measured in-process.
 
 use clap::Args;
-use lightlab::bench::{measure, scaling_cases, target_cases, Measurement};
+use lightlab::bench::{measure_with, scaling_cases, target_cases, Measurement};
+use lightlab::render::InstructionSet;
 
 /// Arguments of `lightlab bench`.
 #[derive(Args, Debug)]
@@ -21,6 +22,17 @@ pub struct BenchArgs {
     /// Run only the cases whose "scene shading WIDTHxHEIGHT" contains this text.
     #[arg(long)]
     pub only: Option<String>,
+    /// Lanes' instruction set: baseline, avx2 or avx512 (default: the
+    /// widest this CPU has; a wider one than it has falls back to that).
+    #[arg(long, value_parser = parse_isa)]
+    pub isa: Option<InstructionSet>,
+}
+
+fn parse_isa(s: &str) -> Result<InstructionSet, String> {
+    InstructionSet::ALL
+        .into_iter()
+        .find(|i| i.name() == s)
+        .ok_or_else(|| format!("{s:?} is not one of baseline, avx2, avx512"))
 }
 
 /// Runs `lightlab bench`.
@@ -44,7 +56,7 @@ pub fn run(args: BenchArgs) -> i32 {
     let mut results: Vec<Measurement> = Vec::new();
     if !args.json {
         println!(
-            "{:<12} {:<8} {:<12} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>3}",
+            "{:<12} {:<8} {:<12} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>3} {}",
             "scene",
             "shading",
             "lighting",
@@ -54,15 +66,21 @@ pub fn run(args: BenchArgs) -> i32 {
             "p95",
             "Mpx/s",
             "Mtri/s",
-            "thr"
+            "thr",
+            "lanes"
         );
     }
     for case in &cases {
-        match measure(case, 10, args.frames) {
+        match measure_with(
+            case,
+            10,
+            args.frames,
+            args.isa.unwrap_or(InstructionSet::detect()),
+        ) {
             Ok(m) => {
                 if !args.json {
                     println!(
-                        "{:<12} {:<8} {:<12} {:>9} {:>9} {:>7.2}ms {:>7.2}ms {:>9.1} {:>8.1} {:>3}",
+                        "{:<12} {:<8} {:<12} {:>9} {:>9} {:>7.2}ms {:>7.2}ms {:>9.1} {:>8.1} {:>3} {}",
                         m.scene,
                         m.shading,
                         m.lighting,
@@ -72,7 +90,8 @@ pub fn run(args: BenchArgs) -> i32 {
                         m.p95_ms,
                         m.mpixel_per_s,
                         m.mtriangles_per_s,
-                        m.threads
+                        m.threads,
+                        m.instruction_set
                     );
                 }
                 results.push(m);

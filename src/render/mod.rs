@@ -9,6 +9,7 @@ pub mod renderer;
 pub mod shade;
 
 pub use crate::geometry::Ray;
+pub use crate::lanes::InstructionSet;
 pub use camera::Camera;
 pub use image::Image;
 pub use renderer::{FrameStats, Renderer};

@@ -12,7 +12,7 @@ use super::raster::{draw_into_band, setup_triangle, RasterTriangle, NO_TRIANGLE}
 use super::shade::{same_unit_normal, FlatShader, Fragment, GouraudShader, PhongShader};
 use super::RenderOptions;
 use crate::error::Result;
-use crate::lanes::{Backend, LANES};
+use crate::lanes::{Backend, InstructionSet, LANES};
 use crate::lighting::lanes::model_index;
 use crate::scene::{Scene, ShadingModel};
 
@@ -48,6 +48,7 @@ pub struct Renderer {
     band_stride: usize,
     gamma: bool,
     stats: FrameStats,
+    isa: Option<InstructionSet>,
 }
 
 impl Default for Image {
@@ -170,6 +171,7 @@ impl Renderer {
             lighting: &self.lighting,
             gamma: self.gamma,
             width,
+            isa: self.instruction_set(),
         };
         self.image
             .data
@@ -191,6 +193,22 @@ impl Renderer {
             drawn: self.raster.len(),
         };
         Ok(&self.image)
+    }
+
+    /// The instruction set the scan converter and shaders run with: the
+    /// widest the CPU has unless [`Renderer::set_instruction_set`] chose a
+    /// narrower one.
+    pub fn instruction_set(&self) -> InstructionSet {
+        let best = InstructionSet::detect();
+        self.isa.map_or(best, |i| i.min(best))
+    }
+
+    /// Draws with `isa`, or the widest the CPU has if that is narrower.
+    /// Every instruction set gives the same pixels; this is for tests and
+    /// benchmarks. Returns the instruction set that will be used.
+    pub fn set_instruction_set(&mut self, isa: InstructionSet) -> InstructionSet {
+        self.isa = Some(isa);
+        self.instruction_set()
     }
 
     /// The last frame's image.
@@ -266,29 +284,50 @@ struct Frame<'a> {
     lighting: &'a Lighting,
     gamma: bool,
     width: u32,
+    isa: InstructionSet,
 }
 
 /// Clears band `b` and draws every triangle binned to it with the frame's
-/// shading model, with the widest lanes the CPU has: 256-bit AVX2 lanes
-/// where the CPU reports AVX2 at run time, else the architecture's baseline
-/// (SSE2 on x86-64, arrays elsewhere). Both compute the same bits.
+/// shading model, on the lanes of the frame's [`InstructionSet`] (which the
+/// CPU has: [`Renderer::instruction_set`] never exceeds what it detects).
 fn draw_band(frame: &Frame<'_>, b: usize, rgb: &mut [u8], depth: &mut [f32], ids: &mut [u32]) {
-    #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx2") {
-        // SAFETY: the CPU has AVX2, checked just above.
-        unsafe { draw_band_avx2(frame, b, rgb, depth, ids) };
-        return;
+    match frame.isa {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: the CPU has AVX-512 F/VL/BW/DQ and AVX2 (detected).
+        InstructionSet::Avx512 => unsafe { draw_band_avx512(frame, b, rgb, depth, ids) },
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: the CPU has AVX2, BMI1/2 and LZCNT (detected).
+        InstructionSet::Avx2 => unsafe { draw_band_avx2(frame, b, rgb, depth, ids) },
+        _ => draw_band_with::<crate::lanes::Native>(frame, b, rgb, depth, ids),
     }
-    draw_band_with::<crate::lanes::Native>(frame, b, rgb, depth, ids);
 }
 
 /// [`draw_band_with`] compiled for AVX2, on [`crate::lanes::Avx`] lanes.
 ///
 /// # Safety
-/// The CPU must have AVX2.
+/// The CPU must have AVX2, BMI1, BMI2 and LZCNT.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
+#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt")]
 unsafe fn draw_band_avx2(
+    frame: &Frame<'_>,
+    b: usize,
+    rgb: &mut [u8],
+    depth: &mut [f32],
+    ids: &mut [u32],
+) {
+    draw_band_with::<crate::lanes::Avx>(frame, b, rgb, depth, ids);
+}
+
+/// [`draw_band_with`] on the same [`crate::lanes::Avx`] lanes, compiled
+/// with AVX-512 encodings: the same operations, fewer instructions (mask
+/// registers, broadcast memory operands, 32 registers).
+///
+/// # Safety
+/// The CPU must have AVX-512 F, VL, BW and DQ and everything
+/// [`draw_band_avx2`] needs.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,avx512f,avx512vl,avx512bw,avx512dq")]
+unsafe fn draw_band_avx512(
     frame: &Frame<'_>,
     b: usize,
     rgb: &mut [u8],
