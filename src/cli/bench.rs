@@ -56,7 +56,7 @@ pub fn run(args: BenchArgs) -> i32 {
     let mut results: Vec<Measurement> = Vec::new();
     if !args.json {
         println!(
-            "{:<12} {:<8} {:<12} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>3} {}",
+            "{:<12} {:<8} {:<12} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>3} lanes",
             "scene",
             "shading",
             "lighting",
@@ -66,8 +66,7 @@ pub fn run(args: BenchArgs) -> i32 {
             "p95",
             "Mpx/s",
             "Mtri/s",
-            "thr",
-            "lanes"
+            "thr"
         );
     }
     for case in &cases {
