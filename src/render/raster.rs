@@ -309,7 +309,9 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
         step_y,
     } = edges;
     let [da, db, dc] = tri.depth;
-    let [pa, pb, pc] = tri.bary;
+    let planes = tri.bary;
+    let [pa, pb, pc] = planes;
+    let mut pending = Pending::new();
     for y in y_start..=y_end {
         // The row's covered pixels form one run [lo, hi] (exact, in integers).
         let (lo, hi) = row_span(&e_row, &step_x, x_start, x_end);
@@ -337,9 +339,18 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
             // whole block can always be read; lanes past `n` are masked.
             let old = F8::load(&depth[i0..i0 + LANES]);
             let win = z.gt(old).and(M8::first(n));
-            if win.any() {
+            if S::GATHER && !win.all() {
+                // A partial block: its pixels wait to fill a whole one.
+                if win.any() {
+                    store_depth(win, n, i0, id, &z, depth, ids);
+                    pending.push(win, &xf, fy, i0);
+                    if pending.len >= LANES {
+                        pending.shade_first::<B, S>(shader, &planes, gamma, rgb);
+                    }
+                }
+            } else if win.any() {
                 let b = if S::NEEDS_BARY {
-                    lane_barycentrics(&[pa, pb, pc], &n_row, xf)
+                    lane_barycentrics(&planes, &n_row, xf)
                 } else {
                     [F8::splat(0.0); 3]
                 };
@@ -361,6 +372,108 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
                 }
             }
             x += LANES as u32;
+        }
+    }
+    if S::GATHER && pending.len > 0 {
+        pending.shade_first::<B, S>(shader, &planes, gamma, rgb);
+    }
+}
+
+/// Pixels of one triangle waiting to be shaded: the winning lanes of partial
+/// blocks (span ends, slivers), gathered so the shader runs on full lanes.
+/// Their depth and id are already stored; their colour is written when
+/// they are shaded, before the next triangle is drawn.
+struct Pending {
+    /// Pixel centres, x.
+    px: [f32; 2 * LANES],
+    /// Pixel centres, y.
+    py: [f32; 2 * LANES],
+    /// Pixel indices in the band.
+    at: [u32; 2 * LANES],
+    /// Pixels waiting.
+    len: usize,
+}
+
+impl Pending {
+    #[inline(always)]
+    fn new() -> Self {
+        Pending {
+            px: [0.5; 2 * LANES],
+            py: [0.5; 2 * LANES],
+            at: [0; 2 * LANES],
+            len: 0,
+        }
+    }
+
+    /// Appends the winning lanes of a block at band index `i0` whose pixel
+    /// centres are `xf`, `fy`. Keeps at most `LANES − 1` + `LANES − 1` pixels.
+    #[inline(always)]
+    fn push<B: Backend>(&mut self, win: M8<B>, xf: &F8<B>, fy: f32, i0: usize) {
+        let xs = xf.to_array();
+        let mut bits = win.bits();
+        while bits != 0 {
+            let i = bits.trailing_zeros() as usize;
+            bits &= bits - 1;
+            let k = self.len;
+            self.px[k] = xs[i];
+            self.py[k] = fy;
+            self.at[k] = (i0 + i) as u32;
+            self.len = k + 1;
+        }
+    }
+
+    /// Shades the first `min(len, LANES)` pixels, writes their colours and
+    /// moves the rest to the front.
+    #[inline(always)]
+    fn shade_first<B: Backend, S: LaneShader>(
+        &mut self,
+        shader: &S,
+        planes: &[Vec3; 3],
+        gamma: bool,
+        rgb: &mut [u8],
+    ) {
+        let n = self.len.min(LANES);
+        let px = F8::<B>::load(&self.px[..LANES]);
+        let py = F8::<B>::load(&self.py[..LANES]);
+        // n_j = a_j·px + (b_j·py + c_j), as RasterTriangle::barycentrics.
+        // (No closures here: they would not inherit the caller's target
+        // features, and the lane operations would become calls.)
+        let n_row = [
+            F8::splat(planes[0].y) * py + F8::splat(planes[0].z),
+            F8::splat(planes[1].y) * py + F8::splat(planes[1].z),
+            F8::splat(planes[2].y) * py + F8::splat(planes[2].z),
+        ];
+        let c = shader.shade(&lane_barycentrics(planes, &n_row, px));
+        let colours = to_rgb8_lanes(c, gamma);
+        for k in 0..n {
+            let at = 3 * self.at[k] as usize;
+            rgb[at..at + 3].copy_from_slice(&colours[k].to_le_bytes()[..3]);
+        }
+        let rest = self.len - n;
+        self.px.copy_within(n..n + rest, 0);
+        self.py.copy_within(n..n + rest, 0);
+        self.at.copy_within(n..n + rest, 0);
+        self.len = rest;
+    }
+}
+
+/// Writes the winning lanes' depth and triangle id.
+#[inline(always)]
+fn store_depth<B: Backend>(
+    win: M8<B>,
+    n: usize,
+    i0: usize,
+    id: u32,
+    z: &F8<B>,
+    depth: &mut [f32],
+    ids: &mut [u32],
+) {
+    let z = z.to_array();
+    let bits = win.bits();
+    for i in 0..n {
+        if bits >> i & 1 == 1 {
+            depth[i0 + i] = z[i];
+            ids[i0 + i] = id;
         }
     }
 }

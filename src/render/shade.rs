@@ -137,6 +137,10 @@ pub fn to_rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [u32; LANES] {
 pub trait LaneShader {
     /// Whether [`LaneShader::shade`] reads the barycentrics.
     const NEEDS_BARY: bool;
+    /// Whether the scan converter should gather the pixels of partial
+    /// blocks into whole ones before shading (worth it where shading costs
+    /// far more than gathering).
+    const GATHER: bool = false;
     /// The colours (0..1) of eight pixels with barycentrics `b`.
     fn shade<B: Backend>(&self, b: &[F8<B>; 3]) -> V8<B>;
 }
@@ -192,6 +196,7 @@ pub struct PhongShader<'a, const MODEL: u8, const FLAT: bool> {
 
 impl<const MODEL: u8, const FLAT: bool> LaneShader for PhongShader<'_, MODEL, FLAT> {
     const NEEDS_BARY: bool = true;
+    const GATHER: bool = true;
     #[inline(always)]
     fn shade<B: Backend>(&self, b: &[F8<B>; 3]) -> V8<B> {
         let p = interpolate8(&self.positions, b);
