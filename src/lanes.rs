@@ -191,6 +191,88 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
     fn f_as_m(a: Self::F) -> Self::M;
     /// A mask's bits as lanes.
     fn m_as_f(a: Self::M) -> Self::F;
+    /// See [`store_block`].
+    #[allow(clippy::too_many_arguments)]
+    fn store_block(
+        rgb8: [Self::F; 3],
+        z: Self::F,
+        win: Self::M,
+        n: usize,
+        i0: usize,
+        id: u32,
+        out: BlockOut<'_>,
+    );
+}
+
+/// The band buffers a block of pixels is stored into.
+#[derive(Debug)]
+pub struct BlockOut<'a> {
+    /// Depth (1/w) per pixel.
+    pub depth: &'a mut [f32],
+    /// Triangle id per pixel.
+    pub ids: &'a mut [u32],
+    /// 3 bytes per pixel.
+    pub rgb: &'a mut [u8],
+}
+
+/// Stores the winning lanes `win` (all among the first `n`) of the block
+/// of eight pixels starting at pixel `i0`: depth `z`, triangle `id` and
+/// the colour whose channels `rgb8` (each lane in 0..256) are truncated to
+/// bytes. Pixels outside `win` are left as they were.
+#[inline(always)]
+pub fn store_block<B: Backend>(
+    rgb8: [F8<B>; 3],
+    z: F8<B>,
+    win: M8<B>,
+    n: usize,
+    i0: usize,
+    id: u32,
+    out: BlockOut<'_>,
+) {
+    B::store_block(
+        [rgb8[0].0, rgb8[1].0, rgb8[2].0],
+        z.0,
+        win.0,
+        n,
+        i0,
+        id,
+        out,
+    )
+}
+
+/// [`store_block`] lane by lane, from packed colours.
+#[inline(always)]
+fn store_block_lanes(
+    colours: [u32; 8],
+    z: [f32; 8],
+    bits: u32,
+    n: usize,
+    i0: usize,
+    id: u32,
+    out: BlockOut<'_>,
+) {
+    let BlockOut { depth, ids, rgb } = out;
+    if bits == 0xff {
+        // The common case inside a triangle: eight pixels at once.
+        depth[i0..i0 + LANES].copy_from_slice(&z);
+        ids[i0..i0 + LANES].fill(id);
+        // Each pixel's 4-byte word overlaps the next pixel's first byte,
+        // which the next write replaces.
+        for (i, c) in colours.iter().enumerate().take(LANES - 1) {
+            let at = 3 * (i0 + i);
+            rgb[at..at + 4].copy_from_slice(&c.to_le_bytes());
+        }
+        let at = 3 * (i0 + LANES - 1);
+        rgb[at..at + 3].copy_from_slice(&colours[LANES - 1].to_le_bytes()[..3]);
+    } else {
+        for i in 0..n {
+            if bits >> i & 1 == 1 {
+                depth[i0 + i] = z[i];
+                ids[i0 + i] = id;
+                rgb[3 * (i0 + i)..3 * (i0 + i) + 3].copy_from_slice(&colours[i].to_le_bytes()[..3]);
+            }
+        }
+    }
 }
 
 macro_rules! backend_impl {
@@ -294,6 +376,18 @@ macro_rules! backend_impl {
             fn m_as_f(a: Self::M) -> Self::F {
                 $module::m_as_f(a)
             }
+            #[inline(always)]
+            fn store_block(
+                rgb8: [Self::F; 3],
+                z: Self::F,
+                win: Self::M,
+                n: usize,
+                i0: usize,
+                id: u32,
+                out: BlockOut<'_>,
+            ) {
+                $module::store_block(rgb8, z, win, n, i0, id, out)
+            }
         }
     };
 }
@@ -341,6 +435,21 @@ mod sse {
     //! each `unsafe` block below (the intrinsics are marked unsafe only
     //! because they are target-feature functions).
     use core::arch::x86_64::*;
+
+    /// [`super::store_block`] lane by lane.
+    #[inline(always)]
+    pub fn store_block(
+        rgb8: [F; 3],
+        z: F,
+        win: M,
+        n: usize,
+        i0: usize,
+        id: u32,
+        out: super::BlockOut<'_>,
+    ) {
+        let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+        super::store_block_lanes(colours, to_array(z), bits(win), n, i0, id, out)
+    }
 
     pub type F = [__m128; 2];
     pub type M = [__m128; 2];
@@ -487,6 +596,61 @@ mod avx {
     //! block below.
     use core::arch::x86_64::*;
 
+    /// [`super::store_block`] without branches on the lanes: masked stores
+    /// of depth and id, and the eight colours packed to 24 bytes, blended
+    /// into the pixels already there and written back as six 32-bit words.
+    #[inline(always)]
+    pub fn store_block(
+        rgb8: [F; 3],
+        z: F,
+        win: M,
+        n: usize,
+        i0: usize,
+        id: u32,
+        out: super::BlockOut<'_>,
+    ) {
+        let whole =
+            i0 + 8 <= out.depth.len() && i0 + 8 <= out.ids.len() && 3 * (i0 + 8) <= out.rgb.len();
+        if !whole {
+            // A block at the end of a buffer without padding.
+            let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+            return super::store_block_lanes(colours, to_array(z), bits(win), n, i0, id, out);
+        }
+        // SAFETY: the eight lanes' depth and id and the block's 24 colour
+        // bytes lie inside the slices (checked above); masked-off lanes are
+        // not accessed.
+        unsafe {
+            let m = _mm256_castps_si256(win);
+            _mm256_maskstore_ps(out.depth.as_mut_ptr().add(i0), m, z);
+            _mm256_maskstore_epi32(
+                out.ids.as_mut_ptr().add(i0).cast(),
+                m,
+                _mm256_set1_epi32(id as i32),
+            );
+            let px = _mm256_or_si256(
+                _mm256_cvttps_epi32(rgb8[0]),
+                _mm256_or_si256(
+                    _mm256_slli_epi32::<8>(_mm256_cvttps_epi32(rgb8[1])),
+                    _mm256_slli_epi32::<16>(_mm256_cvttps_epi32(rgb8[2])),
+                ),
+            );
+            // Drop every fourth byte in each half, then join the halves'
+            // 12 bytes: pixel i's r, g, b at bytes 3i..3i+3.
+            let shuf = _mm256_setr_epi8(
+                0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1, 0, 1, 2, 4, 5, 6, 8, 9, 10,
+                12, 13, 14, -1, -1, -1, -1,
+            );
+            let join = _mm256_setr_epi32(0, 1, 2, 4, 5, 6, 7, 7);
+            // (No closure: it would not inherit the caller's target features.)
+            let colours = _mm256_permutevar8x32_epi32(_mm256_shuffle_epi8(px, shuf), join);
+            let bytes = _mm256_permutevar8x32_epi32(_mm256_shuffle_epi8(m, shuf), join);
+            let six = _mm256_setr_epi32(-1, -1, -1, -1, -1, -1, 0, 0);
+            let at = out.rgb.as_mut_ptr().add(3 * i0).cast::<i32>();
+            let old = _mm256_maskload_epi32(at, six);
+            _mm256_maskstore_epi32(at, six, _mm256_blendv_epi8(old, colours, bytes));
+        }
+    }
+
     pub type F = __m256;
     pub type M = __m256;
 
@@ -605,6 +769,21 @@ mod avx {
 #[cfg(not(target_arch = "x86_64"))]
 mod portable {
     //! Portable implementation: arrays and lane loops.
+    /// [`super::store_block`] lane by lane.
+    #[inline(always)]
+    pub fn store_block(
+        rgb8: [F; 3],
+        z: F,
+        win: M,
+        n: usize,
+        i0: usize,
+        id: u32,
+        out: super::BlockOut<'_>,
+    ) {
+        let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+        super::store_block_lanes(colours, to_array(z), bits(win), n, i0, id, out)
+    }
+
     pub type F = [f32; 8];
     pub type M = [u32; 8];
 

@@ -14,8 +14,8 @@
 use glam::Vec3;
 
 use super::clip::{clip_triangle, inside_all, outside_frustum, ClipVertex};
-use super::shade::{to_rgb8_lanes, LaneShader};
-use crate::lanes::{recip, Backend, F8, LANES, M8};
+use super::shade::{rgb8_lanes, LaneShader};
+use crate::lanes::{recip, store_block, Backend, BlockOut, F8, LANES, M8};
 
 /// Sub-pixel precision: vertices snap to 1/2^SUB_BITS of a pixel.
 pub const SUB_BITS: u32 = 8;
@@ -312,9 +312,10 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
     let planes = tri.bary;
     let [pa, pb, pc] = planes;
     let mut pending = Pending::new();
+    let inv = span_reciprocals(&step_x);
     for y in y_start..=y_end {
         // The row's covered pixels form one run [lo, hi] (exact, in integers).
-        let (lo, hi) = row_span(&e_row, &step_x, x_start, x_end);
+        let (lo, hi) = row_span(&e_row, &step_x, &inv, x_start, x_end);
         for k in 0..3 {
             e_row[k] += step_y[k];
         }
@@ -355,20 +356,11 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
                     [F8::splat(0.0); 3]
                 };
                 let c = shader.shade(&b);
+                let out = BlockOut { depth, ids, rgb };
                 if gamma {
-                    store(&to_rgb8_lanes(c, true), win, n, i0, id, &z, depth, ids, rgb);
+                    store_block(rgb8_lanes(c, true), z, win, n, i0, id, out);
                 } else {
-                    store(
-                        &to_rgb8_lanes(c, false),
-                        win,
-                        n,
-                        i0,
-                        id,
-                        &z,
-                        depth,
-                        ids,
-                        rgb,
-                    );
+                    store_block(rgb8_lanes(c, false), z, win, n, i0, id, out);
                 }
             }
             x += LANES as u32;
@@ -444,10 +436,11 @@ impl Pending {
             F8::splat(planes[2].y) * py + F8::splat(planes[2].z),
         ];
         let c = shader.shade(&lane_barycentrics(planes, &n_row, px));
-        let colours = to_rgb8_lanes(c, gamma);
-        for k in 0..n {
-            let at = 3 * self.at[k] as usize;
-            rgb[at..at + 3].copy_from_slice(&colours[k].to_le_bytes()[..3]);
+        let [r, g, b] = rgb8_lanes(c, gamma);
+        let colours = F8::pack_rgb(r, g, b);
+        for (&at, c) in self.at[..n].iter().zip(&colours) {
+            let at = 3 * at as usize;
+            rgb[at..at + 3].copy_from_slice(&c.to_le_bytes()[..3]);
         }
         let rest = self.len - n;
         self.px.copy_within(n..n + rest, 0);
@@ -478,59 +471,21 @@ fn store_depth<B: Backend>(
     }
 }
 
-/// Writes the winning lanes of a block: depth, triangle id and colour.
-#[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn store<B: Backend>(
-    colours: &[u32; LANES],
-    win: M8<B>,
-    n: usize,
-    i0: usize,
-    id: u32,
-    z: &F8<B>,
-    depth: &mut [f32],
-    ids: &mut [u32],
-    rgb: &mut [u8],
-) {
-    if win.all() {
-        // The common case inside a triangle: eight pixels at once.
-        depth[i0..i0 + LANES].copy_from_slice(&z.to_array());
-        ids[i0..i0 + LANES].fill(id);
-        // Each pixel's 4-byte word overlaps the next pixel's first byte,
-        // which the next write replaces.
-        for (i, c) in colours.iter().enumerate().take(LANES - 1) {
-            let at = 3 * (i0 + i);
-            rgb[at..at + 4].copy_from_slice(&c.to_le_bytes());
-        }
-        let at = 3 * (i0 + LANES - 1);
-        rgb[at..at + 3].copy_from_slice(&colours[LANES - 1].to_le_bytes()[..3]);
-    } else {
-        let z = z.to_array();
-        let bits = win.bits();
-        for i in 0..n {
-            if bits >> i & 1 == 1 {
-                depth[i0 + i] = z[i];
-                ids[i0 + i] = id;
-                rgb[3 * (i0 + i)..3 * (i0 + i) + 3].copy_from_slice(&colours[i].to_le_bytes()[..3]);
-            }
-        }
-    }
-}
-
 /// The run of pixels [lo, hi] of a row inside all three edges: the x in
 /// `x_start..=x_end` with `e[k] + step[k]·(x − x_start) ≥ 0` for every k,
 /// where `e[k]` is edge k at pixel `x_start`. Empty when lo > hi.
+/// `inv[k]` is 1/|step[k]| ([`span_reciprocals`]).
 #[inline(always)]
-fn row_span(e: &[i64; 3], step: &[i64; 3], x_start: u32, x_end: u32) -> (u32, u32) {
+fn row_span(e: &[i64; 3], step: &[i64; 3], inv: &[f64; 3], x_start: u32, x_end: u32) -> (u32, u32) {
     let (mut lo, mut hi) = (0i64, (x_end - x_start) as i64);
     for k in 0..3 {
         let (e, s) = (e[k], step[k]);
         if s > 0 {
             // t ≥ −e / s: the smallest such integer is ceil(−e / s) = −floor(e / s).
-            lo = lo.max(-e.div_euclid(s));
+            lo = lo.max(-floor_div(e, s, inv[k]));
         } else if s < 0 {
             // t ≤ e / −s.
-            hi = hi.min(e.div_euclid(-s));
+            hi = hi.min(floor_div(e, -s, inv[k]));
         } else if e < 0 {
             return (1, 0);
         }
@@ -539,6 +494,39 @@ fn row_span(e: &[i64; 3], step: &[i64; 3], x_start: u32, x_end: u32) -> (u32, u3
         return (1, 0);
     }
     (x_start + lo as u32, x_start + hi as u32)
+}
+
+/// 1/|step[k]| for [`row_span`] (0 where a step is 0).
+#[inline(always)]
+fn span_reciprocals(step: &[i64; 3]) -> [f64; 3] {
+    let r = |s: i64| {
+        if s != 0 {
+            1.0 / s.unsigned_abs() as f64
+        } else {
+            0.0
+        }
+    };
+    [r(step[0]), r(step[1]), r(step[2])]
+}
+
+/// ⌊e / s⌋ for s > 0, exactly, with `inv` = 1/s: the quotient estimated in
+/// f64 (a multiply instead of a 64-bit division) and then corrected in
+/// integers. Edge values stay far below 2^53, so the estimate is within 1
+/// of the true quotient and one correction step makes it exact.
+#[inline(always)]
+fn floor_div(e: i64, s: i64, inv: f64) -> i64 {
+    let a = e as f64 * inv;
+    let mut q = a as i64;
+    if q as f64 > a {
+        q -= 1;
+    }
+    // The largest q with q·s ≤ e.
+    if q * s > e {
+        q -= 1;
+    } else if (q + 1) * s <= e {
+        q += 1;
+    }
+    q
 }
 
 /// [`RasterTriangle::barycentrics`] on eight pixels of a row whose
@@ -615,6 +603,31 @@ mod tests {
                 };
                 assert_eq!(n, want, "pixel ({i}, {j}) covered {n} times");
             }
+        }
+    }
+
+    #[test]
+    fn floor_div_is_exact_floor_division() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed
+        };
+        // Edge values reach about (8192·256)² · 2; steps are multiples of 256.
+        let limit = 1i64 << 44;
+        let mut cases = vec![(0, 256), (-1, 256), (255, 256), (256, 256), (-256, 256)];
+        for _ in 0..200_000 {
+            let s = ((rnd() % (1 << 22)) as i64 + 1) << SUB_BITS;
+            let e = (rnd() % (2 * limit as u64)) as i64 - limit;
+            // Also values right at and next to multiples of s.
+            let m = e - e.rem_euclid(s);
+            cases.extend([(e, s), (m, s), (m - 1, s), (m + 1, s)]);
+        }
+        for (e, s) in cases {
+            let inv = 1.0 / s as f64;
+            assert_eq!(floor_div(e, s, inv), e.div_euclid(s), "{e} / {s}");
         }
     }
 

@@ -10,7 +10,7 @@
 use glam::Vec3;
 
 use super::prepare::{Geometry, Lighting, Triangle};
-use crate::lanes::{clamp01, normalize_or_zero, Backend, F8, LANES, V8};
+use crate::lanes::{clamp01, normalize_or_zero, Backend, F8, V8};
 use crate::lighting::lanes::shade8;
 use crate::lighting::{shade_traced, PreparedLight, PreparedMaterial, TermConstants, Trace};
 
@@ -117,10 +117,10 @@ pub fn srgb(x: f32) -> f32 {
     }
 }
 
-/// Eight colours to 8-bit output: [`to_rgb8`] lane by lane, each pixel
-/// packed as the bytes r, g, b, 0 of a little-endian u32.
+/// Eight colours to 8-bit output: [`to_rgb8`] lane by lane up to the last
+/// step, c·255 + 0.5 per channel, which the block store truncates to bytes.
 #[inline(always)]
-pub fn to_rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [u32; LANES] {
+pub fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [F8<B>; 3] {
     let mut c = c.clamp01();
     if gamma {
         for ch in [&mut c.x, &mut c.y, &mut c.z] {
@@ -129,8 +129,8 @@ pub fn to_rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [u32; LANES] {
     }
     // Clamped to 0..=1 (NaN became 0), so c·255 + 0.5 lies in 0.5..=255.5
     // and truncates to 0..=255, as `to_rgb8` does.
-    let q = |ch: F8<B>| ch * F8::splat(255.0) + F8::splat(0.5);
-    F8::pack_rgb(q(c.x), q(c.y), q(c.z))
+    let (k, half) = (F8::splat(255.0), F8::splat(0.5));
+    [c.x * k + half, c.y * k + half, c.z * k + half]
 }
 
 /// A fragment shader on eight pixels of one triangle.
