@@ -12,8 +12,12 @@ use std::ops::{Add, Div, Mul, Neg, Not, Sub};
 
 use glam::Vec3;
 
-/// Lanes per value.
+/// Lanes per value of the eight-lane backends.
 pub const LANES: usize = 8;
+
+/// The most lanes any backend has: the padding the scan converter needs
+/// past a band's depth buffer.
+pub const MAX_LANES: usize = 16;
 
 /// max(x, 0) with NaN → 0 and −0 → 0, the same in scalar and lane code.
 #[inline(always)]
@@ -139,17 +143,23 @@ pub struct M8<B: Backend = Native>(B::M);
 /// instruction set. Every function is one lane-wise IEEE operation (or a
 /// bit operation on masks).
 pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
-    /// Eight f32 lanes.
+    /// Lanes per value: 8, or 16 for [`Avx512Wide`].
+    const LANES: usize;
+    /// `LANES` f32 lanes.
     type F: Copy + std::fmt::Debug;
-    /// Eight masks.
+    /// `LANES` masks.
     type M: Copy + std::fmt::Debug;
+    /// `LANES` f32 values in memory.
+    type Floats: Copy + Default + PartialEq + std::fmt::Debug + AsRef<[f32]> + AsMut<[f32]>;
+    /// `LANES` u32 values in memory.
+    type Words: Copy + Default + std::fmt::Debug + AsRef<[u32]>;
     /// Every lane `v`.
     fn splat(v: f32) -> Self::F;
     /// From an array.
-    fn from_array(a: [f32; 8]) -> Self::F;
+    fn from_array(a: Self::Floats) -> Self::F;
     /// To an array.
-    fn to_array(f: Self::F) -> [f32; 8];
-    /// The first eight values of a slice.
+    fn to_array(f: Self::F) -> Self::Floats;
+    /// The first `LANES` values of a slice.
     fn load(s: &[f32]) -> Self::F;
     /// a + b.
     fn add(a: Self::F, b: Self::F) -> Self::F;
@@ -186,11 +196,97 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
     /// One bit per lane.
     fn bits(m: Self::M) -> u32;
     /// r | g << 8 | b << 16 per lane, each truncated (lanes in 0..256).
-    fn pack_rgb(r: Self::F, g: Self::F, b: Self::F) -> [u32; 8];
+    fn pack_rgb(r: Self::F, g: Self::F, b: Self::F) -> Self::Words;
     /// The lanes' bits as a mask.
     fn f_as_m(a: Self::F) -> Self::M;
     /// A mask's bits as lanes.
     fn m_as_f(a: Self::M) -> Self::F;
+    /// `a` where `m`, else `b`, bit for bit.
+    #[inline(always)]
+    fn select(m: Self::M, a: Self::F, b: Self::F) -> Self::F {
+        let (a, b) = (Self::f_as_m(a), Self::f_as_m(b));
+        Self::m_as_f(Self::or(Self::and(m, a), Self::andnot(m, b)))
+    }
+    /// `a` where `a > 0`, else +0.
+    #[inline(always)]
+    fn max0(a: Self::F) -> Self::F {
+        Self::m_as_f(Self::and(Self::gt(a, Self::splat(0.0)), Self::f_as_m(a)))
+    }
+    /// Whether [`Backend::compress`] and [`Backend::expand`] are single
+    /// instructions, so that gathering pixels in registers pays.
+    const GATHERS: bool = false;
+    /// A mask from one bit per lane (lane i at bit i).
+    #[inline(always)]
+    fn from_bits(bits: u32) -> Self::M {
+        let mut a = Self::Floats::default();
+        for (i, v) in a.as_mut().iter_mut().enumerate() {
+            if bits >> i & 1 == 1 {
+                *v = f32::from_bits(u32::MAX);
+            }
+        }
+        Self::f_as_m(Self::from_array(a))
+    }
+    /// The lanes of `x` where `m` is set, in lane order, in the lowest lanes
+    /// (the others 0).
+    #[inline(always)]
+    fn compress(m: Self::M, x: Self::F) -> Self::F {
+        let (a, bits) = (Self::to_array(x), Self::bits(m));
+        let mut out = Self::Floats::default();
+        let mut k = 0;
+        for (i, &v) in a.as_ref().iter().enumerate() {
+            if bits >> i & 1 == 1 {
+                out.as_mut()[k] = v;
+                k += 1;
+            }
+        }
+        Self::from_array(out)
+    }
+    /// `q` with its lanes where `m` is set replaced, in lane order, by the
+    /// lowest lanes of `x`.
+    #[inline(always)]
+    fn expand(q: Self::F, m: Self::M, x: Self::F) -> Self::F {
+        let (mut out, a, bits) = (Self::to_array(q), Self::to_array(x), Self::bits(m));
+        let mut k = 0;
+        for (i, v) in out.as_mut().iter_mut().enumerate() {
+            if bits >> i & 1 == 1 {
+                *v = a.as_ref()[k];
+                k += 1;
+            }
+        }
+        Self::from_array(out)
+    }
+    /// Writes the colours of the first `n` lanes (channels `rgb8`, each lane
+    /// in 0..256, truncated to bytes) to the pixels whose indices are the
+    /// lanes of `at` (integers held as f32, increasing), 3 bytes per pixel.
+    #[inline(always)]
+    fn store_rgb_at(rgb8: [Self::F; 3], at: Self::F, n: usize, rgb: &mut [u8]) {
+        let colours = Self::pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+        let at = Self::to_array(at);
+        for (&at, c) in at.as_ref()[..n].iter().zip(colours.as_ref()) {
+            let at = 3 * at as usize;
+            rgb[at..at + 3].copy_from_slice(&c.to_le_bytes()[..3]);
+        }
+    }
+    /// Stores depth `z` and triangle `id` at the lanes where `m` is set (all
+    /// among the first `n`) of the pixels from `i0`.
+    #[inline(always)]
+    fn store_depth_id(
+        m: Self::M,
+        n: usize,
+        z: Self::F,
+        id: u32,
+        i0: usize,
+        depth: &mut [f32],
+        ids: &mut [u32],
+    ) {
+        let (z, bits) = (Self::to_array(z), Self::bits(m));
+        for i in 0..n {
+            if bits >> i & 1 == 1 {
+                depth[i0 + i] = z.as_ref()[i];
+                ids[i0 + i] = id;
+            }
+        }
+    }
     /// See [`store_block`].
     #[allow(clippy::too_many_arguments)]
     fn store_block(
@@ -243,8 +339,8 @@ pub fn store_block<B: Backend>(
 /// [`store_block`] lane by lane, from packed colours.
 #[inline(always)]
 fn store_block_lanes(
-    colours: [u32; 8],
-    z: [f32; 8],
+    colours: &[u32],
+    z: &[f32],
     bits: u32,
     n: usize,
     i0: usize,
@@ -252,18 +348,19 @@ fn store_block_lanes(
     out: BlockOut<'_>,
 ) {
     let BlockOut { depth, ids, rgb } = out;
-    if bits == 0xff {
-        // The common case inside a triangle: eight pixels at once.
-        depth[i0..i0 + LANES].copy_from_slice(&z);
-        ids[i0..i0 + LANES].fill(id);
+    let lanes = colours.len();
+    if n == lanes && bits == (1 << lanes) - 1 {
+        // The common case inside a triangle: every lane at once.
+        depth[i0..i0 + lanes].copy_from_slice(z);
+        ids[i0..i0 + lanes].fill(id);
         // Each pixel's 4-byte word overlaps the next pixel's first byte,
         // which the next write replaces.
-        for (i, c) in colours.iter().enumerate().take(LANES - 1) {
+        for (i, c) in colours.iter().enumerate().take(lanes - 1) {
             let at = 3 * (i0 + i);
             rgb[at..at + 4].copy_from_slice(&c.to_le_bytes());
         }
-        let at = 3 * (i0 + LANES - 1);
-        rgb[at..at + 3].copy_from_slice(&colours[LANES - 1].to_le_bytes()[..3]);
+        let at = 3 * (i0 + lanes - 1);
+        rgb[at..at + 3].copy_from_slice(&colours[lanes - 1].to_le_bytes()[..3]);
     } else {
         for i in 0..n {
             if bits >> i & 1 == 1 {
@@ -276,20 +373,23 @@ fn store_block_lanes(
 }
 
 macro_rules! backend_impl {
-    ($name:ident, $module:ident) => {
+    ($name:ident, $module:ident, $lanes:literal $(, $extra:item)*) => {
         impl Backend for $name {
+            const LANES: usize = $lanes;
             type F = $module::F;
             type M = $module::M;
+            type Floats = [f32; $lanes];
+            type Words = [u32; $lanes];
             #[inline(always)]
             fn splat(v: f32) -> Self::F {
                 $module::splat(v)
             }
             #[inline(always)]
-            fn from_array(a: [f32; 8]) -> Self::F {
+            fn from_array(a: Self::Floats) -> Self::F {
                 $module::from_array(a)
             }
             #[inline(always)]
-            fn to_array(f: Self::F) -> [f32; 8] {
+            fn to_array(f: Self::F) -> Self::Floats {
                 $module::to_array(f)
             }
             #[inline(always)]
@@ -365,7 +465,7 @@ macro_rules! backend_impl {
                 $module::bits(m)
             }
             #[inline(always)]
-            fn pack_rgb(r: Self::F, g: Self::F, b: Self::F) -> [u32; 8] {
+            fn pack_rgb(r: Self::F, g: Self::F, b: Self::F) -> Self::Words {
                 $module::pack_rgb(r, g, b)
             }
             #[inline(always)]
@@ -388,6 +488,7 @@ macro_rules! backend_impl {
             ) {
                 $module::store_block(rgb8, z, win, n, i0, id, out)
             }
+            $($extra)*
         }
     };
 }
@@ -397,7 +498,7 @@ macro_rules! backend_impl {
 #[derive(Debug, Clone, Copy)]
 pub struct Sse;
 #[cfg(target_arch = "x86_64")]
-backend_impl!(Sse, sse);
+backend_impl!(Sse, sse, 8);
 
 /// One AVX register: x86-64 CPUs with AVX2. Its operations may only run
 /// inside functions compiled for AVX2 (`#[target_feature(enable = "avx2")]`)
@@ -406,14 +507,65 @@ backend_impl!(Sse, sse);
 #[derive(Debug, Clone, Copy)]
 pub struct Avx;
 #[cfg(target_arch = "x86_64")]
-backend_impl!(Avx, avx);
+backend_impl!(Avx, avx, 8);
+
+/// Sixteen lanes in one 512-bit register with mask registers, for functions
+/// compiled with AVX-512 F/VL/BW/DQ on a CPU that has them. The estimates
+/// use the 256-bit instructions on each half, so every lane has the bits
+/// of the other backends.
+#[cfg(target_arch = "x86_64")]
+#[derive(Debug, Clone, Copy)]
+pub struct Avx512Wide;
+#[cfg(target_arch = "x86_64")]
+backend_impl!(
+    Avx512Wide,
+    zmm,
+    16,
+    const GATHERS: bool = true;,
+    #[inline(always)]
+    fn from_bits(bits: u32) -> Self::M {
+        bits as Self::M
+    },
+    #[inline(always)]
+    fn compress(m: Self::M, x: Self::F) -> Self::F {
+        zmm::compress(m, x)
+    },
+    #[inline(always)]
+    fn expand(q: Self::F, m: Self::M, x: Self::F) -> Self::F {
+        zmm::expand(q, m, x)
+    },
+    #[inline(always)]
+    fn store_depth_id(
+        m: Self::M,
+        n: usize,
+        z: Self::F,
+        id: u32,
+        i0: usize,
+        depth: &mut [f32],
+        ids: &mut [u32],
+    ) {
+        zmm::store_depth_id(m, n, z, id, i0, depth, ids)
+    },
+    #[inline(always)]
+    fn store_rgb_at(rgb8: [Self::F; 3], at: Self::F, n: usize, rgb: &mut [u8]) {
+        zmm::store_rgb_at(rgb8, at, n, rgb)
+    },
+    #[inline(always)]
+    fn select(m: Self::M, a: Self::F, b: Self::F) -> Self::F {
+        zmm::select(m, a, b)
+    },
+    #[inline(always)]
+    fn max0(a: Self::F) -> Self::F {
+        zmm::max0(a)
+    }
+);
 
 /// Arrays and lane loops: architectures without a backend of their own.
 #[cfg(not(target_arch = "x86_64"))]
 #[derive(Debug, Clone, Copy)]
 pub struct Portable;
 #[cfg(not(target_arch = "x86_64"))]
-backend_impl!(Portable, portable);
+backend_impl!(Portable, portable, 8);
 
 /// The backend every CPU of this architecture has (what the scalar
 /// estimates use).
@@ -448,7 +600,7 @@ mod sse {
         out: super::BlockOut<'_>,
     ) {
         let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
-        super::store_block_lanes(colours, to_array(z), bits(win), n, i0, id, out)
+        super::store_block_lanes(&colours, &to_array(z), bits(win), n, i0, id, out)
     }
 
     pub type F = [__m128; 2];
@@ -614,7 +766,7 @@ mod avx {
         if !whole {
             // A block at the end of a buffer without padding.
             let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
-            return super::store_block_lanes(colours, to_array(z), bits(win), n, i0, id, out);
+            return super::store_block_lanes(&colours, &to_array(z), bits(win), n, i0, id, out);
         }
         // SAFETY: the eight lanes' depth and id and the block's 24 colour
         // bytes lie inside the slices (checked above); masked-off lanes are
@@ -766,6 +918,259 @@ mod avx {
     }
 }
 
+#[cfg(target_arch = "x86_64")]
+mod zmm {
+    //! AVX-512 implementation: sixteen lanes in one 512-bit register, masks
+    //! in mask registers. These functions are only ever called, inlined,
+    //! from functions compiled with
+    //! `#[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]`
+    //! that run after a run-time check that the CPU has those: that is the
+    //! safety argument of each `unsafe` block below.
+    use core::arch::x86_64::*;
+
+    pub type F = __m512;
+    pub type M = __mmask16;
+
+    #[inline(always)]
+    pub fn splat(v: f32) -> F {
+        unsafe { _mm512_set1_ps(v) }
+    }
+    #[inline(always)]
+    pub fn from_array(a: [f32; 16]) -> F {
+        unsafe { _mm512_loadu_ps(a.as_ptr()) }
+    }
+    #[inline(always)]
+    pub fn to_array(f: F) -> [f32; 16] {
+        let mut out = [0.0f32; 16];
+        unsafe { _mm512_storeu_ps(out.as_mut_ptr(), f) };
+        out
+    }
+    #[inline(always)]
+    pub fn load(s: &[f32]) -> F {
+        assert!(s.len() >= 16);
+        unsafe { _mm512_loadu_ps(s.as_ptr()) }
+    }
+    #[inline(always)]
+    pub fn add(a: F, b: F) -> F {
+        unsafe { _mm512_add_ps(a, b) }
+    }
+    #[inline(always)]
+    pub fn sub(a: F, b: F) -> F {
+        unsafe { _mm512_sub_ps(a, b) }
+    }
+    #[inline(always)]
+    pub fn mul(a: F, b: F) -> F {
+        unsafe { _mm512_mul_ps(a, b) }
+    }
+    #[inline(always)]
+    pub fn div(a: F, b: F) -> F {
+        unsafe { _mm512_div_ps(a, b) }
+    }
+    /// a > b, false where either is NaN (as `cmpltps` with swapped operands).
+    #[inline(always)]
+    pub fn gt(a: F, b: F) -> M {
+        unsafe { _mm512_cmp_ps_mask::<_CMP_GT_OQ>(a, b) }
+    }
+    /// a ≤ b, false where either is NaN (as `cmpleps`).
+    #[inline(always)]
+    pub fn le(a: F, b: F) -> M {
+        unsafe { _mm512_cmp_ps_mask::<_CMP_LE_OQ>(a, b) }
+    }
+    /// a ≠ b, true where either is NaN (as `cmpneqps`).
+    #[inline(always)]
+    pub fn ne(a: F, b: F) -> M {
+        unsafe { _mm512_cmp_ps_mask::<_CMP_NEQ_UQ>(a, b) }
+    }
+    #[inline(always)]
+    pub fn and(a: M, b: M) -> M {
+        a & b
+    }
+    #[inline(always)]
+    pub fn andnot(a: M, b: M) -> M {
+        !a & b
+    }
+    #[inline(always)]
+    pub fn or(a: M, b: M) -> M {
+        a | b
+    }
+    /// Flips the sign bit, as scalar negation does.
+    #[inline(always)]
+    pub fn neg(a: F) -> F {
+        unsafe { _mm512_xor_ps(a, _mm512_set1_ps(-0.0)) }
+    }
+    /// The 256-bit `vrsqrtps` on each half: the same estimate as every other
+    /// backend (AVX-512's own `vrsqrt14ps` is a different one).
+    #[inline(always)]
+    pub fn rsqrt(a: F) -> F {
+        unsafe {
+            let lo = _mm256_rsqrt_ps(_mm512_castps512_ps256(a));
+            let hi = _mm256_rsqrt_ps(_mm512_extractf32x8_ps::<1>(a));
+            _mm512_insertf32x8::<1>(_mm512_castps256_ps512(lo), hi)
+        }
+    }
+    /// The 256-bit `vrcpps` on each half (see [`rsqrt`]).
+    #[inline(always)]
+    pub fn rcp(a: F) -> F {
+        unsafe {
+            let lo = _mm256_rcp_ps(_mm512_castps512_ps256(a));
+            let hi = _mm256_rcp_ps(_mm512_extractf32x8_ps::<1>(a));
+            _mm512_insertf32x8::<1>(_mm512_castps256_ps512(lo), hi)
+        }
+    }
+    /// Lanes whose bits, as i32, lie strictly between `lo` and `hi`.
+    #[inline(always)]
+    pub fn bits_between(a: F, lo: i32, hi: i32) -> M {
+        unsafe {
+            let b = _mm512_castps_si512(a);
+            _mm512_cmpgt_epi32_mask(b, _mm512_set1_epi32(lo))
+                & _mm512_cmplt_epi32_mask(b, _mm512_set1_epi32(hi))
+        }
+    }
+    #[inline(always)]
+    pub fn uniform(c: bool) -> M {
+        if c {
+            0xffff
+        } else {
+            0
+        }
+    }
+    /// Lanes i < n set.
+    #[inline(always)]
+    pub fn first(n: usize) -> M {
+        ((1u32 << n.min(16)) - 1) as M
+    }
+    #[inline(always)]
+    pub fn bits(m: M) -> u32 {
+        m as u32
+    }
+    #[inline(always)]
+    pub fn pack_rgb(r: F, g: F, b: F) -> [u32; 16] {
+        let mut out = [0u32; 16];
+        unsafe {
+            let v = _mm512_or_si512(
+                _mm512_cvttps_epi32(r),
+                _mm512_or_si512(
+                    _mm512_slli_epi32::<8>(_mm512_cvttps_epi32(g)),
+                    _mm512_slli_epi32::<16>(_mm512_cvttps_epi32(b)),
+                ),
+            );
+            _mm512_storeu_si512(out.as_mut_ptr().cast(), v);
+        }
+        out
+    }
+    /// Lanes with any bit set.
+    #[inline(always)]
+    pub fn f_as_m(a: F) -> M {
+        unsafe {
+            let b = _mm512_castps_si512(a);
+            _mm512_test_epi32_mask(b, b)
+        }
+    }
+    /// Set lanes as all bits set.
+    #[inline(always)]
+    pub fn m_as_f(a: M) -> F {
+        unsafe { _mm512_castsi512_ps(_mm512_movm_epi32(a)) }
+    }
+    #[inline(always)]
+    pub fn select(m: M, a: F, b: F) -> F {
+        unsafe { _mm512_mask_blend_ps(m, b, a) }
+    }
+    #[inline(always)]
+    pub fn compress(m: M, x: F) -> F {
+        unsafe { _mm512_maskz_compress_ps(m, x) }
+    }
+    #[inline(always)]
+    pub fn expand(q: F, m: M, x: F) -> F {
+        unsafe { _mm512_mask_expand_ps(q, m, x) }
+    }
+    /// Masked stores: lanes outside `m` are not accessed.
+    #[inline(always)]
+    pub fn store_depth_id(
+        m: M,
+        n: usize,
+        z: F,
+        id: u32,
+        i0: usize,
+        depth: &mut [f32],
+        ids: &mut [u32],
+    ) {
+        // Every set lane is among the first n, inside both slices.
+        let m = m & first(n);
+        assert!(i0 + n <= depth.len() && i0 + n <= ids.len());
+        // SAFETY: only lanes i < n are written, and i0 + n is in bounds.
+        unsafe {
+            _mm512_mask_storeu_ps(depth.as_mut_ptr().add(i0), m, z);
+            _mm512_mask_storeu_epi32(ids.as_mut_ptr().add(i0).cast(), m, _mm512_set1_epi32(id as i32));
+        }
+    }
+    /// [`super::Backend::store_rgb_at`] with one gather and one scatter of
+    /// 32-bit words: each pixel's word is its 3 colour bytes and the byte
+    /// after them as it was before. Scatters write overlapping words in
+    /// lane order, so where the next pixel is also written its first byte
+    /// comes out right, and elsewhere that byte is unchanged.
+    #[inline(always)]
+    pub fn store_rgb_at(rgb8: [F; 3], at: F, n: usize, rgb: &mut [u8]) {
+        let m = first(n);
+        unsafe {
+            let idx = _mm512_cvttps_epi32(at);
+            let last = _mm512_mask_reduce_max_epi32(m, idx);
+            // The word of the last pixel reaches one byte past it: that byte
+            // must be inside `rgb` (and this band's) for the fast path.
+            if n == 0 || 3 * last as usize + 4 > rgb.len() {
+                let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+                let at = to_array(at);
+                for (&at, c) in at[..n].iter().zip(colours.iter()) {
+                    let at = 3 * at as usize;
+                    rgb[at..at + 3].copy_from_slice(&c.to_le_bytes()[..3]);
+                }
+                return;
+            }
+            let px = _mm512_or_si512(
+                _mm512_cvttps_epi32(rgb8[0]),
+                _mm512_or_si512(
+                    _mm512_slli_epi32::<8>(_mm512_cvttps_epi32(rgb8[1])),
+                    _mm512_slli_epi32::<16>(_mm512_cvttps_epi32(rgb8[2])),
+                ),
+            );
+            let offsets = _mm512_mullo_epi32(idx, _mm512_set1_epi32(3));
+            let base = rgb.as_mut_ptr();
+            // SAFETY: lanes below n address bytes 3·at .. 3·at + 4 of `rgb`,
+            // all at most 3·last + 4 ≤ rgb.len() (checked above).
+            let old = _mm512_mask_i32gather_epi32::<1>(
+                _mm512_setzero_si512(),
+                m,
+                offsets,
+                base.cast_const().cast(),
+            );
+            let word = _mm512_ternarylogic_epi32::<0xCA>(
+                _mm512_set1_epi32(0x00ff_ffff),
+                px,
+                old,
+            );
+            _mm512_mask_i32scatter_epi32::<1>(base.cast(), m, offsets, word);
+        }
+    }
+    /// a where a > 0, else +0: a zero-masked move.
+    #[inline(always)]
+    pub fn max0(a: F) -> F {
+        unsafe { _mm512_maskz_mov_ps(gt(a, _mm512_setzero_ps()), a) }
+    }
+    /// [`super::store_block`] lane by lane.
+    #[inline(always)]
+    pub fn store_block(
+        rgb8: [F; 3],
+        z: F,
+        win: M,
+        n: usize,
+        i0: usize,
+        id: u32,
+        out: super::BlockOut<'_>,
+    ) {
+        let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+        super::store_block_lanes(&colours, &to_array(z), bits(win), n, i0, id, out)
+    }
+}
+
 #[cfg(not(target_arch = "x86_64"))]
 mod portable {
     //! Portable implementation: arrays and lane loops.
@@ -781,7 +1186,7 @@ mod portable {
         out: super::BlockOut<'_>,
     ) {
         let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
-        super::store_block_lanes(colours, to_array(z), bits(win), n, i0, id, out)
+        super::store_block_lanes(&colours, &to_array(z), bits(win), n, i0, id, out)
     }
 
     pub type F = [f32; 8];
@@ -937,25 +1342,66 @@ impl<B: Backend> F8<B> {
     /// Lane i holding `base + i`.
     #[inline(always)]
     pub fn ramp(base: f32) -> F8<B> {
-        F8(B::add(
-            B::splat(base),
-            B::from_array([0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0]),
-        ))
+        let mut offsets = B::Floats::default();
+        for (i, v) in offsets.as_mut().iter_mut().enumerate() {
+            *v = i as f32;
+        }
+        F8(B::add(B::splat(base), B::from_array(offsets)))
     }
 
     /// The lanes from an array.
     #[inline(always)]
-    pub fn from_array(a: [f32; LANES]) -> F8<B> {
+    pub fn from_array(a: B::Floats) -> F8<B> {
         F8(B::from_array(a))
     }
 
     /// The lanes as an array.
     #[inline(always)]
-    pub fn to_array(self) -> [f32; LANES] {
+    pub fn to_array(self) -> B::Floats {
         B::to_array(self.0)
     }
 
-    /// The first eight values of `s` (which must hold at least eight).
+    /// Lanes per value.
+    pub const LANES: usize = B::LANES;
+
+    /// Writes the colours of the first `n` lanes (channels `rgb8`, each lane
+    /// in 0..256, truncated to bytes) to the pixels whose indices are the
+    /// lanes of `at` (integers held as f32, increasing), 3 bytes per pixel.
+    #[inline(always)]
+    pub fn store_rgb_at(rgb8: [F8<B>; 3], at: F8<B>, n: usize, rgb: &mut [u8]) {
+        B::store_rgb_at([rgb8[0].0, rgb8[1].0, rgb8[2].0], at.0, n, rgb)
+    }
+
+    /// Stores depth `self` and triangle `id` at the lanes where `m` is set
+    /// (all among the first `n`) of the pixels from `i0`.
+    #[inline(always)]
+    pub fn store_depth_id(
+        self,
+        m: M8<B>,
+        n: usize,
+        id: u32,
+        i0: usize,
+        depth: &mut [f32],
+        ids: &mut [u32],
+    ) {
+        B::store_depth_id(m.0, n, self.0, id, i0, depth, ids)
+    }
+
+    /// The lanes where `m` is set, in lane order, in the lowest lanes (the
+    /// others 0).
+    #[inline(always)]
+    pub fn compress(self, m: M8<B>) -> F8<B> {
+        F8(B::compress(m.0, self.0))
+    }
+
+    /// `self` with its lanes where `m` is set replaced, in lane order, by
+    /// the lowest lanes of `x`.
+    #[inline(always)]
+    pub fn expand(self, m: M8<B>, x: F8<B>) -> F8<B> {
+        F8(B::expand(self.0, m.0, x.0))
+    }
+
+    /// The first `LANES` values of `s` (which must hold at least that many).
     #[inline(always)]
     pub fn load(s: &[f32]) -> F8<B> {
         F8(B::load(s))
@@ -964,7 +1410,7 @@ impl<B: Backend> F8<B> {
     /// Lane `i`.
     #[inline(always)]
     pub fn get(self, i: usize) -> f32 {
-        self.to_array()[i]
+        self.to_array().as_ref()[i]
     }
 
     /// Lane-wise [`recip`] (estimate and one Newton-Raphson step).
@@ -985,10 +1431,7 @@ impl<B: Backend> F8<B> {
     /// Lane-wise [`max0`]: x where x > 0, else 0.
     #[inline(always)]
     pub fn max0(self) -> F8<B> {
-        F8(B::m_as_f(B::and(
-            B::gt(self.0, B::splat(0.0)),
-            B::f_as_m(self.0),
-        )))
+        F8(B::max0(self.0))
     }
 
     /// Lane-wise [`min1`]: x where x < 1, else 1.
@@ -1032,14 +1475,13 @@ impl<B: Backend> F8<B> {
     /// `a` where `m`, else `b`, bit for bit.
     #[inline(always)]
     pub fn select(m: M8<B>, a: F8<B>, b: F8<B>) -> F8<B> {
-        let (a, b) = (B::f_as_m(a.0), B::f_as_m(b.0));
-        F8(B::m_as_f(B::or(B::and(m.0, a), B::andnot(m.0, b))))
+        F8(B::select(m.0, a.0, b.0))
     }
 
     /// Truncates three channels (each lane in 0..256) and packs each lane as
     /// the bytes r, g, b, 0 of a little-endian u32.
     #[inline(always)]
-    pub fn pack_rgb(r: F8<B>, g: F8<B>, b: F8<B>) -> [u32; LANES] {
+    pub fn pack_rgb(r: F8<B>, g: F8<B>, b: F8<B>) -> B::Words {
         B::pack_rgb(r.0, g.0, b.0)
     }
 
@@ -1130,6 +1572,18 @@ impl<B: Backend> M8<B> {
         M8(B::first(n))
     }
 
+    /// Lane i set where bit i of `bits` is.
+    #[inline(always)]
+    pub fn from_bits(bits: u32) -> M8<B> {
+        M8(B::from_bits(bits))
+    }
+
+    /// The number of lanes set.
+    #[inline(always)]
+    pub fn count(self) -> usize {
+        self.bits().count_ones() as usize
+    }
+
     /// Lane-wise and.
     #[inline(always)]
     pub fn and(self, o: M8<B>) -> M8<B> {
@@ -1145,7 +1599,7 @@ impl<B: Backend> M8<B> {
     /// Whether every lane is set.
     #[inline(always)]
     pub fn all(self) -> bool {
-        self.bits() == 0xff
+        self.bits() == ((1u64 << B::LANES) - 1) as u32
     }
 
     /// Whether any lane is set.

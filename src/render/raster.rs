@@ -15,7 +15,7 @@ use glam::Vec3;
 
 use super::clip::{clip_triangle, inside_all, outside_frustum, ClipVertex};
 use super::shade::{rgb8_lanes, LaneShader};
-use crate::lanes::{recip, store_block, Backend, BlockOut, F8, LANES, M8};
+use crate::lanes::{recip, store_block, Backend, BlockOut, F8, M8};
 
 /// Sub-pixel precision: vertices snap to 1/2^SUB_BITS of a pixel.
 pub const SUB_BITS: u32 = 8;
@@ -280,11 +280,15 @@ pub fn rasterize_into_band(
 }
 
 /// Scan-converts `tri` (index `id`) into a band and shades the pixels it
-/// wins, eight at a time: the forward, early-depth-tested version of
+/// wins, `B::LANES` at a time: the forward, early-depth-tested version of
 /// [`rasterize_into_band`] (same coverage, same depth test) that also writes
 /// the 8-bit colour of each visible pixel into `rgb` (3 bytes per pixel,
-/// sRGB-encoded when `gamma`). `depth` holds [`LANES`] elements of padding
-/// past the band's pixels; `ids` is written only where `depth` is.
+/// sRGB-encoded when `gamma`). `depth` holds [`crate::lanes::MAX_LANES`] elements of
+/// padding past the band's pixels; `ids` is written only where `depth` is.
+///
+/// Where the shader asks for it ([`LaneShader::GATHER`]) and the lanes can
+/// gather in registers ([`Backend::GATHERS`]), the winning pixels of short
+/// spans and span ends are packed into full lanes before shading.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
 pub fn draw_into_band<B: Backend, S: LaneShader>(
@@ -311,7 +315,8 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
     let [da, db, dc] = tri.depth;
     let planes = tri.bary;
     let [pa, pb, pc] = planes;
-    let mut pending = Pending::new();
+    let gather = S::GATHER && B::GATHERS;
+    let mut pending = Pending::<B>::new();
     let inv = span_reciprocals(&step_x);
     for y in y_start..=y_end {
         // The row's covered pixels form one run [lo, hi] (exact, in integers).
@@ -332,21 +337,19 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
         ];
         let mut x = lo;
         while x <= hi {
-            let n = ((hi - x + 1) as usize).min(LANES);
+            let n = ((hi - x + 1) as usize).min(B::LANES);
             let i0 = row + x as usize;
             let xf = F8::ramp(x as f32 + 0.5);
             let z = F8::splat(da) * xf + z_row;
-            // The band's depth buffer has LANES elements of padding, so a
+            // The band's depth buffer has MAX_LANES elements of padding, so a
             // whole block can always be read; lanes past `n` are masked.
-            let old = F8::load(&depth[i0..i0 + LANES]);
+            let old = F8::load(&depth[i0..i0 + B::LANES]);
             let win = z.gt(old).and(M8::first(n));
-            if S::GATHER && !win.all() {
-                // A partial block: its pixels wait to fill a whole one.
+            if gather {
                 if win.any() {
-                    store_depth(win, n, i0, id, &z, depth, ids);
-                    pending.push(win, &xf, fy, i0);
-                    if pending.len >= LANES {
-                        pending.shade_first::<B, S>(shader, &planes, gamma, rgb);
+                    z.store_depth_id(win, n, id, i0, depth, ids);
+                    if let Some(full) = pending.push(win, xf, fy, i0) {
+                        shade_gathered(shader, &planes, &full, B::LANES, gamma, rgb);
                     }
                 }
             } else if win.any() {
@@ -363,112 +366,92 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
                     store_block(rgb8_lanes(c, false), z, win, n, i0, id, out);
                 }
             }
-            x += LANES as u32;
+            x += B::LANES as u32;
         }
     }
-    if S::GATHER && pending.len > 0 {
-        pending.shade_first::<B, S>(shader, &planes, gamma, rgb);
+    if gather && pending.len > 0 {
+        shade_gathered(shader, &planes, &pending.lanes, pending.len, gamma, rgb);
     }
 }
 
-/// Pixels of one triangle waiting to be shaded: the winning lanes of partial
-/// blocks (span ends, slivers), gathered so the shader runs on full lanes.
+/// Pixels of one triangle waiting to be shaded, packed into the lowest
+/// lanes of three registers: pixel centre x, pixel centre y and the pixel's
+/// index in the band (as f32: exact, bands hold fewer than 2^24 pixels).
 /// Their depth and id are already stored; their colour is written when
 /// they are shaded, before the next triangle is drawn.
-struct Pending {
-    /// Pixel centres, x.
-    px: [f32; 2 * LANES],
-    /// Pixel centres, y.
-    py: [f32; 2 * LANES],
-    /// Pixel indices in the band.
-    at: [u32; 2 * LANES],
-    /// Pixels waiting.
+struct Pending<B: Backend> {
+    lanes: [F8<B>; 3],
     len: usize,
 }
 
-impl Pending {
+impl<B: Backend> Pending<B> {
     #[inline(always)]
     fn new() -> Self {
         Pending {
-            px: [0.5; 2 * LANES],
-            py: [0.5; 2 * LANES],
-            at: [0; 2 * LANES],
+            lanes: [F8::splat(0.5), F8::splat(0.5), F8::splat(0.0)],
             len: 0,
         }
     }
 
     /// Appends the winning lanes of a block at band index `i0` whose pixel
-    /// centres are `xf`, `fy`. Keeps at most `LANES − 1` + `LANES − 1` pixels.
+    /// centres are `xf`, `fy`; returns the full lanes when they fill up
+    /// (the pixels that did not fit then wait in the lowest lanes).
     #[inline(always)]
-    fn push<B: Backend>(&mut self, win: M8<B>, xf: &F8<B>, fy: f32, i0: usize) {
-        let xs = xf.to_array();
-        let mut bits = win.bits();
-        while bits != 0 {
-            let i = bits.trailing_zeros() as usize;
-            bits &= bits - 1;
-            let k = self.len;
-            self.px[k] = xs[i];
-            self.py[k] = fy;
-            self.at[k] = (i0 + i) as u32;
-            self.len = k + 1;
-        }
-    }
-
-    /// Shades the first `min(len, LANES)` pixels, writes their colours and
-    /// moves the rest to the front.
-    #[inline(always)]
-    fn shade_first<B: Backend, S: LaneShader>(
-        &mut self,
-        shader: &S,
-        planes: &[Vec3; 3],
-        gamma: bool,
-        rgb: &mut [u8],
-    ) {
-        let n = self.len.min(LANES);
-        let px = F8::<B>::load(&self.px[..LANES]);
-        let py = F8::<B>::load(&self.py[..LANES]);
-        // n_j = a_j·px + (b_j·py + c_j), as RasterTriangle::barycentrics.
-        // (No closures here: they would not inherit the caller's target
-        // features, and the lane operations would become calls.)
-        let n_row = [
-            F8::splat(planes[0].y) * py + F8::splat(planes[0].z),
-            F8::splat(planes[1].y) * py + F8::splat(planes[1].z),
-            F8::splat(planes[2].y) * py + F8::splat(planes[2].z),
+    fn push(&mut self, win: M8<B>, xf: F8<B>, fy: f32, i0: usize) -> Option<[F8<B>; 3]> {
+        let new = [
+            xf.compress(win),
+            F8::splat(fy),
+            F8::ramp(i0 as f32).compress(win),
         ];
-        let c = shader.shade(&lane_barycentrics(planes, &n_row, px));
-        let [r, g, b] = rgb8_lanes(c, gamma);
-        let colours = F8::pack_rgb(r, g, b);
-        for (&at, c) in self.at[..n].iter().zip(&colours) {
-            let at = 3 * at as usize;
-            rgb[at..at + 3].copy_from_slice(&c.to_le_bytes()[..3]);
+        let (len, count) = (self.len, win.count());
+        let room = B::LANES - len;
+        // The lanes len.. take the first new pixels.
+        let into = M8::from_bits(((1u32 << count.min(room)) - 1) << len);
+        let [px, py, at] = self.lanes;
+        self.lanes = [
+            px.expand(into, new[0]),
+            py.expand(into, new[1]),
+            at.expand(into, new[2]),
+        ];
+        if count < room {
+            self.len = len + count;
+            return None;
         }
-        let rest = self.len - n;
-        self.px.copy_within(n..n + rest, 0);
-        self.py.copy_within(n..n + rest, 0);
-        self.at.copy_within(n..n + rest, 0);
-        self.len = rest;
+        // Full: the pixels past `room` move to the lowest lanes.
+        let full = self.lanes;
+        let rest = M8::from_bits(((1u32 << count) - 1) & !((1u32 << room) - 1));
+        self.lanes = [
+            new[0].compress(rest),
+            new[1],
+            new[2].compress(rest),
+        ];
+        self.len = count - room;
+        Some(full)
     }
 }
 
-/// Writes the winning lanes' depth and triangle id.
+/// Shades the first `n` gathered pixels `[px, py, at]` and writes their
+/// colours.
 #[inline(always)]
-fn store_depth<B: Backend>(
-    win: M8<B>,
+fn shade_gathered<B: Backend, S: LaneShader>(
+    shader: &S,
+    planes: &[Vec3; 3],
+    lanes: &[F8<B>; 3],
     n: usize,
-    i0: usize,
-    id: u32,
-    z: &F8<B>,
-    depth: &mut [f32],
-    ids: &mut [u32],
+    gamma: bool,
+    rgb: &mut [u8],
 ) {
-    let z = z.to_array();
-    let bits = win.bits();
-    for i in 0..n {
-        if bits >> i & 1 == 1 {
-            depth[i0 + i] = z[i];
-            ids[i0 + i] = id;
-        }
-    }
+    let [px, py, at] = *lanes;
+    // n_j = a_j·px + (b_j·py + c_j), as RasterTriangle::barycentrics.
+    // (No closures here: they would not inherit the caller's target
+    // features, and the lane operations would become calls.)
+    let n_row = [
+        F8::splat(planes[0].y) * py + F8::splat(planes[0].z),
+        F8::splat(planes[1].y) * py + F8::splat(planes[1].z),
+        F8::splat(planes[2].y) * py + F8::splat(planes[2].z),
+    ];
+    let c = shader.shade(&lane_barycentrics(planes, &n_row, px));
+    F8::store_rgb_at(rgb8_lanes(c, gamma), at, n, rgb);
 }
 
 /// The run of pixels [lo, hi] of a row inside all three edges: the x in
@@ -686,7 +669,7 @@ mod tests {
                     let r = (y0 * w) as usize..((y0 + rows) * w) as usize;
                     // A band's depth with its padding.
                     let mut band = d2[r.clone()].to_vec();
-                    band.extend([0.0; LANES]);
+                    band.extend([0.0; crate::lanes::MAX_LANES]);
                     draw_into_band::<crate::lanes::Native, _>(
                         rt,
                         k as u32,

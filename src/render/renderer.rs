@@ -12,7 +12,7 @@ use super::raster::{draw_into_band, setup_triangle, RasterTriangle, NO_TRIANGLE}
 use super::shade::{same_unit_normal, FlatShader, Fragment, GouraudShader, PhongShader};
 use super::RenderOptions;
 use crate::error::Result;
-use crate::lanes::{Backend, InstructionSet, LANES};
+use crate::lanes::{Backend, InstructionSet, MAX_LANES};
 use crate::lighting::lanes::model_index;
 use crate::scene::{Scene, ShadingModel};
 
@@ -158,10 +158,10 @@ impl Renderer {
 
         // Scan conversion and shading, one band per task. Ids per band; the
         // depth buffer is each worker thread's own band-sized scratch (it
-        // stays in cache and never goes to memory), with LANES elements of
+        // stays in cache and never goes to memory), with MAX_LANES elements of
         // padding so the scan converter can always read a whole block.
         let band_px = (BAND_ROWS * width) as usize;
-        let band_stride = band_px + LANES;
+        let band_stride = band_px + MAX_LANES;
         self.ids.resize(bands * band_stride, NO_TRIANGLE);
         self.band_stride = band_stride;
         if self.image.width != width || self.image.height != height {
@@ -184,7 +184,7 @@ impl Renderer {
             .for_each(|(b, (rgb, ids))| {
                 BAND_DEPTH.with(|depth| {
                     let mut depth = depth.borrow_mut();
-                    let len = rgb.len() / 3 + LANES;
+                    let len = rgb.len() / 3 + MAX_LANES;
                     if depth.len() < len {
                         depth.resize(len, 0.0);
                     }
@@ -310,7 +310,7 @@ fn draw_band(frame: &Frame<'_>, b: usize, rgb: &mut [u8], depth: &mut [f32], ids
         #[cfg(target_arch = "x86_64")]
         // SAFETY: the CPU has AVX2, BMI1/2 and LZCNT (detected).
         InstructionSet::Avx2 => unsafe { draw_band_avx2(frame, b, rgb, depth, ids) },
-        _ => draw_band_with::<crate::lanes::Native>(frame, b, rgb, depth, ids),
+        _ => draw_band_with::<crate::lanes::Native, crate::lanes::Native>(frame, b, rgb, depth, ids),
     }
 }
 
@@ -327,12 +327,13 @@ unsafe fn draw_band_avx2(
     depth: &mut [f32],
     ids: &mut [u32],
 ) {
-    draw_band_with::<crate::lanes::Avx>(frame, b, rgb, depth, ids);
+    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx>(frame, b, rgb, depth, ids);
 }
 
-/// [`draw_band_with`] on the same [`crate::lanes::Avx`] lanes, compiled
-/// with AVX-512 encodings: the same operations, fewer instructions (mask
-/// registers, broadcast memory operands, 32 registers).
+/// [`draw_band_with`] on [`crate::lanes::Avx512`] lanes: the scan converter
+/// on the same eight lanes as AVX2, compiled with AVX-512 encodings (mask
+/// registers, broadcast memory operands, 32 registers), and gathered pixels
+/// shaded sixteen at a time.
 ///
 /// # Safety
 /// The CPU must have AVX-512 F, VL, BW and DQ and everything
@@ -346,12 +347,12 @@ unsafe fn draw_band_avx512(
     depth: &mut [f32],
     ids: &mut [u32],
 ) {
-    draw_band_with::<crate::lanes::Avx>(frame, b, rgb, depth, ids);
+    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx512Wide>(frame, b, rgb, depth, ids);
 }
 
-/// The band loop on lanes of backend `B`.
+/// The band loop on lanes of backend `B`, and of `P` for Phong shading.
 #[inline(always)]
-fn draw_band_with<B: Backend>(
+fn draw_band_with<B: Backend, P: Backend>(
     frame: &Frame<'_>,
     b: usize,
     rgb: &mut [u8],
@@ -403,14 +404,25 @@ fn draw_band_with<B: Backend>(
                         }
                     };
                     ($m:literal, $flat:literal) => {
-                        draw!(PhongShader::<$m, $flat> {
-                            positions,
-                            normals,
-                            material,
-                            lights,
-                            constants,
-                            eye,
-                        })
+                        draw_into_band::<P, _>(
+                            rt,
+                            t,
+                            &PhongShader::<$m, $flat> {
+                                positions,
+                                normals,
+                                material,
+                                lights,
+                                constants,
+                                eye,
+                            },
+                            width,
+                            y0,
+                            rows,
+                            depth,
+                            ids,
+                            rgb,
+                            gamma,
+                        )
                     };
                 }
                 match model {

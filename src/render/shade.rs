@@ -124,7 +124,11 @@ pub fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [F8<B>; 3] {
     let mut c = c.clamp01();
     if gamma {
         for ch in [&mut c.x, &mut c.y, &mut c.z] {
-            *ch = F8::from_array(ch.to_array().map(srgb));
+            let mut a = ch.to_array();
+            for v in a.as_mut() {
+                *v = srgb(*v);
+            }
+            *ch = F8::from_array(a);
         }
     }
     // Clamped to 0..=1 (NaN became 0), so c·255 + 0.5 lies in 0.5..=255.5
