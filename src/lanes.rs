@@ -1100,7 +1100,11 @@ mod zmm {
         // SAFETY: only lanes i < n are written, and i0 + n is in bounds.
         unsafe {
             _mm512_mask_storeu_ps(depth.as_mut_ptr().add(i0), m, z);
-            _mm512_mask_storeu_epi32(ids.as_mut_ptr().add(i0).cast(), m, _mm512_set1_epi32(id as i32));
+            _mm512_mask_storeu_epi32(
+                ids.as_mut_ptr().add(i0).cast(),
+                m,
+                _mm512_set1_epi32(id as i32),
+            );
         }
     }
     /// [`super::Backend::store_rgb_at`] with one gather and one scatter of
@@ -1142,11 +1146,7 @@ mod zmm {
                 offsets,
                 base.cast_const().cast(),
             );
-            let word = _mm512_ternarylogic_epi32::<0xCA>(
-                _mm512_set1_epi32(0x00ff_ffff),
-                px,
-                old,
-            );
+            let word = _mm512_ternarylogic_epi32::<0xCA>(_mm512_set1_epi32(0x00ff_ffff), px, old);
             _mm512_mask_i32scatter_epi32::<1>(base.cast(), m, offsets, word);
         }
     }
@@ -1732,6 +1732,105 @@ mod tests {
             for i in 0..LANES {
                 let want = crate::lighting::specular_power(x.get(i), n as i32);
                 assert_eq!(p.get(i).to_bits(), want.to_bits(), "n = {n}, lane {i}");
+            }
+        }
+    }
+
+    /// compress, expand, from_bits and the stores on backend `B`, against
+    /// plain array code.
+    #[inline(always)]
+    fn gather_ops<B: Backend>() {
+        let n = B::LANES;
+        let x = F8::<B>::ramp(10.0);
+        let q = F8::<B>::ramp(-100.0);
+        let mut seed = 0x2545_f491u32;
+        for _ in 0..200 {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            let bits = seed & ((1u64 << n) - 1) as u32;
+            let m = M8::<B>::from_bits(bits);
+            assert_eq!(m.bits(), bits);
+            assert_eq!(m.count(), bits.count_ones() as usize);
+            // compress: the set lanes of x, in order, then zeros.
+            let c = x.compress(m).to_array();
+            let want: Vec<f32> = (0..n)
+                .filter(|i| bits >> i & 1 == 1)
+                .map(|i| 10.0 + i as f32)
+                .collect();
+            assert_eq!(&c.as_ref()[..want.len()], &want[..]);
+            assert!(c.as_ref()[want.len()..].iter().all(|&v| v == 0.0));
+            // expand: q's set lanes take x's lowest lanes in order.
+            let e = q.expand(m, x).to_array();
+            let mut k = 0;
+            for i in 0..n {
+                if bits >> i & 1 == 1 {
+                    assert_eq!(e.as_ref()[i], 10.0 + k as f32);
+                    k += 1;
+                } else {
+                    assert_eq!(e.as_ref()[i], -100.0 + i as f32);
+                }
+            }
+            // store_depth_id: only the set lanes among the first `len`.
+            let len = (seed as usize >> 20) % (n + 1);
+            let (mut depth, mut ids) = (vec![-1.0f32; n + 3], vec![7u32; n + 3]);
+            x.store_depth_id(m.and(M8::first(len)), len, 9, 3, &mut depth, &mut ids);
+            for i in 0..n {
+                let set = i < len && bits >> i & 1 == 1;
+                assert_eq!(depth[3 + i], if set { 10.0 + i as f32 } else { -1.0 });
+                assert_eq!(ids[3 + i], if set { 9 } else { 7 });
+            }
+            // store_rgb_at: pixels at increasing indices, some adjacent; the
+            // bytes of every other pixel are untouched.
+            let mut at = B::Floats::default();
+            let mut p = 0.0;
+            for (i, v) in at.as_mut().iter_mut().enumerate() {
+                p += 1.0 + (bits >> i & 1) as f32;
+                *v = p;
+            }
+            let at = F8::<B>::from_array(at);
+            for size in [
+                3 * (p as usize + 1),
+                3 * (p as usize + 1) + 1,
+                3 * (p as usize + 4),
+            ] {
+                let mut rgb = vec![0xAAu8; size];
+                let r = F8::<B>::ramp(1.5);
+                let g = F8::<B>::ramp(100.25);
+                let b = F8::<B>::splat(255.75);
+                F8::store_rgb_at([r, g, b], at, len, &mut rgb);
+                let mut want = vec![0xAAu8; size];
+                let at = at.to_array();
+                for i in 0..len {
+                    let o = 3 * at.as_ref()[i] as usize;
+                    want[o..o + 3].copy_from_slice(&[1 + i as u8, 100 + i as u8, 255]);
+                }
+                assert_eq!(rgb, want, "bits {bits:b}, {len} pixels, {size} bytes");
+            }
+        }
+    }
+
+    #[test]
+    fn gather_operations_on_every_backend() {
+        gather_ops::<Native>();
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            unsafe fn on_avx() {
+                gather_ops::<Avx>();
+            }
+            #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
+            unsafe fn on_avx512() {
+                gather_ops::<Avx512Wide>();
+            }
+            let isa = InstructionSet::detect();
+            if isa >= InstructionSet::Avx2 {
+                // SAFETY: the CPU has AVX2.
+                unsafe { on_avx() };
+            }
+            if isa >= InstructionSet::Avx512 {
+                // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
+                unsafe { on_avx512() };
             }
         }
     }

@@ -183,16 +183,26 @@ mod tests {
         (lights, m, eye, p, n)
     }
 
+    /// The first `B::LANES` of `v` (repeated as needed) as lanes.
+    fn lanes<B: Backend>(v: &[Vec3; 8]) -> V8<B> {
+        let mut c = [B::Floats::default(); 3];
+        for (i, p) in (0..B::LANES).map(|i| (i, v[i % 8])) {
+            c[0].as_mut()[i] = p.x;
+            c[1].as_mut()[i] = p.y;
+            c[2].as_mut()[i] = p.z;
+        }
+        V8 {
+            x: F8::from_array(c[0]),
+            y: F8::from_array(c[1]),
+            z: F8::from_array(c[2]),
+        }
+    }
+
     /// shade8 on backend `B` for every model, each lane against the scalar shade.
     #[inline(always)]
     fn check<B: Backend>() {
         let (lights, m, eye, p, n) = fixture();
-        let lanes = |v: &[Vec3; 8]| V8::<B> {
-            x: F8::from_array(v.map(|v| v.x)),
-            y: F8::from_array(v.map(|v| v.y)),
-            z: F8::from_array(v.map(|v| v.z)),
-        };
-        let (pl, nl) = (lanes(&p), lanes(&n));
+        let (pl, nl) = (lanes::<B>(&p), lanes::<B>(&n));
         for model in LightingModel::ALL {
             let k: Vec<_> = lights
                 .iter()
@@ -204,8 +214,8 @@ mod tests {
                 2 => shade8::<2, B>(&m, &lights, &k, eye, pl, nl),
                 _ => shade8::<3, B>(&m, &lights, &k, eye, pl, nl),
             };
-            for i in 0..8 {
-                let want = shade(model, &m, &lights, eye, p[i], n[i]);
+            for i in 0..B::LANES {
+                let want = shade(model, &m, &lights, eye, p[i % 8], n[i % 8]);
                 assert_eq!(c.lane(i), want, "{model:?} lane {i}");
             }
         }
@@ -228,6 +238,22 @@ mod tests {
             unsafe { on_avx() };
         } else {
             eprintln!("no AVX2 here: the AVX lanes are not tested");
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn every_avx512_lane_equals_the_scalar_shade() {
+        use crate::lanes::InstructionSet;
+        #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
+        unsafe fn on_avx512() {
+            check::<crate::lanes::Avx512Wide>();
+        }
+        if InstructionSet::detect() == InstructionSet::Avx512 {
+            // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
+            unsafe { on_avx512() };
+        } else {
+            eprintln!("no AVX-512 here: the sixteen lanes are not tested");
         }
     }
 }

@@ -420,11 +420,7 @@ impl<B: Backend> Pending<B> {
         // Full: the pixels past `room` move to the lowest lanes.
         let full = self.lanes;
         let rest = M8::from_bits(((1u32 << count) - 1) & !((1u32 << room) - 1));
-        self.lanes = [
-            new[0].compress(rest),
-            new[1],
-            new[2].compress(rest),
-        ];
+        self.lanes = [new[0].compress(rest), new[1], new[2].compress(rest)];
         self.len = count - room;
         Some(full)
     }

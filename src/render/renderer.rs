@@ -310,7 +310,9 @@ fn draw_band(frame: &Frame<'_>, b: usize, rgb: &mut [u8], depth: &mut [f32], ids
         #[cfg(target_arch = "x86_64")]
         // SAFETY: the CPU has AVX2, BMI1/2 and LZCNT (detected).
         InstructionSet::Avx2 => unsafe { draw_band_avx2(frame, b, rgb, depth, ids) },
-        _ => draw_band_with::<crate::lanes::Native, crate::lanes::Native>(frame, b, rgb, depth, ids),
+        _ => {
+            draw_band_with::<crate::lanes::Native, crate::lanes::Native>(frame, b, rgb, depth, ids)
+        }
     }
 }
 
