@@ -560,11 +560,10 @@ backend_impl!(
     }
 );
 
-/// Arrays and lane loops: architectures without a backend of their own.
-#[cfg(not(target_arch = "x86_64"))]
+/// Arrays and lane loops: the backend of architectures without one of
+/// their own. Built everywhere, so the tests on x86-64 check it too.
 #[derive(Debug, Clone, Copy)]
 pub struct Portable;
-#[cfg(not(target_arch = "x86_64"))]
 backend_impl!(Portable, portable, 8);
 
 /// The backend every CPU of this architecture has (what the scalar
@@ -1171,9 +1170,9 @@ mod zmm {
     }
 }
 
-#[cfg(not(target_arch = "x86_64"))]
 mod portable {
-    //! Portable implementation: arrays and lane loops.
+    //! Portable implementation: arrays and lane loops. The estimates are the
+    //! architecture's scalar ones ([`super::native`]).
     /// [`super::store_block`] lane by lane.
     #[inline(always)]
     pub fn store_block(
@@ -1264,21 +1263,23 @@ mod portable {
         a.map(|v| -v)
     }
     /// Without an estimate instruction the exact value stands in for it.
+    #[allow(dead_code)] // the scalar estimate only where this is native
     #[inline(always)]
     pub fn rsqrt_estimate(x: f32) -> f32 {
         1.0 / x.sqrt()
     }
+    #[allow(dead_code)]
     #[inline(always)]
     pub fn recip_estimate(x: f32) -> f32 {
         1.0 / x
     }
     #[inline(always)]
     pub fn rsqrt(a: F) -> F {
-        a.map(rsqrt_estimate)
+        a.map(super::native::rsqrt_estimate)
     }
     #[inline(always)]
     pub fn rcp(a: F) -> F {
-        a.map(recip_estimate)
+        a.map(super::native::recip_estimate)
     }
     #[inline(always)]
     pub fn bits_between(a: F, lo: i32, hi: i32) -> M {
@@ -1813,6 +1814,7 @@ mod tests {
     #[test]
     fn gather_operations_on_every_backend() {
         gather_ops::<Native>();
+        gather_ops::<Portable>();
         #[cfg(target_arch = "x86_64")]
         {
             #[target_feature(enable = "avx2")]

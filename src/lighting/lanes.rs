@@ -224,6 +224,7 @@ mod tests {
     #[test]
     fn every_lane_equals_the_scalar_shade() {
         check::<crate::lanes::Native>();
+        check::<crate::lanes::Portable>();
     }
 
     #[cfg(target_arch = "x86_64")]
