@@ -1,0 +1,85 @@
+//! `lightlab bench` as a user runs it: the JSON fields the speed issue
+//! asks for, the case filter, the instruction-set choice and its errors.
+//! (Times are printed, never asserted: machines here are shared.)
+
+use std::process::{Command, Output};
+
+const BIN: &str = env!("CARGO_BIN_EXE_lightlab");
+
+fn bench(args: &[&str]) -> Output {
+    Command::new(BIN).arg("bench").args(args).output().unwrap()
+}
+
+fn json(o: &Output) -> Vec<serde_json::Value> {
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    serde_json::from_slice(&o.stdout).expect("stdout is one JSON array")
+}
+
+#[test]
+fn json_has_one_object_per_case_with_the_fields_asked_for() {
+    let o = bench(&["--json", "--frames", "3", "--only", "default phong 640x480"]);
+    let cases = json(&o);
+    assert_eq!(cases.len(), 1, "{cases:?}");
+    let c = &cases[0];
+    assert_eq!(c["scene"], "default");
+    assert_eq!(c["shading"], "phong");
+    assert_eq!(c["lighting"], "blinn-phong");
+    assert_eq!(c["width"], 640);
+    assert_eq!(c["height"], 480);
+    // The default scene: the 4,096-triangle sphere's mesh plus the room.
+    assert_eq!(c["triangles"], 10_880);
+    assert_eq!(c["frames"], 3);
+    let (median, p95) = (
+        c["median_ms"].as_f64().unwrap(),
+        c["p95_ms"].as_f64().unwrap(),
+    );
+    assert!(median > 0.0 && p95 >= median, "{c}");
+    assert!(c["threads"].as_u64().unwrap() >= 1);
+    let isa = c["instruction_set"].as_str().unwrap();
+    assert!(["baseline", "avx2", "avx512"].contains(&isa), "{isa}");
+}
+
+#[test]
+fn the_instruction_set_can_be_chosen_and_a_wrong_name_is_an_error() {
+    let o = bench(&[
+        "--json",
+        "--frames",
+        "2",
+        "--only",
+        "default flat",
+        "--isa",
+        "baseline",
+        "--threads",
+        "1",
+    ]);
+    let cases = json(&o);
+    assert_eq!(cases.len(), 1);
+    assert_eq!(cases[0]["instruction_set"], "baseline");
+    assert_eq!(cases[0]["shading"], "flat");
+    assert_eq!(cases[0]["threads"], 1);
+
+    let bad = bench(&["--isa", "avx1024"]);
+    assert_eq!(bad.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert!(err.contains("--isa") && err.contains("avx1024"), "{err}");
+    assert!(err.contains("baseline, avx2, avx512"), "{err}");
+}
+
+#[test]
+fn the_table_names_every_column() {
+    let o = bench(&["--frames", "2", "--only", "default flat"]);
+    assert!(o.status.success());
+    let out = String::from_utf8_lossy(&o.stdout);
+    let mut lines = out.lines();
+    let head = lines.next().unwrap();
+    for col in [
+        "scene", "shading", "lighting", "size", "median", "p95", "Mpx/s", "thr", "lanes",
+    ] {
+        assert!(head.contains(col), "{head}");
+    }
+    let row = lines.next().unwrap();
+    assert!(
+        row.starts_with("default") && row.contains("1280x720"),
+        "{row}"
+    );
+}
