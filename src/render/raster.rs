@@ -118,8 +118,8 @@ fn setup_piece(
         sx[k] = (v[k].x * inv_w[k] + 1.0) * 0.5 * w;
         sy[k] = (1.0 - v[k].y * inv_w[k]) * 0.5 * h;
     }
-    let mut fx = sx.map(|x| (x * SUB).round() as i64);
-    let mut fy = sy.map(|y| (y * SUB).round() as i64);
+    let mut fx = [snap(sx[0]), snap(sx[1]), snap(sx[2])];
+    let mut fy = [snap(sy[0]), snap(sy[1]), snap(sy[2])];
     let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fy[1] - fy[0]) * (fx[2] - fx[0]);
     // Counter-clockwise seen from outside appears with negative area in
     // y-down pixel coordinates: keep those (front faces), drop the rest.
@@ -179,6 +179,15 @@ fn setup_piece(
         bary,
         triangle,
     });
+}
+
+/// A pixel coordinate in sub-pixel fixed point: `(x·SUB).round() as i64`
+/// (half away from zero), without the library call `f32::round` becomes on
+/// the x86-64 baseline: in f64, x·SUB ± 1/2 is exact and truncates to it.
+#[inline(always)]
+fn snap(x: f32) -> i64 {
+    let t = (x * SUB) as f64;
+    (t + 0.5f64.copysign(t)) as i64
 }
 
 /// A triangle's three edge functions at a pixel centre and their steps.
@@ -607,6 +616,31 @@ mod tests {
         for (e, s) in cases {
             let inv = 1.0 / s as f64;
             assert_eq!(floor_div(e, s, inv), e.div_euclid(s), "{e} / {s}");
+        }
+    }
+
+    #[test]
+    fn snapping_rounds_half_away_from_zero_like_f32_round() {
+        let mut seed = 0x1234_5678u32;
+        let mut xs = vec![
+            0.0,
+            -0.0,
+            0.5 / SUB,
+            -0.5 / SUB,
+            1.5 / SUB,
+            -2.5 / SUB,
+            8191.998,
+        ];
+        xs.extend([f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -1e30]);
+        xs.push(f32::from_bits((0.5f32 / SUB).to_bits() - 1));
+        for _ in 0..100_000 {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            xs.push(f32::from_bits(seed) % 20_000.0);
+        }
+        for x in xs {
+            assert_eq!(snap(x), (x * SUB).round() as i64, "{x:e}");
         }
     }
 
