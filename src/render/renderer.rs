@@ -69,8 +69,6 @@ impl Renderer {
         let (width, height) = (options.width, options.height);
         let lighting_model = options.lighting.unwrap_or(scene.lighting);
         let shading = options.shading.unwrap_or(scene.shading);
-
-        let t0 = std::time::Instant::now();
         // Prepare: tessellate only when the shapes or the room changed.
         if !self.key.as_ref().is_some_and(|k| k.matches(scene)) {
             self.geometry = Geometry::build(scene)?;
@@ -81,7 +79,6 @@ impl Renderer {
         }
         self.lighting
             .compute(&self.geometry, scene, lighting_model, shading);
-        let t1 = std::time::Instant::now();
         let camera = Camera::new(&scene.observer, width, height);
         self.camera = Some(camera);
         self.gamma = options.gamma;
@@ -140,8 +137,6 @@ impl Renderer {
         for out in &self.setup_chunks[..chunks] {
             self.raster.extend_from_slice(out);
         }
-
-        let t2 = std::time::Instant::now();
         // Binning by bands of rows.
         let bands = height.div_ceil(BAND_ROWS) as usize;
         if self.bins.len() < bands {
@@ -191,15 +186,6 @@ impl Renderer {
                     draw_band(&frame, b, rgb, &mut depth[..len], ids);
                 });
             });
-        let t3 = std::time::Instant::now();
-        if std::env::var_os("LL_T").is_some() {
-            eprintln!(
-                "prep {:?} setup {:?} raster {:?}",
-                t1 - t0,
-                t2 - t1,
-                t3 - t2
-            );
-        }
         self.stats = FrameStats {
             triangles: tris.len(),
             drawn: self.raster.len(),
