@@ -1,0 +1,302 @@
+//! Lane values for the per-pixel stages ([`F8`], [`M8`], [`V8`]), generic
+//! over a [`Backend`], one file per instruction set:
+//! - [`Avx512Wide`] (`avx512.rs`): sixteen lanes in a 512-bit register with
+//!   mask registers, compress and expand, on CPUs with AVX-512;
+//! - [`Avx`] (`avx.rs`): eight lanes in one 256-bit register, on CPUs with
+//!   AVX2 (and the scan converter's lanes on AVX-512 CPUs);
+//! - [`Sse`] (`sse.rs`): two 128-bit registers, every x86-64;
+//! - [`Portable`] (`portable.rs`): arrays and lane loops, other architectures.
+//!
+//! Which one runs is decided at run time ([`InstructionSet::detect`]); the
+//! trait and the macro that implements it for each are in `backend.rs`.
+//!
+//! Every operation is the same IEEE operation per lane as its scalar
+//! counterpart (no fused multiply-add), so a lane holds bit for bit what the
+//! scalar code computes for that pixel. The scalar helpers [`max0`], [`min1`],
+//! [`rsqrt`] and [`recip`] are the one definition both use.
+
+use glam::Vec3;
+
+/// Lanes per value of the eight-lane backends.
+pub const LANES: usize = 8;
+
+/// The most lanes any backend has: the padding the scan converter needs
+/// past a band's depth buffer.
+pub const MAX_LANES: usize = 16;
+
+/// max(x, 0) with NaN → 0 and −0 → 0, the same in scalar and lane code.
+#[inline(always)]
+pub fn max0(x: f32) -> f32 {
+    if x > 0.0 {
+        x
+    } else {
+        0.0
+    }
+}
+
+/// min(x, 1): x when x < 1, else 1, the same in scalar and lane code.
+#[inline(always)]
+pub fn min1(x: f32) -> f32 {
+    if x < 1.0 {
+        x
+    } else {
+        1.0
+    }
+}
+
+/// clamp(x, 0, 1) as `min1(max0(x))`.
+#[inline(always)]
+pub fn clamp01(x: f32) -> f32 {
+    min1(max0(x))
+}
+
+/// 1/√x: the CPU's reciprocal-square-root estimate refined by one
+/// Newton-Raphson step, y·(1.5 − (x/2)·y·y) — within a few ulp of the exact
+/// value, and the same bits as [`F8::rsqrt`] gives for that lane.
+/// 0 gives NaN (callers test the result).
+#[inline(always)]
+pub fn rsqrt(x: f32) -> f32 {
+    let y = native::rsqrt_estimate(x);
+    let h = 0.5 * x;
+    y * (1.5 - h * y * y)
+}
+
+/// 1/x: the CPU's reciprocal estimate refined by one Newton-Raphson step,
+/// y·(2 − x·y) — the same bits as [`F8::recip`] gives for that lane.
+#[inline(always)]
+pub fn recip(x: f32) -> f32 {
+    let y = native::recip_estimate(x);
+    y * (2.0 - x * y)
+}
+
+/// v / |v| with [`rsqrt`], or zero where that is not finite and positive
+/// (as glam's `normalize_or_zero` decides) — the same bits as
+/// [`V8::normalize_or_zero`] gives for that lane.
+#[inline(always)]
+pub fn normalize_or_zero(v: Vec3) -> Vec3 {
+    let r = rsqrt(v.dot(v));
+    let b = r.to_bits() as i32;
+    if b > 0 && b < 0x7f80_0000 {
+        v * r
+    } else {
+        Vec3::ZERO
+    }
+}
+
+/// The instruction sets the renderer's lanes can be compiled for, narrowest
+/// first. Every one computes the same bits; wider ones are faster.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum InstructionSet {
+    /// The architecture's baseline: SSE2 on x86-64, arrays elsewhere.
+    Baseline,
+    /// AVX2 (x86-64): one 256-bit register per eight lanes.
+    Avx2,
+    /// AVX-512 (x86-64: F, VL, BW, DQ): the same 256-bit lanes, compiled with
+    /// the AVX-512 encodings (mask registers, broadcast operands, 32 vector
+    /// registers).
+    Avx512,
+}
+
+impl InstructionSet {
+    /// Every instruction set, narrowest first.
+    pub const ALL: [InstructionSet; 3] = [
+        InstructionSet::Baseline,
+        InstructionSet::Avx2,
+        InstructionSet::Avx512,
+    ];
+
+    /// The widest instruction set this CPU has, detected at run time.
+    pub fn detect() -> InstructionSet {
+        #[cfg(target_arch = "x86_64")]
+        {
+            use std::arch::is_x86_feature_detected as has;
+            if has!("avx2") && has!("bmi1") && has!("bmi2") && has!("lzcnt") {
+                if has!("avx512f") && has!("avx512vl") && has!("avx512bw") && has!("avx512dq") {
+                    return InstructionSet::Avx512;
+                }
+                return InstructionSet::Avx2;
+            }
+        }
+        InstructionSet::Baseline
+    }
+
+    /// The instruction sets this CPU can run, narrowest first.
+    pub fn available() -> impl Iterator<Item = InstructionSet> {
+        let best = Self::detect();
+        Self::ALL.into_iter().filter(move |&i| i <= best)
+    }
+
+    /// Its lower-case name: `baseline`, `avx2` or `avx512`.
+    pub fn name(self) -> &'static str {
+        match self {
+            InstructionSet::Baseline => "baseline",
+            InstructionSet::Avx2 => "avx2",
+            InstructionSet::Avx512 => "avx512",
+        }
+    }
+}
+
+mod backend;
+mod values;
+
+#[cfg(target_arch = "x86_64")]
+mod avx;
+#[cfg(target_arch = "x86_64")]
+mod avx512;
+mod portable;
+#[cfg(target_arch = "x86_64")]
+mod sse;
+
+use backend::store_block_lanes;
+#[cfg(target_arch = "x86_64")]
+pub use backend::{Avx, Avx512Wide, Sse};
+pub use backend::{Backend, BlockOut, Portable};
+pub use values::{store_block, F8, M8, V8};
+
+/// The backend every CPU of this architecture has (what the scalar
+/// estimates use).
+#[cfg(target_arch = "x86_64")]
+pub type Native = Sse;
+/// The backend every CPU of this architecture has.
+#[cfg(not(target_arch = "x86_64"))]
+pub type Native = Portable;
+
+#[cfg(not(target_arch = "x86_64"))]
+use portable as native;
+#[cfg(target_arch = "x86_64")]
+use sse as native;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn powi_matches_repeated_products() {
+        let x: F8 = F8::ramp(0.5);
+        for n in [
+            0u32, 1, 2, 3, 10, 15, 16, 100, 127, 128, 1000, 1023, 1024, 5000,
+        ] {
+            let p = x.powi(n);
+            for i in 0..LANES {
+                let want = crate::lighting::specular_power(x.get(i), n as i32);
+                assert_eq!(p.get(i).to_bits(), want.to_bits(), "n = {n}, lane {i}");
+            }
+        }
+    }
+
+    /// compress, expand, from_bits and the stores on backend `B`, against
+    /// plain array code.
+    #[inline(always)]
+    fn gather_ops<B: Backend>() {
+        let n = B::LANES;
+        let x = F8::<B>::ramp(10.0);
+        let q = F8::<B>::ramp(-100.0);
+        let mut seed = 0x2545_f491u32;
+        for _ in 0..200 {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            let bits = seed & ((1u64 << n) - 1) as u32;
+            let m = M8::<B>::from_bits(bits);
+            assert_eq!(m.bits(), bits);
+            assert_eq!(m.count(), bits.count_ones() as usize);
+            // compress: the set lanes of x, in order, then zeros.
+            let c = x.compress(m).to_array();
+            let want: Vec<f32> = (0..n)
+                .filter(|i| bits >> i & 1 == 1)
+                .map(|i| 10.0 + i as f32)
+                .collect();
+            assert_eq!(&c.as_ref()[..want.len()], &want[..]);
+            assert!(c.as_ref()[want.len()..].iter().all(|&v| v == 0.0));
+            // expand: q's set lanes take x's lowest lanes in order.
+            let e = q.expand(m, x).to_array();
+            let mut k = 0;
+            for i in 0..n {
+                if bits >> i & 1 == 1 {
+                    assert_eq!(e.as_ref()[i], 10.0 + k as f32);
+                    k += 1;
+                } else {
+                    assert_eq!(e.as_ref()[i], -100.0 + i as f32);
+                }
+            }
+            // store_depth_id: only the set lanes among the first `len`.
+            let len = (seed as usize >> 20) % (n + 1);
+            let (mut depth, mut ids) = (vec![-1.0f32; n + 3], vec![7u32; n + 3]);
+            x.store_depth_id(m.and(M8::first(len)), len, 9, 3, &mut depth, &mut ids);
+            for i in 0..n {
+                let set = i < len && bits >> i & 1 == 1;
+                assert_eq!(depth[3 + i], if set { 10.0 + i as f32 } else { -1.0 });
+                assert_eq!(ids[3 + i], if set { 9 } else { 7 });
+            }
+            // store_rgb_at: pixels at increasing indices, some adjacent; the
+            // bytes of every other pixel are untouched.
+            let mut at = B::Floats::default();
+            let mut p = 0.0;
+            for (i, v) in at.as_mut().iter_mut().enumerate() {
+                p += 1.0 + (bits >> i & 1) as f32;
+                *v = p;
+            }
+            let at = F8::<B>::from_array(at);
+            for size in [
+                3 * (p as usize + 1),
+                3 * (p as usize + 1) + 1,
+                3 * (p as usize + 4),
+            ] {
+                let mut rgb = vec![0xAAu8; size];
+                let r = F8::<B>::ramp(1.5);
+                let g = F8::<B>::ramp(100.25);
+                let b = F8::<B>::splat(255.75);
+                F8::store_rgb_at([r, g, b], at, len, &mut rgb);
+                let mut want = vec![0xAAu8; size];
+                let at = at.to_array();
+                for i in 0..len {
+                    let o = 3 * at.as_ref()[i] as usize;
+                    want[o..o + 3].copy_from_slice(&[1 + i as u8, 100 + i as u8, 255]);
+                }
+                assert_eq!(rgb, want, "bits {bits:b}, {len} pixels, {size} bytes");
+            }
+        }
+    }
+
+    #[test]
+    fn gather_operations_on_every_backend() {
+        gather_ops::<Native>();
+        gather_ops::<Portable>();
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            unsafe fn on_avx() {
+                gather_ops::<Avx>();
+            }
+            #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
+            unsafe fn on_avx512() {
+                gather_ops::<Avx512Wide>();
+            }
+            let isa = InstructionSet::detect();
+            if isa >= InstructionSet::Avx2 {
+                // SAFETY: the CPU has AVX2.
+                unsafe { on_avx() };
+            }
+            if isa >= InstructionSet::Avx512 {
+                // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
+                unsafe { on_avx512() };
+            }
+        }
+    }
+
+    #[test]
+    fn normalize_matches_glam() {
+        let v: V8 = V8 {
+            x: F8::ramp(-3.0),
+            y: F8::splat(0.25),
+            z: F8::ramp(1.0),
+        };
+        let n = v.normalize_or_zero();
+        for i in 0..LANES {
+            assert_eq!(n.lane(i), normalize_or_zero(v.lane(i)));
+            assert!((n.lane(i) - v.lane(i).normalize()).length() < 1e-6);
+        }
+        let z: V8 = V8::splat(Vec3::ZERO).normalize_or_zero();
+        assert_eq!(z.lane(0), Vec3::ZERO);
+    }
+}

@@ -1,0 +1,155 @@
+//! SSE2 implementation. SSE and SSE2 are part of the x86-64 baseline, so
+//! every CPU this code runs on has them: that is the safety argument of
+//! each `unsafe` block below (the intrinsics are marked unsafe only
+//! because they are target-feature functions).
+use core::arch::x86_64::*;
+
+/// [`super::store_block`] lane by lane.
+#[inline(always)]
+pub fn store_block(
+    rgb8: [F; 3],
+    z: F,
+    win: M,
+    n: usize,
+    i0: usize,
+    id: u32,
+    out: super::BlockOut<'_>,
+) {
+    let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+    super::store_block_lanes(&colours, &to_array(z), bits(win), n, i0, id, out)
+}
+
+pub type F = [__m128; 2];
+pub type M = [__m128; 2];
+
+#[inline(always)]
+pub fn splat(v: f32) -> F {
+    unsafe { [_mm_set1_ps(v); 2] }
+}
+#[inline(always)]
+pub fn from_array(a: [f32; 8]) -> F {
+    unsafe {
+        [
+            _mm_setr_ps(a[0], a[1], a[2], a[3]),
+            _mm_setr_ps(a[4], a[5], a[6], a[7]),
+        ]
+    }
+}
+#[inline(always)]
+pub fn to_array(f: F) -> [f32; 8] {
+    let mut out = [0.0f32; 8];
+    // SAFETY: `out` has room for 8 f32; unaligned stores.
+    unsafe {
+        _mm_storeu_ps(out.as_mut_ptr(), f[0]);
+        _mm_storeu_ps(out.as_mut_ptr().add(4), f[1]);
+    }
+    out
+}
+#[inline(always)]
+pub fn load(s: &[f32]) -> F {
+    assert!(s.len() >= 8);
+    // SAFETY: the slice holds at least 8 f32; unaligned loads.
+    unsafe { [_mm_loadu_ps(s.as_ptr()), _mm_loadu_ps(s.as_ptr().add(4))] }
+}
+macro_rules! bin {
+    ($name:ident, $op:ident) => {
+        #[inline(always)]
+        pub fn $name(a: F, b: F) -> F {
+            unsafe { [$op(a[0], b[0]), $op(a[1], b[1])] }
+        }
+    };
+}
+bin!(add, _mm_add_ps);
+bin!(sub, _mm_sub_ps);
+bin!(mul, _mm_mul_ps);
+bin!(div, _mm_div_ps);
+bin!(gt, _mm_cmpgt_ps);
+bin!(le, _mm_cmple_ps);
+bin!(ne, _mm_cmpneq_ps);
+bin!(and, _mm_and_ps);
+bin!(andnot, _mm_andnot_ps);
+bin!(or, _mm_or_ps);
+bin!(xor, _mm_xor_ps);
+/// Flips the sign bit, as scalar negation does.
+#[inline(always)]
+pub fn neg(a: F) -> F {
+    xor(a, splat(-0.0))
+}
+#[inline(always)]
+pub fn rsqrt(a: F) -> F {
+    unsafe { [_mm_rsqrt_ps(a[0]), _mm_rsqrt_ps(a[1])] }
+}
+#[inline(always)]
+pub fn rcp(a: F) -> F {
+    unsafe { [_mm_rcp_ps(a[0]), _mm_rcp_ps(a[1])] }
+}
+/// The scalar estimates: the same instruction on one lane.
+#[inline(always)]
+pub fn rsqrt_estimate(x: f32) -> f32 {
+    unsafe { _mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ss(x))) }
+}
+#[inline(always)]
+pub fn recip_estimate(x: f32) -> f32 {
+    unsafe { _mm_cvtss_f32(_mm_rcp_ss(_mm_set_ss(x))) }
+}
+/// Lanes whose bits, as i32, lie strictly between `lo` and `hi`.
+#[inline(always)]
+pub fn bits_between(a: F, lo: i32, hi: i32) -> M {
+    let f = |v: __m128| unsafe {
+        let b = _mm_castps_si128(v);
+        let m = _mm_and_si128(
+            _mm_cmpgt_epi32(b, _mm_set1_epi32(lo)),
+            _mm_cmplt_epi32(b, _mm_set1_epi32(hi)),
+        );
+        _mm_castsi128_ps(m)
+    };
+    [f(a[0]), f(a[1])]
+}
+#[inline(always)]
+pub fn uniform(c: bool) -> M {
+    unsafe { [_mm_castsi128_ps(_mm_set1_epi32(if c { -1 } else { 0 })); 2] }
+}
+/// Lanes i < n set.
+#[inline(always)]
+pub fn first(n: usize) -> M {
+    unsafe {
+        let n = _mm_set1_epi32(n.min(8) as i32);
+        [
+            _mm_castsi128_ps(_mm_cmplt_epi32(_mm_setr_epi32(0, 1, 2, 3), n)),
+            _mm_castsi128_ps(_mm_cmplt_epi32(_mm_setr_epi32(4, 5, 6, 7), n)),
+        ]
+    }
+}
+#[inline(always)]
+pub fn bits(m: M) -> u32 {
+    unsafe { (_mm_movemask_ps(m[0]) | (_mm_movemask_ps(m[1]) << 4)) as u32 }
+}
+/// Masks are float registers here: no conversion.
+#[inline(always)]
+pub fn f_as_m(a: F) -> M {
+    a
+}
+#[inline(always)]
+pub fn m_as_f(a: M) -> F {
+    a
+}
+/// Truncates r, g, b (each in 0..256) to integers and packs each lane
+/// as r | g << 8 | b << 16.
+#[inline(always)]
+pub fn pack_rgb(r: F, g: F, b: F) -> [u32; 8] {
+    let mut out = [0u32; 8];
+    for h in 0..2 {
+        // SAFETY: SSE2 (baseline); `out` has room for 8 u32.
+        unsafe {
+            let v = _mm_or_si128(
+                _mm_cvttps_epi32(r[h]),
+                _mm_or_si128(
+                    _mm_slli_epi32(_mm_cvttps_epi32(g[h]), 8),
+                    _mm_slli_epi32(_mm_cvttps_epi32(b[h]), 16),
+                ),
+            );
+            _mm_storeu_si128(out.as_mut_ptr().add(4 * h).cast(), v);
+        }
+    }
+    out
+}
