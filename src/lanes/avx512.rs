@@ -200,12 +200,7 @@ pub fn store_rgb_at(rgb8: [F; 3], at: F, n: usize, rgb: &mut [u8]) {
         // must be inside `rgb` (and this band's) for the fast path.
         if n == 0 || 3 * last as usize + 4 > rgb.len() {
             let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
-            let at = to_array(at);
-            for (&at, c) in at[..n].iter().zip(colours.iter()) {
-                let at = 3 * at as usize;
-                rgb[at..at + 3].copy_from_slice(&c.to_le_bytes()[..3]);
-            }
-            return;
+            return super::store_rgb_at_lanes(&colours, &to_array(at), n, rgb);
         }
         let px = _mm512_or_si512(
             _mm512_cvttps_epi32(rgb8[0]),
@@ -232,18 +227,4 @@ pub fn store_rgb_at(rgb8: [F; 3], at: F, n: usize, rgb: &mut [u8]) {
 #[inline(always)]
 pub fn max0(a: F) -> F {
     unsafe { _mm512_maskz_mov_ps(gt(a, _mm512_setzero_ps()), a) }
-}
-/// [`super::store_block`] lane by lane.
-#[inline(always)]
-pub fn store_block(
-    rgb8: [F; 3],
-    z: F,
-    win: M,
-    n: usize,
-    i0: usize,
-    id: u32,
-    out: super::BlockOut<'_>,
-) {
-    let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
-    super::store_block_lanes(&colours, &to_array(z), bits(win), n, i0, id, out)
 }

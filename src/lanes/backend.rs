@@ -130,11 +130,7 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
     #[inline(always)]
     fn store_rgb_at(rgb8: [Self::F; 3], at: Self::F, n: usize, rgb: &mut [u8]) {
         let colours = Self::pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
-        let at = Self::to_array(at);
-        for (&at, c) in at.as_ref()[..n].iter().zip(colours.as_ref()) {
-            let at = 3 * at as usize;
-            rgb[at..at + 3].copy_from_slice(&c.to_le_bytes()[..3]);
-        }
+        store_rgb_at_lanes(colours.as_ref(), Self::to_array(at).as_ref(), n, rgb)
     }
     /// Stores depth `z` and triangle `id` at the lanes where `m` is set (all
     /// among the first `n`) of the pixels from `i0`.
@@ -156,8 +152,8 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
             }
         }
     }
-    /// See [`super::store_block`].
-    #[allow(clippy::too_many_arguments)]
+    /// See [`super::store_block`]; by default lane by lane.
+    #[inline(always)]
     fn store_block(
         rgb8: [Self::F; 3],
         z: Self::F,
@@ -166,7 +162,11 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
         i0: usize,
         id: u32,
         out: BlockOut<'_>,
-    );
+    ) {
+        let colours = Self::pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+        let (z, bits) = (Self::to_array(z), Self::bits(win));
+        store_block_lanes(colours.as_ref(), z.as_ref(), bits, n, i0, id, out)
+    }
 }
 
 /// The band buffers a block of pixels is stored into.
@@ -178,6 +178,15 @@ pub struct BlockOut<'a> {
     pub ids: &'a mut [u32],
     /// 3 bytes per pixel.
     pub rgb: &'a mut [u8],
+}
+
+/// [`Backend::store_rgb_at`] lane by lane, from packed colours.
+#[inline(always)]
+pub(super) fn store_rgb_at_lanes(colours: &[u32], at: &[f32], n: usize, rgb: &mut [u8]) {
+    for (&at, c) in at[..n].iter().zip(colours) {
+        let at = 3 * at as usize;
+        rgb[at..at + 3].copy_from_slice(&c.to_le_bytes()[..3]);
+    }
 }
 
 /// [`store_block`] lane by lane, from packed colours.
@@ -320,18 +329,6 @@ macro_rules! backend_impl {
             fn m_as_f(a: Self::M) -> Self::F {
                 $module::m_as_f(a)
             }
-            #[inline(always)]
-            fn store_block(
-                rgb8: [Self::F; 3],
-                z: Self::F,
-                win: Self::M,
-                n: usize,
-                i0: usize,
-                id: u32,
-                out: BlockOut<'_>,
-            ) {
-                $module::store_block(rgb8, z, win, n, i0, id, out)
-            }
             $($extra)*
         }
     };
@@ -351,7 +348,23 @@ backend_impl!(Sse, sse, 8);
 #[derive(Debug, Clone, Copy)]
 pub struct Avx;
 #[cfg(target_arch = "x86_64")]
-backend_impl!(Avx, avx, 8);
+backend_impl!(
+    Avx,
+    avx,
+    8,
+    #[inline(always)]
+    fn store_block(
+        rgb8: [Self::F; 3],
+        z: Self::F,
+        win: Self::M,
+        n: usize,
+        i0: usize,
+        id: u32,
+        out: BlockOut<'_>,
+    ) {
+        avx::store_block(rgb8, z, win, n, i0, id, out)
+    }
+);
 
 /// Sixteen lanes in one 512-bit register with mask registers, for functions
 /// compiled with AVX-512 F/VL/BW/DQ on a CPU that has them. The estimates

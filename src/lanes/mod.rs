@@ -147,7 +147,7 @@ mod portable;
 #[cfg(target_arch = "x86_64")]
 mod sse;
 
-use backend::store_block_lanes;
+use backend::{store_block_lanes, store_rgb_at_lanes};
 #[cfg(target_arch = "x86_64")]
 pub use backend::{Avx, Avx512Wide, Sse};
 pub use backend::{Backend, BlockOut, Portable};

@@ -4,21 +4,6 @@
 //! because they are target-feature functions).
 use core::arch::x86_64::*;
 
-/// [`super::store_block`] lane by lane.
-#[inline(always)]
-pub fn store_block(
-    rgb8: [F; 3],
-    z: F,
-    win: M,
-    n: usize,
-    i0: usize,
-    id: u32,
-    out: super::BlockOut<'_>,
-) {
-    let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
-    super::store_block_lanes(&colours, &to_array(z), bits(win), n, i0, id, out)
-}
-
 pub type F = [__m128; 2];
 pub type M = [__m128; 2];
 
