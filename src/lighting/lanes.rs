@@ -1,5 +1,6 @@
-//! The lighting models of SPEC §5 and §6 for eight points at once: the
-//! renderer's per-pixel path for Phong shading.
+//! The lighting models of SPEC §5 and §6 for a register of points at once
+//! (8 lanes, or 16 on AVX-512): the renderer's per-pixel path for Phong
+//! shading.
 //!
 //! Each function performs, lane by lane, exactly the operations of its
 //! scalar counterpart in [`super::light`] and [`super::models`], in the same
@@ -31,7 +32,7 @@ pub fn model_index(model: LightingModel) -> u8 {
 }
 
 /// L, the intensity scale (i = I·scale) and where the light is defined, for
-/// eight points: [`PreparedLight::sample`] lane by lane.
+/// the lanes' points: [`PreparedLight::sample`] lane by lane.
 #[inline(always)]
 fn sample8<B: Backend>(light: &PreparedLight, p: V8<B>) -> (V8<B>, F8<B>, M8<B>) {
     match light.kind {
@@ -65,7 +66,7 @@ fn sample8<B: Backend>(light: &PreparedLight, p: V8<B>) -> (V8<B>, F8<B>, M8<B>)
     }
 }
 
-/// The clamped colour at eight points (SPEC §6): [`super::shade`] lane by
+/// The clamped colour at the lanes' points (SPEC §6): [`super::shade`] lane by
 /// lane for the model `MODEL` ([`model_of`]). `constants[k]` are the
 /// [`TermConstants`] of `lights[k]` on `m`.
 #[inline(always)]
@@ -85,7 +86,7 @@ pub fn shade8<const MODEL: u8, B: Backend>(
     sum.clamp01()
 }
 
-/// One light's ambient + diffuse + specular at eight points, as
+/// One light's ambient + diffuse + specular at the lanes' points, as
 /// [`super::models::evaluate`] and [`super::models::LightTerms::sum`] compute it.
 #[inline(always)]
 fn light_terms8<const MODEL: u8, B: Backend>(

@@ -51,7 +51,7 @@ impl RasterTriangle {
     /// Perspective-correct barycentric coordinates of the original triangle
     /// at continuous pixel position (px, py):
     /// n_j = a_j·px + (b_j·py + c_j), b = n / Σn (the scan converter's
-    /// eight-lane version computes the same bits).
+    /// lane version computes the same bits).
     #[inline]
     pub fn barycentrics(&self, px: f32, py: f32) -> Vec3 {
         let n = self

@@ -4,8 +4,9 @@
 //! Each model has two forms that compute the same bits:
 //! - scalar functions ([`flat_fragment`], [`gouraud_fragment`],
 //!   [`phong_fragment`]) for one [`Fragment`], used by `explain` and tests;
-//! - eight-lane shaders ([`FlatShader`], [`GouraudShader`], [`PhongShader`])
-//!   that the scan converter runs on eight neighbouring pixels at a time.
+//! - lane shaders ([`FlatShader`], [`GouraudShader`], [`PhongShader`]) that
+//!   the scan converter runs on a register of pixels at a time (eight
+//!   neighbours, or sixteen gathered pixels of one triangle on AVX-512).
 
 use glam::Vec3;
 
@@ -32,7 +33,7 @@ pub fn interpolate(v: [Vec3; 3], b: Vec3) -> Vec3 {
     v[0] * b.x + v[1] * b.y + v[2] * b.z
 }
 
-/// [`interpolate`] on eight lanes.
+/// [`interpolate`] on the lanes.
 #[inline(always)]
 fn interpolate8<B: Backend>(v: &[Vec3; 3], b: &[F8<B>; 3]) -> V8<B> {
     V8::splat(v[0]).scale(b[0]) + V8::splat(v[1]).scale(b[1]) + V8::splat(v[2]).scale(b[2])
@@ -117,7 +118,7 @@ pub fn srgb(x: f32) -> f32 {
     }
 }
 
-/// Eight colours to 8-bit output: [`to_rgb8`] lane by lane up to the last
+/// The lanes' colours to 8-bit output: [`to_rgb8`] lane by lane up to the last
 /// step, c·255 + 0.5 per channel, which the block store truncates to bytes.
 #[inline(always)]
 pub fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [F8<B>; 3] {
@@ -137,7 +138,7 @@ pub fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [F8<B>; 3] {
     [c.x * k + half, c.y * k + half, c.z * k + half]
 }
 
-/// A fragment shader on eight pixels of one triangle.
+/// A fragment shader on the lanes' pixels of one triangle.
 pub trait LaneShader {
     /// Whether [`LaneShader::shade`] reads the barycentrics.
     const NEEDS_BARY: bool;
@@ -145,11 +146,11 @@ pub trait LaneShader {
     /// blocks into whole ones before shading (worth it where shading costs
     /// far more than gathering).
     const GATHER: bool = false;
-    /// The colours (0..1) of eight pixels with barycentrics `b`.
+    /// The colours (0..1) of the lanes' pixels with barycentrics `b`.
     fn shade<B: Backend>(&self, b: &[F8<B>; 3]) -> V8<B>;
 }
 
-/// Flat shading on eight pixels: one colour per polygon.
+/// Flat shading on the lanes: one colour per polygon.
 #[derive(Debug, Clone, Copy)]
 pub struct FlatShader {
     /// The polygon's clamped colour.
@@ -164,7 +165,7 @@ impl LaneShader for FlatShader {
     }
 }
 
-/// Gouraud shading on eight pixels: interpolated vertex colours.
+/// Gouraud shading on the lanes: interpolated vertex colours.
 #[derive(Debug, Clone, Copy)]
 pub struct GouraudShader {
     /// The three vertices' clamped colours.
@@ -179,7 +180,7 @@ impl LaneShader for GouraudShader {
     }
 }
 
-/// Phong shading on eight pixels: the lighting model `MODEL` (see
+/// Phong shading on the lanes: the lighting model `MODEL` (see
 /// [`shade8`]) per pixel; `FLAT` when the triangle's three normals are one
 /// ([`same_unit_normal`]), so the normal needs no interpolation.
 #[derive(Debug, Clone, Copy)]
