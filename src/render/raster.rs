@@ -517,7 +517,7 @@ fn floor_div(e: i64, s: i64, inv: f64) -> i64 {
     q
 }
 
-/// [`RasterTriangle::barycentrics`] on eight pixels of a row whose
+/// [`RasterTriangle::barycentrics`] on the lanes' pixels, whose
 /// `b_j·py + c_j` parts are `n_row`.
 #[inline(always)]
 fn lane_barycentrics<B: Backend>(planes: &[Vec3; 3], n_row: &[F8<B>; 3], px: F8<B>) -> [F8<B>; 3] {
