@@ -17,9 +17,6 @@
 
 use glam::Vec3;
 
-/// Lanes per value of the eight-lane backends.
-pub const LANES: usize = 8;
-
 /// The most lanes any backend has: the padding the scan converter needs
 /// past a band's depth buffer.
 pub const MAX_LANES: usize = 16;
@@ -177,7 +174,7 @@ mod tests {
             0u32, 1, 2, 3, 10, 15, 16, 100, 127, 128, 1000, 1023, 1024, 5000,
         ] {
             let p = x.powi(n);
-            for i in 0..LANES {
+            for i in 0..Native::LANES {
                 let want = crate::lighting::specular_power(x.get(i), n as i32);
                 assert_eq!(p.get(i).to_bits(), want.to_bits(), "n = {n}, lane {i}");
             }
@@ -292,7 +289,7 @@ mod tests {
             z: F8::ramp(1.0),
         };
         let n = v.normalize_or_zero();
-        for i in 0..LANES {
+        for i in 0..Native::LANES {
             assert_eq!(n.lane(i), normalize_or_zero(v.lane(i)));
             assert!((n.lane(i) - v.lane(i).normalize()).length() < 1e-6);
         }

@@ -72,9 +72,6 @@ impl<B: Backend> F8<B> {
         B::to_array(self.0)
     }
 
-    /// Lanes per value.
-    pub const LANES: usize = B::LANES;
-
     /// Writes the colours of the first `n` lanes (channels `rgb8`, each lane
     /// in 0..256, truncated to bytes) to the pixels whose indices are the
     /// lanes of `at` (integers held as f32, increasing), 3 bytes per pixel.
@@ -112,7 +109,7 @@ impl<B: Backend> F8<B> {
         F8(B::expand(self.0, m.0, x.0))
     }
 
-    /// The first `LANES` values of `s` (which must hold at least that many).
+    /// The first `B::LANES` values of `s` (which must hold at least that many).
     #[inline(always)]
     pub fn load(s: &[f32]) -> F8<B> {
         F8(B::load(s))
