@@ -26,13 +26,20 @@ fn run_in(dir: &Path, args: &[&str], input: &str) -> Output {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    child
-        .stdin
-        .take()
-        .unwrap()
-        .write_all(input.as_bytes())
-        .unwrap();
+    feed(&mut child, input);
     child.wait_with_output().unwrap()
+}
+
+/// Writes `input` to the child's stdin and closes it. A child may exit
+/// without reading its input (it refuses a scene before any question is
+/// asked): the broken pipe that leaves is not a failure.
+fn feed(child: &mut std::process::Child, input: &str) {
+    let mut stdin = child.stdin.take().expect("stdin is piped");
+    match stdin.write_all(input.as_bytes()) {
+        Ok(()) => {}
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {}
+        Err(e) => panic!("writing the child's stdin: {e}"),
+    }
 }
 
 fn run(args: &[&str]) -> Output {
@@ -183,7 +190,10 @@ fn check_missing_models_and_size_without_a_terminal() {
     .unwrap();
     // stdin is a pipe, not a terminal: no question is asked, even with a
     // "yes" waiting on it.
-    for input in ["", "y\n"] {
+    // The megabyte of "y" is more than a pipe holds, so the write meets a
+    // child that has exited without reading: what a fast child always does.
+    let flood = "y\n".repeat(1 << 19);
+    for input in ["", "y\n", flood.as_str()] {
         let o = run_in(&dir, &["check", "scene.json"], input);
         assert_eq!(code(&o), 2, "{}", stderr(&o));
         assert_eq!(stdout(&o), "");
@@ -252,12 +262,7 @@ fn check_missing_fields_asks_on_a_terminal() {
             .stderr(Stdio::piped())
             .spawn()
             .unwrap();
-        child
-            .stdin
-            .take()
-            .unwrap()
-            .write_all(answer.as_bytes())
-            .unwrap();
+        feed(&mut child, answer);
         child.wait_with_output().unwrap()
     };
     let o = on_terminal("y\n");
