@@ -49,24 +49,27 @@ pub fn run(args: RenderArgs) -> i32 {
     }
     let start = std::time::Instant::now();
     let mut renderer = Renderer::new();
-    let result = renderer.render(&scene, &opts).map(|_| ());
-    if let Err(e) = result {
-        return super::report(&e);
-    }
+    // The picture goes straight to PNG: each band is compressed as soon as
+    // it is drawn, and no full-size buffer is ever touched.
+    let png = match renderer.render_png(&scene, &opts) {
+        Ok(png) => png,
+        Err(e) => return super::report(&e),
+    };
     let rendered = start.elapsed();
-    if let Err(e) = renderer.image().save_png(&args.output, args.force) {
+    if let Err(e) = lightlab::io::write_atomic(&args.output, &png, args.force) {
         return super::report(&e);
     }
     if args.verbose {
         let s = renderer.stats();
         eprintln!(
-            "{}x{}: {} triangles, {} drawn; render {:.1} ms, total {:.1} ms",
+            "{}x{}: {} triangles, {} drawn; render and PNG encoding {:.1} ms, total {:.1} ms ({} bytes)",
             opts.width,
             opts.height,
             s.triangles,
             s.drawn,
             rendered.as_secs_f64() * 1e3,
-            start.elapsed().as_secs_f64() * 1e3
+            start.elapsed().as_secs_f64() * 1e3,
+            png.len()
         );
     }
     println!("wrote {}", args.output.display());

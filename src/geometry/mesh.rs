@@ -2,7 +2,7 @@
 //! triangles or all quads, surface and vertex normals.
 
 use glam::Vec3;
-use std::collections::HashMap;
+use rustc_hash::FxHashMap;
 
 use crate::error::{Error, ErrorCode, Result};
 
@@ -79,7 +79,7 @@ impl Mesh {
             Error::new(ErrorCode::InvalidMesh, "a mesh needs at least one polygon")
         })?;
         let kind = kind_of(first.len(), 0)?;
-        let mut welder = Welder::default();
+        let mut welder = Welder::with_capacity(polygons.len() * kind.arity());
         let mut indices = Vec::with_capacity(polygons.len() * kind.arity());
         for (i, poly) in polygons.iter().enumerate() {
             let k = kind_of(poly.len(), i)?;
@@ -124,7 +124,7 @@ impl Mesh {
                 ),
             ));
         }
-        let mut welder = Welder::default();
+        let mut welder = Welder::with_capacity(positions.len());
         let remap: Vec<u32> = positions.iter().map(|&p| welder.index(p)).collect();
         let mut out = Vec::with_capacity(indices.len());
         for &i in indices {
@@ -170,13 +170,22 @@ impl Mesh {
     /// span the largest area is used, so a quad with a collapsed edge (a
     /// triangle in disguise, as at the teapot's poles) still gets its normal.
     pub fn surface_normal(&self, i: usize) -> Vec3 {
-        let idx = self.polygon_indices(i);
-        let n = idx.len();
+        match self.kind {
+            PolygonKind::Triangle => self.surface_normal_of::<3>(i),
+            PolygonKind::Quad => self.surface_normal_of::<4>(i),
+        }
+    }
+
+    /// [`Mesh::surface_normal`] of a polygon of `N` corners (a constant, so
+    /// the corner arithmetic needs no division).
+    #[inline(always)]
+    fn surface_normal_of<const N: usize>(&self, i: usize) -> Vec3 {
+        let idx = &self.indices[i * N..i * N + N];
         let mut best = Vec3::ZERO;
-        for c in 0..n {
+        for c in 0..N {
             let p = self.positions[idx[c] as usize];
-            let next = self.positions[idx[(c + 1) % n] as usize];
-            let prev = self.positions[idx[(c + n - 1) % n] as usize];
+            let next = self.positions[idx[(c + 1) % N] as usize];
+            let prev = self.positions[idx[(c + N - 1) % N] as usize];
             let cross = (next - p).cross(prev - p);
             if cross.length_squared() > best.length_squared() {
                 best = cross;
@@ -209,9 +218,18 @@ impl Mesh {
     /// Vertex normals (SPEC §4): the normalised sum of the surface normals of
     /// all polygons sharing each (welded) position; zero where that sum is zero.
     pub fn vertex_normals(&self) -> Vec<Vec3> {
+        self.vertex_normals_from(&self.surface_normals())
+    }
+
+    /// [`Mesh::vertex_normals`] from the mesh's [`Mesh::surface_normals`],
+    /// for a caller that needs those too.
+    pub fn vertex_normals_from(&self, surface_normals: &[Vec3]) -> Vec<Vec3> {
         let mut sum = vec![Vec3::ZERO; self.positions.len()];
-        for i in 0..self.polygon_count() {
-            let n = self.surface_normal(i);
+        for (i, &n) in surface_normals
+            .iter()
+            .enumerate()
+            .take(self.polygon_count())
+        {
             let idx = self.polygon_indices(i);
             for (k, &j) in idx.iter().enumerate() {
                 // A corner repeated inside one polygon counts once.
@@ -249,13 +267,22 @@ fn kind_of(points: usize, polygon: usize) -> Result<PolygonKind> {
 
 /// Gives equal positions one index. Positions are compared exactly (by bit
 /// pattern, with −0 taken as +0), which is what welding generated grids needs.
-#[derive(Default)]
+/// (The hash need not resist crafted keys: the positions come from shapes
+/// and scene numbers, and a slow hash is most of the cost of welding.)
 struct Welder {
     positions: Vec<Vec3>,
-    map: HashMap<[u32; 3], u32>,
+    map: FxHashMap<[u32; 3], u32>,
 }
 
 impl Welder {
+    /// A welder with room for `n` positions.
+    fn with_capacity(n: usize) -> Welder {
+        Welder {
+            positions: Vec::with_capacity(n),
+            map: FxHashMap::with_capacity_and_hasher(n, Default::default()),
+        }
+    }
+
     fn index(&mut self, p: Vec3) -> u32 {
         let key = [
             (p.x + 0.0).to_bits(),

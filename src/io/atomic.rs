@@ -8,7 +8,12 @@ use std::path::Path;
 use crate::error::{Error, ErrorCode, Problem, Result};
 
 /// Writes `bytes` to `path` through a temporary file in the same directory
-/// and a rename, so readers see the old file or the whole new one.
+/// and a rename, so readers see the old file or the whole new one, and a run
+/// interrupted at any point leaves no part of a file behind.
+///
+/// The file is not synced to the disk before the rename: that is left to
+/// the operating system's write-back, as for any other program's output
+/// (waiting for the disk took longer than rendering a frame).
 ///
 /// An existing `path` is refused with INVALID_FILE_NAME unless `overwrite`;
 /// a directory at `path` is always refused. On any failure the temporary file
@@ -47,8 +52,6 @@ pub fn write_atomic(path: &Path, bytes: &[u8], overwrite: bool) -> Result<()> {
     let result = (|| {
         let mut f = fs::File::create(&tmp).map_err(|e| io_err("cannot create the file", e))?;
         f.write_all(bytes)
-            .map_err(|e| io_err("cannot write the file", e))?;
-        f.sync_all()
             .map_err(|e| io_err("cannot write the file", e))?;
         drop(f);
         if !overwrite && path.exists() {

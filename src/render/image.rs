@@ -3,6 +3,7 @@
 use std::io::Write;
 use std::path::Path;
 
+use super::encode::encode_rgb;
 use crate::error::{Error, ErrorCode, Result};
 use crate::io::atomic::write_atomic;
 
@@ -39,51 +40,28 @@ impl Image {
         self.data[i..i + 3].copy_from_slice(&c);
     }
 
-    /// The image encoded as PNG bytes.
+    /// The image encoded as PNG bytes (Sub filter, fast compression, its
+    /// rows compressed on every core: see [`super::encode`]).
     pub fn encode_png(&self) -> Result<Vec<u8>> {
-        let mut out = Vec::with_capacity(self.data.len() / 4 + 1024);
-        self.write_png(&mut out)?;
-        Ok(out)
-    }
-
-    /// Writes the image as PNG to `w` (fast compression: rendered images
-    /// compress well with a cheap filter).
-    pub fn write_png<W: Write>(&self, w: W) -> Result<()> {
-        let mut enc = png::Encoder::new(w, self.width, self.height);
-        enc.set_color(png::ColorType::Rgb);
-        enc.set_depth(png::BitDepth::Eight);
-        enc.set_compression(png::Compression::Fast);
-        enc.set_filter(png::FilterType::Sub);
-        let mut writer = enc.write_header().map_err(|e| {
-            Error::new(
-                ErrorCode::NoDataToWrite,
-                format!("PNG encoding failed: {e}"),
-            )
-        })?;
-        writer.write_image_data(&self.data).map_err(|e| {
-            Error::new(
-                ErrorCode::NoDataToWrite,
-                format!("PNG encoding failed: {e}"),
-            )
-        })?;
-        writer.finish().map_err(|e| {
-            Error::new(
-                ErrorCode::NoDataToWrite,
-                format!("PNG encoding failed: {e}"),
-            )
-        })?;
-        Ok(())
-    }
-
-    /// Saves the image as a PNG file, atomically (temporary file + rename).
-    /// An existing file is refused with INVALID_FILE_NAME unless `overwrite`.
-    pub fn save_png(&self, path: impl AsRef<Path>, overwrite: bool) -> Result<()> {
         if self.data.is_empty() {
             return Err(Error::new(
                 ErrorCode::NoDataToWrite,
                 "the image has no pixels",
             ));
         }
+        encode_rgb(self.width, self.height, &self.data)
+    }
+
+    /// Writes the image as PNG to `w` (see [`Image::encode_png`]).
+    pub fn write_png<W: Write>(&self, mut w: W) -> Result<()> {
+        let bytes = self.encode_png()?;
+        w.write_all(&bytes)
+            .map_err(|e| Error::new(ErrorCode::NoDataToWrite, format!("PNG writing failed: {e}")))
+    }
+
+    /// Saves the image as a PNG file, atomically (temporary file + rename).
+    /// An existing file is refused with INVALID_FILE_NAME unless `overwrite`.
+    pub fn save_png(&self, path: impl AsRef<Path>, overwrite: bool) -> Result<()> {
         let bytes = self.encode_png()?;
         write_atomic(path.as_ref(), &bytes, overwrite)
     }

@@ -2,6 +2,7 @@
 
 pub mod camera;
 pub mod clip;
+pub mod encode;
 pub mod image;
 pub mod prepare;
 pub mod raster;

@@ -116,23 +116,39 @@ impl Geometry {
     /// Tessellates every object and the room.
     pub fn build(scene: &Scene) -> Result<Geometry> {
         shapes::check_scene_triangles(&scene.objects)?;
-        let object_meshes: Vec<Mesh> = scene
-            .objects
+        // Every object and wall is tessellated at once, on all cores.
+        let walls: &[Wall] = if scene.room { &Wall::ALL } else { &[] };
+        let kinds: Vec<SurfaceKind> = (0..scene.objects.len())
+            .map(SurfaceKind::Object)
+            .chain(walls.iter().map(|&w| SurfaceKind::Room(w)))
+            .collect();
+        let meshes: Vec<Tessellated> = kinds
             .par_iter()
-            .map(shapes::tessellate)
+            .map(|&kind| {
+                let mesh = match kind {
+                    SurfaceKind::Object(i) => shapes::tessellate(&scene.objects[i])?,
+                    SurfaceKind::Room(wall) => wall.mesh(scene.room_size(), ROOM_SUBDIVISIONS),
+                };
+                Ok(Tessellated::of(mesh))
+            })
             .collect::<Result<Vec<_>>>()?;
         let mut g = Geometry::default();
-        for (i, (mesh, object)) in object_meshes.into_iter().zip(&scene.objects).enumerate() {
-            g.push(SurfaceKind::Object(i), &object.material, mesh);
-        }
-        if scene.room {
-            for wall in Wall::ALL {
-                g.push(
-                    SurfaceKind::Room(wall),
-                    &Material::room(),
-                    wall.mesh(scene.room_size(), ROOM_SUBDIVISIONS),
-                );
-            }
+        let (vertices, polygons) = meshes.iter().fold((0, 0), |(v, p), t| {
+            (v + t.mesh.positions.len(), p + t.surface_normals.len())
+        });
+        g.positions.reserve_exact(vertices);
+        g.normals.reserve_exact(vertices);
+        g.polygon_normals.reserve_exact(polygons);
+        g.centroids.reserve_exact(polygons);
+        g.polygon_surface.reserve_exact(polygons);
+        g.triangles.reserve(polygons * 2);
+        let room = Material::room();
+        for (kind, t) in kinds.into_iter().zip(meshes) {
+            let material = match kind {
+                SurfaceKind::Object(i) => &scene.objects[i].material,
+                SurfaceKind::Room(_) => &room,
+            };
+            g.push(kind, material, t);
         }
         Ok(g)
     }
@@ -149,17 +165,23 @@ impl Geometry {
         }
     }
 
-    fn push(&mut self, kind: SurfaceKind, material: &Material, mesh: Mesh) {
+    fn push(&mut self, kind: SurfaceKind, material: &Material, t: Tessellated) {
+        let Tessellated {
+            mesh,
+            surface_normals,
+            vertex_normals,
+            centroids,
+        } = t;
         let surface = self.surfaces.len() as u32;
         let first_vertex = self.positions.len() as u32;
         let first_polygon = self.polygon_normals.len() as u32;
         self.positions.extend_from_slice(&mesh.positions);
-        self.normals.extend(mesh.vertex_normals());
-        for p in 0..mesh.polygon_count() {
-            let normal = mesh.surface_normal(p);
-            self.polygon_normals.push(normal);
-            self.centroids.push(mesh.centroid(p));
-            self.polygon_surface.push(surface);
+        self.normals.extend_from_slice(&vertex_normals);
+        self.polygon_normals.extend_from_slice(&surface_normals);
+        self.centroids.extend_from_slice(&centroids);
+        self.polygon_surface
+            .extend(std::iter::repeat_n(surface, surface_normals.len()));
+        for (p, &normal) in surface_normals.iter().enumerate() {
             let polygon = first_polygon + p as u32;
             // Degenerate polygons carry no normal and add nothing (SPEC §4).
             if normal == Vec3::ZERO {
@@ -188,6 +210,31 @@ impl Geometry {
             first_vertex,
             first_polygon,
         });
+    }
+}
+
+/// A surface's mesh with what is computed from it alone: computed for every
+/// surface at once before the flat arrays are filled.
+struct Tessellated {
+    mesh: Mesh,
+    surface_normals: Vec<Vec3>,
+    vertex_normals: Vec<Vec3>,
+    centroids: Vec<Vec3>,
+}
+
+impl Tessellated {
+    fn of(mesh: Mesh) -> Tessellated {
+        let surface_normals = mesh.surface_normals();
+        let vertex_normals = mesh.vertex_normals_from(&surface_normals);
+        let centroids = (0..mesh.polygon_count())
+            .map(|p| mesh.centroid(p))
+            .collect();
+        Tessellated {
+            mesh,
+            surface_normals,
+            vertex_normals,
+            centroids,
+        }
     }
 }
 

@@ -6,6 +6,7 @@ use rayon::prelude::*;
 
 use super::camera::Camera;
 use super::clip::ClipVertex;
+use super::encode::{assemble, Segment};
 use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting};
 use super::raster::{draw_into_band, setup_triangle, RasterTriangle, NO_TRIANGLE};
@@ -49,6 +50,7 @@ pub struct Renderer {
     gamma: bool,
     stats: FrameStats,
     isa: Option<InstructionSet>,
+    segments: Vec<Segment>,
 }
 
 impl Default for Image {
@@ -65,6 +67,24 @@ impl Renderer {
 
     /// Renders `scene` and returns the image (valid until the next call).
     pub fn render(&mut self, scene: &Scene, options: &RenderOptions) -> Result<&Image> {
+        self.frame(scene, options, Target::Picture)?;
+        Ok(&self.image)
+    }
+
+    /// Renders `scene` as [`Renderer::render`] does (the same pixels) and
+    /// returns the picture as the bytes of a PNG file, each band compressed
+    /// by the thread that drew it as soon as it is drawn (see
+    /// [`super::encode`]). The picture and its triangle ids are not kept:
+    /// afterwards [`Renderer::image`] is empty and [`Renderer::fragment_at`]
+    /// finds nothing, until the next [`Renderer::render`].
+    pub fn render_png(&mut self, scene: &Scene, options: &RenderOptions) -> Result<Vec<u8>> {
+        self.frame(scene, options, Target::Png)?;
+        let bands = options.height.div_ceil(BAND_ROWS) as usize;
+        assemble(options.width, options.height, &self.segments[..bands])
+    }
+
+    /// One frame into `target`.
+    fn frame(&mut self, scene: &Scene, options: &RenderOptions, target: Target) -> Result<()> {
         options.check()?;
         let (width, height) = (options.width, options.height);
         let lighting_model = options.lighting.unwrap_or(scene.lighting);
@@ -151,16 +171,29 @@ impl Renderer {
             }
         }
 
-        // Scan conversion and shading, one band per task. Ids per band; the
-        // depth buffer is each worker thread's own band-sized scratch (it
-        // stays in cache and never goes to memory), with MAX_LANES elements of
-        // padding so the scan converter can always read a whole block.
+        // Scan conversion and shading, one band per task. Ids per band (with
+        // MAX_LANES elements of padding so the scan converter can always read
+        // a whole block); the depth buffer is each worker thread's own
+        // band-sized scratch ([`BandScratch`]).
         let band_px = (BAND_ROWS * width) as usize;
         let band_stride = band_px + MAX_LANES;
-        self.ids.resize(bands * band_stride, NO_TRIANGLE);
         self.band_stride = band_stride;
-        if self.image.width != width || self.image.height != height {
-            self.image = Image::new(width, height);
+        match target {
+            Target::Picture => {
+                self.ids.resize(bands * band_stride, NO_TRIANGLE);
+                if self.image.width != width || self.image.height != height {
+                    self.image = Image::new(width, height);
+                }
+            }
+            Target::Png => {
+                // Nothing full-size: every band is drawn into its thread's
+                // scratch and leaves only its compressed rows.
+                self.ids = Vec::new();
+                self.image = Image::new(0, 0);
+                if self.segments.len() < bands {
+                    self.segments.resize_with(bands, Segment::default);
+                }
+            }
         }
         let frame = Frame {
             raster: &self.raster,
@@ -171,26 +204,38 @@ impl Renderer {
             width,
             isa: self.instruction_set(),
         };
-        self.image
-            .data
-            .par_chunks_mut(band_px * 3)
-            .zip(self.ids.par_chunks_mut(band_stride))
-            .enumerate()
-            .for_each(|(b, (rgb, ids))| {
-                BAND_DEPTH.with(|depth| {
-                    let mut depth = depth.borrow_mut();
-                    let len = rgb.len() / 3 + MAX_LANES;
-                    if depth.len() < len {
-                        depth.resize(len, 0.0);
-                    }
-                    draw_band(&frame, b, rgb, &mut depth[..len], ids);
-                });
-            });
+        match target {
+            Target::Picture => self
+                .image
+                .data
+                .par_chunks_mut(band_px * 3)
+                .zip(self.ids.par_chunks_mut(band_stride))
+                .enumerate()
+                .for_each(|(b, (rgb, ids))| {
+                    BAND_SCRATCH.with(|scratch| {
+                        let mut scratch = scratch.borrow_mut();
+                        draw_band(&frame, b, rgb, scratch.depth(rgb.len() / 3), ids);
+                    });
+                }),
+            Target::Png => self.segments[..bands]
+                .par_iter_mut()
+                .enumerate()
+                .try_for_each(|(b, segment)| {
+                    BAND_SCRATCH.with(|scratch| {
+                        let rows = BAND_ROWS.min(height - b as u32 * BAND_ROWS);
+                        let pixels = (rows * width) as usize;
+                        let mut scratch = scratch.borrow_mut();
+                        let (rgb, depth, ids) = scratch.band(pixels);
+                        draw_band(&frame, b, rgb, depth, ids);
+                        segment.encode(rgb, width, b + 1 == bands)
+                    })
+                })?,
+        }
         self.stats = FrameStats {
             triangles: tris.len(),
             drawn: self.raster.len(),
         };
-        Ok(&self.image)
+        Ok(())
     }
 
     /// The instruction set the scan converter and shaders run with: the
@@ -269,9 +314,61 @@ fn fragment(rt: &RasterTriangle, x: f32, y: f32, g: &Geometry) -> Fragment {
     }
 }
 
+/// Where a frame's pixels go.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Target {
+    /// The renderer's image, with every pixel's triangle id.
+    Picture,
+    /// Compressed PNG rows, one segment per band.
+    Png,
+}
+
+/// A worker thread's buffers for the band it is drawing: the depth buffer
+/// always (it stays in cache and never goes to memory), the colours and
+/// triangle ids when the frame keeps no picture. Each has
+/// [`MAX_LANES`] elements of padding past the band's pixels, so the scan
+/// converter can always read a whole block.
+#[derive(Debug, Default)]
+struct BandScratch {
+    depth: Vec<f32>,
+    ids: Vec<u32>,
+    rgb: Vec<u8>,
+}
+
+impl BandScratch {
+    /// The depth buffer for a band of `pixels` pixels.
+    fn depth(&mut self, pixels: usize) -> &mut [f32] {
+        let len = pixels + MAX_LANES;
+        if self.depth.len() < len {
+            self.depth.resize(len, 0.0);
+        }
+        &mut self.depth[..len]
+    }
+
+    /// Colours (3 bytes per pixel, no padding), depth and ids for a band of
+    /// `pixels` pixels.
+    fn band(&mut self, pixels: usize) -> (&mut [u8], &mut [f32], &mut [u32]) {
+        let len = pixels + MAX_LANES;
+        if self.ids.len() < len {
+            self.ids.resize(len, NO_TRIANGLE);
+        }
+        if self.rgb.len() < 3 * pixels {
+            self.rgb.resize(3 * pixels, 0);
+        }
+        if self.depth.len() < len {
+            self.depth.resize(len, 0.0);
+        }
+        (
+            &mut self.rgb[..3 * pixels],
+            &mut self.depth[..len],
+            &mut self.ids[..len],
+        )
+    }
+}
+
 thread_local! {
-    /// Each worker thread's depth buffer for the band it is drawing.
-    static BAND_DEPTH: std::cell::RefCell<Vec<f32>> = const { std::cell::RefCell::new(Vec::new()) };
+    /// Each worker thread's band buffers.
+    static BAND_SCRATCH: std::cell::RefCell<BandScratch> = std::cell::RefCell::new(BandScratch::default());
 }
 
 /// What every band of a frame reads.

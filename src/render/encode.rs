@@ -1,0 +1,288 @@
+//! PNG encoding in independent row segments, so a picture is compressed on
+//! every core at once (and a band can be compressed as soon as it is drawn).
+//!
+//! Each segment is a run of whole rows, filtered with PNG's Sub filter
+//! (which looks only at the same row, so no segment needs its neighbour)
+//! and compressed on its own into raw deflate blocks with zlib-rs's fastest
+//! level. Every segment but the last ends with a sync flush (byte-aligned,
+//! not final); the last one ends the stream. The segments one after the
+//! other, between a zlib header and the Adler-32 of all the filtered rows
+//! (combined from the segments' own), are one valid zlib stream: the
+//! picture's image data.
+
+use std::cell::RefCell;
+
+use rayon::prelude::*;
+use zlib_rs::{Deflate, DeflateConfig, DeflateFlush, Method, Strategy};
+
+use crate::error::{Error, ErrorCode, Result};
+
+/// Rows per segment when a whole picture is encoded at once: the renderer's
+/// bands, which are small enough to balance two or more cores and large
+/// enough that the sync flushes cost nothing measurable.
+pub const SEGMENT_ROWS: usize = 32;
+
+/// PNG filter type 1: each byte minus the byte one pixel to its left.
+const FILTER_SUB: u8 = 1;
+/// Bytes per RGB pixel.
+const BPP: usize = 3;
+
+/// One segment of a picture's compressed image data.
+#[derive(Debug, Clone, Default)]
+pub struct Segment {
+    /// Raw deflate blocks.
+    deflate: Vec<u8>,
+    /// Adler-32 of the filtered rows.
+    adler: u32,
+    /// Length of the filtered rows (a filter byte and 3·width bytes per row).
+    filtered_len: u64,
+}
+
+/// A thread's buffers for the segment it is compressing, kept between
+/// segments: the filtered rows, room for their compressed form in the worst
+/// case, and the compressor (creating one allocates and clears a few
+/// hundred kilobytes).
+#[derive(Default)]
+struct Scratch {
+    filtered: Vec<u8>,
+    compressed: Vec<u8>,
+    deflate: Option<Deflate>,
+}
+
+thread_local! {
+    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+}
+
+fn failed(what: impl std::fmt::Display) -> Error {
+    Error::new(
+        ErrorCode::NoDataToWrite,
+        format!("PNG encoding failed: {what}"),
+    )
+}
+
+impl Segment {
+    /// Filters and compresses `rows` (whole rows of `width` RGB pixels, 3
+    /// bytes each) into this segment; `last` when they are the picture's
+    /// last rows. Reuses the segment's buffer.
+    pub fn encode(&mut self, rows: &[u8], width: u32, last: bool) -> Result<()> {
+        let stride = width as usize * BPP;
+        if stride == 0 || !rows.len().is_multiple_of(stride) {
+            return Err(failed(format!(
+                "{} bytes are not whole rows of {width} RGB pixels",
+                rows.len()
+            )));
+        }
+        SCRATCH.with(|scratch| {
+            let mut scratch = scratch.borrow_mut();
+            let Scratch {
+                filtered,
+                compressed,
+                deflate,
+            } = &mut *scratch;
+            filter_sub(rows, stride, filtered);
+            let deflate = deflate.get_or_insert_with(|| {
+                Deflate::new_with_config(DeflateConfig {
+                    level: 1,
+                    method: Method::Deflated,
+                    // Raw deflate (negative): the zlib header and checksum
+                    // are written once for the whole picture.
+                    window_bits: -15,
+                    mem_level: 8,
+                    strategy: Strategy::Default,
+                })
+            });
+            deflate.reset();
+            // Room for the worst case plus the sync flush's empty stored
+            // block; the segment keeps only what was written.
+            let bound = zlib_rs::compress_bound(filtered.len()) + 16;
+            if compressed.len() < bound {
+                compressed.resize(bound, 0);
+            }
+            let flush = if last {
+                DeflateFlush::Finish
+            } else {
+                DeflateFlush::SyncFlush
+            };
+            deflate
+                .compress(filtered, compressed, flush)
+                .map_err(|e| failed(e.as_str()))?;
+            if deflate.total_in() != filtered.len() as u64 {
+                return Err(failed("the compressor did not take every row"));
+            }
+            self.deflate.clear();
+            self.deflate
+                .extend_from_slice(&compressed[..deflate.total_out() as usize]);
+            self.adler = zlib_rs::adler32::adler32(1, filtered);
+            self.filtered_len = filtered.len() as u64;
+            Ok(())
+        })
+    }
+}
+
+/// PNG's Sub filter over whole rows: each row becomes its filter type byte
+/// and, per byte, the difference to the same channel one pixel to the left.
+fn filter_sub(rows: &[u8], stride: usize, out: &mut Vec<u8>) {
+    out.clear();
+    out.resize(rows.len() / stride * (stride + 1), 0);
+    for (row, o) in rows
+        .chunks_exact(stride)
+        .zip(out.chunks_exact_mut(stride + 1))
+    {
+        o[0] = FILTER_SUB;
+        let o = &mut o[1..];
+        let first = BPP.min(stride);
+        o[..first].copy_from_slice(&row[..first]);
+        for ((d, &cur), &left) in o[first..].iter_mut().zip(&row[first..]).zip(row) {
+            *d = cur.wrapping_sub(left);
+        }
+    }
+}
+
+/// The PNG file of a `width`×`height` 8-bit RGB picture whose rows, top to
+/// bottom, were encoded into `segments` (the last with `last` set).
+pub fn assemble(width: u32, height: u32, segments: &[Segment]) -> Result<Vec<u8>> {
+    let compressed: usize = segments.iter().map(|s| s.deflate.len()).sum();
+    // zlib header: deflate with a 32 KiB window, fastest level; the check
+    // bits make 0x7801 a multiple of 31.
+    let mut zlib = Vec::with_capacity(compressed + 6);
+    zlib.extend_from_slice(&[0x78, 0x01]);
+    let mut adler = 1u32;
+    for s in segments {
+        zlib.extend_from_slice(&s.deflate);
+        adler = zlib_rs::adler32::adler32_combine(adler, s.adler, s.filtered_len);
+    }
+    zlib.extend_from_slice(&adler.to_be_bytes());
+
+    let mut out = Vec::with_capacity(zlib.len() + 64);
+    let mut enc = png::Encoder::new(&mut out, width, height);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    // The image data is written as a ready-made chunk, not through the
+    // encoder's own compressor.
+    enc.validate_sequence(false);
+    let mut writer = enc.write_header().map_err(failed)?;
+    writer
+        .write_chunk(png::chunk::IDAT, &zlib)
+        .map_err(failed)?;
+    writer.finish().map_err(failed)?;
+    Ok(out)
+}
+
+/// The PNG file of a `width`×`height` 8-bit RGB picture (`data`: rows from
+/// the top, 3 bytes per pixel), its segments compressed in parallel.
+pub fn encode_rgb(width: u32, height: u32, data: &[u8]) -> Result<Vec<u8>> {
+    let stride = width as usize * BPP;
+    if width == 0 || height == 0 || data.len() != stride * height as usize {
+        return Err(failed(format!(
+            "{} bytes are not a {width}x{height} RGB picture",
+            data.len()
+        )));
+    }
+    let chunk = stride * SEGMENT_ROWS;
+    let count = data.len().div_ceil(chunk);
+    let mut segments = vec![Segment::default(); count];
+    segments
+        .par_iter_mut()
+        .zip(data.par_chunks(chunk))
+        .enumerate()
+        .try_for_each(|(i, (s, rows))| s.encode(rows, width, i + 1 == count))?;
+    assemble(width, height, &segments)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Decodes a PNG with the png crate: (width, height, RGB bytes).
+    fn decode(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
+        let decoder = png::Decoder::new(bytes);
+        let mut reader = decoder.read_info().expect("a PNG header");
+        let mut buf = vec![0; reader.output_buffer_size()];
+        let info = reader.next_frame(&mut buf).expect("PNG image data");
+        assert_eq!(info.color_type, png::ColorType::Rgb);
+        assert_eq!(info.bit_depth, png::BitDepth::Eight);
+        buf.truncate(info.buffer_size());
+        (info.width, info.height, buf)
+    }
+
+    fn picture(width: u32, height: u32, seed: u32) -> Vec<u8> {
+        let mut s = seed;
+        (0..width * height * 3)
+            .map(|i| {
+                s ^= s << 13;
+                s ^= s >> 17;
+                s ^= s << 5;
+                // Smooth gradients with some noise and flat runs, like renders.
+                let x = (i / 3) % width;
+                if x.is_multiple_of(7) {
+                    0
+                } else {
+                    (x as u8).wrapping_add((s % 4) as u8)
+                }
+            })
+            .collect()
+    }
+
+    #[test]
+    fn round_trips_through_the_png_decoder() {
+        for (w, h) in [
+            (1, 1),
+            (2, 1),
+            (1, 70),
+            (5, 3),
+            (37, 29),
+            (300, 65),
+            (64, 96),
+        ] {
+            let data = picture(w, h, w * 31 + h);
+            let bytes = encode_rgb(w, h, &data).unwrap();
+            assert_eq!(decode(&bytes), (w, h, data), "{w}x{h}");
+        }
+    }
+
+    #[test]
+    fn segments_of_any_size_join_into_one_stream() {
+        // Uneven segments, single rows among them, as bands of any height give.
+        let (w, h) = (23u32, 17u32);
+        let data = picture(w, h, 7);
+        let stride = w as usize * 3;
+        let cuts = [0usize, 1, 2, 7, 8, 16, 17];
+        let mut segments = Vec::new();
+        for pair in cuts.windows(2) {
+            let mut s = Segment::default();
+            s.encode(
+                &data[pair[0] * stride..pair[1] * stride],
+                w,
+                pair[1] == h as usize,
+            )
+            .unwrap();
+            segments.push(s);
+        }
+        let bytes = assemble(w, h, &segments).unwrap();
+        assert_eq!(decode(&bytes), (w, h, data));
+    }
+
+    #[test]
+    fn sub_filter_matches_its_definition() {
+        let (w, h) = (4usize, 2usize);
+        let rows: Vec<u8> = (0..(w * h * 3) as u8).map(|v| v.wrapping_mul(37)).collect();
+        let mut out = Vec::new();
+        filter_sub(&rows, w * 3, &mut out);
+        for y in 0..h {
+            let o = &out[y * (w * 3 + 1)..(y + 1) * (w * 3 + 1)];
+            assert_eq!(o[0], FILTER_SUB);
+            for i in 0..w * 3 {
+                let left = if i >= 3 { rows[y * w * 3 + i - 3] } else { 0 };
+                assert_eq!(o[1 + i], rows[y * w * 3 + i].wrapping_sub(left));
+            }
+        }
+    }
+
+    #[test]
+    fn refuses_data_that_is_not_the_picture() {
+        assert!(encode_rgb(4, 4, &[0; 47]).is_err());
+        assert!(encode_rgb(0, 4, &[]).is_err());
+        let mut s = Segment::default();
+        assert!(s.encode(&[0; 10], 4, true).is_err());
+    }
+}
