@@ -111,6 +111,23 @@ pub fn ne(a: F, b: F) -> M {
     // Unordered: NaN ≠ anything, as in Rust.
     unsafe { _mm256_cmp_ps::<_CMP_NEQ_UQ>(a, b) }
 }
+/// `vmaxps(a, 0)`: a where a > 0, else the second operand, +0 (NaN and −0
+/// included), as [`super::max0`].
+#[inline(always)]
+pub fn max0(a: F) -> F {
+    unsafe { _mm256_max_ps(a, _mm256_setzero_ps()) }
+}
+/// `vminps(a, 1)`: a where a < 1, else 1 (NaN included), as [`super::min1`].
+#[inline(always)]
+pub fn min1(a: F) -> F {
+    unsafe { _mm256_min_ps(a, _mm256_set1_ps(1.0)) }
+}
+/// `a` where `m`, else `b`: one blend on the mask's sign bits (every mask
+/// lane is all ones or all zeros).
+#[inline(always)]
+pub fn select(m: M, a: F, b: F) -> F {
+    unsafe { _mm256_blendv_ps(b, a, m) }
+}
 #[inline(always)]
 pub fn neg(a: F) -> F {
     xor(a, splat(-0.0))

@@ -223,8 +223,14 @@ pub fn store_rgb_at(rgb8: [F; 3], at: F, n: usize, rgb: &mut [u8]) {
         _mm512_mask_i32scatter_epi32::<1>(base.cast(), m, offsets, word);
     }
 }
-/// a where a > 0, else +0: a zero-masked move.
+/// `vmaxps(a, 0)`: a where a > 0, else the second operand, +0 (NaN and −0
+/// included), as [`super::max0`].
 #[inline(always)]
 pub fn max0(a: F) -> F {
-    unsafe { _mm512_maskz_mov_ps(gt(a, _mm512_setzero_ps()), a) }
+    unsafe { _mm512_max_ps(a, _mm512_setzero_ps()) }
+}
+/// `vminps(a, 1)`: a where a < 1, else 1 (NaN included), as [`super::min1`].
+#[inline(always)]
+pub fn min1(a: F) -> F {
+    unsafe { _mm512_min_ps(a, _mm512_set1_ps(1.0)) }
 }

@@ -76,11 +76,10 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
         let (a, b) = (Self::f_as_m(a), Self::f_as_m(b));
         Self::m_as_f(Self::or(Self::and(m, a), Self::andnot(m, b)))
     }
-    /// `a` where `a > 0`, else +0.
-    #[inline(always)]
-    fn max0(a: Self::F) -> Self::F {
-        Self::m_as_f(Self::and(Self::gt(a, Self::splat(0.0)), Self::f_as_m(a)))
-    }
+    /// `a` where `a > 0`, else +0 ([`super::max0`] per lane).
+    fn max0(a: Self::F) -> Self::F;
+    /// `a` where `a < 1`, else 1 ([`super::min1`] per lane).
+    fn min1(a: Self::F) -> Self::F;
     /// Whether [`Backend::compress`] and [`Backend::expand`] are single
     /// instructions, so that gathering pixels in registers pays.
     const GATHERS: bool = false;
@@ -329,6 +328,14 @@ macro_rules! backend_impl {
             fn m_as_f(a: Self::M) -> Self::F {
                 $module::m_as_f(a)
             }
+            #[inline(always)]
+            fn max0(a: Self::F) -> Self::F {
+                $module::max0(a)
+            }
+            #[inline(always)]
+            fn min1(a: Self::F) -> Self::F {
+                $module::min1(a)
+            }
             $($extra)*
         }
     };
@@ -363,6 +370,10 @@ backend_impl!(
         out: BlockOut<'_>,
     ) {
         avx::store_block(rgb8, z, win, n, i0, id, out)
+    },
+    #[inline(always)]
+    fn select(m: Self::M, a: Self::F, b: Self::F) -> Self::F {
+        avx::select(m, a, b)
     }
 );
 
@@ -410,10 +421,6 @@ backend_impl!(
     #[inline(always)]
     fn select(m: Self::M, a: Self::F, b: Self::F) -> Self::F {
         zmm::select(m, a, b)
-    },
-    #[inline(always)]
-    fn max0(a: Self::F) -> Self::F {
-        zmm::max0(a)
     }
 );
 

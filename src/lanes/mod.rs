@@ -107,7 +107,7 @@ impl InstructionSet {
         #[cfg(target_arch = "x86_64")]
         {
             use std::arch::is_x86_feature_detected as has;
-            if has!("avx2") && has!("bmi1") && has!("bmi2") && has!("lzcnt") {
+            if has!("avx2") && has!("bmi1") && has!("bmi2") && has!("lzcnt") && has!("popcnt") {
                 if has!("avx512f") && has!("avx512vl") && has!("avx512bw") && has!("avx512dq") {
                     return InstructionSet::Avx512;
                 }
@@ -268,6 +268,76 @@ mod tests {
             #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
             unsafe fn on_avx512() {
                 gather_ops::<Avx512Wide>();
+            }
+            let isa = InstructionSet::detect();
+            if isa >= InstructionSet::Avx2 {
+                // SAFETY: the CPU has AVX2.
+                unsafe { on_avx() };
+            }
+            if isa >= InstructionSet::Avx512 {
+                // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
+                unsafe { on_avx512() };
+            }
+        }
+    }
+
+    /// max0, min1, clamp01 and select on backend `B`, bit for bit against
+    /// the scalar helpers, on the values where instructions differ: NaN,
+    /// ±0, ±∞, the clamp bounds and their neighbours, subnormals.
+    #[inline(always)]
+    fn clamp_ops<B: Backend>() {
+        let special = [
+            f32::NAN,
+            -f32::NAN,
+            0.0,
+            -0.0,
+            f32::INFINITY,
+            f32::NEG_INFINITY,
+            1.0,
+            -1.0,
+            f32::from_bits(1.0f32.to_bits() - 1),
+            f32::from_bits(1.0f32.to_bits() + 1),
+            f32::from_bits(1),
+            -f32::from_bits(1),
+            f32::MIN_POSITIVE,
+            0.5,
+            -0.5,
+            f32::MAX,
+            3.0,
+            -7.25,
+        ];
+        for chunk in special.chunks(2) {
+            let mut a = B::Floats::default();
+            for (i, v) in a.as_mut().iter_mut().enumerate() {
+                *v = chunk[i % chunk.len()] * if i >= B::LANES / 2 { 1.0 } else { -1.0 };
+            }
+            let x = F8::<B>::from_array(a);
+            let (m0, m1, c) = (x.max0(), x.min1(), x.clamp01());
+            let sel = F8::select(x.gt(F8::splat(0.0)), F8::splat(2.0), x);
+            for i in 0..B::LANES {
+                let v = a.as_ref()[i];
+                assert_eq!(m0.get(i).to_bits(), max0(v).to_bits(), "max0({v})");
+                assert_eq!(m1.get(i).to_bits(), min1(v).to_bits(), "min1({v})");
+                assert_eq!(c.get(i).to_bits(), clamp01(v).to_bits(), "clamp01({v})");
+                let want = if v > 0.0 { 2.0 } else { v };
+                assert_eq!(sel.get(i).to_bits(), want.to_bits(), "select at {v}");
+            }
+        }
+    }
+
+    #[test]
+    fn clamps_and_selects_match_the_scalar_helpers_on_every_backend() {
+        clamp_ops::<Native>();
+        clamp_ops::<Portable>();
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            unsafe fn on_avx() {
+                clamp_ops::<Avx>();
+            }
+            #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
+            unsafe fn on_avx512() {
+                clamp_ops::<Avx512Wide>();
             }
             let isa = InstructionSet::detect();
             if isa >= InstructionSet::Avx2 {

@@ -38,6 +38,16 @@ bin!(add, |x, y| x + y);
 bin!(sub, |x, y| x - y);
 bin!(mul, |x, y| x * y);
 bin!(div, |x, y| x / y);
+/// x where x > 0, else +0 ([`super::max0`]).
+#[inline(always)]
+pub fn max0(a: F) -> F {
+    a.map(super::max0)
+}
+/// x where x < 1, else 1 ([`super::min1`]).
+#[inline(always)]
+pub fn min1(a: F) -> F {
+    a.map(super::min1)
+}
 macro_rules! cmp {
     ($name:ident, |$x:ident, $y:ident| $e:expr) => {
         #[inline(always)]

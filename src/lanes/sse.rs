@@ -55,6 +55,23 @@ bin!(and, _mm_and_ps);
 bin!(andnot, _mm_andnot_ps);
 bin!(or, _mm_or_ps);
 bin!(xor, _mm_xor_ps);
+/// `maxps(a, 0)`: a where a > 0, else the second operand, +0 (NaN and −0
+/// included), as [`super::max0`].
+#[inline(always)]
+pub fn max0(a: F) -> F {
+    unsafe {
+        let z = _mm_setzero_ps();
+        [_mm_max_ps(a[0], z), _mm_max_ps(a[1], z)]
+    }
+}
+/// `minps(a, 1)`: a where a < 1, else 1 (NaN included), as [`super::min1`].
+#[inline(always)]
+pub fn min1(a: F) -> F {
+    unsafe {
+        let one = _mm_set1_ps(1.0);
+        [_mm_min_ps(a[0], one), _mm_min_ps(a[1], one)]
+    }
+}
 /// Flips the sign bit, as scalar negation does.
 #[inline(always)]
 pub fn neg(a: F) -> F {

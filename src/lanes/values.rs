@@ -145,8 +145,7 @@ impl<B: Backend> F8<B> {
     /// Lane-wise [`super::min1`]: x where x < 1, else 1.
     #[inline(always)]
     pub fn min1(self) -> F8<B> {
-        let one = F8::splat(1.0);
-        F8::select(one.gt(self), self, one)
+        F8(B::min1(self.0))
     }
 
     /// Lane-wise [`super::clamp01`].

@@ -391,7 +391,7 @@ fn draw_band(frame: &Frame<'_>, b: usize, rgb: &mut [u8], depth: &mut [f32], ids
         // SAFETY: the CPU has AVX-512 F/VL/BW/DQ and AVX2 (detected).
         InstructionSet::Avx512 => unsafe { draw_band_avx512(frame, b, rgb, depth, ids) },
         #[cfg(target_arch = "x86_64")]
-        // SAFETY: the CPU has AVX2, BMI1/2 and LZCNT (detected).
+        // SAFETY: the CPU has AVX2, BMI1/2, LZCNT and POPCNT (detected).
         InstructionSet::Avx2 => unsafe { draw_band_avx2(frame, b, rgb, depth, ids) },
         _ => {
             draw_band_with::<crate::lanes::Native, crate::lanes::Native>(frame, b, rgb, depth, ids)
@@ -402,9 +402,9 @@ fn draw_band(frame: &Frame<'_>, b: usize, rgb: &mut [u8], depth: &mut [f32], ids
 /// [`draw_band_with`] compiled for AVX2, on [`crate::lanes::Avx`] lanes.
 ///
 /// # Safety
-/// The CPU must have AVX2, BMI1, BMI2 and LZCNT.
+/// The CPU must have AVX2, BMI1, BMI2, LZCNT and POPCNT.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt")]
+#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt")]
 unsafe fn draw_band_avx2(
     frame: &Frame<'_>,
     b: usize,
@@ -424,7 +424,7 @@ unsafe fn draw_band_avx2(
 /// The CPU must have AVX-512 F, VL, BW and DQ and everything
 /// [`draw_band_avx2`] needs.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,avx512f,avx512vl,avx512bw,avx512dq")]
+#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt,avx512f,avx512vl,avx512bw,avx512dq")]
 unsafe fn draw_band_avx512(
     frame: &Frame<'_>,
     b: usize,
