@@ -6,8 +6,7 @@
 use core::arch::x86_64::*;
 
 /// [`super::store_block`] without branches on the lanes: masked stores
-/// of depth and id, and the eight colours packed to 24 bytes, blended
-/// into the pixels already there and written back as six 32-bit words.
+/// of depth, id and packed colour.
 #[inline(always)]
 pub fn store_block(
     rgb8: [F; 3],
@@ -18,16 +17,14 @@ pub fn store_block(
     id: u32,
     out: super::BlockOut<'_>,
 ) {
-    let whole =
-        i0 + 8 <= out.depth.len() && i0 + 8 <= out.ids.len() && 3 * (i0 + 8) <= out.rgb.len();
+    let whole = i0 + 8 <= out.depth.len() && i0 + 8 <= out.ids.len() && i0 + 8 <= out.colours.len();
     if !whole {
         // A block at the end of a buffer without padding.
-        let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
-        return super::store_block_lanes(&colours, &to_array(z), bits(win), n, i0, id, out);
+        let packed = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+        return super::store_block_lanes(&packed, &to_array(z), bits(win), n, i0, id, out);
     }
-    // SAFETY: the eight lanes' depth and id and the block's 24 colour
-    // bytes lie inside the slices (checked above); masked-off lanes are
-    // not accessed.
+    // SAFETY: the eight lanes' depth, id and colour lie inside the slices
+    // (checked above); masked-off lanes are not accessed.
     unsafe {
         let m = _mm256_castps_si256(win);
         _mm256_maskstore_ps(out.depth.as_mut_ptr().add(i0), m, z);
@@ -43,21 +40,42 @@ pub fn store_block(
                 _mm256_slli_epi32::<16>(_mm256_cvttps_epi32(rgb8[2])),
             ),
         );
-        // Drop every fourth byte in each half, then join the halves'
-        // 12 bytes: pixel i's r, g, b at bytes 3i..3i+3.
+        _mm256_maskstore_epi32(out.colours.as_mut_ptr().add(i0).cast(), m, px);
+    }
+}
+
+/// [`super::Backend::resolve`] eight pixels at a time: the packed colours
+/// where the depth is above 0 (zero elsewhere), every fourth byte dropped,
+/// 24 bytes stored.
+#[inline(always)]
+pub fn resolve(depth: &[f32], colours: &[u32], rgb: &mut [u8]) {
+    let pixels = rgb.len() / 3;
+    assert!(depth.len() >= pixels && colours.len() >= pixels);
+    let blocks = pixels / 8;
+    // SAFETY: block k reads pixels 8k..8k + 8 ≤ `pixels` of `depth` and
+    // `colours` and writes bytes 24k..24k + 24 ≤ rgb.len() (six of the
+    // eight words the masked store addresses).
+    unsafe {
+        // Drop every fourth byte in each half, then join the halves' 12
+        // bytes: pixel i's r, g, b at bytes 3i..3i+3.
         let shuf = _mm256_setr_epi8(
             0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1, 0, 1, 2, 4, 5, 6, 8, 9, 10, 12,
             13, 14, -1, -1, -1, -1,
         );
         let join = _mm256_setr_epi32(0, 1, 2, 4, 5, 6, 7, 7);
-        // (No closure: it would not inherit the caller's target features.)
-        let colours = _mm256_permutevar8x32_epi32(_mm256_shuffle_epi8(px, shuf), join);
-        let bytes = _mm256_permutevar8x32_epi32(_mm256_shuffle_epi8(m, shuf), join);
         let six = _mm256_setr_epi32(-1, -1, -1, -1, -1, -1, 0, 0);
-        let at = out.rgb.as_mut_ptr().add(3 * i0).cast::<i32>();
-        let old = _mm256_maskload_epi32(at, six);
-        _mm256_maskstore_epi32(at, six, _mm256_blendv_epi8(old, colours, bytes));
+        for k in 0..blocks {
+            let i = 8 * k;
+            let d = _mm256_loadu_ps(depth.as_ptr().add(i));
+            let drawn = _mm256_castps_si256(_mm256_cmp_ps::<_CMP_GT_OQ>(d, _mm256_setzero_ps()));
+            let c = _mm256_loadu_si256(colours.as_ptr().add(i).cast());
+            let c = _mm256_and_si256(c, drawn);
+            let bytes = _mm256_permutevar8x32_epi32(_mm256_shuffle_epi8(c, shuf), join);
+            _mm256_maskstore_epi32(rgb.as_mut_ptr().add(3 * i).cast(), six, bytes);
+        }
     }
+    let done = 8 * blocks;
+    super::resolve_lanes(&depth[done..], &colours[done..], &mut rgb[3 * done..]);
 }
 
 pub type F = __m256;

@@ -185,22 +185,17 @@ pub fn store_depth_id(
         );
     }
 }
-/// [`super::Backend::store_rgb_at`] with one gather and one scatter of
-/// 32-bit words: each pixel's word is its 3 colour bytes and the byte
-/// after them as it was before. Scatters write overlapping words in
-/// lane order, so where the next pixel is also written its first byte
-/// comes out right, and elsewhere that byte is unchanged.
+/// [`super::Backend::store_colours_at`] with one masked scatter of the
+/// packed words.
 #[inline(always)]
-pub fn store_rgb_at(rgb8: [F; 3], at: F, n: usize, rgb: &mut [u8]) {
+pub fn store_colours_at(rgb8: [F; 3], at: F, n: usize, colours: &mut [u32]) {
     let m = first(n);
     unsafe {
         let idx = _mm512_cvttps_epi32(at);
         let last = _mm512_mask_reduce_max_epi32(m, idx);
-        // The word of the last pixel reaches one byte past it: that byte
-        // must be inside `rgb` (and this band's) for the fast path.
-        if n == 0 || 3 * last as usize + 4 > rgb.len() {
-            let colours = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
-            return super::store_rgb_at_lanes(&colours, &to_array(at), n, rgb);
+        if n == 0 || last as usize >= colours.len() {
+            let packed = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+            return super::store_colours_at_lanes(&packed, &to_array(at), n, colours);
         }
         let px = _mm512_or_si512(
             _mm512_cvttps_epi32(rgb8[0]),
@@ -209,19 +204,40 @@ pub fn store_rgb_at(rgb8: [F; 3], at: F, n: usize, rgb: &mut [u8]) {
                 _mm512_slli_epi32::<16>(_mm512_cvttps_epi32(rgb8[2])),
             ),
         );
-        let offsets = _mm512_mullo_epi32(idx, _mm512_set1_epi32(3));
-        let base = rgb.as_mut_ptr();
-        // SAFETY: lanes below n address bytes 3·at .. 3·at + 4 of `rgb`,
-        // all at most 3·last + 4 ≤ rgb.len() (checked above).
-        let old = _mm512_mask_i32gather_epi32::<1>(
-            _mm512_setzero_si512(),
-            m,
-            offsets,
-            base.cast_const().cast(),
-        );
-        let word = _mm512_ternarylogic_epi32::<0xCA>(_mm512_set1_epi32(0x00ff_ffff), px, old);
-        _mm512_mask_i32scatter_epi32::<1>(base.cast(), m, offsets, word);
+        // SAFETY: lanes below n address words at ≤ last < colours.len()
+        // (checked above); the others are masked off.
+        _mm512_mask_i32scatter_epi32::<4>(colours.as_mut_ptr().cast(), m, idx, px);
     }
+}
+/// [`super::Backend::resolve`] sixteen pixels at a time: the packed
+/// colours where the depth is above 0 (zero elsewhere), every fourth byte
+/// dropped, 48 bytes stored.
+#[inline(always)]
+pub fn resolve(depth: &[f32], colours: &[u32], rgb: &mut [u8]) {
+    let pixels = rgb.len() / 3;
+    assert!(depth.len() >= pixels && colours.len() >= pixels);
+    let blocks = pixels / 16;
+    // SAFETY: block k reads pixels 16k..16k + 16 ≤ `pixels` of `depth` and
+    // `colours` and writes bytes 48k..48k + 48 ≤ rgb.len() (the masked
+    // store's twelve words).
+    unsafe {
+        // Drop every fourth byte in each 128-bit lane (12 bytes each), then
+        // join the four lanes' 12 bytes.
+        let shuf = _mm512_broadcast_i32x4(_mm_setr_epi8(
+            0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, -1, -1, -1, -1,
+        ));
+        let join = _mm512_setr_epi32(0, 1, 2, 4, 5, 6, 8, 9, 10, 12, 13, 14, 15, 15, 15, 15);
+        for k in 0..blocks {
+            let i = 16 * k;
+            let d = _mm512_loadu_ps(depth.as_ptr().add(i));
+            let drawn = _mm512_cmp_ps_mask::<_CMP_GT_OQ>(d, _mm512_setzero_ps());
+            let c = _mm512_maskz_loadu_epi32(drawn, colours.as_ptr().add(i).cast());
+            let bytes = _mm512_permutexvar_epi32(join, _mm512_shuffle_epi8(c, shuf));
+            _mm512_mask_storeu_epi32(rgb.as_mut_ptr().add(3 * i).cast(), 0x0fff, bytes);
+        }
+    }
+    let done = 16 * blocks;
+    super::resolve_lanes(&depth[done..], &colours[done..], &mut rgb[3 * done..]);
 }
 /// `vmaxps(a, 0)`: a where a > 0, else the second operand, +0 (NaN and −0
 /// included), as [`super::max0`].

@@ -124,12 +124,13 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
         Self::from_array(out)
     }
     /// Writes the colours of the first `n` lanes (channels `rgb8`, each lane
-    /// in 0..256, truncated to bytes) to the pixels whose indices are the
-    /// lanes of `at` (integers held as f32, increasing), 3 bytes per pixel.
+    /// in 0..256, truncated to bytes and packed as by [`Backend::pack_rgb`])
+    /// to the pixels whose indices are the lanes of `at` (integers held as
+    /// f32, increasing), one word per pixel.
     #[inline(always)]
-    fn store_rgb_at(rgb8: [Self::F; 3], at: Self::F, n: usize, rgb: &mut [u8]) {
-        let colours = Self::pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
-        store_rgb_at_lanes(colours.as_ref(), Self::to_array(at).as_ref(), n, rgb)
+    fn store_colours_at(rgb8: [Self::F; 3], at: Self::F, n: usize, colours: &mut [u32]) {
+        let packed = Self::pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+        store_colours_at_lanes(packed.as_ref(), Self::to_array(at).as_ref(), n, colours)
     }
     /// Stores depth `z` and triangle `id` at the lanes where `m` is set (all
     /// among the first `n`) of the pixels from `i0`.
@@ -151,6 +152,15 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
             }
         }
     }
+    /// A drawn band's pixels as 8-bit RGB, 3 bytes per pixel in `rgb`: the
+    /// packed colour (as [`Backend::pack_rgb`]) of each pixel whose depth
+    /// is above 0 (drawn: the first write to a pixel needs that), black
+    /// elsewhere. `depth` and `colours` hold at least `rgb.len() / 3`
+    /// pixels. By default pixel by pixel.
+    #[inline(always)]
+    fn resolve(depth: &[f32], colours: &[u32], rgb: &mut [u8]) {
+        resolve_lanes(depth, colours, rgb)
+    }
     /// See [`super::store_block`]; by default lane by lane.
     #[inline(always)]
     fn store_block(
@@ -162,9 +172,37 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
         id: u32,
         out: BlockOut<'_>,
     ) {
-        let colours = Self::pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
+        let packed = Self::pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
         let (z, bits) = (Self::to_array(z), Self::bits(win));
-        store_block_lanes(colours.as_ref(), z.as_ref(), bits, n, i0, id, out)
+        store_block_lanes(packed.as_ref(), z.as_ref(), bits, n, i0, id, out)
+    }
+}
+
+/// [`Backend::resolve`] pixel by pixel, four at a time as three words.
+#[inline(always)]
+pub(super) fn resolve_lanes(depth: &[f32], colours: &[u32], rgb: &mut [u8]) {
+    let pixels = rgb.len() / 3;
+    let (depth, colours) = (&depth[..pixels], &colours[..pixels]);
+    let mut out = rgb.chunks_exact_mut(12);
+    let mut d4 = depth.chunks_exact(4);
+    let mut c4 = colours.chunks_exact(4);
+    for ((o, d), c) in (&mut out).zip(&mut d4).zip(&mut c4) {
+        let p0 = if d[0] > 0.0 { c[0] } else { 0 };
+        let p1 = if d[1] > 0.0 { c[1] } else { 0 };
+        let p2 = if d[2] > 0.0 { c[2] } else { 0 };
+        let p3 = if d[3] > 0.0 { c[3] } else { 0 };
+        o[0..4].copy_from_slice(&(p0 | p1 << 24).to_le_bytes());
+        o[4..8].copy_from_slice(&(p1 >> 8 | p2 << 16).to_le_bytes());
+        o[8..12].copy_from_slice(&(p2 >> 16 | p3 << 8).to_le_bytes());
+    }
+    let rest = out.into_remainder();
+    for ((o, &d), &c) in rest
+        .chunks_exact_mut(3)
+        .zip(d4.remainder())
+        .zip(c4.remainder())
+    {
+        let p = if d > 0.0 { c } else { 0 };
+        o.copy_from_slice(&p.to_le_bytes()[..3]);
     }
 }
 
@@ -175,23 +213,22 @@ pub struct BlockOut<'a> {
     pub depth: &'a mut [f32],
     /// Triangle id per pixel.
     pub ids: &'a mut [u32],
-    /// 3 bytes per pixel.
-    pub rgb: &'a mut [u8],
+    /// Colour per pixel, packed as by [`Backend::pack_rgb`].
+    pub colours: &'a mut [u32],
 }
 
-/// [`Backend::store_rgb_at`] lane by lane, from packed colours.
+/// [`Backend::store_colours_at`] lane by lane, from packed colours.
 #[inline(always)]
-pub(super) fn store_rgb_at_lanes(colours: &[u32], at: &[f32], n: usize, rgb: &mut [u8]) {
-    for (&at, c) in at[..n].iter().zip(colours) {
-        let at = 3 * at as usize;
-        rgb[at..at + 3].copy_from_slice(&c.to_le_bytes()[..3]);
+pub(super) fn store_colours_at_lanes(packed: &[u32], at: &[f32], n: usize, colours: &mut [u32]) {
+    for (&at, &c) in at[..n].iter().zip(packed) {
+        colours[at as usize] = c;
     }
 }
 
 /// [`store_block`] lane by lane, from packed colours.
 #[inline(always)]
 pub(super) fn store_block_lanes(
-    colours: &[u32],
+    packed: &[u32],
     z: &[f32],
     bits: u32,
     n: usize,
@@ -199,26 +236,23 @@ pub(super) fn store_block_lanes(
     id: u32,
     out: BlockOut<'_>,
 ) {
-    let BlockOut { depth, ids, rgb } = out;
-    let lanes = colours.len();
+    let BlockOut {
+        depth,
+        ids,
+        colours,
+    } = out;
+    let lanes = packed.len();
     if n == lanes && bits == (1 << lanes) - 1 {
         // The common case inside a triangle: every lane at once.
         depth[i0..i0 + lanes].copy_from_slice(z);
         ids[i0..i0 + lanes].fill(id);
-        // Each pixel's 4-byte word overlaps the next pixel's first byte,
-        // which the next write replaces.
-        for (i, c) in colours.iter().enumerate().take(lanes - 1) {
-            let at = 3 * (i0 + i);
-            rgb[at..at + 4].copy_from_slice(&c.to_le_bytes());
-        }
-        let at = 3 * (i0 + lanes - 1);
-        rgb[at..at + 3].copy_from_slice(&colours[lanes - 1].to_le_bytes()[..3]);
+        colours[i0..i0 + lanes].copy_from_slice(packed);
     } else {
         for i in 0..n {
             if bits >> i & 1 == 1 {
                 depth[i0 + i] = z[i];
                 ids[i0 + i] = id;
-                rgb[3 * (i0 + i)..3 * (i0 + i) + 3].copy_from_slice(&colours[i].to_le_bytes()[..3]);
+                colours[i0 + i] = packed[i];
             }
         }
     }
@@ -374,6 +408,10 @@ backend_impl!(
     #[inline(always)]
     fn select(m: Self::M, a: Self::F, b: Self::F) -> Self::F {
         avx::select(m, a, b)
+    },
+    #[inline(always)]
+    fn resolve(depth: &[f32], colours: &[u32], rgb: &mut [u8]) {
+        avx::resolve(depth, colours, rgb)
     }
 );
 
@@ -415,12 +453,16 @@ backend_impl!(
         zmm::store_depth_id(m, n, z, id, i0, depth, ids)
     },
     #[inline(always)]
-    fn store_rgb_at(rgb8: [Self::F; 3], at: Self::F, n: usize, rgb: &mut [u8]) {
-        zmm::store_rgb_at(rgb8, at, n, rgb)
+    fn store_colours_at(rgb8: [Self::F; 3], at: Self::F, n: usize, colours: &mut [u32]) {
+        zmm::store_colours_at(rgb8, at, n, colours)
     },
     #[inline(always)]
     fn select(m: Self::M, a: Self::F, b: Self::F) -> Self::F {
         zmm::select(m, a, b)
+    },
+    #[inline(always)]
+    fn resolve(depth: &[f32], colours: &[u32], rgb: &mut [u8]) {
+        zmm::resolve(depth, colours, rgb)
     }
 );
 

@@ -144,7 +144,7 @@ mod portable;
 #[cfg(target_arch = "x86_64")]
 mod sse;
 
-use backend::{store_block_lanes, store_rgb_at_lanes};
+use backend::{resolve_lanes, store_block_lanes, store_colours_at_lanes};
 #[cfg(target_arch = "x86_64")]
 pub use backend::{Avx, Avx512Wide, Sse};
 pub use backend::{Backend, BlockOut, Portable};
@@ -225,8 +225,8 @@ mod tests {
                 assert_eq!(depth[3 + i], if set { 10.0 + i as f32 } else { -1.0 });
                 assert_eq!(ids[3 + i], if set { 9 } else { 7 });
             }
-            // store_rgb_at: pixels at increasing indices, some adjacent; the
-            // bytes of every other pixel are untouched.
+            // store_colours_at: pixels at increasing indices, some adjacent;
+            // every other pixel's word is untouched.
             let mut at = B::Floats::default();
             let mut p = 0.0;
             for (i, v) in at.as_mut().iter_mut().enumerate() {
@@ -234,23 +234,19 @@ mod tests {
                 *v = p;
             }
             let at = F8::<B>::from_array(at);
-            for size in [
-                3 * (p as usize + 1),
-                3 * (p as usize + 1) + 1,
-                3 * (p as usize + 4),
-            ] {
-                let mut rgb = vec![0xAAu8; size];
+            for size in [p as usize + 1, p as usize + 2, p as usize + 5] {
+                let mut colours = vec![0xAAAA_AAAAu32; size];
                 let r = F8::<B>::ramp(1.5);
                 let g = F8::<B>::ramp(100.25);
                 let b = F8::<B>::splat(255.75);
-                F8::store_rgb_at([r, g, b], at, len, &mut rgb);
-                let mut want = vec![0xAAu8; size];
+                F8::store_colours_at([r, g, b], at, len, &mut colours);
+                let mut want = vec![0xAAAA_AAAAu32; size];
                 let at = at.to_array();
                 for i in 0..len {
-                    let o = 3 * at.as_ref()[i] as usize;
-                    want[o..o + 3].copy_from_slice(&[1 + i as u8, 100 + i as u8, 255]);
+                    let o = at.as_ref()[i] as usize;
+                    want[o] = u32::from_le_bytes([1 + i as u8, 100 + i as u8, 255, 0]);
                 }
-                assert_eq!(rgb, want, "bits {bits:b}, {len} pixels, {size} bytes");
+                assert_eq!(colours, want, "bits {bits:b}, {len} pixels, {size} words");
             }
         }
     }
@@ -338,6 +334,68 @@ mod tests {
             #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
             unsafe fn on_avx512() {
                 clamp_ops::<Avx512Wide>();
+            }
+            let isa = InstructionSet::detect();
+            if isa >= InstructionSet::Avx2 {
+                // SAFETY: the CPU has AVX2.
+                unsafe { on_avx() };
+            }
+            if isa >= InstructionSet::Avx512 {
+                // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
+                unsafe { on_avx512() };
+            }
+        }
+    }
+
+    /// resolve on backend `B` against the definition: each pixel's packed
+    /// colour's three bytes where its depth is above 0, black elsewhere;
+    /// bytes past the pixels untouched.
+    #[inline(always)]
+    fn resolve_op<B: Backend>() {
+        let mut seed = 0x9e37_79b9u32;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        for pixels in [0usize, 1, 3, 7, 8, 9, 15, 16, 17, 33, 100, 1283] {
+            let depth: Vec<f32> = (0..pixels + 16)
+                .map(|_| match next() % 4 {
+                    0 => 0.0,
+                    1 => -0.5,
+                    2 => f32::NAN,
+                    _ => (next() % 1000) as f32 * 1e-3 + 1e-6,
+                })
+                .collect();
+            let colours: Vec<u32> = (0..pixels + 16).map(|_| next() & 0x00ff_ffff).collect();
+            let mut rgb = vec![0xAAu8; 3 * pixels + 5];
+            B::resolve(&depth, &colours, &mut rgb[..3 * pixels]);
+            for i in 0..pixels {
+                let want = if depth[i] > 0.0 { colours[i] } else { 0 };
+                assert_eq!(
+                    rgb[3 * i..3 * i + 3],
+                    want.to_le_bytes()[..3],
+                    "pixel {i} of {pixels}"
+                );
+            }
+            assert!(rgb[3 * pixels..].iter().all(|&b| b == 0xAA));
+        }
+    }
+
+    #[test]
+    fn resolve_matches_its_definition_on_every_backend() {
+        resolve_op::<Native>();
+        resolve_op::<Portable>();
+        #[cfg(target_arch = "x86_64")]
+        {
+            #[target_feature(enable = "avx2")]
+            unsafe fn on_avx() {
+                resolve_op::<Avx>();
+            }
+            #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
+            unsafe fn on_avx512() {
+                resolve_op::<Avx512Wide>();
             }
             let isa = InstructionSet::detect();
             if isa >= InstructionSet::Avx2 {

@@ -19,9 +19,10 @@ pub struct F8<B: Backend = Native>(B::F);
 pub struct M8<B: Backend = Native>(B::M);
 
 /// Stores the winning lanes `win` (all among the first `n`) of the block
-/// of eight pixels starting at pixel `i0`: depth `z`, triangle `id` and
-/// the colour whose channels `rgb8` (each lane in 0..256) are truncated to
-/// bytes. Pixels outside `win` are left as they were.
+/// of pixels starting at pixel `i0`: depth `z`, triangle `id` and the
+/// colour whose channels `rgb8` (each lane in 0..256) are truncated to bytes
+/// and packed as by [`F8::pack_rgb`]. Pixels outside `win` are left as they
+/// were.
 #[inline(always)]
 pub fn store_block<B: Backend>(
     rgb8: [F8<B>; 3],
@@ -73,11 +74,12 @@ impl<B: Backend> F8<B> {
     }
 
     /// Writes the colours of the first `n` lanes (channels `rgb8`, each lane
-    /// in 0..256, truncated to bytes) to the pixels whose indices are the
-    /// lanes of `at` (integers held as f32, increasing), 3 bytes per pixel.
+    /// in 0..256, truncated to bytes and packed as by [`F8::pack_rgb`]) to
+    /// the pixels whose indices are the lanes of `at` (integers held as f32,
+    /// increasing), one word per pixel.
     #[inline(always)]
-    pub fn store_rgb_at(rgb8: [F8<B>; 3], at: F8<B>, n: usize, rgb: &mut [u8]) {
-        B::store_rgb_at([rgb8[0].0, rgb8[1].0, rgb8[2].0], at.0, n, rgb)
+    pub fn store_colours_at(rgb8: [F8<B>; 3], at: F8<B>, n: usize, colours: &mut [u32]) {
+        B::store_colours_at([rgb8[0].0, rgb8[1].0, rgb8[2].0], at.0, n, colours)
     }
 
     /// Stores depth `self` and triangle `id` at the lanes where `m` is set

@@ -71,6 +71,23 @@ impl RasterTriangle {
     pub fn inv_w(&self, px: f32, py: f32) -> f32 {
         self.depth[0] * px + self.depth[1] * py + self.depth[2]
     }
+
+    /// Whether the scan converter covers pixel (x, y): inside the bounding
+    /// box and on the inner side of all three edges (top-left rule).
+    #[inline]
+    pub fn covers(&self, x: u32, y: u32) -> bool {
+        (self.min_x..=self.max_x).contains(&x)
+            && (self.min_y..=self.max_y).contains(&y)
+            && Edges::at(self, x, y).e_row.iter().all(|&e| e >= 0)
+    }
+
+    /// The depth (1/w) the scan converter tests and stores at pixel (x, y),
+    /// bit for bit: a·(x + ½) + (b·(y + ½) + c).
+    #[inline]
+    pub fn pixel_depth(&self, x: u32, y: u32) -> f32 {
+        let [da, db, dc] = self.depth;
+        da * (x as f32 + 0.5) + (db * (y as f32 + 0.5) + dc)
+    }
 }
 
 /// Projects a triangle's clip-space vertices, clips, culls and sets it up,
@@ -291,9 +308,11 @@ pub fn rasterize_into_band(
 /// Scan-converts `tri` (index `id`) into a band and shades the pixels it
 /// wins, `B::LANES` at a time: the forward, early-depth-tested version of
 /// [`rasterize_into_band`] (same coverage, same depth test) that also writes
-/// the 8-bit colour of each visible pixel into `rgb` (3 bytes per pixel,
-/// sRGB-encoded when `gamma`). `depth` holds [`crate::lanes::MAX_LANES`] elements of
-/// padding past the band's pixels; `ids` is written only where `depth` is.
+/// the 8-bit colour of each visible pixel into `colours` (one word per
+/// pixel, r | g << 8 | b << 16, sRGB-encoded when `gamma`; see
+/// [`Backend::resolve`]). `depth` holds [`crate::lanes::MAX_LANES`] elements of
+/// padding past the band's pixels; `ids` and `colours` are written only
+/// where `depth` is.
 ///
 /// Where the shader asks for it ([`LaneShader::GATHER`]) and the lanes can
 /// gather in registers ([`Backend::GATHERS`]), the winning pixels of short
@@ -309,7 +328,7 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
     rows: u32,
     depth: &mut [f32],
     ids: &mut [u32],
-    rgb: &mut [u8],
+    colours: &mut [u32],
     gamma: bool,
 ) {
     let Some((y_start, y_end, edges)) = Edges::in_band(tri, y0, rows) else {
@@ -358,7 +377,7 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
                 if win.any() {
                     z.store_depth_id(win, n, id, i0, depth, ids);
                     if let Some(full) = pending.push(win, xf, fy, i0) {
-                        shade_gathered(shader, &planes, &full, B::LANES, gamma, rgb);
+                        shade_gathered(shader, &planes, &full, B::LANES, gamma, colours);
                     }
                 }
             } else if win.any() {
@@ -368,7 +387,11 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
                     [F8::splat(0.0); 3]
                 };
                 let c = shader.shade(&b);
-                let out = BlockOut { depth, ids, rgb };
+                let out = BlockOut {
+                    depth,
+                    ids,
+                    colours,
+                };
                 if gamma {
                     store_block(rgb8_lanes(c, true), z, win, n, i0, id, out);
                 } else {
@@ -379,7 +402,7 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
         }
     }
     if gather && pending.len > 0 {
-        shade_gathered(shader, &planes, &pending.lanes, pending.len, gamma, rgb);
+        shade_gathered(shader, &planes, &pending.lanes, pending.len, gamma, colours);
     }
 }
 
@@ -444,7 +467,7 @@ fn shade_gathered<B: Backend, S: LaneShader>(
     lanes: &[F8<B>; 3],
     n: usize,
     gamma: bool,
-    rgb: &mut [u8],
+    colours: &mut [u32],
 ) {
     let [px, py, at] = *lanes;
     // n_j = a_j·px + (b_j·py + c_j), as RasterTriangle::barycentrics.
@@ -456,7 +479,7 @@ fn shade_gathered<B: Backend, S: LaneShader>(
         F8::splat(planes[2].y) * py + F8::splat(planes[2].z),
     ];
     let c = shader.shade(&lane_barycentrics(planes, &n_row, px));
-    F8::store_rgb_at(rgb8_lanes(c, gamma), at, n, rgb);
+    F8::store_colours_at(rgb8_lanes(c, gamma), at, n, colours);
 }
 
 /// The run of pixels [lo, hi] of a row inside all three edges: the x in
@@ -691,7 +714,7 @@ mod tests {
             let n = (w * h) as usize;
             let (mut d1, mut i1) = (vec![0.0f32; n], vec![NO_TRIANGLE; n]);
             let (mut d2, mut i2) = (vec![0.0f32; n], vec![NO_TRIANGLE; n]);
-            let mut rgb = vec![0u8; 3 * n];
+            let mut colours = vec![0u32; n];
             for (k, rt) in raster.iter().enumerate() {
                 rasterize_into_band(rt, k as u32, w, 0, h, &mut d1, &mut i1);
                 for y0 in (0..h).step_by(5) {
@@ -709,7 +732,7 @@ mod tests {
                         rows,
                         &mut band,
                         &mut i2[r.clone()],
-                        &mut rgb[3 * r.start..3 * r.end],
+                        &mut colours[r.clone()],
                         false,
                     );
                     d2[r.clone()].copy_from_slice(&band[..r.len()]);
@@ -717,7 +740,18 @@ mod tests {
             }
             assert_eq!(i1, i2);
             for (k, &id) in i2.iter().enumerate() {
-                assert_eq!(rgb[3 * k] == 255, id != NO_TRIANGLE);
+                assert_eq!(colours[k] & 0xff == 255, id != NO_TRIANGLE);
+            }
+            // Resolved: the marked colour where drawn, black elsewhere.
+            let mut rgb = vec![7u8; 3 * n];
+            crate::lanes::Native::resolve(&d2, &colours, &mut rgb);
+            for (k, &id) in i2.iter().enumerate() {
+                let want = if id != NO_TRIANGLE {
+                    [255, 0, 0]
+                } else {
+                    [0, 0, 0]
+                };
+                assert_eq!(rgb[3 * k..3 * k + 3], want);
             }
         }
     }

@@ -44,9 +44,7 @@ pub struct Renderer {
     setup_chunks: Vec<Vec<RasterTriangle>>,
     raster: Vec<RasterTriangle>,
     bins: Vec<Vec<u32>>,
-    ids: Vec<u32>,
     image: Image,
-    band_stride: usize,
     gamma: bool,
     stats: FrameStats,
     isa: Option<InstructionSet>,
@@ -171,24 +169,17 @@ impl Renderer {
             }
         }
 
-        // Scan conversion and shading, one band per task. Ids per band (with
-        // MAX_LANES elements of padding so the scan converter can always read
-        // a whole block); the depth buffer is each worker thread's own
-        // band-sized scratch ([`BandScratch`]).
-        let band_px = (BAND_ROWS * width) as usize;
-        let band_stride = band_px + MAX_LANES;
-        self.band_stride = band_stride;
+        // Scan conversion and shading, one band per task, into its thread's
+        // band-sized buffers ([`BandScratch`]: they stay in cache), then the
+        // band's pixels go to the image or to PNG rows.
         match target {
             Target::Picture => {
-                self.ids.resize(bands * band_stride, NO_TRIANGLE);
                 if self.image.width != width || self.image.height != height {
                     self.image = Image::new(width, height);
                 }
             }
             Target::Png => {
-                // Nothing full-size: every band is drawn into its thread's
-                // scratch and leaves only its compressed rows.
-                self.ids = Vec::new();
+                // Nothing full-size: each band leaves only its compressed rows.
                 self.image = Image::new(0, 0);
                 if self.segments.len() < bands {
                     self.segments.resize_with(bands, Segment::default);
@@ -204,18 +195,16 @@ impl Renderer {
             width,
             isa: self.instruction_set(),
         };
+        let band_bytes = 3 * (BAND_ROWS * width) as usize;
         match target {
             Target::Picture => self
                 .image
                 .data
-                .par_chunks_mut(band_px * 3)
-                .zip(self.ids.par_chunks_mut(band_stride))
+                .par_chunks_mut(band_bytes)
                 .enumerate()
-                .for_each(|(b, (rgb, ids))| {
-                    BAND_SCRATCH.with(|scratch| {
-                        let mut scratch = scratch.borrow_mut();
-                        draw_band(&frame, b, rgb, scratch.depth(rgb.len() / 3), ids);
-                    });
+                .for_each(|(b, rgb)| {
+                    BAND_SCRATCH
+                        .with(|scratch| draw_band(&frame, b, rgb, &mut scratch.borrow_mut()));
                 }),
             Target::Png => self.segments[..bands]
                 .par_iter_mut()
@@ -223,11 +212,13 @@ impl Renderer {
                 .try_for_each(|(b, segment)| {
                     BAND_SCRATCH.with(|scratch| {
                         let rows = BAND_ROWS.min(height - b as u32 * BAND_ROWS);
-                        let pixels = (rows * width) as usize;
                         let mut scratch = scratch.borrow_mut();
-                        let (rgb, depth, ids) = scratch.band(pixels);
-                        draw_band(&frame, b, rgb, depth, ids);
-                        segment.encode(rgb, width, b + 1 == bands)
+                        let mut rgb = std::mem::take(&mut scratch.rgb);
+                        rgb.resize(3 * (rows * width) as usize, 0);
+                        draw_band(&frame, b, &mut rgb, &mut scratch);
+                        let encoded = segment.encode(&rgb, width, b + 1 == bands);
+                        scratch.rgb = rgb;
+                        encoded
                     })
                 })?,
         }
@@ -290,18 +281,32 @@ impl Renderer {
         if x >= self.image.width || y >= self.image.height {
             return None;
         }
-        let (b, row) = (y / BAND_ROWS, y % BAND_ROWS);
-        let i = b as usize * self.band_stride + (row * self.image.width + x) as usize;
-        let id = self.ids[i];
-        if id == NO_TRIANGLE {
-            return None;
-        }
+        let id = self.visible_triangle(x, y)?;
         Some(fragment(
             &self.raster[id as usize],
             x as f32 + 0.5,
             y as f32 + 0.5,
             &self.geometry,
         ))
+    }
+
+    /// The raster triangle the last frame drew at pixel (x, y): the scan
+    /// converter's depth test replayed at that one pixel, over the band's
+    /// triangles in drawing order, with the same coverage and depth bits
+    /// (the frame keeps no id per pixel).
+    fn visible_triangle(&self, x: u32, y: u32) -> Option<u32> {
+        let bin = self.bins.get((y / BAND_ROWS) as usize)?;
+        let mut nearest = (0.0f32, None);
+        for &t in bin {
+            let rt = &self.raster[t as usize];
+            if rt.covers(x, y) {
+                let z = rt.pixel_depth(x, y);
+                if z > nearest.0 {
+                    nearest = (z, Some(t));
+                }
+            }
+        }
+        nearest.1
     }
 }
 
@@ -323,46 +328,30 @@ enum Target {
     Png,
 }
 
-/// A worker thread's buffers for the band it is drawing: the depth buffer
-/// always (it stays in cache and never goes to memory), the colours and
-/// triangle ids when the frame keeps no picture. Each has
-/// [`MAX_LANES`] elements of padding past the band's pixels, so the scan
-/// converter can always read a whole block.
+/// A worker thread's buffers for the band it is drawing: depth, triangle
+/// id and packed colour per pixel, each with [`MAX_LANES`] elements of
+/// padding past the band's pixels (so the scan converter can always read a
+/// whole block), and the band's RGB rows when they are not the image's.
 #[derive(Debug, Default)]
 struct BandScratch {
     depth: Vec<f32>,
     ids: Vec<u32>,
+    colours: Vec<u32>,
     rgb: Vec<u8>,
 }
 
 impl BandScratch {
-    /// The depth buffer for a band of `pixels` pixels.
-    fn depth(&mut self, pixels: usize) -> &mut [f32] {
+    /// Depth (cleared), ids and colours for a band of `pixels` pixels.
+    fn band(&mut self, pixels: usize) -> (&mut [f32], &mut [u32], &mut [u32]) {
         let len = pixels + MAX_LANES;
         if self.depth.len() < len {
             self.depth.resize(len, 0.0);
-        }
-        &mut self.depth[..len]
-    }
-
-    /// Colours (3 bytes per pixel, no padding), depth and ids for a band of
-    /// `pixels` pixels.
-    fn band(&mut self, pixels: usize) -> (&mut [u8], &mut [f32], &mut [u32]) {
-        let len = pixels + MAX_LANES;
-        if self.ids.len() < len {
             self.ids.resize(len, NO_TRIANGLE);
+            self.colours.resize(len, 0);
         }
-        if self.rgb.len() < 3 * pixels {
-            self.rgb.resize(3 * pixels, 0);
-        }
-        if self.depth.len() < len {
-            self.depth.resize(len, 0.0);
-        }
-        (
-            &mut self.rgb[..3 * pixels],
-            &mut self.depth[..len],
-            &mut self.ids[..len],
-        )
+        let depth = &mut self.depth[..len];
+        depth.fill(0.0);
+        (depth, &mut self.ids[..len], &mut self.colours[..len])
     }
 }
 
@@ -385,17 +374,15 @@ struct Frame<'a> {
 /// Clears band `b` and draws every triangle binned to it with the frame's
 /// shading model, on the lanes of the frame's [`InstructionSet`] (which the
 /// CPU has: [`Renderer::instruction_set`] never exceeds what it detects).
-fn draw_band(frame: &Frame<'_>, b: usize, rgb: &mut [u8], depth: &mut [f32], ids: &mut [u32]) {
+fn draw_band(frame: &Frame<'_>, b: usize, rgb: &mut [u8], scratch: &mut BandScratch) {
     match frame.isa {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: the CPU has AVX-512 F/VL/BW/DQ and AVX2 (detected).
-        InstructionSet::Avx512 => unsafe { draw_band_avx512(frame, b, rgb, depth, ids) },
+        InstructionSet::Avx512 => unsafe { draw_band_avx512(frame, b, rgb, scratch) },
         #[cfg(target_arch = "x86_64")]
         // SAFETY: the CPU has AVX2, BMI1/2, LZCNT and POPCNT (detected).
-        InstructionSet::Avx2 => unsafe { draw_band_avx2(frame, b, rgb, depth, ids) },
-        _ => {
-            draw_band_with::<crate::lanes::Native, crate::lanes::Native>(frame, b, rgb, depth, ids)
-        }
+        InstructionSet::Avx2 => unsafe { draw_band_avx2(frame, b, rgb, scratch) },
+        _ => draw_band_with::<crate::lanes::Native, crate::lanes::Native>(frame, b, rgb, scratch),
     }
 }
 
@@ -405,14 +392,8 @@ fn draw_band(frame: &Frame<'_>, b: usize, rgb: &mut [u8], depth: &mut [f32], ids
 /// The CPU must have AVX2, BMI1, BMI2, LZCNT and POPCNT.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt")]
-unsafe fn draw_band_avx2(
-    frame: &Frame<'_>,
-    b: usize,
-    rgb: &mut [u8],
-    depth: &mut [f32],
-    ids: &mut [u32],
-) {
-    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx>(frame, b, rgb, depth, ids);
+unsafe fn draw_band_avx2(frame: &Frame<'_>, b: usize, rgb: &mut [u8], scratch: &mut BandScratch) {
+    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx>(frame, b, rgb, scratch);
 }
 
 /// [`draw_band_with`] on [`crate::lanes::Avx512`] lanes: the scan converter
@@ -425,14 +406,8 @@ unsafe fn draw_band_avx2(
 /// [`draw_band_avx2`] needs.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt,avx512f,avx512vl,avx512bw,avx512dq")]
-unsafe fn draw_band_avx512(
-    frame: &Frame<'_>,
-    b: usize,
-    rgb: &mut [u8],
-    depth: &mut [f32],
-    ids: &mut [u32],
-) {
-    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx512Wide>(frame, b, rgb, depth, ids);
+unsafe fn draw_band_avx512(frame: &Frame<'_>, b: usize, rgb: &mut [u8], scratch: &mut BandScratch) {
+    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx512Wide>(frame, b, rgb, scratch);
 }
 
 /// The band loop on lanes of backend `B`, and of `P` for Phong shading.
@@ -440,16 +415,16 @@ unsafe fn draw_band_avx512(
 fn draw_band_with<B: Backend, P: Backend>(
     frame: &Frame<'_>,
     b: usize,
-    rgb: &mut [u8],
-    depth: &mut [f32],
-    ids: &mut [u32],
+    picture: &mut [u8],
+    scratch: &mut BandScratch,
 ) {
     let width = frame.width;
     let y0 = b as u32 * BAND_ROWS;
-    let rows = (rgb.len() / (3 * width as usize)) as u32;
-    depth.fill(0.0);
-    ids.fill(NO_TRIANGLE);
-    rgb.fill(0);
+    let pixels = picture.len() / 3;
+    let rows = (pixels / width as usize) as u32;
+    // `rgb`: the band's packed colours, which the draw macros below write;
+    // they become `picture`'s RGB bytes when the band is done.
+    let (depth, ids, rgb) = scratch.band(pixels);
     let (g, l, gamma) = (frame.geometry, frame.lighting, frame.gamma);
     let model = model_index(l.model);
     for &t in &frame.bins[b] {
@@ -519,4 +494,5 @@ fn draw_band_with<B: Backend, P: Backend>(
             }
         }
     }
+    P::resolve(depth, rgb, picture);
 }
