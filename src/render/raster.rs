@@ -345,10 +345,10 @@ pub fn draw_into_band<B: Backend, S: LaneShader>(
     let [pa, pb, pc] = planes;
     let gather = S::GATHER && B::GATHERS;
     let mut pending = Pending::<B>::new();
-    let inv = span_reciprocals(&step_x);
+    let mut spans = SpanWalker::new(&e_row, &step_x, &step_y);
     for y in y_start..=y_end {
         // The row's covered pixels form one run [lo, hi] (exact, in integers).
-        let (lo, hi) = row_span(&e_row, &step_x, &inv, x_start, x_end);
+        let (lo, hi) = spans.row(&e_row, &step_x, x_start, x_end);
         for k in 0..3 {
             e_row[k] += step_y[k];
         }
@@ -486,6 +486,7 @@ fn shade_gathered<B: Backend, S: LaneShader>(
 /// `x_start..=x_end` with `e[k] + step[k]·(x − x_start) ≥ 0` for every k,
 /// where `e[k]` is edge k at pixel `x_start`. Empty when lo > hi.
 /// `inv[k]` is 1/|step[k]| ([`span_reciprocals`]).
+#[cfg_attr(not(test), allow(dead_code))] // the definition SpanWalker is tested against
 #[inline(always)]
 fn row_span(e: &[i64; 3], step: &[i64; 3], inv: &[f64; 3], x_start: u32, x_end: u32) -> (u32, u32) {
     let (mut lo, mut hi) = (0i64, (x_end - x_start) as i64);
@@ -505,6 +506,77 @@ fn row_span(e: &[i64; 3], step: &[i64; 3], inv: &[f64; 3], x_start: u32, x_end: 
         return (1, 0);
     }
     (x_start + lo as u32, x_start + hi as u32)
+}
+
+/// [`row_span`] row after row without a division: for each edge with a
+/// step along the row, the quotient q = ⌊e / |step|⌋ that bounds the run and
+/// its remainder, advanced by the row step's own quotient and remainder
+/// (exact integers, as a line-drawing loop steps).
+struct SpanWalker {
+    /// ⌊e / d⌋ for the current row.
+    q: [i64; 3],
+    /// e − q·d, in 0..d.
+    r: [i64; 3],
+    /// ⌊step_y / d⌋.
+    dq: [i64; 3],
+    /// step_y − dq·d, in 0..d.
+    dr: [i64; 3],
+    /// d = |step_x| (1 where the step is 0: not used).
+    d: [i64; 3],
+}
+
+impl SpanWalker {
+    /// The walker at the first row, whose edge values are `e`.
+    #[inline(always)]
+    fn new(e: &[i64; 3], step_x: &[i64; 3], step_y: &[i64; 3]) -> SpanWalker {
+        let inv = span_reciprocals(step_x);
+        let mut w = SpanWalker {
+            q: [0; 3],
+            r: [0; 3],
+            dq: [0; 3],
+            dr: [0; 3],
+            d: [1; 3],
+        };
+        for k in 0..3 {
+            if step_x[k] != 0 {
+                let d = step_x[k].abs();
+                w.d[k] = d;
+                w.q[k] = floor_div(e[k], d, inv[k]);
+                w.r[k] = e[k] - w.q[k] * d;
+                w.dq[k] = floor_div(step_y[k], d, inv[k]);
+                w.dr[k] = step_y[k] - w.dq[k] * d;
+            }
+        }
+        w
+    }
+
+    /// [`row_span`] of the current row (edge values `e`), then a step to
+    /// the next row.
+    #[inline(always)]
+    fn row(&mut self, e: &[i64; 3], step: &[i64; 3], x_start: u32, x_end: u32) -> (u32, u32) {
+        let (mut lo, mut hi) = (0i64, (x_end - x_start) as i64);
+        let mut empty = false;
+        for k in 0..3 {
+            let s = step[k];
+            // t ≥ −e / s (s > 0): the smallest such integer is −⌊e / s⌋;
+            // t ≤ e / −s (s < 0): ⌊e / −s⌋.
+            if s > 0 {
+                lo = lo.max(-self.q[k]);
+            } else if s < 0 {
+                hi = hi.min(self.q[k]);
+            } else {
+                empty |= e[k] < 0;
+            }
+            let r = self.r[k] + self.dr[k];
+            let carry = (r >= self.d[k]) as i64;
+            self.r[k] = r - carry * self.d[k];
+            self.q[k] += self.dq[k] + carry;
+        }
+        if empty || lo > hi {
+            return (1, 0);
+        }
+        (x_start + lo as u32, x_start + hi as u32)
+    }
 }
 
 /// 1/|step[k]| for [`row_span`] (0 where a step is 0).
@@ -639,6 +711,54 @@ mod tests {
         for (e, s) in cases {
             let inv = 1.0 / s as f64;
             assert_eq!(floor_div(e, s, inv), e.div_euclid(s), "{e} / {s}");
+        }
+    }
+
+    #[test]
+    fn span_walker_steps_exactly_as_row_span_solves() {
+        let mut seed = 0x5851_f42d_4c95_7f2du64;
+        let mut rnd = move |n: u64| {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            seed % n
+        };
+        for _ in 0..20_000 {
+            // Edge functions of random triangles in 1/256 px, as Edges::at
+            // sets them up: values up to ~2^40, steps multiples of 256.
+            let mut e = [0i64; 3];
+            let mut step_x = [0i64; 3];
+            let mut step_y = [0i64; 3];
+            for k in 0..3 {
+                let pick = |r: u64| r as i64 - (1 << 20);
+                step_x[k] = if rnd(8) == 0 {
+                    0
+                } else {
+                    pick(rnd(1 << 21)) << SUB_BITS
+                };
+                step_y[k] = if rnd(8) == 0 {
+                    0
+                } else {
+                    pick(rnd(1 << 21)) << SUB_BITS
+                };
+                e[k] = rnd(1 << 41) as i64 - (1 << 40);
+            }
+            let (x_start, x_end) = (rnd(5000) as u32, 0);
+            let x_end = x_start + x_end + rnd(3000) as u32;
+            let inv = span_reciprocals(&step_x);
+            let mut walker = SpanWalker::new(&e, &step_x, &step_y);
+            for _ in 0..40 {
+                let want = row_span(&e, &step_x, &inv, x_start, x_end);
+                let got = walker.row(&e, &step_x, x_start, x_end);
+                let empty = |(lo, hi): (u32, u32)| lo > hi;
+                assert!(
+                    got == want || (empty(got) && empty(want)),
+                    "{e:?} {step_x:?}"
+                );
+                for k in 0..3 {
+                    e[k] += step_y[k];
+                }
+            }
         }
     }
 
