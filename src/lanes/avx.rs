@@ -175,11 +175,11 @@ pub fn uniform(c: bool) -> M {
 }
 #[inline(always)]
 pub fn first(n: usize) -> M {
-    unsafe {
-        let n = _mm256_set1_epi32(n.min(8) as i32);
-        let idx = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-        _mm256_castsi256_ps(_mm256_cmpgt_epi32(n, idx))
-    }
+    // Eight words of a table whose first half is set: one load.
+    static HALF_SET: [i32; 16] = [-1, -1, -1, -1, -1, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0];
+    let n = n.min(8);
+    // SAFETY: words 8 − n .. 16 − n of the table.
+    unsafe { _mm256_loadu_ps(HALF_SET.as_ptr().add(8 - n).cast()) }
 }
 #[inline(always)]
 pub fn bits(m: M) -> u32 {

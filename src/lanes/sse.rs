@@ -114,12 +114,13 @@ pub fn uniform(c: bool) -> M {
 /// Lanes i < n set.
 #[inline(always)]
 pub fn first(n: usize) -> M {
+    // Eight words of a table whose first half is set: two loads.
+    static HALF_SET: [i32; 16] = [-1, -1, -1, -1, -1, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0];
+    let n = n.min(8);
+    // SAFETY: words 8 − n .. 16 − n of the table.
     unsafe {
-        let n = _mm_set1_epi32(n.min(8) as i32);
-        [
-            _mm_castsi128_ps(_mm_cmplt_epi32(_mm_setr_epi32(0, 1, 2, 3), n)),
-            _mm_castsi128_ps(_mm_cmplt_epi32(_mm_setr_epi32(4, 5, 6, 7), n)),
-        ]
+        let p = HALF_SET.as_ptr().add(8 - n).cast::<f32>();
+        [_mm_loadu_ps(p), _mm_loadu_ps(p.add(4))]
     }
 }
 #[inline(always)]

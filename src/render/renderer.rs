@@ -144,7 +144,8 @@ impl Renderer {
                 let start = c * SETUP_CHUNK;
                 let end = (start + SETUP_CHUNK).min(tris.len());
                 for (t, tri) in tris[start..end].iter().enumerate() {
-                    let mut v = tri.v.map(|i| clip[i as usize]);
+                    let [a, b, c] = tri.v;
+                    let mut v = [clip[a as usize], clip[b as usize], clip[c as usize]];
                     v[0].bary = Vec3::X;
                     v[1].bary = Vec3::Y;
                     v[2].bary = Vec3::Z;
