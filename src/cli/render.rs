@@ -28,6 +28,12 @@ pub struct RenderArgs {
 
 /// Runs `lightlab render`.
 pub fn run(args: RenderArgs) -> i32 {
+    // This thread is one of the render's worker threads instead of waiting
+    // for them: one thread fewer to start and to compete for the cores. (A
+    // pool already set up is kept.)
+    let _ = rayon::ThreadPoolBuilder::new()
+        .use_current_thread()
+        .build_global();
     let scene = match load(&args) {
         Ok(s) => s,
         Err(code) => return code,

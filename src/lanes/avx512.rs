@@ -189,11 +189,20 @@ pub fn store_depth_id(
 /// packed words.
 #[inline(always)]
 pub fn store_colours_at(rgb8: [F; 3], at: F, n: usize, colours: &mut [u32]) {
+    if n == 0 {
+        return;
+    }
     let m = first(n);
     unsafe {
         let idx = _mm512_cvttps_epi32(at);
-        let last = _mm512_mask_reduce_max_epi32(m, idx);
-        if n == 0 || last as usize >= colours.len() {
+        // The indices increase: the first lane is the lowest, lane n − 1
+        // the highest.
+        let lo = _mm_cvtsi128_si32(_mm512_castsi512_si128(idx)) as usize;
+        let hi = _mm_cvtsi128_si32(_mm512_castsi512_si128(_mm512_permutexvar_epi32(
+            _mm512_set1_epi32(n as i32 - 1),
+            idx,
+        ))) as usize;
+        if hi >= colours.len() {
             let packed = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
             return super::store_colours_at_lanes(&packed, &to_array(at), n, colours);
         }
@@ -204,9 +213,16 @@ pub fn store_colours_at(rgb8: [F; 3], at: F, n: usize, colours: &mut [u32]) {
                 _mm512_slli_epi32::<16>(_mm512_cvttps_epi32(rgb8[2])),
             ),
         );
-        // SAFETY: lanes below n address words at ≤ last < colours.len()
-        // (checked above); the others are masked off.
-        _mm512_mask_i32scatter_epi32::<4>(colours.as_mut_ptr().cast(), m, idx, px);
+        if hi - lo == n - 1 {
+            // One run of consecutive pixels (inside a long span): a plain
+            // masked store. SAFETY: words lo..=hi < colours.len() (checked
+            // above); the lanes past n are masked off.
+            _mm512_mask_storeu_epi32(colours.as_mut_ptr().add(lo).cast(), m, px);
+        } else {
+            // SAFETY: lanes below n address words ≤ hi < colours.len()
+            // (checked above); the others are masked off.
+            _mm512_mask_i32scatter_epi32::<4>(colours.as_mut_ptr().cast(), m, idx, px);
+        }
     }
 }
 /// [`super::Backend::resolve`] sixteen pixels at a time: the packed

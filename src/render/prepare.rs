@@ -11,6 +11,9 @@ use crate::geometry::{shapes, Mesh, PolygonKind};
 use crate::lighting::{shade, PreparedLight, PreparedMaterial, TermConstants};
 use crate::scene::{LightingModel, Material, Object, Scene, ShadingModel};
 
+/// Vertices per task when lighting them for Gouraud shading.
+const VERTEX_CHUNK: usize = 512;
+
 /// What a surface of the prepared scene is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SurfaceKind {
@@ -307,27 +310,39 @@ impl Lighting {
                     });
             }
             ShadingModel::Gouraud => {
+                let n = geometry.positions.len();
+                self.vertex_colours.resize(n, Vec3::ZERO);
+                let surfaces = &geometry.surfaces[..];
+                // One pass over every surface's vertices (one parallel
+                // dispatch, not one per surface).
                 self.vertex_colours
-                    .resize(geometry.positions.len(), Vec3::ZERO);
-                for s in &geometry.surfaces {
-                    let start = s.first_vertex as usize;
-                    let end = start + s.mesh.positions.len();
-                    self.vertex_colours[start..end]
-                        .par_iter_mut()
-                        .enumerate()
-                        .with_min_len(256)
-                        .for_each(|(k, c)| {
+                    .par_chunks_mut(VERTEX_CHUNK)
+                    .enumerate()
+                    .for_each(|(c, out)| {
+                        let start = c * VERTEX_CHUNK;
+                        // The surface of the chunk's first vertex; the next
+                        // ones as their vertices begin.
+                        let mut s = surfaces
+                            .partition_point(|s| s.first_vertex as usize <= start)
+                            .saturating_sub(1);
+                        for (k, colour) in out.iter_mut().enumerate() {
                             let v = start + k;
-                            *c = shade(
+                            while surfaces
+                                .get(s + 1)
+                                .is_some_and(|next| next.first_vertex as usize <= v)
+                            {
+                                s += 1;
+                            }
+                            *colour = shade(
                                 model,
-                                &s.material,
+                                &surfaces[s].material,
                                 lights,
                                 eye,
                                 geometry.positions[v],
                                 geometry.normals[v],
                             );
-                        });
-                }
+                        }
+                    });
             }
             ShadingModel::Phong => {}
         }
