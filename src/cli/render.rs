@@ -21,13 +21,14 @@ pub struct RenderArgs {
     /// Overwrite an existing output file.
     #[arg(long)]
     pub force: bool,
-    /// Print the triangle counts and timing to stderr.
+    /// Print the triangle counts and where the time went to stderr.
     #[arg(long, short)]
     pub verbose: bool,
 }
 
 /// Runs `lightlab render`.
 pub fn run(args: RenderArgs) -> i32 {
+    let begun = std::time::Instant::now();
     // This thread is one of the render's worker threads instead of waiting
     // for them: one thread fewer to start and to compete for the cores. (A
     // pool already set up is kept.)
@@ -53,7 +54,7 @@ pub fn run(args: RenderArgs) -> i32 {
         );
         return super::report(&e);
     }
-    let start = std::time::Instant::now();
+    let loaded = begun.elapsed();
     let mut renderer = Renderer::new();
     // The picture goes straight to PNG: each band is compressed as soon as
     // it is drawn, and no full-size buffer is ever touched.
@@ -61,21 +62,27 @@ pub fn run(args: RenderArgs) -> i32 {
         Ok(png) => png,
         Err(e) => return super::report(&e),
     };
-    let rendered = start.elapsed();
+    let rendered = begun.elapsed();
     if let Err(e) = lightlab::io::write_atomic(&args.output, &png, args.force) {
         return super::report(&e);
     }
     if args.verbose {
         let s = renderer.stats();
+        let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
+        let written = begun.elapsed();
         eprintln!(
-            "{}x{}: {} triangles, {} drawn; render and PNG encoding {:.1} ms, total {:.1} ms ({} bytes)",
+            "{}x{}: {} triangles, {} drawn, {} PNG bytes; scene {:.2} ms, tessellation {:.2} ms, \
+             drawing and PNG encoding {:.2} ms, writing {:.2} ms, total {:.2} ms",
             opts.width,
             opts.height,
             s.triangles,
             s.drawn,
-            rendered.as_secs_f64() * 1e3,
-            start.elapsed().as_secs_f64() * 1e3,
-            png.len()
+            png.len(),
+            ms(loaded),
+            ms(s.tessellation),
+            ms(rendered - loaded - s.tessellation),
+            ms(written - rendered),
+            ms(written),
         );
     }
     println!("wrote {}", args.output.display());

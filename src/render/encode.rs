@@ -122,7 +122,7 @@ impl Segment {
 /// PNG's Sub filter over whole rows: each row becomes its filter type byte
 /// and, per byte, the difference to the same channel one pixel to the left.
 fn filter_sub(rows: &[u8], stride: usize, out: &mut Vec<u8>) {
-    out.clear();
+    // Every byte is written below: no need to clear what is kept.
     out.resize(rows.len() / stride * (stride + 1), 0);
     for (row, o) in rows
         .chunks_exact(stride)

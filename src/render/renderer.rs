@@ -22,13 +22,16 @@ const BAND_ROWS: u32 = 32;
 /// Triangles per setup task.
 const SETUP_CHUNK: usize = 2048;
 
-/// Counts from the last frame.
+/// Counts and times from the last frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct FrameStats {
     /// Triangles in the scene (objects and room).
     pub triangles: usize,
     /// Triangles that reached scan conversion (after culling and clipping).
     pub drawn: usize,
+    /// Time spent tessellating the scene in this frame (zero when the
+    /// previous frame's tessellation was kept).
+    pub tessellation: std::time::Duration,
 }
 
 /// A reusable renderer. Keeps its buffers and the scene's tessellation
@@ -88,9 +91,12 @@ impl Renderer {
         let lighting_model = options.lighting.unwrap_or(scene.lighting);
         let shading = options.shading.unwrap_or(scene.shading);
         // Prepare: tessellate only when the shapes or the room changed.
+        let mut tessellation = std::time::Duration::ZERO;
         if !self.key.as_ref().is_some_and(|k| k.matches(scene)) {
+            let start = std::time::Instant::now();
             self.geometry = Geometry::build(scene)?;
             self.key = Some(GeometryKey::of(scene));
+            tessellation = start.elapsed();
         } else {
             // Same shapes: only the materials may have changed.
             self.geometry.update_materials(scene);
@@ -226,6 +232,7 @@ impl Renderer {
         self.stats = FrameStats {
             triangles: tris.len(),
             drawn: self.raster.len(),
+            tessellation,
         };
         Ok(())
     }
