@@ -35,6 +35,7 @@ pub fn run(args: RenderArgs) -> i32 {
     let _ = rayon::ThreadPoolBuilder::new()
         .use_current_thread()
         .build_global();
+    let threads = begun.elapsed();
     let scene = match load(&args) {
         Ok(s) => s,
         Err(code) => return code,
@@ -71,14 +72,16 @@ pub fn run(args: RenderArgs) -> i32 {
         let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
         let written = begun.elapsed();
         eprintln!(
-            "{}x{}: {} triangles, {} drawn, {} PNG bytes; scene {:.2} ms, tessellation {:.2} ms, \
-             drawing and PNG encoding {:.2} ms, writing {:.2} ms, total {:.2} ms",
+            "{}x{}: {} triangles, {} drawn, {} PNG bytes; threads {:.2} ms, scene {:.2} ms, \
+             tessellation {:.2} ms, drawing and PNG encoding {:.2} ms, writing {:.2} ms, \
+             total {:.2} ms",
             opts.width,
             opts.height,
             s.triangles,
             s.drawn,
             png.len(),
-            ms(loaded),
+            ms(threads),
+            ms(loaded - threads),
             ms(s.tessellation),
             ms(rendered - loaded - s.tessellation),
             ms(written - rendered),
