@@ -29,12 +29,11 @@ pub struct RenderArgs {
 /// Runs `lightlab render`.
 pub fn run(args: RenderArgs) -> i32 {
     let begun = std::time::Instant::now();
-    // This thread is one of the render's worker threads instead of waiting
-    // for them: one thread fewer to start and to compete for the cores. (A
-    // pool already set up is kept.)
-    let _ = rayon::ThreadPoolBuilder::new()
-        .use_current_thread()
-        .build_global();
+    // This thread becomes one of the render's worker threads instead of
+    // waiting for them: one thread fewer to start and to compete for the
+    // cores, and nothing waits for the other threads to start. (Without
+    // the pool, rayon's default one is used.)
+    let _pool = rayon::ThreadPoolBuilder::new().use_current_thread().build();
     let threads = begun.elapsed();
     let scene = match load(&args) {
         Ok(s) => s,
