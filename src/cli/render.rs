@@ -88,6 +88,10 @@ pub fn run(args: RenderArgs) -> i32 {
         );
     }
     println!("wrote {}", args.output.display());
+    // The process ends now: its memory goes back with it, without freeing
+    // the renderer's buffers one by one first.
+    std::mem::forget(renderer);
+    std::mem::forget(png);
     0
 }
 
