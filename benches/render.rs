@@ -35,7 +35,7 @@ use glam::Vec3;
 use rayon::prelude::*;
 
 use lightlab::bench::{target_cases, Case};
-use lightlab::lighting::{PreparedLight, PreparedMaterial};
+use lightlab::lighting::{LightingModel, PreparedLight, PreparedMaterial};
 use lightlab::render::camera::NEAR;
 use lightlab::render::prepare::Geometry;
 use lightlab::render::{Camera, Image, Renderer};
@@ -261,7 +261,11 @@ impl EucPeer {
             positions: g.positions.clone(),
             normals: g.normals.clone(),
             surface_triangles,
-            materials: g.surfaces.iter().map(|s| s.material).collect(),
+            materials: g
+                .surfaces
+                .iter()
+                .map(|s| PreparedMaterial::new(&s.material, LightingModel::BlinnPhong))
+                .collect(),
             lights: scene.lights.iter().map(PreparedLight::new).collect(),
             camera: Camera::new(&scene.observer, w, h),
             width: w as usize,

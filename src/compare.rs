@@ -5,10 +5,11 @@
 //! holding the render itself, untouched. Cells are [`GAP`] pixels apart and
 //! the sheet has no outer margin:
 //!
-//! - [`CompareBy::Lighting`]: one row of 4 panels (Lambert, Half-Lambert,
-//!   Phong, Blinn-Phong);
+//! - [`CompareBy::Lighting`]: every lighting model, in rows of at most
+//!   [`MAX_COLUMNS`] (twelve models: 4 × 3);
 //! - [`CompareBy::Shading`]: one row of 3 panels (Flat, Gouraud, Phong);
-//! - [`CompareBy::Both`]: 3 rows (shading) × 4 columns (lighting).
+//! - [`CompareBy::Both`]: a row per lighting model, a column per shading
+//!   model.
 //!
 //! The model not varied is the one `options` overrides or the scene's own.
 
@@ -33,22 +34,59 @@ pub const LABEL_TEXT: [u8; 3] = [255, 255, 255];
 /// Which models a contact sheet varies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum CompareBy {
-    /// The four lighting models.
+    /// Every lighting model ([`LightingModel::ALL`]).
     Lighting,
     /// The three shading models.
     Shading,
-    /// All twelve combinations.
+    /// Every combination: a row per lighting model, a column per shading model.
     Both,
 }
 
+/// Most panels in a row of a sheet that varies one kind of model.
+pub const MAX_COLUMNS: u32 = 4;
+
 impl CompareBy {
-    /// (columns, rows) of the sheet.
-    pub fn grid(self) -> (u32, u32) {
+    /// The models of each panel, row by row, with its label; the model not
+    /// varied is `lighting` / `shading`.
+    pub fn panels(
+        self,
+        lighting: LightingModel,
+        shading: ShadingModel,
+    ) -> Vec<(LightingModel, ShadingModel, String)> {
         match self {
-            CompareBy::Lighting => (4, 1),
-            CompareBy::Shading => (3, 1),
-            CompareBy::Both => (4, 3),
+            CompareBy::Lighting => LightingModel::ALL
+                .iter()
+                .map(|&l| (l, shading, l.title().to_string()))
+                .collect(),
+            CompareBy::Shading => ShadingModel::ALL
+                .iter()
+                .map(|&s| (lighting, s, s.title().to_string()))
+                .collect(),
+            CompareBy::Both => LightingModel::ALL
+                .iter()
+                .flat_map(|&l| {
+                    ShadingModel::ALL
+                        .iter()
+                        .map(move |&s| (l, s, format!("{}, {}", l.title(), s.title())))
+                })
+                .collect(),
         }
+    }
+
+    /// (columns, rows) of the sheet, from the number of panels: at most
+    /// [`MAX_COLUMNS`] a row when one kind of model varies, a column per
+    /// shading model for [`CompareBy::Both`].
+    pub fn grid(self) -> (u32, u32) {
+        let (lighting, shading) = (
+            LightingModel::ALL.len() as u32,
+            ShadingModel::ALL.len() as u32,
+        );
+        let (count, columns) = match self {
+            CompareBy::Lighting => (lighting, lighting.min(MAX_COLUMNS)),
+            CompareBy::Shading => (shading, shading.min(MAX_COLUMNS)),
+            CompareBy::Both => (lighting * shading, shading),
+        };
+        (columns, count.div_ceil(columns))
     }
 }
 
@@ -99,36 +137,20 @@ pub fn layout(
 ) -> Layout {
     let (cols, rows) = by.grid();
     let mut panels = Vec::new();
-    for row in 0..rows {
-        for column in 0..cols {
-            let (l, s, label) = match by {
-                CompareBy::Lighting => {
-                    let l = LightingModel::ALL[column as usize];
-                    (l, shading, l.title().to_string())
-                }
-                CompareBy::Shading => {
-                    let s = ShadingModel::ALL[column as usize];
-                    (lighting, s, s.title().to_string())
-                }
-                CompareBy::Both => {
-                    let l = LightingModel::ALL[column as usize];
-                    let s = ShadingModel::ALL[row as usize];
-                    (l, s, format!("{}, {}", l.title(), s.title()))
-                }
-            };
-            let x = column * (width + GAP);
-            let label_y = row * (LABEL_HEIGHT + height + GAP);
-            panels.push(Panel {
-                lighting: l,
-                shading: s,
-                column,
-                row,
-                x,
-                label_y,
-                y: label_y + LABEL_HEIGHT,
-                label,
-            });
-        }
+    for (k, (l, s, label)) in by.panels(lighting, shading).into_iter().enumerate() {
+        let (column, row) = (k as u32 % cols, k as u32 / cols);
+        let x = column * (width + GAP);
+        let label_y = row * (LABEL_HEIGHT + height + GAP);
+        panels.push(Panel {
+            lighting: l,
+            shading: s,
+            column,
+            row,
+            x,
+            label_y,
+            y: label_y + LABEL_HEIGHT,
+            label,
+        });
     }
     Layout {
         width: cols * width + (cols - 1) * GAP,

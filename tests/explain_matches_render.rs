@@ -24,9 +24,12 @@ fn scene(shape: Shape) -> Scene {
             base_colour: Colour::new(220, 140, 60),
             spec_colour: Colour::new(200, 255, 230),
             ka: 0.2,
-            kd: 0.8,
+            kd: Some(0.8),
             ks: 0.6,
             alpha: 12,
+            roughness: 0.35,
+            bands: 4,
+            ..Material::default()
         },
         detail: None,
     };

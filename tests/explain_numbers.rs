@@ -2,6 +2,9 @@
 //! the SPEC text (§2 camera, §4 normals, §5 i(p), §6 lighting models), and
 //! its point p against an analytic ray–sphere intersection.
 
+#[path = "common/mod.rs"]
+mod oracle;
+
 use glam::Vec3;
 use lightlab::explain::{explain_rendered, Evaluation, Explanation};
 use lightlab::render::Renderer;
@@ -82,9 +85,10 @@ fn scene() -> Scene {
             base_colour: Colour::new(230, 120, 40),
             spec_colour: Colour::new(180, 220, 255),
             ka: 0.15,
-            kd: 0.7,
+            kd: Some(0.7),
             ks: 0.8,
             alpha: 16,
+            ..Material::default()
         },
         detail: Some(256),
     };
@@ -175,10 +179,9 @@ fn check_light(
 ) -> V {
     let tol = 1e-4;
     let cb = unit(m.base_colour);
-    let cs = unit(m.spec_colour);
     let cl = unit(light.colour);
     let big_i = vg(light.intensity);
-    let (ka, kd, ks) = (m.ka as f64, m.kd as f64, m.ks as f64);
+    let ka = m.ka as f64;
     close(cl, c.colour, 1e-6, what);
     if light.kind == LightType::Ambient {
         // SPEC §6: an ambient light adds ka · i · Cb ⊙ Cl, i = I (SPEC §5).
@@ -225,38 +228,12 @@ fn check_light(
     close(h, c.h.unwrap(), tol, &format!("{what} H"));
     close1(dot(r, vv), c.r_dot_v.unwrap(), tol, &format!("{what} R·V"));
     close1(dot(n, h), c.n_dot_h.unwrap(), tol, &format!("{what} N·H"));
-    let icbcl = had(had(i, cb), cl);
-    let (ambient, diffuse, specular) = match model {
-        LightingModel::Lambert => ([0.0; 3], mul(icbcl, nl.max(0.0)), [0.0; 3]),
-        LightingModel::HalfLambert => {
-            // SPEC §6: N·L not clamped; the wrap lights the lit side and
-            // past the terminator, never the far side again (kd = 1 gives
-            // (N·L)² on the lit side only).
-            let w = (nl * kd + (1.0 - kd)).max(0.0);
-            ([0.0; 3], mul(icbcl, w * w), [0.0; 3])
-        }
-        LightingModel::Phong | LightingModel::BlinnPhong => {
-            let x = if model == LightingModel::Phong {
-                dot(r, vv)
-            } else {
-                dot(n, h)
-            };
-            let s = if nl <= 0.0 {
-                0.0
-            } else {
-                x.max(0.0).powi(m.alpha as i32)
-            };
-            (
-                mul(icbcl, ka),
-                mul(icbcl, kd * nl.max(0.0)),
-                mul(had(had(i, cs), cl), ks * s),
-            )
-        }
-    };
-    let phong = matches!(model, LightingModel::Phong | LightingModel::BlinnPhong);
-    assert_eq!(c.terms.ambient.used, phong, "{what}");
-    assert!(c.terms.diffuse.used, "{what}");
-    assert_eq!(c.terms.specular.used, phong, "{what}");
+    let [ambient, diffuse, specular] = oracle::model_terms(model, m, n, l, vv, i, cl);
+    // A term is shown exactly where the model has it.
+    let f = model.descriptor().formulas;
+    assert_eq!(c.terms.ambient.used, f.ambient.is_some(), "{what}");
+    assert_eq!(c.terms.diffuse.used, f.diffuse.is_some(), "{what}");
+    assert_eq!(c.terms.specular.used, f.specular.is_some(), "{what}");
     close(
         ambient,
         c.terms.ambient.value,

@@ -12,14 +12,19 @@ fn close(a: Vec3, b: Vec3) {
 }
 
 fn material(kd: f32, ks: f32, alpha: u32) -> PreparedMaterial {
-    PreparedMaterial::new(&Material {
-        base_colour: Colour::new(255, 102, 0), // Cb = (1, 0.4, 0)
-        spec_colour: Colour::new(255, 255, 255),
-        ka: 0.2,
-        kd,
-        ks,
-        alpha,
-    })
+    // kd is given, so no model's own default applies.
+    PreparedMaterial::new(
+        &Material {
+            base_colour: Colour::new(255, 102, 0), // Cb = (1, 0.4, 0)
+            spec_colour: Colour::new(255, 255, 255),
+            ka: 0.2,
+            kd: Some(kd),
+            ks,
+            alpha,
+            ..Material::default()
+        },
+        LightingModel::Lambert,
+    )
 }
 
 fn point_light(position: Vec3, intensity: f32) -> PreparedLight {

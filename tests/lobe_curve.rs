@@ -1,36 +1,22 @@
 //! Lobe curves against the SPEC §6 formulas written out for the plane of
 //! incidence, and the plots' geometry.
 
+mod common;
+
+use common::model_colour as oracle_colour;
 use lightlab::lobe::{lobe_curves, lobe_png, lobe_svg, model_colour, LobeParams, PlotGeometry};
 use lightlab::scene::LightingModel;
 use lightlab::ErrorCode;
 
-/// SPEC §6 in the plane of incidence: N = +y, L at −θi, V at θo (degrees),
-/// white material and light, i = 1.
+/// SPEC §6 and §6b in the plane of incidence: N = +y, L at −θi, V at θo
+/// (degrees), white material and light, i = 1 (the shared f64 oracle).
 fn oracle(model: LightingModel, p: &LobeParams, theta_o: f64) -> f64 {
     let ti = (p.incidence as f64).to_radians();
     let to = theta_o.to_radians();
-    let (ka, kd, ks) = (p.ka as f64, p.kd as f64, p.ks as f64);
-    let nl = ti.cos();
-    // R = 2(N·L)N − L is the mirror of L: at +θi, so R·V = cos(θo − θi).
-    let rv = (to - ti).cos();
-    // H = normalize(L + V) bisects −θi and θo: N·H = cos((θo − θi)/2).
-    let nh = ((to - ti) / 2.0).cos();
-    let pow = |x: f64| {
-        if p.alpha == 0 {
-            1.0
-        } else {
-            x.max(0.0).powi(p.alpha as i32)
-        }
-    };
-    match model {
-        LightingModel::Lambert => nl.max(0.0),
-        LightingModel::HalfLambert => (nl * kd + (1.0 - kd)).max(0.0).powi(2),
-        LightingModel::Phong => ka + kd * nl.max(0.0) + if nl > 0.0 { ks * pow(rv) } else { 0.0 },
-        LightingModel::BlinnPhong => {
-            ka + kd * nl.max(0.0) + if nl > 0.0 { ks * pow(nh) } else { 0.0 }
-        }
-    }
+    let n = [0.0, 1.0, 0.0];
+    let l = [-ti.sin(), ti.cos(), 0.0];
+    let vv = [to.sin(), to.cos(), 0.0];
+    oracle_colour(model, &p.material(), n, l, vv, [1.0; 3], [1.0; 3])[0]
 }
 
 fn params(incidence: f32) -> LobeParams {
@@ -45,14 +31,14 @@ fn params(incidence: f32) -> LobeParams {
 #[test]
 fn curves_follow_the_spec_formulas() {
     for inc in [0.0, 15.0, 45.0, 70.0, 89.0] {
-        for (kd, alpha) in [(1.0, 10), (0.5, 1), (0.7, 0), (0.9, 200)] {
+        for (kd, alpha) in [(None, 10), (Some(0.5), 1), (Some(0.7), 0), (Some(0.9), 200)] {
             let p = LobeParams {
                 kd,
                 alpha,
                 ..params(inc)
             };
             let curves = lobe_curves(&LightingModel::ALL, &p, 181).unwrap();
-            assert_eq!(curves.len(), 4);
+            assert_eq!(curves.len(), LightingModel::COUNT);
             for c in &curves {
                 assert_eq!(c.points.len(), 181);
                 assert_eq!(c.points[0].angle, -90.0);
@@ -60,8 +46,8 @@ fn curves_follow_the_spec_formulas() {
                 for pt in &c.points {
                     let want = oracle(c.model, &p, pt.angle as f64);
                     assert!(
-                        (want - pt.intensity as f64).abs() < 1e-4,
-                        "{:?} inc {inc} kd {kd} alpha {alpha} at {}: {} vs {want}",
+                        (want - pt.intensity as f64).abs() < 1e-4 * want.abs().max(1.0),
+                        "{:?} inc {inc} kd {kd:?} alpha {alpha} at {}: {} vs {want}",
                         c.model,
                         pt.angle,
                         pt.intensity
@@ -225,7 +211,7 @@ fn plots_show_every_model_with_a_legend() {
 fn bad_parameters_are_reported_together() {
     let p = LobeParams {
         incidence: 100.0,
-        kd: 0.2,
+        kd: Some(0.2),
         ks: 1.5,
         ..LobeParams::default()
     };

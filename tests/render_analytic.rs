@@ -26,9 +26,13 @@ fn sphere_scene(light: LightSource, model: LightingModel) -> Scene {
             base_colour: Colour::new(200, 120, 60),
             spec_colour: Colour::new(255, 255, 230),
             ka: 0.2,
-            kd: 0.8,
+            kd: Some(0.8),
             ks: 0.6,
             alpha: 12,
+            roughness: 0.4,
+            minnaert_k: 0.7,
+            bands: 4,
+            ..Material::default()
         },
         detail: Some(384),
     }];
@@ -80,13 +84,28 @@ fn agreement(scene: &Scene) -> (f64, usize) {
     (good as f64 / total as f64, total)
 }
 
+/// The share of pixels that must agree: Toon's band edges flip on the last
+/// bit of N·L, so a pixel on an edge may take either band.
+fn required(model: LightingModel) -> f64 {
+    if model == LightingModel::Toon {
+        0.97
+    } else {
+        0.99
+    }
+}
+
 fn check(light: LightSource) {
     for model in LightingModel::ALL {
         let scene = sphere_scene(light, model);
         let (frac, total) = agreement(&scene);
+        eprintln!(
+            "{model:?}, {:?} light: {:.2}% of {total} pixels",
+            light.kind,
+            frac * 100.0
+        );
         assert!(total > 3000, "too few sphere pixels to judge: {total}");
         assert!(
-            frac >= 0.99,
+            frac >= required(model),
             "{model:?} with a {:?} light: only {:.2}% of {total} pixels within 2/255",
             light.kind,
             frac * 100.0
@@ -127,7 +146,11 @@ fn spot_and_ambient_lights_match_the_ideal_sphere() {
     for model in LightingModel::ALL {
         let mut scene = sphere_scene(spot, model);
         scene.lights.push(ambient);
-        let (frac, _) = agreement(&scene);
-        assert!(frac >= 0.99, "{model:?}: {:.2}%", frac * 100.0);
+        let (frac, total) = agreement(&scene);
+        eprintln!(
+            "{model:?}, spot and ambient: {:.2}% of {total} pixels",
+            frac * 100.0
+        );
+        assert!(frac >= required(model), "{model:?}: {:.2}%", frac * 100.0);
     }
 }

@@ -74,7 +74,7 @@ fn half_lambert_leaves_far_fewer_near_black_pixels_than_lambert() {
             .count()
     };
     let mut half = lone_sphere(LightingModel::HalfLambert);
-    half.objects[0].material.kd = 0.5;
+    half.objects[0].material.kd = Some(0.5);
     let lambert = count_dark(LightingModel::Lambert);
     let half_dark = {
         let im = img(&half);

@@ -46,9 +46,10 @@ fn material() -> Material {
         base_colour: Colour::new(200, 100, 50),
         spec_colour: Colour::new(200, 100, 50),
         ka: 0.1,
-        kd: 1.0,
+        kd: Some(1.0),
         ks: 0.5,
         alpha: 10,
+        ..Material::default()
     }
 }
 

@@ -157,7 +157,7 @@ fn every_key_is_read() {
     let m = &o.material;
     assert_eq!(m.base_colour, Colour::new(1, 2, 3));
     assert_eq!(m.spec_colour, Colour::new(4, 5, 6));
-    assert_eq!((m.ka, m.kd, m.ks, m.alpha), (0.25, 0.75, 0.125, 7));
+    assert_eq!((m.ka, m.kd, m.ks, m.alpha), (0.25, Some(0.75), 0.125, 7));
     assert_eq!(o.detail, Some(12));
     let l = &s.lights[0];
     assert_eq!(l.kind, LightType::Spotlight);
@@ -203,7 +203,8 @@ fn object_defaults() {
     assert_eq!(o.material.base_colour, Colour::new(255, 255, 255));
     assert_eq!(o.material.spec_colour, Colour::new(255, 255, 255));
     assert_eq!(o.material.ka, 0.1);
-    assert_eq!(o.material.kd, 1.0);
+    // kd is left to the lighting model: 1, or 0.5 under Half-Lambert.
+    assert_eq!(o.material.kd, None);
     assert_eq!(o.material.ks, 0.5);
     assert_eq!(o.material.alpha, 10);
     // "shape's own" detail.

@@ -99,18 +99,40 @@ fn material() -> impl Strategy<Value = Material> {
         colour(),
         colour(),
         closed(0.0, 1.0),
-        closed(0.5, 1.0),
+        prop::option::of(closed(0.5, 1.0)),
         closed(0.0, 1.0),
         prop_oneof![Just(0u32), Just(1000u32), 0u32..=1000],
+        (
+            closed(0.0, 1.0),
+            closed(0.0, 2.0),
+            2u32..=16,
+            colour(),
+            colour(),
+        ),
     )
-        .prop_map(|(base_colour, spec_colour, ka, kd, ks, alpha)| Material {
-            base_colour,
-            spec_colour,
-            ka,
-            kd,
-            ks,
-            alpha,
-        })
+        .prop_map(
+            |(
+                base_colour,
+                spec_colour,
+                ka,
+                kd,
+                ks,
+                alpha,
+                (roughness, minnaert_k, bands, cool_colour, warm_colour),
+            )| Material {
+                base_colour,
+                spec_colour,
+                ka,
+                kd,
+                ks,
+                alpha,
+                roughness,
+                minnaert_k,
+                bands,
+                cool_colour,
+                warm_colour,
+            },
+        )
 }
 
 fn shape() -> impl Strategy<Value = Shape> {
@@ -287,11 +309,14 @@ fn the_largest_scene_is_far_below_the_size_limit() {
             detail: Some(100),
             material: Material {
                 ka: 0.123_456_79,
-                kd: 0.567_890_1,
+                kd: Some(0.567_890_1),
                 ks: 0.987_654_3,
                 alpha: 999,
+                roughness: 0.123_456_79,
+                minnaert_k: 1.987_654_3,
                 base_colour: Colour::new(255, 255, 255),
                 spec_colour: Colour::new(255, 255, 255),
+                ..Material::default()
             },
             ..s.objects[0]
         })
@@ -427,7 +452,7 @@ fn default_scene_matches_spec_section_8() {
             o.material.ks,
             o.material.alpha
         ),
-        (0.1, 1.0, 0.5, 10)
+        (0.1, None, 0.5, 10)
     );
     assert_eq!(o.detail, None);
 

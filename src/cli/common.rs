@@ -43,14 +43,6 @@ impl ModelArgs {
     }
 }
 
-/// Normalises a model name: lower case, without '-', '_' and spaces (SPEC §3).
-pub fn normalise(name: &str) -> String {
-    name.chars()
-        .filter(|c| !matches!(c, '-' | '_' | ' '))
-        .flat_map(char::to_lowercase)
-        .collect()
-}
-
 /// Parses `WIDTHxHEIGHT`.
 pub fn parse_size(text: &str) -> Result<(u32, u32), Error> {
     let bad = || {
@@ -74,37 +66,12 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), Error> {
     Ok((parse(w)?, parse(h)?))
 }
 
-/// Parses a lighting model name or alias (SPEC §3).
+/// Parses a lighting model name or alias (`docs/MODELS.md`).
 pub fn parse_lighting(text: &str) -> Result<LightingModel, Error> {
-    match normalise(text).as_str() {
-        "lambert" | "diffuse" | "lambertian" => Ok(LightingModel::Lambert),
-        "halflambert" | "modlambert" | "diffusewrap" => Ok(LightingModel::HalfLambert),
-        "phong" => Ok(LightingModel::Phong),
-        "blinnphong" => Ok(LightingModel::BlinnPhong),
-        _ => Err(Error::one(
-            Problem::new(
-                ErrorCode::InvalidLightingModel,
-                "one of lambert, half-lambert, phong, blinn-phong",
-            )
-            .field("--lighting")
-            .value(text),
-        )),
-    }
+    lightlab::io::names::lighting_model(text, "--lighting").map_err(Error::one)
 }
 
-/// Parses a shading model name (SPEC §3).
+/// Parses a shading model name.
 pub fn parse_shading(text: &str) -> Result<ShadingModel, Error> {
-    match normalise(text).as_str() {
-        "flat" => Ok(ShadingModel::Flat),
-        "gouraud" => Ok(ShadingModel::Gouraud),
-        "phong" => Ok(ShadingModel::Phong),
-        _ => Err(Error::one(
-            Problem::new(
-                ErrorCode::InvalidShadingModel,
-                "one of flat, gouraud, phong",
-            )
-            .field("--shading")
-            .value(text),
-        )),
-    }
+    lightlab::io::names::shading_model(text, "--shading").map_err(Error::one)
 }

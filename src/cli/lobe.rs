@@ -3,6 +3,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use lightlab::lighting::Param;
 use lightlab::lobe::{lobe_curves, lobe_png, lobe_svg, LobeParams, SAMPLES};
 use lightlab::scene::LightingModel;
 
@@ -11,24 +12,33 @@ use super::common::{parse_lighting, parse_size};
 /// Arguments of `lightlab lobe`.
 #[derive(Args, Debug)]
 pub struct LobeArgs {
-    /// The lighting models to plot (repeat or comma-separate); all four when left out.
+    /// The lighting models to plot (repeat or comma-separate); every model when left out.
     #[arg(long, value_delimiter = ',')]
     pub lighting: Vec<String>,
     /// Angle of the incoming light from the normal, degrees (0..=90).
     #[arg(long, default_value_t = 45.0, allow_negative_numbers = true)]
     pub incidence: f32,
     /// Ambient coefficient (0..=1).
-    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = Param::Ka.default_number(), allow_negative_numbers = true)]
     pub ka: f32,
-    /// Diffuse coefficient (0.5..=1).
-    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
-    pub kd: f32,
+    /// Diffuse coefficient (0.5..=1); each model's own default when left out.
+    #[arg(long, allow_negative_numbers = true)]
+    pub kd: Option<f32>,
     /// Specular coefficient (0..=1).
-    #[arg(long, default_value_t = 0.5, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = Param::Ks.default_number(), allow_negative_numbers = true)]
     pub ks: f32,
     /// Shininess exponent (0..=1000).
-    #[arg(long, default_value_t = 10)]
+    #[arg(long, default_value_t = Param::Alpha.default_integer())]
     pub alpha: u32,
+    /// Roughness (0..=1): Oren-Nayar, Cook-Torrance, GGX, Ward.
+    #[arg(long, default_value_t = Param::Roughness.default_number(), allow_negative_numbers = true)]
+    pub roughness: f32,
+    /// Minnaert's exponent k (0..=2).
+    #[arg(long, default_value_t = Param::MinnaertK.default_number(), allow_negative_numbers = true)]
+    pub minnaert_k: f32,
+    /// Toon's number of bands (2..=16).
+    #[arg(long, default_value_t = Param::Bands.default_integer())]
+    pub bands: u32,
     /// The file to write: a PNG, or an SVG when the name ends in .svg.
     #[arg(short, long, default_value = "lobe.png")]
     pub output: PathBuf,
@@ -83,6 +93,9 @@ pub fn run(args: LobeArgs) -> i32 {
         kd: args.kd,
         ks: args.ks,
         alpha: args.alpha,
+        roughness: args.roughness,
+        minnaert_k: args.minnaert_k,
+        bands: args.bands,
     };
     let curves = match lobe_curves(&models, &params, SAMPLES) {
         Ok(c) => c,

@@ -71,6 +71,14 @@ fn light_block(out: &mut String, c: &LightContribution) {
         }
         _ => {}
     }
+    for q in &c.quantities {
+        let value = match q.value[..] {
+            [x] => num(x),
+            [r, g, b] => rgb([r, g, b]),
+            _ => String::new(),
+        };
+        let _ = writeln!(out, "      {} = {}   = {value}", q.name, q.formula);
+    }
     term_line(out, "ambient", &c.terms.ambient);
     term_line(out, "diffuse", &c.terms.diffuse);
     term_line(out, "specular", &c.terms.specular);

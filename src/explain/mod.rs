@@ -28,8 +28,13 @@ use serde::Serialize;
 
 use crate::error::{Error, ErrorCode, Problem, Result};
 use crate::lighting::light::LightSample;
-use crate::lighting::models::{half_vector, reflect};
-use crate::lighting::{shade_traced, LightTerms, PreparedLight, PreparedMaterial, Trace};
+pub use crate::lighting::models::Quantity;
+pub(crate) use crate::lighting::models::{num, rgb};
+use crate::lighting::models::{Step, Steps};
+use crate::lighting::{
+    half_vector, reflect, shade_traced, view_vector, worked_steps, LightTerms, PreparedLight,
+    PreparedMaterial, Trace,
+};
 use crate::render::prepare::SurfaceKind;
 use crate::render::shade::{flat_fragment, gouraud_fragment, phong_fragment, to_rgb8};
 use crate::render::{RenderOptions, Renderer};
@@ -179,6 +184,16 @@ pub struct MaterialInfo {
     pub ks: f32,
     /// Shininess exponent.
     pub alpha: i32,
+    /// Roughness.
+    pub roughness: f32,
+    /// Minnaert's exponent k.
+    pub minnaert_k: f32,
+    /// Toon's number of bands.
+    pub bands: u32,
+    /// Gooch's cool colour.
+    pub cool: [f32; 3],
+    /// Gooch's warm colour.
+    pub warm: [f32; 3],
 }
 
 /// One evaluation of the lighting model at a point.
@@ -249,9 +264,12 @@ pub struct LightContribution {
     pub h: Option<[f32; 3]>,
     /// N·H.
     pub n_dot_h: Option<f32>,
-    /// The vector the specular term uses: `"R"` (Phong), `"H"`
-    /// (Blinn-Phong) or `None`.
+    /// The vector the specular term uses: `"R"` (Phong, Gooch), `"H"`
+    /// (Blinn-Phong and the microfacet models) or `None`.
     pub specular_vector: Option<&'static str>,
+    /// The model's intermediate quantities (D, G, F, q, …), in the order
+    /// they are computed.
+    pub quantities: Vec<Quantity>,
     /// The three terms.
     pub terms: Terms,
     /// ambient + diffuse + specular.
@@ -392,7 +410,7 @@ pub fn explain_rendered(
     };
     let tri = f.triangle;
     let surface = &g.surfaces[tri.surface as usize];
-    let m = &surface.material;
+    let m = &l.materials[tri.surface as usize];
     let polygon = tri.polygon as usize;
     let local_polygon = tri.polygon - surface.first_polygon;
     let p = f.position(g);
@@ -434,6 +452,11 @@ pub fn explain_rendered(
         kd: m.kd,
         ks: m.ks,
         alpha: m.alpha,
+        roughness: m.roughness,
+        minnaert_k: m.minnaert_k,
+        bands: m.bands,
+        cool: m.cool.to_array(),
+        warm: m.warm.to_array(),
     });
 
     let lights = &l.lights[..];
@@ -580,14 +603,14 @@ fn evaluation(
     clamped: Vec3,
 ) -> Evaluation {
     // V exactly as shade_traced computes it.
-    let v = crate::lighting::models::view_vector(eye, p);
+    let v = view_vector(eye, p);
     let mut sum = Vec3::ZERO;
     let contributions = rec
         .lights
         .iter()
         .map(|(k, terms, sample)| {
             sum += terms.sum();
-            contribution(*k, &lights[*k], terms, sample.as_ref(), n, v, model, m)
+            contribution(*k, &lights[*k], terms, sample.as_ref(), p, n, v, model, m)
         })
         .collect();
     Evaluation {
@@ -641,36 +664,13 @@ fn term(formula: &str, substituted: String, note: Option<String>, value: Vec3) -
     }
 }
 
-/// Formats a scalar for the substituted formulas.
-pub(crate) fn num(x: f32) -> String {
-    if x == 0.0 {
-        return "0".into();
-    }
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    if x.abs() < 1e-3 {
-        return format!("{x:.3e}");
-    }
-    let s = format!("{x:.4}");
-    s.trim_end_matches('0').trim_end_matches('.').to_string()
-}
-
-/// Formats a per-channel value compactly: one number if all are equal.
-pub(crate) fn rgb(c: [f32; 3]) -> String {
-    if c[0] == c[1] && c[1] == c[2] {
-        num(c[0])
-    } else {
-        format!("({}, {}, {})", num(c[0]), num(c[1]), num(c[2]))
-    }
-}
-
 #[allow(clippy::too_many_arguments)]
 fn contribution(
     index: usize,
     light: &PreparedLight,
     terms: &LightTerms,
     sample: Option<&LightSample>,
+    p: Vec3,
     n: Vec3,
     v: Vec3,
     model: LightingModel,
@@ -680,11 +680,6 @@ fn contribution(
     let cb_cl = format!(
         "({} ⊙ {})",
         rgb(m.base.to_array()),
-        rgb(light.colour.to_array())
-    );
-    let cs_cl = format!(
-        "({} ⊙ {})",
-        rgb(m.spec.to_array()),
         rgb(light.colour.to_array())
     );
     let mut c = LightContribution {
@@ -706,6 +701,7 @@ fn contribution(
         h: None,
         n_dot_h: None,
         specular_vector: None,
+        quantities: Vec::new(),
         terms: Terms {
             ambient: unused(),
             diffuse: unused(),
@@ -748,87 +744,28 @@ fn contribution(
     c.r_dot_v = Some(r.dot(v));
     c.h = Some(h.to_array());
     c.n_dot_h = Some(n.dot(h));
-    let i = rgb(c.i);
-    match model {
-        LightingModel::Lambert => {
-            c.terms.diffuse = term(
-                "max(0, N·L) · i · Cb ⊙ Cl",
-                format!("max(0, {}) · {i} · {cb_cl}", num(n_dot_l)),
-                (n_dot_l <= 0.0).then(|| "0 because N·L ≤ 0: the far side".to_string()),
-                terms.diffuse,
-            );
-        }
-        LightingModel::HalfLambert => {
-            let wrap = n_dot_l * m.kd + (1.0 - m.kd);
-            c.terms.diffuse = term(
-                "[(N·L)·kd + (1 − kd)]² · i · Cb ⊙ Cl",
-                format!(
-                    "[({})·{} + (1 − {})]² · {i} · {cb_cl}",
-                    num(n_dot_l),
-                    num(m.kd),
-                    num(m.kd)
-                ),
-                (wrap < 0.0).then(|| {
-                    "the wrapped value (N·L)·kd + (1 − kd) is negative, taken as 0".to_string()
-                }),
-                terms.diffuse,
-            );
-        }
-        LightingModel::Phong | LightingModel::BlinnPhong => {
-            let phong = model == LightingModel::Phong;
-            c.specular_vector = Some(if phong { "R" } else { "H" });
-            c.terms.ambient = term(
-                "ka · i · Cb ⊙ Cl",
-                format!("{} · {i} · {cb_cl}", num(m.ka)),
-                None,
-                terms.ambient,
-            );
-            c.terms.diffuse = term(
-                "kd · max(0, N·L) · i · Cb ⊙ Cl",
-                format!("{} · max(0, {}) · {i} · {cb_cl}", num(m.kd), num(n_dot_l)),
-                (n_dot_l <= 0.0).then(|| "0 because N·L ≤ 0: the far side".to_string()),
-                terms.diffuse,
-            );
-            let (formula, dot) = if phong {
-                ("ks · max(0, R·V)^alpha · i · Cs ⊙ Cl", r.dot(v))
-            } else {
-                ("ks · max(0, N·H)^alpha · i · Cs ⊙ Cl", n.dot(h))
-            };
-            let note = if n_dot_l <= 0.0 {
-                Some("0 because N·L ≤ 0: no highlight on the far side (SPEC §6)".to_string())
-            } else if m.alpha == 0 {
-                Some("alpha = 0: the power counts as 1 (0^0 = 1, SPEC §6)".to_string())
-            } else {
-                None
-            };
-            c.terms.specular = term(
-                formula,
-                format!(
-                    "{} · max(0, {})^{} · {i} · {cs_cl}",
-                    num(m.ks),
-                    num(dot),
-                    m.alpha
-                ),
-                note,
-                terms.specular,
-            );
-        }
-    }
+    let steps = worked_steps(model, m, light, p, n, v).unwrap_or_default();
+    let formulas = model.descriptor().formulas;
+    let Steps {
+        specular_vector,
+        quantities,
+        ambient,
+        diffuse,
+        specular,
+    } = steps;
+    c.specular_vector = specular_vector;
+    c.quantities = quantities;
+    c.terms.ambient = worked(formulas.ambient, ambient, terms.ambient);
+    c.terms.diffuse = worked(formulas.diffuse, diffuse, terms.diffuse);
+    c.terms.specular = worked(formulas.specular, specular, terms.specular);
     c
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn numbers_are_short() {
-        assert_eq!(num(0.5), "0.5");
-        assert_eq!(num(1.0), "1");
-        assert_eq!(num(0.0), "0");
-        assert_eq!(num(0.123456), "0.1235");
-        assert_eq!(num(2e-5), "2.000e-5");
-        assert_eq!(rgb([0.5, 0.5, 0.5]), "0.5");
-        assert_eq!(rgb([1.0, 0.5, 0.0]), "(1, 0.5, 0)");
+/// A term from its formula and the model's worked step; unused where the
+/// model has no such term.
+fn worked(formula: Option<&str>, step: Option<Step>, value: Vec3) -> Term {
+    match (formula, step) {
+        (Some(formula), Some(step)) => term(formula, step.substituted, step.note, value),
+        (Some(_), None) | (None, Some(_)) | (None, None) => unused(),
     }
 }

@@ -1,6 +1,7 @@
 //! Name matching for scene files: case-insensitive keys, forgiving shape,
 //! model and type names (SPEC §3), and "did you mean" hints.
 
+use crate::error::{ErrorCode, Problem};
 use crate::scene::{Falloff, LightType, LightingModel, ShadingModel, Shape};
 
 /// A name folded for comparison: lower case, without '-', '_' and spaces.
@@ -102,27 +103,9 @@ pub fn falloff(name: &str) -> Option<Falloff> {
     .find(|x| fold(x.name()) == f)
 }
 
-/// Lighting model names accepted in files, aliases included.
-pub const LIGHTING_NAMES: &[&str] = &[
-    "Lambert",
-    "Diffuse",
-    "Lambertian",
-    "Half-Lambert",
-    "Mod-Lambert",
-    "Diffuse-Wrap",
-    "Phong",
-    "Blinn-Phong",
-];
-
-/// Parses a lighting model name, aliases included (SPEC §3).
+/// Parses a lighting model name, aliases included (`docs/MODELS.md`).
 pub fn lighting(name: &str) -> Option<LightingModel> {
-    match fold(name).as_str() {
-        "lambert" | "diffuse" | "lambertian" => Some(LightingModel::Lambert),
-        "halflambert" | "modlambert" | "diffusewrap" => Some(LightingModel::HalfLambert),
-        "phong" => Some(LightingModel::Phong),
-        "blinnphong" => Some(LightingModel::BlinnPhong),
-        _ => None,
-    }
+    LightingModel::from_name(name)
 }
 
 /// Shading model names accepted in files.
@@ -132,6 +115,52 @@ pub const SHADING_NAMES: &[&str] = &["Flat", "Gouraud", "Phong"];
 pub fn shading(name: &str) -> Option<ShadingModel> {
     let f = fold(name);
     ShadingModel::ALL.into_iter().find(|m| m.name() == f)
+}
+
+/// The rule a name must follow: one of `names` (matched ignoring case,
+/// '-', '_' and spaces), with a "did you mean" for `given` among
+/// `candidates` (the names and their aliases).
+pub fn name_rule(given: &str, names: &[&str], candidates: &[&str]) -> String {
+    format!(
+        "one of {} (case, '-', '_' and spaces do not matter){}",
+        names.join(", "),
+        hint(given, candidates)
+    )
+}
+
+/// The lighting model `text` names, or the problem with it, for a flag or
+/// request field `field`.
+pub fn lighting_model(text: &str, field: &str) -> Result<LightingModel, Problem> {
+    lighting(text).ok_or_else(|| {
+        let names: Vec<&str> = LightingModel::ALL.iter().map(|m| m.title()).collect();
+        Problem::new(
+            ErrorCode::InvalidLightingModel,
+            name_rule(text, &names, &LightingModel::names()),
+        )
+        .field(field)
+        .value(shortened(text))
+    })
+}
+
+/// The shading model `text` names, or the problem with it.
+pub fn shading_model(text: &str, field: &str) -> Result<ShadingModel, Problem> {
+    shading(text).ok_or_else(|| {
+        Problem::new(
+            ErrorCode::InvalidShadingModel,
+            name_rule(text, SHADING_NAMES, SHADING_NAMES),
+        )
+        .field(field)
+        .value(shortened(text))
+    })
+}
+
+/// A value shown in a message: at most 64 characters.
+fn shortened(text: &str) -> String {
+    if text.chars().count() <= 64 {
+        text.to_string()
+    } else {
+        format!("{}…", text.chars().take(64).collect::<String>())
+    }
 }
 
 #[cfg(test)]

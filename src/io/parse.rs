@@ -16,8 +16,9 @@ use jsonc_parser::{parse_to_ast, CollectOptions, ParseOptions};
 use super::names;
 use super::Missing;
 use crate::error::{Error, ErrorCode, Problem, Result};
+use crate::lighting::params::{Param, ParamKind, ParamValue};
 use crate::scene::validate::{self, MAX_LIGHTS, MAX_OBJECTS};
-use crate::scene::{defaults, Colour, LightSource, Object, Observer, Scene, Shape};
+use crate::scene::{defaults, Colour, LightSource, LightingModel, Object, Observer, Scene, Shape};
 
 /// Largest scene text accepted, in bytes (1 MiB: the largest scene, 64
 /// objects and 16 lights written out in full, is under 64 KiB; the bound
@@ -44,19 +45,23 @@ pub const TOP_KEYS: &[&str] = &[
     "LightSource",
     "Observer",
 ];
-/// The keys of an object.
-pub const OBJECT_KEYS: &[&str] = &[
-    "type",
-    "position",
-    "size",
-    "base_colour",
-    "spec_colour",
-    "ka",
-    "kd",
-    "ks",
-    "alpha",
-    "detail",
-];
+/// The keys of an object: its shape and place, every material parameter
+/// ([`Param::ALL`]) and the tessellation's `detail`.
+pub const OBJECT_KEYS: &[&str] = &object_keys();
+
+const fn object_keys() -> [&'static str; Param::ALL.len() + 4] {
+    let mut keys = [""; Param::ALL.len() + 4];
+    keys[0] = "type";
+    keys[1] = "position";
+    keys[2] = "size";
+    let mut i = 0;
+    while i < Param::ALL.len() {
+        keys[3 + i] = Param::ALL[i].key();
+        i += 1;
+    }
+    keys[Param::ALL.len() + 3] = "detail";
+    keys
+}
 /// The keys of a light.
 pub const LIGHT_KEYS: &[&str] = &[
     "type",
@@ -696,11 +701,7 @@ impl<'t> Ctx<'t> {
         if let Some(x) = parse(s) {
             return Some(x);
         }
-        let rule = format!(
-            "one of {} (case, '-', '_' and spaces do not matter){}",
-            candidates.join(", "),
-            names::hint(s, candidates)
-        );
+        let rule = names::name_rule(s, candidates, candidates);
         let value = self.src(v.range());
         self.report(code, v.range(), path, Some(value), rule);
         None
@@ -751,7 +752,7 @@ impl<'t> Ctx<'t> {
                 v,
                 "LightingModel",
                 names::lighting,
-                names::LIGHTING_NAMES,
+                &LightingModel::names(),
                 ErrorCode::InvalidLightingModel,
             )
         });
@@ -895,21 +896,26 @@ impl<'t> Ctx<'t> {
         if let Some(x) = f.get("size") {
             o.size = self.float(x, &p("size")).unwrap_or(o.size);
         }
-        let m = &mut o.material;
-        if let Some(x) = f.get("base_colour") {
-            m.base_colour = self.colour(x, &p("base_colour")).unwrap_or(m.base_colour);
-        }
-        if let Some(x) = f.get("spec_colour") {
-            m.spec_colour = self.colour(x, &p("spec_colour")).unwrap_or(m.spec_colour);
-        }
-        for (key, slot) in [("ka", &mut m.ka), ("kd", &mut m.kd), ("ks", &mut m.ks)] {
-            if let Some(x) = f.get(key) {
-                *slot = self.float(x, &p(key)).unwrap_or(*slot);
+        // The material parameters (`docs/MODELS.md#parameters`), each read
+        // by its kind; ranges are checked with the rest of the scene.
+        for param in Param::ALL {
+            let spec = param.spec();
+            let Some(x) = f.get(spec.key) else {
+                continue;
+            };
+            let path = p(spec.key);
+            let value = match spec.kind {
+                ParamKind::Colour => self
+                    .colour(x, &path)
+                    .map(|c| ParamValue::Colour(c.to_array())),
+                ParamKind::Number => self.float(x, &path).map(ParamValue::Number),
+                ParamKind::Integer => self
+                    .integer(x, &path, &spec.rule())
+                    .map(ParamValue::Integer),
+            };
+            if let Some(v) = value {
+                o.material.set(param, v);
             }
-        }
-        if let Some(x) = f.get("alpha") {
-            let rule = format!("0 ≤ alpha ≤ {}, integer", validate::MAX_ALPHA);
-            m.alpha = self.integer(x, &p("alpha"), &rule).unwrap_or(m.alpha);
         }
         if let Some(x) = f.get("detail") {
             let s = o.shape;

@@ -5,6 +5,7 @@ use std::fmt::Write;
 
 use glam::Vec3;
 
+use crate::lighting::params::{Param, ParamValue};
 use crate::scene::{Colour, LightSource, Object, Observer, Scene};
 
 /// A number in the shortest decimal form that parses back to the same f32
@@ -60,13 +61,17 @@ fn object(o: &Object) -> String {
         ("type", string(o.shape.name())),
         ("position", vec3(o.position)),
         ("size", num(o.size)),
-        ("base_colour", colour(m.base_colour)),
-        ("spec_colour", colour(m.spec_colour)),
-        ("ka", num(m.ka)),
-        ("kd", num(m.kd)),
-        ("ks", num(m.ks)),
-        ("alpha", m.alpha.to_string()),
     ];
+    // Every material parameter; a kd left to the lighting model stays out.
+    for p in Param::ALL {
+        let text = match m.get(p) {
+            Some(ParamValue::Number(x)) => num(x),
+            Some(ParamValue::Integer(n)) => n.to_string(),
+            Some(ParamValue::Colour(c)) => colour(Colour::from(c)),
+            None => continue,
+        };
+        items.push((p.key(), text));
+    }
     if let Some(d) = o.detail {
         items.push(("detail", d.to_string()));
     }

@@ -9,7 +9,9 @@ use super::Shared;
 use crate::compare::CompareBy;
 use crate::error::{Error, ErrorCode, Problem};
 use crate::explain::explain;
-use crate::io::{asked_default, only_asked_keys_missing, parse_scene, scene_to_json, Missing};
+use crate::io::{
+    asked_default, names, only_asked_keys_missing, parse_scene, scene_to_json, Missing,
+};
 use crate::render::{check_size, RenderOptions};
 use crate::scene::{LightingModel, Scene, ShadingModel};
 
@@ -269,73 +271,22 @@ fn request_scene(raw: &RawValue, missing: Missing) -> Result<Scene, Error> {
     }
 }
 
-/// Normalises a model name as scene files do (SPEC §3): case-insensitive,
-/// ignoring '-', '_' and spaces.
-fn normalise(name: &str) -> String {
-    name.chars()
-        .filter(|c| !matches!(c, '-' | '_' | ' '))
-        .flat_map(char::to_lowercase)
-        .collect()
-}
-
-/// A lighting model by name or alias.
-pub(crate) fn lighting_by_name(name: &str) -> Option<LightingModel> {
-    match normalise(name).as_str() {
-        "lambert" | "diffuse" | "lambertian" => Some(LightingModel::Lambert),
-        "halflambert" | "modlambert" | "diffusewrap" => Some(LightingModel::HalfLambert),
-        "phong" => Some(LightingModel::Phong),
-        "blinnphong" => Some(LightingModel::BlinnPhong),
-        _ => None,
-    }
-}
-
-/// A shading model by name.
-pub(crate) fn shading_by_name(name: &str) -> Option<ShadingModel> {
-    ShadingModel::ALL
-        .into_iter()
-        .find(|m| normalise(m.name()) == normalise(name))
-}
-
 /// The model overrides of a request, or the problems with them.
 fn overrides(
     lighting: Option<&str>,
     shading: Option<&str>,
 ) -> Result<(Option<LightingModel>, Option<ShadingModel>), Error> {
     let mut problems = Vec::new();
-    let l = match lighting {
-        None => None,
-        Some(name) => match lighting_by_name(name) {
-            Some(m) => Some(m),
-            None => {
-                problems.push(
-                    Problem::new(
-                        ErrorCode::InvalidLightingModel,
-                        "one of Lambert, Half-Lambert, Phong, Blinn-Phong",
-                    )
-                    .field("lighting")
-                    .value(short(name)),
-                );
-                None
-            }
-        },
-    };
-    let s = match shading {
-        None => None,
-        Some(name) => match shading_by_name(name) {
-            Some(m) => Some(m),
-            None => {
-                problems.push(
-                    Problem::new(
-                        ErrorCode::InvalidShadingModel,
-                        "one of Flat, Gouraud, Phong",
-                    )
-                    .field("shading")
-                    .value(short(name)),
-                );
-                None
-            }
-        },
-    };
+    let l = lighting.and_then(|name| {
+        names::lighting_model(name, "lighting")
+            .map_err(|p| problems.push(p))
+            .ok()
+    });
+    let s = shading.and_then(|name| {
+        names::shading_model(name, "shading")
+            .map_err(|p| problems.push(p))
+            .ok()
+    });
     if problems.is_empty() {
         Ok((l, s))
     } else {
@@ -359,7 +310,7 @@ struct Layout {
 /// The `compare` of a request: none, or which models the panels vary
 /// (the same choice as `lightlab compare --by`).
 fn compare_by(compare: Option<&str>) -> Result<Option<CompareBy>, Error> {
-    match compare.map(normalise).as_deref() {
+    match compare.map(names::fold).as_deref() {
         None | Some("") | Some("none") | Some("off") => Ok(None),
         Some("lighting") => Ok(Some(CompareBy::Lighting)),
         Some("shading") => Ok(Some(CompareBy::Shading)),
@@ -389,24 +340,18 @@ fn layout(
             rows: 1,
             panels: vec![(l0, s0)],
         },
-        Some(CompareBy::Lighting) => Layout {
-            columns: 2,
-            rows: 2,
-            panels: LightingModel::ALL.iter().map(|&l| (l, s0)).collect(),
-        },
-        Some(CompareBy::Shading) => Layout {
-            columns: 3,
-            rows: 1,
-            panels: ShadingModel::ALL.iter().map(|&s| (l0, s)).collect(),
-        },
-        Some(CompareBy::Both) => Layout {
-            columns: 3,
-            rows: 4,
-            panels: LightingModel::ALL
-                .iter()
-                .flat_map(|&l| ShadingModel::ALL.iter().map(move |&s| (l, s)))
-                .collect(),
-        },
+        Some(by) => {
+            let (columns, rows) = by.grid();
+            Layout {
+                columns,
+                rows,
+                panels: by
+                    .panels(l0, s0)
+                    .into_iter()
+                    .map(|(l, s, _)| (l, s))
+                    .collect(),
+            }
+        }
     })
 }
 
@@ -492,7 +437,7 @@ fn render_request<'b>(
 ) -> Result<Response<'b>, Error> {
     let (pw, ph) = (side(req.width), side(req.height));
     check_lab_size(pw, ph)?;
-    let png = match req.format.as_deref().map(normalise).as_deref() {
+    let png = match req.format.as_deref().map(names::fold).as_deref() {
         None | Some("rgba") | Some("raw") => false,
         Some("png") => true,
         Some(_) => {
@@ -710,17 +655,25 @@ mod tests {
     #[test]
     fn model_names_follow_the_scene_file_rules() {
         assert_eq!(
-            lighting_by_name("Blinn_Phong"),
-            Some(LightingModel::BlinnPhong)
+            names::lighting_model("Blinn_Phong", "lighting"),
+            Ok(LightingModel::BlinnPhong)
         );
         assert_eq!(
-            lighting_by_name("diffuse-wrap"),
-            Some(LightingModel::HalfLambert)
+            names::lighting_model("diffuse-wrap", "lighting"),
+            Ok(LightingModel::HalfLambert)
         );
-        assert_eq!(lighting_by_name("Lambertian"), Some(LightingModel::Lambert));
-        assert_eq!(lighting_by_name("toon"), None);
-        assert_eq!(shading_by_name("GOURAUD"), Some(ShadingModel::Gouraud));
-        assert_eq!(shading_by_name("smooth"), None);
+        assert_eq!(
+            names::lighting_model("toon", "lighting"),
+            Ok(LightingModel::Toon)
+        );
+        let p = names::lighting_model("phongg", "lighting").unwrap_err();
+        assert_eq!(p.code, ErrorCode::InvalidLightingModel);
+        assert!(p.rule.contains("did you mean `Phong`"), "{}", p.rule);
+        assert_eq!(
+            names::shading_model("GOURAUD", "shading"),
+            Ok(ShadingModel::Gouraud)
+        );
+        assert!(names::shading_model("smooth", "shading").is_err());
     }
 
     #[test]
@@ -728,12 +681,17 @@ mod tests {
         let scene = Scene::default();
         let one = layout(None, &scene, None, None).unwrap();
         assert_eq!((one.columns, one.rows, one.panels.len()), (1, 1, 1));
+        // Every model once, at most four a row: twelve models in 4 × 3.
+        let n = LightingModel::COUNT;
         let l = layout(Some("lighting"), &scene, None, None).unwrap();
-        assert_eq!((l.columns, l.rows, l.panels.len()), (2, 2, 4));
+        assert_eq!((l.columns, l.rows, l.panels.len()), (4, 3, n));
+        assert!(l.panels.len() <= (l.columns * l.rows) as usize);
         let s = layout(Some("Shading"), &scene, None, None).unwrap();
         assert_eq!((s.columns, s.rows, s.panels.len()), (3, 1, 3));
+        // A row per lighting model, a column per shading model.
         let b = layout(Some("both"), &scene, None, None).unwrap();
-        assert_eq!((b.columns, b.rows, b.panels.len()), (3, 4, 12));
+        assert_eq!((b.columns, b.rows as usize, b.panels.len()), (3, n, 3 * n));
+        assert_eq!(b.panels[3], (LightingModel::ALL[1], ShadingModel::Flat));
         assert!(layout(Some("colour"), &scene, None, None).is_err());
     }
 

@@ -94,6 +94,11 @@ bin!(add, _mm256_add_ps);
 bin!(sub, _mm256_sub_ps);
 bin!(mul, _mm256_mul_ps);
 bin!(div, _mm256_div_ps);
+/// The exact (IEEE) square root of each lane.
+#[inline(always)]
+pub fn sqrt(a: F) -> F {
+    unsafe { _mm256_sqrt_ps(a) }
+}
 bin!(and, _mm256_and_ps);
 bin!(andnot, _mm256_andnot_ps);
 bin!(or, _mm256_or_ps);

@@ -44,6 +44,11 @@ pub fn mul(a: F, b: F) -> F {
 pub fn div(a: F, b: F) -> F {
     unsafe { _mm512_div_ps(a, b) }
 }
+/// The exact (IEEE) square root of each lane.
+#[inline(always)]
+pub fn sqrt(a: F) -> F {
+    unsafe { _mm512_sqrt_ps(a) }
+}
 /// a > b, false where either is NaN (as `cmpltps` with swapped operands).
 #[inline(always)]
 pub fn gt(a: F, b: F) -> M {

@@ -4,9 +4,9 @@
 //! [`Backend`] implementation by `backend_impl!` over its module's
 //! functions.
 
-use super::portable;
 #[cfg(target_arch = "x86_64")]
 use super::{avx, avx512 as zmm, sse};
+use super::{portable, scalar};
 
 /// How eight lanes are held and computed: one implementation per
 /// instruction set. Every function is one lane-wise IEEE operation (or a
@@ -38,6 +38,8 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
     fn mul(a: Self::F, b: Self::F) -> Self::F;
     /// a / b.
     fn div(a: Self::F, b: Self::F) -> Self::F;
+    /// √a, exact (IEEE).
+    fn sqrt(a: Self::F) -> Self::F;
     /// a > b.
     fn gt(a: Self::F, b: Self::F) -> Self::M;
     /// a ≤ b.
@@ -266,6 +268,10 @@ macro_rules! backend_impl {
                 $module::div(a, b)
             }
             #[inline(always)]
+            fn sqrt(a: Self::F) -> Self::F {
+                $module::sqrt(a)
+            }
+            #[inline(always)]
             fn gt(a: Self::F, b: Self::F) -> Self::M {
                 $module::gt(a, b)
             }
@@ -422,3 +428,9 @@ backend_impl!(
 #[derive(Debug, Clone, Copy)]
 pub struct Portable;
 backend_impl!(Portable, portable, 8);
+
+/// One lane of plain `f32`: the scalar evaluations (`explain`, vertex and
+/// polygon lighting, the plots) run the renderer's term functions on it.
+#[derive(Debug, Clone, Copy)]
+pub struct Scalar;
+backend_impl!(Scalar, scalar, 1);

@@ -141,13 +141,14 @@ mod avx;
 #[cfg(target_arch = "x86_64")]
 mod avx512;
 mod portable;
+mod scalar;
 #[cfg(target_arch = "x86_64")]
 mod sse;
 
 use backend::{store_block_lanes, store_rgb_at_lanes};
 #[cfg(target_arch = "x86_64")]
 pub use backend::{Avx, Avx512Wide, Sse};
-pub use backend::{Backend, BlockOut, Portable};
+pub use backend::{Backend, BlockOut, Portable, Scalar};
 pub use values::{store_block, F8, M8, V8};
 
 /// The backend every CPU of this architecture has (what the scalar

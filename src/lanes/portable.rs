@@ -71,6 +71,10 @@ bits!(and, |x, y| x & y);
 bits!(andnot, |x, y| !x & y);
 bits!(or, |x, y| x | y);
 #[inline(always)]
+pub fn sqrt(a: F) -> F {
+    a.map(f32::sqrt)
+}
+#[inline(always)]
 pub fn neg(a: F) -> F {
     a.map(|v| -v)
 }

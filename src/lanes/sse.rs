@@ -48,6 +48,11 @@ bin!(add, _mm_add_ps);
 bin!(sub, _mm_sub_ps);
 bin!(mul, _mm_mul_ps);
 bin!(div, _mm_div_ps);
+/// The exact (IEEE) square root of each lane.
+#[inline(always)]
+pub fn sqrt(a: F) -> F {
+    unsafe { [_mm_sqrt_ps(a[0]), _mm_sqrt_ps(a[1])] }
+}
 bin!(gt, _mm_cmpgt_ps);
 bin!(le, _mm_cmple_ps);
 bin!(ne, _mm_cmpneq_ps);

@@ -136,6 +136,46 @@ impl<B: Backend> F8<B> {
         y * (F8::splat(1.5) - h * y * y)
     }
 
+    /// The exact (IEEE) square root of each lane.
+    #[inline(always)]
+    pub fn sqrt(self) -> F8<B> {
+        F8(B::sqrt(self.0))
+    }
+
+    /// `f` applied to each lane on its own: for the few functions with no
+    /// lane instruction (exp, powf, floor), the same library call per lane
+    /// as a scalar evaluation makes, so the bits agree.
+    #[inline(always)]
+    pub fn map(self, f: impl Fn(f32) -> f32) -> F8<B> {
+        let mut a = self.to_array();
+        for v in a.as_mut() {
+            *v = f(*v);
+        }
+        F8::from_array(a)
+    }
+
+    /// [`F8::map`] over two lane values.
+    #[inline(always)]
+    pub fn zip_map(self, o: F8<B>, f: impl Fn(f32, f32) -> f32) -> F8<B> {
+        let (mut a, b) = (self.to_array(), o.to_array());
+        for (v, w) in a.as_mut().iter_mut().zip(b.as_ref()) {
+            *v = f(*v, *w);
+        }
+        F8::from_array(a)
+    }
+
+    /// min(x, o) per lane: x where x < o, else o.
+    #[inline(always)]
+    pub fn min(self, o: F8<B>) -> F8<B> {
+        F8::select(o.gt(self), self, o)
+    }
+
+    /// max(x, o) per lane: x where x > o, else o.
+    #[inline(always)]
+    pub fn max(self, o: F8<B>) -> F8<B> {
+        F8::select(self.gt(o), self, o)
+    }
+
     /// Lane-wise [`super::max0`]: x where x > 0, else 0.
     #[inline(always)]
     pub fn max0(self) -> F8<B> {
@@ -298,6 +338,12 @@ impl<B: Backend> M8<B> {
         M8(B::and(self.0, o.0))
     }
 
+    /// Lane-wise or.
+    #[inline(always)]
+    pub fn or(self, o: M8<B>) -> M8<B> {
+        M8(B::or(self.0, o.0))
+    }
+
     /// One bit per lane, lane i at bit i.
     #[inline(always)]
     pub fn bits(self) -> u32 {
@@ -410,6 +456,19 @@ impl<B: Backend> Add for V8<B> {
             x: self.x + o.x,
             y: self.y + o.y,
             z: self.z + o.z,
+        }
+    }
+}
+
+impl<B: Backend> Mul for V8<B> {
+    type Output = V8<B>;
+    /// The per-channel product ⊙.
+    #[inline(always)]
+    fn mul(self, o: V8<B>) -> V8<B> {
+        V8 {
+            x: self.x * o.x,
+            y: self.y * o.y,
+            z: self.z * o.z,
         }
     }
 }

@@ -2,7 +2,7 @@
 
 use glam::Vec3;
 
-use crate::lanes::{clamp01, rsqrt};
+use crate::lanes::{clamp01, rsqrt, Backend, Scalar, F8, M8, V8};
 use crate::scene::{Falloff, LightSource, LightType};
 
 /// A light made ready for evaluation: directions normalised, colours as
@@ -105,48 +105,75 @@ impl PreparedLight {
     /// light (which has no direction) and for a point or spot light sitting
     /// exactly at `p` (no direction is defined there).
     ///
-    /// The renderer's eight-lane version (`lighting::lanes`) performs the
-    /// same operations in the same order.
+    /// L and the scale are [`sample_lanes`] on one lane: what the renderer's
+    /// lanes compute; the cone factor and the distance are for `explain`.
     #[inline]
     pub fn sample(&self, p: Vec3) -> Option<LightSample> {
-        match self.kind {
-            LightType::Ambient => None,
-            // Directional: i = I everywhere; L = −normalize(direction) (SPEC §5, §6).
-            LightType::Directional => Some(LightSample {
-                l: -self.direction,
-                i: self.intensity,
-                cone: 1.0,
-                scale: 1.0,
-                distance: f32::INFINITY,
-            }),
+        if self.kind == LightType::Ambient {
+            return None;
+        }
+        let (l, scale, defined) = sample_lanes::<Scalar>(self, V8::splat(p));
+        if !defined.get(0) {
+            return None;
+        }
+        let (l, scale) = (l.lane(0), scale.get(0));
+        let (cone, distance) = match self.kind {
+            LightType::Directional | LightType::Ambient => (1.0, f32::INFINITY),
             LightType::Point | LightType::Spotlight => {
                 let to_light = self.position - p;
                 let d2 = to_light.dot(to_light);
-                if d2 <= 1e-12 {
-                    return None;
-                }
-                // r = 1/d; d = d²·r.
-                let r = rsqrt(d2);
-                let distance = d2 * r;
-                let l = to_light * r;
-                // Point: i = I · att(d) (SPEC §5).
-                let mut scale = attenuation_recip(self.falloff, r);
-                let mut cone = 1.0;
-                if self.kind == LightType::Spotlight {
-                    // Spot: i = I · att(d) · cone(θ), θ the angle between the
-                    // spot direction and p − p0 = −L·d (SPEC §5).
-                    let cos_theta = -l.dot(self.direction);
-                    cone = cone_factor_scaled(cos_theta, self.cos_outer, self.cone_scale);
-                    scale *= cone;
-                }
-                Some(LightSample {
-                    l,
-                    i: self.intensity * scale,
-                    cone,
-                    scale,
-                    distance,
-                })
+                let cone = if self.kind == LightType::Spotlight {
+                    cone_factor_scaled(-l.dot(self.direction), self.cos_outer, self.cone_scale)
+                } else {
+                    1.0
+                };
+                (cone, d2 * rsqrt(d2))
             }
+        };
+        Some(LightSample {
+            l,
+            i: self.intensity * scale,
+            cone,
+            scale,
+            distance,
+        })
+    }
+}
+
+/// L, the intensity scale (i = I·scale) and where the light is defined, at
+/// the lanes' points (`docs/MODELS.md#lights`). An ambient light has no L:
+/// its lanes hold −direction and scale 1, which nothing reads.
+#[inline(always)]
+pub fn sample_lanes<B: Backend>(light: &PreparedLight, p: V8<B>) -> (V8<B>, F8<B>, M8<B>) {
+    match light.kind {
+        // Directional: L = −direction, i = I.
+        LightType::Directional | LightType::Ambient => (
+            V8::splat(-light.direction),
+            F8::splat(1.0),
+            M8::uniform(true),
+        ),
+        LightType::Point | LightType::Spotlight => {
+            let to_light = V8::splat(light.position) - p;
+            let d2 = to_light.dot(to_light);
+            // No direction is defined at the light itself.
+            let defined = !d2.le(F8::splat(1e-12));
+            // r = 1/d.
+            let r = d2.rsqrt();
+            let l = to_light.scale(r);
+            // Point: i = I · att(d).
+            let mut scale = match light.falloff {
+                Falloff::InverseSquare => r * r,
+                Falloff::InverseLinear => r,
+                Falloff::None => F8::splat(1.0),
+            };
+            if light.kind == LightType::Spotlight {
+                // Spot: times the cone factor of θ, cos θ = −L·direction.
+                let cos_theta = -l.dot(V8::splat(light.direction));
+                let cone = ((cos_theta - F8::splat(light.cos_outer)) * F8::splat(light.cone_scale))
+                    .clamp01();
+                scale = scale * cone;
+            }
+            (l, scale, defined)
         }
     }
 }

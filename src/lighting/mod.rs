@@ -1,16 +1,24 @@
-//! Lights and lighting models: the light intensity i(p) of SPEC §5 and the
-//! four lighting models of SPEC §6, as plain functions of (N, L, V,
-//! material, light).
+//! Lights and lighting models (`docs/MODELS.md`): the light intensity i(p)
+//! at a point, the material parameters, and the lighting models, one file
+//! each under [`models`], written once over lanes of any backend.
 //!
-//! The renderer, `explain` and the lobe plots all call the same code here,
-//! so what `explain` prints is what a pixel got.
+//! The renderer's lanes, `explain`, vertex lighting and the plots all run
+//! the same term functions ([`shade`]), so what `explain` prints is what a
+//! pixel got.
 
-pub mod lanes;
 pub mod light;
+mod material;
 pub mod models;
+pub mod params;
+mod shade;
+pub mod terms;
 
 pub use light::{LightSample, PreparedLight};
-pub use models::{
-    evaluate, shade, shade_traced, specular_power, LightTerms, PreparedMaterial, TermConstants,
+pub use material::PreparedMaterial;
+pub use models::{Descriptor, LightingModel, Model, Visit};
+pub use params::{Param, ParamKind, ParamSpec};
+pub use shade::{
+    constants, constants_of, evaluate, light_terms, shade, shade8, shade_traced, worked_steps,
     Trace,
 };
+pub use terms::{half_vector, reflect, specular_power, view_vector, LightTerms, TermConstants};

@@ -21,26 +21,32 @@ use glam::Vec3;
 
 use crate::error::{Error, ErrorCode, Problem, Result};
 use crate::lighting::{evaluate, PreparedLight, PreparedMaterial};
-use crate::scene::{Colour, Falloff, LightSource, LightType, LightingModel, Material};
+use crate::scene::{validate, Colour, Falloff, LightSource, LightType, LightingModel, Material};
 
-/// The parameters of a lobe plot.
+/// The parameters of a lobe plot: the incidence and the material's
+/// coefficients (the colours are white; `docs/MODELS.md#parameters`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LobeParams {
     /// Angle of the incoming light from the normal, degrees, 0..=90.
     pub incidence: f32,
-    /// Ambient coefficient, 0..=1.
+    /// Ambient coefficient.
     pub ka: f32,
-    /// Diffuse coefficient, 0.5..=1 (SPEC §3).
-    pub kd: f32,
-    /// Specular coefficient, 0..=1.
+    /// Diffuse coefficient; `None`: the model's default.
+    pub kd: Option<f32>,
+    /// Specular coefficient.
     pub ks: f32,
-    /// Shininess exponent, 0..=1000.
+    /// Shininess exponent.
     pub alpha: u32,
+    /// Roughness.
+    pub roughness: f32,
+    /// Minnaert's exponent.
+    pub minnaert_k: f32,
+    /// Toon's bands.
+    pub bands: u32,
 }
 
 impl Default for LobeParams {
-    /// Incidence 45°, and the SPEC §3 material defaults: ka 0.1, kd 1,
-    /// ks 0.5, alpha 10.
+    /// Incidence 45° and every coefficient at its default.
     fn default() -> Self {
         let m = Material::default();
         LobeParams {
@@ -49,36 +55,45 @@ impl Default for LobeParams {
             kd: m.kd,
             ks: m.ks,
             alpha: m.alpha,
+            roughness: m.roughness,
+            minnaert_k: m.minnaert_k,
+            bands: m.bands,
         }
     }
 }
 
 impl LobeParams {
-    /// Checks every parameter against its range, reporting all problems.
+    /// The white material with these coefficients.
+    pub fn material(&self) -> Material {
+        Material {
+            base_colour: Colour::WHITE,
+            spec_colour: Colour::WHITE,
+            ka: self.ka,
+            kd: self.kd,
+            ks: self.ks,
+            alpha: self.alpha,
+            roughness: self.roughness,
+            minnaert_k: self.minnaert_k,
+            bands: self.bands,
+            ..Material::default()
+        }
+    }
+
+    /// Checks every parameter against its range, reporting all problems;
+    /// each is named by its flag (`--ka`, `--minnaert-k`).
     pub fn check(&self) -> Result<()> {
         let mut problems = Vec::new();
-        let mut range = |field: &str, v: f32, lo: f32, hi: f32, code_lo, code_hi| {
-            if !v.is_finite() || v < lo {
-                problems.push(
-                    Problem::new(code_lo, format!("{lo} ≤ {field} ≤ {hi}"))
-                        .field(format!("--{field}"))
-                        .value(v.to_string()),
-                );
-            } else if v > hi {
-                problems.push(
-                    Problem::new(code_hi, format!("{lo} ≤ {field} ≤ {hi}"))
-                        .field(format!("--{field}"))
-                        .value(v.to_string()),
-                );
-            }
-        };
-        use ErrorCode::{CoefficientTooHigh as High, CoefficientTooLow as Low};
-        range("ka", self.ka, 0.0, 1.0, Low, High);
-        range("kd", self.kd, 0.5, 1.0, Low, High);
-        range("ks", self.ks, 0.0, 1.0, Low, High);
-        range("alpha", self.alpha as f32, 0.0, 1000.0, Low, High);
-        let dir = ErrorCode::InvalidDirection;
-        range("incidence", self.incidence, 0.0, 90.0, dir, dir);
+        validate::material(&mut problems, &self.material(), |key| {
+            format!("--{}", key.replace('_', "-"))
+        });
+        let v = self.incidence;
+        if !(0.0..=90.0).contains(&v) {
+            problems.push(
+                Problem::new(ErrorCode::InvalidDirection, "0 ≤ incidence ≤ 90")
+                    .field("--incidence")
+                    .value(v.to_string()),
+            );
+        }
         if problems.is_empty() {
             Ok(())
         } else {
@@ -156,14 +171,7 @@ pub fn intensity(model: LightingModel, params: &LobeParams, angle: f32) -> f32 {
         angle: 30.0,
         falloff: Falloff::None,
     });
-    let material = PreparedMaterial::new(&Material {
-        base_colour: Colour::WHITE,
-        spec_colour: Colour::WHITE,
-        ka: params.ka,
-        kd: params.kd,
-        ks: params.ks,
-        alpha: params.alpha,
-    });
+    let material = PreparedMaterial::new(&params.material(), model);
     let t = angle.to_radians();
     let v = Vec3::new(t.sin(), t.cos(), 0.0);
     let (terms, _) = evaluate(model, &material, &light, Vec3::ZERO, Vec3::Y, v);

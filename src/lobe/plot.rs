@@ -13,7 +13,8 @@ use std::fmt::Write;
 use super::{LobeCurve, LobeParams, LobePoint};
 use crate::error::{Error, ErrorCode, Result};
 use crate::explain::draw::{arrow, fill_rect, line, Pen};
-use crate::explain::num;
+use crate::lighting::models::num;
+use crate::lighting::params::{Param, ParamValue};
 use crate::render::{check_size, Image};
 use crate::scene::LightingModel;
 use crate::text::{draw_text, text_width};
@@ -27,12 +28,7 @@ const MARGIN: f32 = 16.0;
 
 /// The colour of a model's curve.
 pub fn model_colour(model: LightingModel) -> [u8; 3] {
-    match model {
-        LightingModel::Lambert => [80, 160, 255],
-        LightingModel::HalfLambert => [90, 220, 120],
-        LightingModel::Phong => [255, 90, 90],
-        LightingModel::BlinnPhong => [230, 120, 255],
-    }
+    model.descriptor().colour
 }
 
 /// Where a lobe plot of a given size puts things.
@@ -108,15 +104,27 @@ fn nice_scale(max: f32) -> (f32, f32) {
     (step, n * step)
 }
 
-fn title(params: &LobeParams) -> String {
-    format!(
-        "incidence {} deg  ka {}  kd {}  ks {}  alpha {}",
-        num(params.incidence),
-        num(params.ka),
-        num(params.kd),
-        num(params.ks),
-        params.alpha
-    )
+/// The plot's caption: the incidence, then each number parameter that a
+/// plotted model reads; `degrees` is how the angle's unit is written.
+fn title(params: &LobeParams, curves: &[LobeCurve], degrees: &str) -> String {
+    let m = params.material();
+    let mut t = format!("incidence {}{degrees}", num(params.incidence));
+    for p in Param::ALL {
+        if !curves.iter().any(|c| c.model.descriptor().reads(p)) {
+            continue;
+        }
+        let value = match (m.get(p), p) {
+            (Some(ParamValue::Number(x)), _) => num(x),
+            (Some(ParamValue::Integer(n)), _) => n.to_string(),
+            (None, Param::Kd) => match curves {
+                [c] => num(c.model.descriptor().default_of(Param::Kd)),
+                _ => "default".to_string(),
+            },
+            (Some(ParamValue::Colour(_)) | None, _) => continue,
+        };
+        t.push_str(&format!("  {} {value}", p.key()));
+    }
+    t
 }
 
 fn check(width: u32, height: u32) -> Result<()> {
@@ -246,7 +254,7 @@ pub fn lobe_png(
             colour,
         );
     }
-    let t = title(params);
+    let t = title(params, curves, " deg");
     let tw = text_width(&t, 1) as i64;
     draw_text(
         &mut img,
@@ -282,7 +290,11 @@ pub fn lobe_svg(
         s,
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="monospace" font-size="12">"#
     );
-    let _ = writeln!(s, "<title>Lobe plot: {}</title>", title(params));
+    let _ = writeln!(
+        s,
+        "<title>Lobe plot: {}</title>",
+        title(params, curves, "°")
+    );
     let _ = writeln!(
         s,
         r#"<rect x="0" y="0" width="{width}" height="{height}" fill="{}"/>"#,
@@ -419,15 +431,11 @@ pub fn lobe_svg(
     }
     let _ = writeln!(
         s,
-        r#"<text x="{:.2}" y="{:.2}" fill="{}" text-anchor="end">incidence {}°  ka {}  kd {}  ks {}  alpha {}</text>"#,
+        r#"<text x="{:.2}" y="{:.2}" fill="{}" text-anchor="end">{}</text>"#,
         width as f32 - MARGIN,
         MARGIN + 8.0,
         hex(TEXT),
-        num(params.incidence),
-        num(params.ka),
-        num(params.kd),
-        num(params.ks),
-        params.alpha
+        title(params, curves, "°")
     );
     s.push_str("</svg>\n");
     Ok(s)

@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use crate::error::Result;
 use crate::geometry::room::{Wall, ROOM_SUBDIVISIONS};
 use crate::geometry::{shapes, Mesh, PolygonKind};
-use crate::lighting::{shade, PreparedLight, PreparedMaterial, TermConstants};
+use crate::lighting::{constants, shade, PreparedLight, PreparedMaterial, TermConstants};
 use crate::scene::{LightingModel, Material, Object, Scene, ShadingModel};
 
 /// What a surface of the prepared scene is.
@@ -25,8 +25,9 @@ pub enum SurfaceKind {
 pub struct Surface {
     /// What it is.
     pub kind: SurfaceKind,
-    /// Its material.
-    pub material: PreparedMaterial,
+    /// Its material, as the scene gives it ([`Lighting::materials`] holds
+    /// it prepared for the frame's lighting model).
+    pub material: Material,
     /// The mesh in world space.
     pub mesh: Mesh,
     /// Index of its first vertex in [`Geometry::positions`].
@@ -143,7 +144,7 @@ impl Geometry {
         for s in &mut self.surfaces {
             if let SurfaceKind::Object(i) = s.kind {
                 if let Some(o) = scene.objects.get(i) {
-                    s.material = PreparedMaterial::new(&o.material);
+                    s.material = o.material;
                 }
             }
         }
@@ -183,7 +184,7 @@ impl Geometry {
         }
         self.surfaces.push(Surface {
             kind,
-            material: PreparedMaterial::new(material),
+            material: *material,
             mesh,
             first_vertex,
             first_polygon,
@@ -209,6 +210,8 @@ pub struct Lighting {
     /// Gouraud shading: each vertex's clamped colour, lit with its vertex
     /// normal (SPEC §4). Empty otherwise.
     pub vertex_colours: Vec<Vec3>,
+    /// Each surface's material, prepared for the lighting model.
+    pub materials: Vec<PreparedMaterial>,
     /// Each surface's [`TermConstants`] for every light, surface-major.
     pub constants: Vec<TermConstants>,
 }
@@ -231,14 +234,14 @@ impl Lighting {
         self.polygon_colours.clear();
         self.vertex_colours.clear();
         self.constants.clear();
+        self.materials.clear();
         for s in &geometry.surfaces {
-            self.constants.extend(
-                self.lights
-                    .iter()
-                    .map(|l| TermConstants::new(model, &s.material, l)),
-            );
+            let m = PreparedMaterial::new(&s.material, model);
+            self.materials.push(m);
+            self.constants
+                .extend(self.lights.iter().map(|l| constants(model, &m, l)));
         }
-        let (lights, eye) = (&self.lights[..], self.eye);
+        let (lights, eye, materials) = (&self.lights[..], self.eye, &self.materials[..]);
         match shading {
             ShadingModel::Flat => {
                 let n = geometry.polygon_normals.len();
@@ -248,7 +251,7 @@ impl Lighting {
                     .enumerate()
                     .with_min_len(256)
                     .for_each(|(i, c)| {
-                        let m = &geometry.surfaces[geometry.polygon_surface[i] as usize].material;
+                        let m = &materials[geometry.polygon_surface[i] as usize];
                         *c = shade(
                             model,
                             m,
@@ -262,7 +265,7 @@ impl Lighting {
             ShadingModel::Gouraud => {
                 self.vertex_colours
                     .resize(geometry.positions.len(), Vec3::ZERO);
-                for s in &geometry.surfaces {
+                for (s, m) in geometry.surfaces.iter().zip(materials) {
                     let start = s.first_vertex as usize;
                     let end = start + s.mesh.positions.len();
                     self.vertex_colours[start..end]
@@ -273,7 +276,7 @@ impl Lighting {
                             let v = start + k;
                             *c = shade(
                                 model,
-                                &s.material,
+                                m,
                                 lights,
                                 eye,
                                 geometry.positions[v],
@@ -297,7 +300,8 @@ impl Lighting {
     }
 }
 
-/// The material of an object, prepared (for callers outside the pipeline).
-pub fn object_material(object: &Object) -> PreparedMaterial {
-    PreparedMaterial::new(&object.material)
+/// The material of an object, prepared for `model` (for callers outside
+/// the pipeline).
+pub fn object_material(object: &Object, model: LightingModel) -> PreparedMaterial {
+    PreparedMaterial::new(&object.material, model)
 }

@@ -13,7 +13,7 @@ use super::shade::{same_unit_normal, FlatShader, Fragment, GouraudShader, PhongS
 use super::RenderOptions;
 use crate::error::Result;
 use crate::lanes::{Backend, InstructionSet, MAX_LANES};
-use crate::lighting::lanes::model_index;
+use crate::lighting::{Model, PreparedLight, PreparedMaterial, TermConstants, Visit};
 use crate::scene::{Scene, ShadingModel};
 
 /// Image rows per band: the unit of parallel work in scan conversion.
@@ -354,7 +354,6 @@ fn draw_band_with<B: Backend, P: Backend>(
     ids.fill(NO_TRIANGLE);
     rgb.fill(0);
     let (g, l, gamma) = (frame.geometry, frame.lighting, frame.gamma);
-    let model = model_index(l.model);
     for &t in &frame.bins[b] {
         let rt = &frame.raster[t as usize];
         let tri = &g.triangles[rt.triangle as usize];
@@ -376,50 +375,96 @@ fn draw_band_with<B: Backend, P: Backend>(
                 ],
             }),
             ShadingModel::Phong => {
-                let material = &g.surfaces[tri.surface as usize].material;
-                let positions = [g.positions[v[0]], g.positions[v[1]], g.positions[v[2]]];
                 let normals = [g.normals[v[0]], g.normals[v[1]], g.normals[v[2]]];
-                let lights = &l.lights[..];
-                let constants = l.constants_of(tri.surface);
-                let eye = l.eye;
-                let flat = same_unit_normal(&normals);
-                macro_rules! phong {
-                    ($m:literal) => {
-                        if flat {
-                            phong!($m, true)
-                        } else {
-                            phong!($m, false)
-                        }
-                    };
-                    ($m:literal, $flat:literal) => {
-                        draw_into_band::<P, _>(
-                            rt,
-                            t,
-                            &PhongShader::<$m, $flat> {
-                                positions,
-                                normals,
-                                material,
-                                lights,
-                                constants,
-                                eye,
-                            },
-                            width,
-                            y0,
-                            rows,
-                            depth,
-                            ids,
-                            rgb,
-                            gamma,
-                        )
-                    };
-                }
-                match model {
-                    0 => phong!(0),
-                    1 => phong!(1),
-                    2 => phong!(2),
-                    _ => phong!(3),
-                }
+                l.model.visit(PhongDraw::<P> {
+                    rt,
+                    t,
+                    band: BandOut {
+                        width,
+                        y0,
+                        rows,
+                        gamma,
+                    },
+                    flat: same_unit_normal(&normals),
+                    positions: [g.positions[v[0]], g.positions[v[1]], g.positions[v[2]]],
+                    normals,
+                    material: &l.materials[tri.surface as usize],
+                    lights: &l.lights,
+                    constants: l.constants_of(tri.surface),
+                    eye: l.eye,
+                    buffers: (&mut *depth, &mut *ids, &mut *rgb),
+                    lanes: std::marker::PhantomData,
+                });
             }
+        }
+    }
+}
+
+/// Where a band's pixels go.
+#[derive(Debug, Clone, Copy)]
+struct BandOut {
+    width: u32,
+    y0: u32,
+    rows: u32,
+    gamma: bool,
+}
+
+/// One triangle of a band under Phong shading, drawn with the lighting
+/// model's own lane shader ([`LightingModel::visit`](crate::lighting::LightingModel::visit)).
+struct PhongDraw<'a, P: Backend> {
+    rt: &'a RasterTriangle,
+    t: u32,
+    band: BandOut,
+    flat: bool,
+    positions: [Vec3; 3],
+    normals: [Vec3; 3],
+    material: &'a PreparedMaterial,
+    lights: &'a [PreparedLight],
+    constants: &'a [TermConstants],
+    eye: Vec3,
+    buffers: (&'a mut [f32], &'a mut [u32], &'a mut [u8]),
+    lanes: std::marker::PhantomData<P>,
+}
+
+impl<P: Backend> Visit for PhongDraw<'_, P> {
+    type Output = ();
+    #[inline(always)]
+    fn visit<M: Model>(self) {
+        let BandOut {
+            width,
+            y0,
+            rows,
+            gamma,
+        } = self.band;
+        let (depth, ids, rgb) = self.buffers;
+        macro_rules! draw {
+            ($flat:literal) => {
+                draw_into_band::<P, _>(
+                    self.rt,
+                    self.t,
+                    &PhongShader::<M, $flat> {
+                        positions: self.positions,
+                        normals: self.normals,
+                        material: self.material,
+                        lights: self.lights,
+                        constants: self.constants,
+                        eye: self.eye,
+                        model: std::marker::PhantomData,
+                    },
+                    width,
+                    y0,
+                    rows,
+                    depth,
+                    ids,
+                    rgb,
+                    gamma,
+                )
+            };
+        }
+        if self.flat {
+            draw!(true)
+        } else {
+            draw!(false)
         }
     }
 }

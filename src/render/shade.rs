@@ -12,8 +12,9 @@ use glam::Vec3;
 
 use super::prepare::{Geometry, Lighting, Triangle};
 use crate::lanes::{clamp01, normalize_or_zero, Backend, F8, V8};
-use crate::lighting::lanes::shade8;
-use crate::lighting::{shade_traced, PreparedLight, PreparedMaterial, TermConstants, Trace};
+use crate::lighting::{
+    shade8, shade_traced, Model, PreparedLight, PreparedMaterial, TermConstants, Trace,
+};
 
 /// What the shading stage knows about one pixel.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -93,7 +94,7 @@ pub fn gouraud_fragment(f: &Fragment, l: &Lighting) -> Vec3 {
 pub fn phong_fragment<T: Trace>(f: &Fragment, g: &Geometry, l: &Lighting, trace: &mut T) -> Vec3 {
     let p = f.position(g);
     let n = f.phong_normal(g);
-    let m = &g.surfaces[f.triangle.surface as usize].material;
+    let m = &l.materials[f.triangle.surface as usize];
     shade_traced(l.model, m, &l.lights, l.eye, p, n, trace)
 }
 
@@ -180,11 +181,11 @@ impl LaneShader for GouraudShader {
     }
 }
 
-/// Phong shading on the lanes: the lighting model `MODEL` (see
-/// [`shade8`]) per pixel; `FLAT` when the triangle's three normals are one
+/// Phong shading on the lanes: the lighting model `M` (see [`shade8`]) per
+/// pixel; `FLAT` when the triangle's three normals are one
 /// ([`same_unit_normal`]), so the normal needs no interpolation.
 #[derive(Debug, Clone, Copy)]
-pub struct PhongShader<'a, const MODEL: u8, const FLAT: bool> {
+pub struct PhongShader<'a, M: Model, const FLAT: bool> {
     /// The three vertices' positions.
     pub positions: [Vec3; 3],
     /// The three vertices' normals.
@@ -197,9 +198,11 @@ pub struct PhongShader<'a, const MODEL: u8, const FLAT: bool> {
     pub constants: &'a [TermConstants],
     /// The observer's position.
     pub eye: Vec3,
+    /// The lighting model.
+    pub model: std::marker::PhantomData<M>,
 }
 
-impl<const MODEL: u8, const FLAT: bool> LaneShader for PhongShader<'_, MODEL, FLAT> {
+impl<M: Model, const FLAT: bool> LaneShader for PhongShader<'_, M, FLAT> {
     const NEEDS_BARY: bool = true;
     const GATHER: bool = true;
     #[inline(always)]
@@ -210,6 +213,6 @@ impl<const MODEL: u8, const FLAT: bool> LaneShader for PhongShader<'_, MODEL, FL
         } else {
             interpolate8(&self.normals, b).normalize_or_zero()
         };
-        shade8::<MODEL, B>(self.material, self.lights, self.constants, self.eye, p, n)
+        shade8::<M, B>(self.material, self.lights, self.constants, self.eye, p, n)
     }
 }

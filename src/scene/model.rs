@@ -8,6 +8,10 @@
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
+use crate::lighting::params::ParamValue;
+pub use crate::lighting::LightingModel;
+use crate::lighting::Param;
+
 /// An 8-bit-per-channel colour as written in scene files (SPEC §1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct Colour {
@@ -41,7 +45,9 @@ impl Colour {
     }
 }
 
-/// A surface material (SPEC §3 object keys, §6 coefficients).
+/// A surface material: the object keys the lighting models read
+/// (`docs/MODELS.md#parameters`; each key's range and default are
+/// defined once, in [`crate::lighting::Param`]).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Material {
     /// Base (diffuse) colour Cb.
@@ -50,40 +56,109 @@ pub struct Material {
     pub spec_colour: Colour,
     /// Ambient coefficient, 0..=1.
     pub ka: f32,
-    /// Diffuse coefficient, 0.5..=1.
-    pub kd: f32,
+    /// Diffuse coefficient, 0.5..=1; `None` where the scene leaves it out:
+    /// the lighting model's default then (1, or 0.5 under Half-Lambert).
+    pub kd: Option<f32>,
     /// Specular coefficient, 0..=1.
     pub ks: f32,
     /// Shininess exponent, 0..=1000.
     pub alpha: u32,
+    /// Roughness, 0..=1 (Oren-Nayar, Cook-Torrance, GGX, Ward).
+    pub roughness: f32,
+    /// Minnaert's exponent, 0..=2.
+    pub minnaert_k: f32,
+    /// Toon's number of bands, 2..=16.
+    pub bands: u32,
+    /// Gooch's cool colour.
+    pub cool_colour: Colour,
+    /// Gooch's warm colour.
+    pub warm_colour: Colour,
 }
 
 impl Default for Material {
-    /// The SPEC §3 defaults: white, ka 0.1, kd 1, ks 0.5, alpha 10.
+    /// Every parameter at its default ([`Param::spec`]), `kd` left to the model.
     fn default() -> Self {
+        let colour = |p: Param| Colour::from(p.default_colour());
         Material {
-            base_colour: Colour::WHITE,
-            spec_colour: Colour::WHITE,
-            ka: 0.1,
-            kd: 1.0,
-            ks: 0.5,
-            alpha: 10,
+            base_colour: colour(Param::BaseColour),
+            spec_colour: colour(Param::SpecColour),
+            ka: Param::Ka.default_number(),
+            kd: None,
+            ks: Param::Ks.default_number(),
+            alpha: Param::Alpha.default_integer(),
+            roughness: Param::Roughness.default_number(),
+            minnaert_k: Param::MinnaertK.default_number(),
+            bands: Param::Bands.default_integer(),
+            cool_colour: colour(Param::CoolColour),
+            warm_colour: colour(Param::WarmColour),
         }
     }
 }
 
 impl Material {
-    /// The material of the room's floor, ceiling and walls (SPEC §6):
-    /// base (200,200,200), ka 0.1, kd 1, ks 0.
+    /// The material of the room's floor, ceiling and walls
+    /// (`docs/MODELS.md#the-room`): base (200,200,200), ka 0.1, kd 1, ks 0.
     pub fn room() -> Self {
         Material {
             base_colour: Colour::new(200, 200, 200),
-            spec_colour: Colour::WHITE,
             ka: 0.1,
-            kd: 1.0,
+            kd: Some(1.0),
             ks: 0.0,
-            alpha: 10,
+            ..Material::default()
         }
+    }
+
+    /// The value of parameter `p`; `None` for a `kd` left to the model.
+    pub fn get(&self, p: Param) -> Option<ParamValue> {
+        let colour = |c: Colour| Some(ParamValue::Colour(c.to_array()));
+        let number = |x: f32| Some(ParamValue::Number(x));
+        match p {
+            Param::BaseColour => colour(self.base_colour),
+            Param::SpecColour => colour(self.spec_colour),
+            Param::CoolColour => colour(self.cool_colour),
+            Param::WarmColour => colour(self.warm_colour),
+            Param::Ka => number(self.ka),
+            Param::Kd => self.kd.map(ParamValue::Number),
+            Param::Ks => number(self.ks),
+            Param::Alpha => Some(ParamValue::Integer(self.alpha)),
+            Param::Roughness => number(self.roughness),
+            Param::MinnaertK => number(self.minnaert_k),
+            Param::Bands => Some(ParamValue::Integer(self.bands)),
+        }
+    }
+
+    /// Sets parameter `p` to `v` (a colour parameter takes a colour, an
+    /// integer one an integer, the others a number; a value of another
+    /// kind is ignored).
+    pub fn set(&mut self, p: Param, v: ParamValue) {
+        match (p, v) {
+            (Param::BaseColour, ParamValue::Colour(c)) => self.base_colour = Colour::from(c),
+            (Param::SpecColour, ParamValue::Colour(c)) => self.spec_colour = Colour::from(c),
+            (Param::CoolColour, ParamValue::Colour(c)) => self.cool_colour = Colour::from(c),
+            (Param::WarmColour, ParamValue::Colour(c)) => self.warm_colour = Colour::from(c),
+            (Param::Ka, ParamValue::Number(x)) => self.ka = x,
+            (Param::Kd, ParamValue::Number(x)) => self.kd = Some(x),
+            (Param::Ks, ParamValue::Number(x)) => self.ks = x,
+            (Param::Alpha, ParamValue::Integer(n)) => self.alpha = n,
+            (Param::Roughness, ParamValue::Number(x)) => self.roughness = x,
+            (Param::MinnaertK, ParamValue::Number(x)) => self.minnaert_k = x,
+            (Param::Bands, ParamValue::Integer(n)) => self.bands = n,
+            (
+                Param::BaseColour | Param::SpecColour | Param::CoolColour | Param::WarmColour,
+                ParamValue::Number(_) | ParamValue::Integer(_),
+            )
+            | (
+                Param::Ka | Param::Kd | Param::Ks | Param::Roughness | Param::MinnaertK,
+                ParamValue::Colour(_) | ParamValue::Integer(_),
+            )
+            | (Param::Alpha | Param::Bands, ParamValue::Colour(_) | ParamValue::Number(_)) => {}
+        }
+    }
+}
+
+impl From<[u8; 3]> for Colour {
+    fn from(c: [u8; 3]) -> Self {
+        Colour::new(c[0], c[1], c[2])
     }
 }
 
@@ -282,54 +357,6 @@ pub struct Observer {
     pub direction: Vec3,
     /// Vertical field of view in degrees, 0 < fov < 180.
     pub fov: f32,
-}
-
-/// The lighting models (SPEC §6).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-pub enum LightingModel {
-    /// max(0, N·L) diffuse.
-    #[default]
-    #[serde(rename = "lambert")]
-    Lambert,
-    /// Diffuse wrap [(N·L)·kd + (1 − kd)]².
-    #[serde(rename = "half-lambert")]
-    HalfLambert,
-    /// Ambient + diffuse + mirror-reflection specular.
-    #[serde(rename = "phong")]
-    Phong,
-    /// Ambient + diffuse + half-vector specular.
-    #[serde(rename = "blinn-phong")]
-    BlinnPhong,
-}
-
-impl LightingModel {
-    /// All lighting models, in SPEC order.
-    pub const ALL: [LightingModel; 4] = [
-        LightingModel::Lambert,
-        LightingModel::HalfLambert,
-        LightingModel::Phong,
-        LightingModel::BlinnPhong,
-    ];
-
-    /// The canonical lower-case, hyphenated name.
-    pub fn name(self) -> &'static str {
-        match self {
-            LightingModel::Lambert => "lambert",
-            LightingModel::HalfLambert => "half-lambert",
-            LightingModel::Phong => "phong",
-            LightingModel::BlinnPhong => "blinn-phong",
-        }
-    }
-
-    /// The display name, e.g. `Blinn-Phong`.
-    pub fn title(self) -> &'static str {
-        match self {
-            LightingModel::Lambert => "Lambert",
-            LightingModel::HalfLambert => "Half-Lambert",
-            LightingModel::Phong => "Phong",
-            LightingModel::BlinnPhong => "Blinn-Phong",
-        }
-    }
 }
 
 /// The shading models (SPEC §4).

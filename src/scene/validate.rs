@@ -20,8 +20,9 @@
 
 use glam::Vec3;
 
-use super::model::{LightSource, Object, Observer, Scene};
+use super::model::{LightSource, Material, Object, Observer, Scene};
 use crate::error::{Error, ErrorCode, Problem, Result};
+use crate::lighting::params::{Param, ParamValue};
 
 /// Largest room extent on any axis.
 pub const MAX_EXTENT: f32 = 100.0;
@@ -30,7 +31,7 @@ pub const MAX_OBJECTS: usize = 64;
 /// Most lights in a scene.
 pub const MAX_LIGHTS: usize = 16;
 /// Largest `alpha`.
-pub const MAX_ALPHA: u32 = 1000;
+pub const MAX_ALPHA: u32 = Param::Alpha.spec().max as u32;
 
 /// Checks every SPEC §3 rule on an already-built scene; all problems found
 /// are returned together.
@@ -146,7 +147,11 @@ fn range(
     if !(low || high) {
         return;
     }
-    let key = path.rsplit('.').next().unwrap_or(path);
+    let key = path
+        .rsplit('.')
+        .next()
+        .unwrap_or(path)
+        .trim_start_matches('-');
     let lo_op = if lo_strict { "<" } else { "≤" };
     let rule = match hi {
         Some((h, strict)) => format!("{lo} {lo_op} {key} {} {h}", if strict { "<" } else { "≤" }),
@@ -158,6 +163,39 @@ fn range(
         ErrorCode::CoefficientTooHigh
     };
     out.push(Problem::new(code, rule).field(path).value(v.to_string()));
+}
+
+/// Checks every parameter of `m` against its range
+/// (`docs/MODELS.md#parameters`); `field` names a parameter's field from its
+/// key (e.g. `Object[0].ka`, or `--ka` for a command-line flag).
+pub fn material(out: &mut Vec<Problem>, m: &Material, field: impl Fn(&str) -> String) {
+    for p in Param::ALL {
+        let spec = p.spec();
+        let field = field(spec.key);
+        match m.get(p) {
+            Some(ParamValue::Number(v)) => {
+                range(out, &field, v, spec.min, false, Some((spec.max, false)))
+            }
+            Some(ParamValue::Integer(n)) => {
+                let code = if (n as f32) < spec.min {
+                    Some(ErrorCode::CoefficientTooLow)
+                } else if (n as f32) > spec.max {
+                    Some(ErrorCode::CoefficientTooHigh)
+                } else {
+                    None
+                };
+                if let Some(code) = code {
+                    out.push(
+                        Problem::new(code, spec.rule())
+                            .field(field)
+                            .value(n.to_string()),
+                    );
+                }
+            }
+            // Colours are bytes: always in range once read.
+            Some(ParamValue::Colour(_)) | None => {}
+        }
+    }
 }
 
 fn inside(p: Vec3, room: Vec3) -> bool {
@@ -213,41 +251,7 @@ fn object(out: &mut Vec<Problem>, path: &str, o: &Object, room: Option<Vec3>) {
         ErrorCode::InvalidObjectPosition,
     );
     range(out, &format!("{path}.size"), o.size, 0.0, true, None);
-    let m = &o.material;
-    range(
-        out,
-        &format!("{path}.ka"),
-        m.ka,
-        0.0,
-        false,
-        Some((1.0, false)),
-    );
-    range(
-        out,
-        &format!("{path}.kd"),
-        m.kd,
-        0.5,
-        false,
-        Some((1.0, false)),
-    );
-    range(
-        out,
-        &format!("{path}.ks"),
-        m.ks,
-        0.0,
-        false,
-        Some((1.0, false)),
-    );
-    if m.alpha > MAX_ALPHA {
-        out.push(
-            Problem::new(
-                ErrorCode::CoefficientTooHigh,
-                format!("0 ≤ alpha ≤ {MAX_ALPHA}, integer"),
-            )
-            .field(format!("{path}.alpha"))
-            .value(m.alpha.to_string()),
-        );
-    }
+    material(out, &o.material, |key| format!("{path}.{key}"));
     if let Some(d) = o.detail {
         let (lo, hi) = (o.shape.min_detail(), o.shape.max_detail());
         let code = if d < lo {
@@ -378,7 +382,7 @@ mod tests {
             width: f32::INFINITY,
             ..Scene::default()
         };
-        s.objects[0].material.kd = 0.2;
+        s.objects[0].material.kd = Some(0.2);
         s.objects[0].material.alpha = 1001;
         s.observer.direction = Vec3::ZERO;
         s.observer.fov = f32::NAN;

@@ -192,11 +192,156 @@ pub fn light_at(l: &L, p: V) -> (V, V) {
     }
 }
 
+/// The diffuse coefficient: the material's, or SPEC §3's default (0.5 under
+/// Half-Lambert, 1 otherwise).
+pub fn kd_of(model: LightingModel, m: &Material) -> f64 {
+    match m.kd {
+        Some(kd) => kd as f64,
+        None if model == LightingModel::HalfLambert => 0.5,
+        None => 1.0,
+    }
+}
+
+/// SPEC §6 and §6b: one non-ambient light's terms (ambient, diffuse,
+/// specular; unclamped, each ⊙ Cl) at a point with unit normal `n`, unit
+/// `ll` towards the light, unit `vv` towards the eye, intensity `i` per
+/// channel and light colour `cl`. Phong's "A" is the ambient term, Gooch's
+/// cool-to-warm tone the diffuse one.
+pub fn model_terms(model: LightingModel, m: &Material, n: V, ll: V, vv: V, i: V, cl: V) -> [V; 3] {
+    use std::f64::consts::PI;
+    let zero = [0.0; 3];
+    let cb = unit(m.base_colour.to_array());
+    let cs = unit(m.spec_colour.to_array());
+    let (ka, ks, alpha) = (m.ka as f64, m.ks as f64, m.alpha as i32);
+    let kd = kd_of(model, m);
+    let pow = |x: f64, e: i32| if e == 0 { 1.0 } else { x.max(0.0).powi(e) };
+    let nl = dot(n, ll);
+    let nv = dot(n, vv);
+    let h = norm(add(ll, vv));
+    let (nh, vh) = (dot(n, h), dot(vv, h));
+    let r = sub(mul(n, 2.0 * nl), ll);
+    let rv = dot(r, vv);
+    let icb = had(i, cb);
+    let ics = had(i, cs);
+    // "A" and the diffuse term of Phong.
+    let ambient = mul(icb, ka);
+    let diffuse = mul(icb, kd * nl.max(0.0));
+    // Specular terms of §6b are 0 where NL ≤ 0 or NV ≤ 0.
+    let seen = nl > 0.0 && nv > 0.0;
+    let rough = (m.roughness as f64).max(0.02);
+    let fresnel = |c: f64| c + (1.0 - c) * (1.0 - vh).powi(5);
+    let f = [fresnel(cs[0]), fresnel(cs[1]), fresnel(cs[2])];
+    let [a, d, s] = match model {
+        LightingModel::Lambert => [zero, mul(icb, nl.max(0.0)), zero],
+        LightingModel::HalfLambert => {
+            let w = (nl * kd + (1.0 - kd)).max(0.0);
+            [zero, mul(icb, w * w), zero]
+        }
+        LightingModel::Phong | LightingModel::BlinnPhong => {
+            let x = if model == LightingModel::Phong {
+                rv
+            } else {
+                nh
+            };
+            let s = if nl <= 0.0 { 0.0 } else { pow(x, alpha) };
+            [ambient, diffuse, mul(ics, ks * s)]
+        }
+        LightingModel::OrenNayar => {
+            if nl <= 0.0 {
+                [zero; 3]
+            } else {
+                let sigma2 = (m.roughness as f64).powi(2);
+                let a = 1.0 - 0.5 * sigma2 / (sigma2 + 0.33);
+                let b = 0.45 * sigma2 / (sigma2 + 0.09);
+                let ti = nl.max(0.0).acos();
+                let tr = nv.max(0.0).acos();
+                let (al, be) = (ti.max(tr), ti.min(tr));
+                let lp = sub(ll, mul(n, nl));
+                let vp = sub(vv, mul(n, nv));
+                let cos_phi = if len(lp) < 1e-9 || len(vp) < 1e-9 {
+                    0.0
+                } else {
+                    dot(norm(lp), norm(vp))
+                };
+                let f = nl * (a + b * cos_phi.max(0.0) * al.sin() * be.tan());
+                [zero, mul(icb, f), zero]
+            }
+        }
+        LightingModel::Minnaert => {
+            if !seen {
+                [zero; 3]
+            } else {
+                let k = m.minnaert_k as f64;
+                [zero, mul(icb, nl.powf(k) * nv.powf(k - 1.0)), zero]
+            }
+        }
+        LightingModel::NormalizedBlinnPhong => {
+            let s = if seen {
+                (alpha as f64 + 8.0) / 8.0 * pow(nh, alpha) * nl
+            } else {
+                0.0
+            };
+            [ambient, diffuse, mul(ics, ks * s)]
+        }
+        LightingModel::CookTorrance | LightingModel::Ggx => {
+            let spec = if !seen {
+                zero
+            } else {
+                let (d, g) = if model == LightingModel::CookTorrance {
+                    let m2 = rough * rough;
+                    let nh2 = nh * nh;
+                    let d = ((nh2 - 1.0) / (m2 * nh2)).exp() / (PI * m2 * nh2 * nh2);
+                    let g = 1.0f64.min(2.0 * nh * nv / vh).min(2.0 * nh * nl / vh);
+                    (d, g)
+                } else {
+                    let a2 = rough.powi(4);
+                    let d = a2 / (PI * (nh * nh * (a2 - 1.0) + 1.0).powi(2));
+                    let g1 = |x: f64| 2.0 * x / (x + (a2 + (1.0 - a2) * x * x).sqrt());
+                    (d, g1(nl) * g1(nv))
+                };
+                mul(had(i, f), ks * PI * d * g / (4.0 * nv))
+            };
+            [ambient, diffuse, spec]
+        }
+        LightingModel::Ward => {
+            let s = if seen {
+                let a2 = rough * rough;
+                let tan2 = (1.0 - nh * nh) / (nh * nh);
+                nl * (-tan2 / a2).exp() / (4.0 * a2 * (nl * nv).sqrt())
+            } else {
+                0.0
+            };
+            [ambient, diffuse, mul(ics, ks * s)]
+        }
+        LightingModel::Toon => {
+            let bands = m.bands as f64;
+            let q = (bands - 1.0).min((nl.max(0.0) * bands).floor()) / (bands - 1.0);
+            let on = seen && pow(nh, alpha) >= 0.5;
+            let spec = if on { mul(ics, ks) } else { zero };
+            [ambient, mul(icb, kd * q), spec]
+        }
+        LightingModel::Gooch => {
+            let t = (1.0 + nl) / 2.0;
+            let cool = add(unit(m.cool_colour.to_array()), mul(cb, 0.2));
+            let warm = add(unit(m.warm_colour.to_array()), mul(cb, 0.6));
+            let tone = had(add(mul(cool, 1.0 - t), mul(warm, t)), i);
+            let s = if seen { pow(rv, alpha) } else { 0.0 };
+            [zero, tone, mul(ics, ks * s)]
+        }
+    };
+    [had(a, cl), had(d, cl), had(s, cl)]
+}
+
+/// The sum of [`model_terms`].
+pub fn model_colour(model: LightingModel, m: &Material, n: V, ll: V, vv: V, i: V, cl: V) -> V {
+    let [a, d, s] = model_terms(model, m, n, ll, vv, i, cl);
+    add(add(a, d), s)
+}
+
 /// SPEC §6: the final colour (clamped, 0..1) at p with unit normal n.
 pub fn spec_colour(model: LightingModel, m: &Material, lights: &[L], eye: V, p: V, n: V) -> V {
     let cb = unit(m.base_colour.to_array());
-    let cs = unit(m.spec_colour.to_array());
-    let (ka, kd, ks, alpha) = (m.ka as f64, m.kd as f64, m.ks as f64, m.alpha as i32);
+    let ka = m.ka as f64;
     let vv = norm(sub(eye, p));
     let mut sum = [0.0; 3];
     for l in lights {
@@ -205,36 +350,7 @@ pub fn spec_colour(model: LightingModel, m: &Material, lights: &[L], eye: V, p: 
             continue;
         }
         let (ll, i) = light_at(l, p);
-        let nl = dot(n, ll);
-        let c = match model {
-            LightingModel::Lambert => mul(had(had(i, cb), l.colour), nl.max(0.0)),
-            LightingModel::HalfLambert => {
-                let w = (nl * kd + (1.0 - kd)).max(0.0);
-                mul(had(had(i, cb), l.colour), w * w)
-            }
-            LightingModel::Phong | LightingModel::BlinnPhong => {
-                let s = if nl <= 0.0 {
-                    0.0
-                } else {
-                    let x = if model == LightingModel::Phong {
-                        let r = sub(mul(n, 2.0 * nl), ll);
-                        dot(r, vv)
-                    } else {
-                        dot(n, norm(add(ll, vv)))
-                    };
-                    if alpha == 0 {
-                        1.0
-                    } else {
-                        x.max(0.0).powi(alpha)
-                    }
-                };
-                let a = mul(had(i, cb), ka);
-                let d = mul(had(i, cb), kd * nl.max(0.0));
-                let sp = mul(had(i, cs), ks * s);
-                had(add(add(a, d), sp), l.colour)
-            }
-        };
-        sum = add(sum, c);
+        sum = add(sum, model_colour(model, m, n, ll, vv, i, l.colour));
     }
     sum.map(|x| x.clamp(0.0, 1.0))
 }

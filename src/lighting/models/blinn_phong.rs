@@ -1,0 +1,64 @@
+//! Blinn-Phong (`docs/MODELS.md#blinn-phong`): Phong with ((N·H)⁺)^alpha in
+//! place of ((R·V)⁺)^alpha.
+
+use glam::Vec3;
+
+use super::phong::{
+    classic_constants, classic_specular_note, classic_terms, explain_ambient_diffuse, AMBIENT,
+    CLASSIC_PARAMS, DIFFUSE,
+};
+use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use crate::lanes::Backend;
+use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::PreparedMaterial;
+
+/// Blinn's half-vector highlight on Phong's ambient and diffuse base.
+#[derive(Debug, Clone, Copy)]
+pub struct BlinnPhong;
+
+impl Model for BlinnPhong {
+    const DESCRIPTOR: Descriptor = Descriptor {
+        name: "Blinn-Phong",
+        key: "blinn-phong",
+        aliases: &[],
+        group: Group::Classic,
+        summary: "Phong with the highlight measured by the half vector H: OpenGL's fixed-function light",
+        params: CLASSIC_PARAMS,
+        defaults: &[],
+        formulas: Formulas {
+            ambient: Some(AMBIENT),
+            diffuse: Some(DIFFUSE),
+            specular: Some("ks · max(0, N·H)^alpha · i · Cs ⊙ Cl"),
+        },
+        colour: [230, 120, 255],
+    };
+
+    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+        classic_constants(m, radiance)
+    }
+
+    #[inline(always)]
+    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+        classic_terms(x, m, k, x.n.dot(x.h()))
+    }
+
+    fn explain(w: &Worked<'_>) -> Steps {
+        let mut s = Steps {
+            specular_vector: Some("H"),
+            ..Default::default()
+        };
+        explain_ambient_diffuse(w, &mut s);
+        s.specular = Some(Step::noted(
+            format!(
+                "{} · max(0, {})^{} · {} · {}",
+                num(w.m.ks),
+                num(w.nh()),
+                w.m.alpha,
+                w.i_text(),
+                w.cs_cl()
+            ),
+            classic_specular_note(w),
+        ));
+        s
+    }
+}

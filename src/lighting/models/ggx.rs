@@ -1,0 +1,96 @@
+//! GGX, the Trowbridge-Reitz distribution (`docs/MODELS.md#ggx`), with the
+//! separable Smith shadowing of Walter et al. (2007): as Cook-Torrance with
+//! a = max(roughness, 0.02)², D = a²/(π·(NH²·(a² − 1) + 1)²),
+//! G = G1(N·L)·G1(N·V), G1(x) = 2x/(x + √(a² + (1 − a²)x²)).
+
+use glam::Vec3;
+
+use super::cook_torrance::{
+    explain_microfacet, microfacet_constants, microfacet_specular, schlick, MICROFACET_PARAMS,
+};
+use super::phong::{ambient_diffuse, explain_ambient_diffuse, AMBIENT, DIFFUSE};
+use super::{Descriptor, Formulas, Group, Model, Steps, Worked};
+use crate::lanes::{Backend, Scalar, F8};
+use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::PreparedMaterial;
+
+/// Trowbridge-Reitz microfacets: a long-tailed highlight.
+#[derive(Debug, Clone, Copy)]
+pub struct Ggx;
+
+/// The Trowbridge-Reitz distribution D with a² = `a2` at N·H = `nh`.
+#[inline(always)]
+pub fn trowbridge_reitz<B: Backend>(nh: F8<B>, a2: f32) -> F8<B> {
+    let t = nh * nh * F8::splat(a2 - 1.0) + F8::splat(1.0);
+    F8::splat(a2) / (F8::splat(std::f32::consts::PI) * t * t)
+}
+
+/// Smith's G1(x) = 2x/(x + √(a² + (1 − a²)x²)).
+#[inline(always)]
+pub fn smith_g1<B: Backend>(x: F8<B>, a2: f32) -> F8<B> {
+    let root = (F8::splat(a2) + F8::splat(1.0 - a2) * x * x).sqrt();
+    F8::splat(2.0) * x / (x + root)
+}
+
+impl Model for Ggx {
+    const DESCRIPTOR: Descriptor = Descriptor {
+        name: "GGX",
+        key: "ggx",
+        aliases: &["Trowbridge-Reitz"],
+        group: Group::Microfacet,
+        summary: "the microfacet highlight of today's game engines: a bright core with a long soft tail",
+        params: MICROFACET_PARAMS,
+        defaults: &[],
+        formulas: Formulas {
+            ambient: Some(AMBIENT),
+            diffuse: Some(DIFFUSE),
+            specular: Some("ks · π · D · G · F / (4 · N·V) · i ⊙ Cl"),
+        },
+        colour: [120, 230, 60],
+    };
+
+    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+        microfacet_constants(m, radiance)
+    }
+
+    #[inline(always)]
+    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+        let (ambient, diffuse) = ambient_diffuse(x, k);
+        let a = m.rough() * m.rough();
+        let a2 = a * a;
+        let h = x.h();
+        let (nv, nh, vh) = (x.nv(), x.n.dot(h), x.v.dot(h));
+        let d_g = trowbridge_reitz(nh, a2) * (smith_g1(x.nl, a2) * smith_g1(nv, a2));
+        let specular = microfacet_specular(x, k, nv, d_g, schlick(m.spec, vh));
+        Terms {
+            ambient,
+            diffuse,
+            specular,
+        }
+    }
+
+    fn explain(w: &Worked<'_>) -> Steps {
+        let mut s = Steps {
+            specular_vector: Some("H"),
+            ..Default::default()
+        };
+        let one = |v: f32| F8::<Scalar>::splat(v);
+        let (nh, nv, nl, vh) = (w.nh(), w.nv(), w.nl(), w.vh());
+        let a = w.m.rough() * w.m.rough();
+        let a2 = a * a;
+        let d = trowbridge_reitz(one(nh), a2).get(0);
+        let (gl, gv) = (smith_g1(one(nl), a2).get(0), smith_g1(one(nv), a2).get(0));
+        let f = schlick::<Scalar>(w.m.spec, one(vh)).lane(0);
+        s.quantity("a", "max(roughness, 0.02)²", a)
+            .quantity("N·V", "N·V", nv)
+            .quantity("N·H", "N·H", nh)
+            .quantity("V·H", "V·H", vh)
+            .quantity("D", "a² / (π·(NH²·(a² − 1) + 1)²)", d)
+            .quantity("G1(N·L)", "2x / (x + √(a² + (1 − a²)x²)), x = N·L", gl)
+            .quantity("G1(N·V)", "the same with x = N·V", gv)
+            .quantity("G", "G1(N·L) · G1(N·V)", gl * gv);
+        explain_ambient_diffuse(w, &mut s);
+        explain_microfacet(w, &mut s, d, gl * gv, f);
+        s
+    }
+}

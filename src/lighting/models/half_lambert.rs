@@ -1,0 +1,70 @@
+//! Half-Lambert, the diffuse wrap (`docs/MODELS.md#half-lambert`):
+//! c = ((N·L)·kd + (1 − kd))⁺² · i · Cb ⊙ Cl, N·L itself not clamped.
+
+use glam::Vec3;
+
+use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use crate::lanes::{Backend, F8, V8};
+use crate::lighting::params::Param;
+use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::PreparedMaterial;
+
+/// Valve's wrapped diffuse: light reaches past the terminator.
+#[derive(Debug, Clone, Copy)]
+pub struct HalfLambert;
+
+impl Model for HalfLambert {
+    const DESCRIPTOR: Descriptor = Descriptor {
+        name: "Half-Lambert",
+        key: "half-lambert",
+        aliases: &["Mod-Lambert", "Diffuse-Wrap"],
+        group: Group::Classic,
+        summary: "diffuse light wrapped past the terminator, so the far side is not black",
+        params: &[Param::BaseColour, Param::Kd],
+        // Valve's half-Lambert where the scene leaves kd out.
+        defaults: &[(Param::Kd, 0.5)],
+        formulas: Formulas {
+            ambient: None,
+            diffuse: Some("[(N·L)·kd + (1 − kd)]² · i · Cb ⊙ Cl"),
+            specular: None,
+        },
+        colour: [90, 220, 120],
+    };
+
+    /// Cb ⊙ I ⊙ Cl.
+    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+        TermConstants {
+            diffuse: m.base * radiance,
+            ..Default::default()
+        }
+    }
+
+    /// The wrap is clamped at 0 before squaring, so with kd > 0.5 the far
+    /// side is not lit a second time.
+    #[inline(always)]
+    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+        let wrap = (x.nl * F8::splat(m.kd) + F8::splat(1.0 - m.kd)).max0();
+        Terms::diffuse(V8::splat(k.diffuse).scale(wrap * wrap * x.scale))
+    }
+
+    fn explain(w: &Worked<'_>) -> Steps {
+        let kd = w.m.kd;
+        let wrap = w.nl() * kd + (1.0 - kd);
+        let mut s = Steps::default();
+        s.quantity("wrap", "(N·L)·kd + (1 − kd), clamped at 0", wrap.max(0.0));
+        s.diffuse = Some(Step::noted(
+            format!(
+                "[({})·{} + (1 − {})]² · {} · {}",
+                num(w.nl()),
+                num(kd),
+                num(kd),
+                w.i_text(),
+                w.cb_cl()
+            ),
+            (wrap < 0.0).then(|| {
+                "the wrapped value (N·L)·kd + (1 − kd) is negative, taken as 0".to_string()
+            }),
+        ));
+        s
+    }
+}

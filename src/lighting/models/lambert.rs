@@ -1,0 +1,54 @@
+//! Lambert (`docs/MODELS.md#lambert`): c = (N·L)⁺ · i · Cb ⊙ Cl.
+
+use glam::Vec3;
+
+use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use crate::lanes::{Backend, V8};
+use crate::lighting::params::Param;
+use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::PreparedMaterial;
+
+/// Lambert's ideal diffuse reflector.
+#[derive(Debug, Clone, Copy)]
+pub struct Lambert;
+
+impl Model for Lambert {
+    const DESCRIPTOR: Descriptor = Descriptor {
+        name: "Lambert",
+        key: "lambert",
+        aliases: &["Diffuse", "Lambertian"],
+        group: Group::Classic,
+        summary: "an ideal matte surface: brightness follows the cosine of the light's angle",
+        params: &[Param::BaseColour],
+        defaults: &[],
+        formulas: Formulas {
+            ambient: None,
+            diffuse: Some("max(0, N·L) · i · Cb ⊙ Cl"),
+            specular: None,
+        },
+        colour: [80, 160, 255],
+    };
+
+    /// Cb ⊙ I ⊙ Cl.
+    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+        TermConstants {
+            diffuse: m.base * radiance,
+            ..Default::default()
+        }
+    }
+
+    #[inline(always)]
+    fn terms<B: Backend>(x: &Local<B>, _: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+        Terms::diffuse(V8::splat(k.diffuse).scale(x.nl.max0() * x.scale))
+    }
+
+    fn explain(w: &Worked<'_>) -> Steps {
+        Steps {
+            diffuse: Some(Step::noted(
+                format!("max(0, {}) · {} · {}", num(w.nl()), w.i_text(), w.cb_cl()),
+                w.far_side(),
+            )),
+            ..Default::default()
+        }
+    }
+}

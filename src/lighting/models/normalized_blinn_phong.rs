@@ -1,0 +1,81 @@
+//! Normalized (energy-conserving) Blinn-Phong
+//! (`docs/MODELS.md#normalized-blinn-phong`):
+//! c = A + kd·(N·L)⁺·i·Cb + ks·(alpha + 8)/8 · ((N·H)⁺)^alpha · (N·L)⁺ · i·Cs,
+//! all ⊙ Cl, the specular term 0 where N·L ≤ 0 or N·V ≤ 0.
+
+use glam::Vec3;
+
+use super::phong::{
+    ambient_diffuse, classic_constants, explain_ambient_diffuse, AMBIENT, CLASSIC_PARAMS, DIFFUSE,
+};
+use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use crate::lanes::{Backend, F8, V8};
+use crate::lighting::terms::{power, Local, TermConstants, Terms};
+use crate::lighting::PreparedMaterial;
+
+/// Blinn-Phong whose highlight keeps its energy as it narrows.
+#[derive(Debug, Clone, Copy)]
+pub struct NormalizedBlinnPhong;
+
+/// The normalisation (alpha + 8) / 8.
+pub fn normalisation(alpha: i32) -> f32 {
+    (alpha as f32 + 8.0) / 8.0
+}
+
+impl Model for NormalizedBlinnPhong {
+    const DESCRIPTOR: Descriptor = Descriptor {
+        name: "Normalized-Blinn-Phong",
+        key: "normalized-blinn-phong",
+        aliases: &["Energy-Conserving-Blinn-Phong"],
+        group: Group::Microfacet,
+        summary: "Blinn-Phong scaled by (alpha + 8)/8, so a sharper highlight is brighter, not dimmer",
+        params: CLASSIC_PARAMS,
+        defaults: &[],
+        formulas: Formulas {
+            ambient: Some(AMBIENT),
+            diffuse: Some(DIFFUSE),
+            specular: Some("ks · (alpha + 8)/8 · max(0, N·H)^alpha · max(0, N·L) · i · Cs ⊙ Cl"),
+        },
+        colour: [250, 170, 60],
+    };
+
+    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+        classic_constants(m, radiance)
+    }
+
+    #[inline(always)]
+    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+        let (ambient, diffuse) = ambient_diffuse(x, k);
+        let nh = x.n.dot(x.h());
+        let lobe = F8::splat(normalisation(m.alpha)) * power(nh, m.alpha) * x.nl.max0();
+        let highlight = V8::splat(k.specular).scale(lobe * x.scale);
+        Terms {
+            ambient,
+            diffuse,
+            specular: V8::select(x.lit_and_seen(x.nv()), highlight, V8::splat(Vec3::ZERO)),
+        }
+    }
+
+    fn explain(w: &Worked<'_>) -> Steps {
+        let mut s = Steps {
+            specular_vector: Some("H"),
+            ..Default::default()
+        };
+        s.quantity("(alpha + 8)/8", "the normalisation", normalisation(w.m.alpha));
+        explain_ambient_diffuse(w, &mut s);
+        s.specular = Some(Step::noted(
+            format!(
+                "{} · {} · max(0, {})^{} · max(0, {}) · {} · {}",
+                num(w.m.ks),
+                num(normalisation(w.m.alpha)),
+                num(w.nh()),
+                w.m.alpha,
+                num(w.nl()),
+                w.i_text(),
+                w.cs_cl()
+            ),
+            w.unseen_or_unlit(),
+        ));
+        s
+    }
+}

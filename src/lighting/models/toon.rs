@@ -1,0 +1,102 @@
+//! Toon, or cel shading (`docs/MODELS.md#toon`):
+//! c = A + kd·i·Cb·q + ks·i·Cs·[((N·H)⁺)^alpha ≥ 0.5 and N·L > 0], all ⊙ Cl,
+//! with q = min(B − 1, ⌊(N·L)⁺·B⌋)/(B − 1), B = bands; the highlight is 0
+//! where N·V ≤ 0.
+
+use glam::Vec3;
+
+use super::phong::{classic_constants, AMBIENT};
+use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use crate::lanes::{Backend, Scalar, F8, V8};
+use crate::lighting::params::Param;
+use crate::lighting::terms::{power, Local, TermConstants, Terms};
+use crate::lighting::PreparedMaterial;
+
+/// Flat bands of diffuse light and a hard-edged highlight.
+#[derive(Debug, Clone, Copy)]
+pub struct Toon;
+
+/// The band q = min(B − 1, ⌊(N·L)⁺·B⌋)/(B − 1) of `bands` = B.
+#[inline(always)]
+pub fn band<B: Backend>(nl: F8<B>, bands: u32) -> F8<B> {
+    let b = bands.max(2) as f32;
+    let step = (nl.max0() * F8::splat(b)).map(f32::floor);
+    step.min(F8::splat(b - 1.0)) / F8::splat(b - 1.0)
+}
+
+impl Model for Toon {
+    const DESCRIPTOR: Descriptor = Descriptor {
+        name: "Toon",
+        key: "toon",
+        aliases: &["Cel"],
+        group: Group::Stylised,
+        summary: "cartoon shading: the diffuse light in a few flat bands and a hard highlight",
+        params: &[
+            Param::BaseColour,
+            Param::SpecColour,
+            Param::Ka,
+            Param::Kd,
+            Param::Ks,
+            Param::Alpha,
+            Param::Bands,
+        ],
+        defaults: &[],
+        formulas: Formulas {
+            ambient: Some(AMBIENT),
+            diffuse: Some("kd · q · i · Cb ⊙ Cl"),
+            specular: Some("ks · [max(0, N·H)^alpha ≥ 0.5 and N·L > 0] · i · Cs ⊙ Cl"),
+        },
+        colour: [255, 200, 40],
+    };
+
+    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+        classic_constants(m, radiance)
+    }
+
+    #[inline(always)]
+    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+        let ambient = V8::splat(k.ambient).scale(x.scale);
+        let diffuse = V8::splat(k.diffuse).scale(band(x.nl, m.bands) * x.scale);
+        let nh = x.n.dot(x.h());
+        let on = !F8::splat(0.5).gt(power(nh, m.alpha));
+        let highlight = V8::splat(k.specular).scale(x.scale);
+        let zero = V8::splat(Vec3::ZERO);
+        Terms {
+            ambient,
+            diffuse,
+            specular: V8::select(on.and(x.lit_and_seen(x.nv())), highlight, zero),
+        }
+    }
+
+    fn explain(w: &Worked<'_>) -> Steps {
+        let mut s = Steps {
+            specular_vector: Some("H"),
+            ..Default::default()
+        };
+        let one = |v: f32| F8::<Scalar>::splat(v);
+        let q = band(one(w.nl()), w.m.bands).get(0);
+        let p = power(one(w.nh()), w.m.alpha).get(0);
+        s.quantity("B", "bands", w.m.bands as f32)
+            .quantity("q", "min(B − 1, ⌊max(0, N·L)·B⌋) / (B − 1)", q)
+            .quantity("max(0, N·H)^alpha", "compared with 0.5", p);
+        s.ambient = Some(Step::new(format!(
+            "{} · {} · {}",
+            num(w.m.ka),
+            w.i_text(),
+            w.cb_cl()
+        )));
+        s.diffuse = Some(Step::noted(
+            format!("{} · {} · {} · {}", num(w.m.kd), num(q), w.i_text(), w.cb_cl()),
+            w.far_side(),
+        ));
+        let note = w.unseen_or_unlit().or_else(|| {
+            (p < 0.5).then(|| "0 because max(0, N·H)^alpha < 0.5: outside the highlight".into())
+        });
+        let on = if note.is_none() { 1 } else { 0 };
+        s.specular = Some(Step::noted(
+            format!("{} · {on} · {} · {}", num(w.m.ks), w.i_text(), w.cs_cl()),
+            note,
+        ));
+        s
+    }
+}

@@ -1,0 +1,87 @@
+//! Isotropic Ward (`docs/MODELS.md#ward`), after Ward (1992):
+//! c = A + kd·(N·L)⁺·i·Cb + ks·N·L·exp(−tan²θh/a²)/(4a²·√(N·L·N·V))·i·Cs,
+//! all ⊙ Cl, the specular term 0 where N·L ≤ 0 or N·V ≤ 0;
+//! a = max(roughness, 0.02), tan²θh = (1 − NH²)/NH².
+
+use glam::Vec3;
+
+use super::cook_torrance::MICROFACET_PARAMS;
+use super::phong::{
+    ambient_diffuse, classic_constants, explain_ambient_diffuse, AMBIENT, DIFFUSE,
+};
+use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use crate::lanes::{Backend, Scalar, F8, V8};
+use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::PreparedMaterial;
+
+/// Ward's Gaussian-like lobe around H, measured from real surfaces.
+#[derive(Debug, Clone, Copy)]
+pub struct Ward;
+
+/// The lobe N·L·exp(−tan²θh/a²)/(4a²·√(N·L·N·V)) of width `a`.
+#[inline(always)]
+pub fn lobe<B: Backend>(nl: F8<B>, nv: F8<B>, nh: F8<B>, a: f32) -> F8<B> {
+    let a2 = F8::splat(a * a);
+    let nh2 = nh * nh;
+    let tan2 = (F8::splat(1.0) - nh2) / nh2;
+    let e = (-(tan2 / a2)).map(f32::exp);
+    nl * e / (F8::splat(4.0) * a2 * (nl * nv).sqrt())
+}
+
+impl Model for Ward {
+    const DESCRIPTOR: Descriptor = Descriptor {
+        name: "Ward",
+        key: "ward",
+        aliases: &[],
+        group: Group::Microfacet,
+        summary: "an empirical highlight fitted to measured surfaces, Gaussian in the half-vector angle",
+        params: MICROFACET_PARAMS,
+        defaults: &[],
+        formulas: Formulas {
+            ambient: Some(AMBIENT),
+            diffuse: Some(DIFFUSE),
+            specular: Some("ks · N·L · exp(−tan²θh / a²) / (4a² · √(N·L · N·V)) · i · Cs ⊙ Cl"),
+        },
+        colour: [240, 100, 170],
+    };
+
+    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+        classic_constants(m, radiance)
+    }
+
+    #[inline(always)]
+    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+        let (ambient, diffuse) = ambient_diffuse(x, k);
+        let nv = x.nv();
+        let nh = x.n.dot(x.h());
+        let highlight = V8::splat(k.specular).scale(lobe(x.nl, nv, nh, m.rough()) * x.scale);
+        Terms {
+            ambient,
+            diffuse,
+            specular: V8::select(x.lit_and_seen(nv), highlight, V8::splat(Vec3::ZERO)),
+        }
+    }
+
+    fn explain(w: &Worked<'_>) -> Steps {
+        let mut s = Steps {
+            specular_vector: Some("H"),
+            ..Default::default()
+        };
+        let one = |v: f32| F8::<Scalar>::splat(v);
+        let (nl, nv, nh) = (w.nl(), w.nv(), w.nh());
+        let a = w.m.rough();
+        let tan2 = (1.0 - nh * nh) / (nh * nh);
+        let l = lobe(one(nl), one(nv), one(nh), a).get(0);
+        s.quantity("a", "max(roughness, 0.02)", a)
+            .quantity("N·V", "N·V", nv)
+            .quantity("N·H", "N·H", nh)
+            .quantity("tan²θh", "(1 − NH²) / NH²", tan2)
+            .quantity("lobe", "N·L · exp(−tan²θh / a²) / (4a² · √(N·L · N·V))", l);
+        explain_ambient_diffuse(w, &mut s);
+        s.specular = Some(Step::noted(
+            format!("{} · {} · {} · {}", num(w.m.ks), num(l), w.i_text(), w.cs_cl()),
+            w.unseen_or_unlit(),
+        ));
+        s
+    }
+}

@@ -1,0 +1,382 @@
+//! A point's colour under a lighting model: every light's terms summed,
+//! each channel clamped to [0, 1] (`docs/MODELS.md#summing-the-lights`).
+//!
+//! [`shade8`] runs on the renderer's lanes; [`shade`], [`shade_traced`] and
+//! [`evaluate`] are the same functions on the one-lane [`Scalar`] backend,
+//! so what `explain` reports is bit for bit what a pixel got.
+
+use glam::Vec3;
+
+use super::light::{sample_lanes, LightSample, PreparedLight};
+use super::models::{LightingModel, Model, Steps, Visit, Worked};
+use super::terms::{view_vector, LightTerms, Local, TermConstants, Terms};
+use super::PreparedMaterial;
+use crate::lanes::{clamp01, Backend, Scalar, V8};
+use crate::scene::LightType;
+
+/// The constants of `light`'s terms on material `m` under model `M`. An
+/// ambient light adds ka · I · Cb ⊙ Cl in every model.
+#[inline]
+pub fn constants_of<M: Model>(m: &PreparedMaterial, light: &PreparedLight) -> TermConstants {
+    if light.kind == LightType::Ambient {
+        return TermConstants {
+            ambient: m.base * light.radiance * m.ka,
+            ..Default::default()
+        };
+    }
+    M::constants(m, light.radiance)
+}
+
+/// [`constants_of`] for a model known at run time.
+pub fn constants(
+    model: LightingModel,
+    m: &PreparedMaterial,
+    light: &PreparedLight,
+) -> TermConstants {
+    struct Constants<'a>(&'a PreparedMaterial, &'a PreparedLight);
+    impl Visit for Constants<'_> {
+        type Output = TermConstants;
+        fn visit<M: Model>(self) -> TermConstants {
+            constants_of::<M>(self.0, self.1)
+        }
+    }
+    model.visit(Constants(m, light))
+}
+
+/// One light's terms at the lanes' points `p` with unit normals `n` and
+/// unit view vectors `v`, under model `M`; `k` is [`constants_of`].
+#[inline(always)]
+pub fn light_terms<M: Model, B: Backend>(
+    m: &PreparedMaterial,
+    light: &PreparedLight,
+    k: &TermConstants,
+    p: V8<B>,
+    n: V8<B>,
+    v: V8<B>,
+) -> Terms<B> {
+    if light.kind == LightType::Ambient {
+        return Terms {
+            ambient: V8::splat(k.ambient),
+            ..Terms::zero()
+        };
+    }
+    let (l, scale, defined) = sample_lanes(light, p);
+    let x = Local {
+        n,
+        l,
+        v,
+        nl: n.dot(l),
+        scale,
+    };
+    Terms::select(defined, M::terms(&x, m, k))
+}
+
+/// The clamped colour at the lanes' points under model `M`: the sum of
+/// every light's [`light_terms`]; `constants[k]` belong to `lights[k]`.
+#[inline(always)]
+pub fn shade8<M: Model, B: Backend>(
+    m: &PreparedMaterial,
+    lights: &[PreparedLight],
+    constants: &[TermConstants],
+    eye: Vec3,
+    p: V8<B>,
+    n: V8<B>,
+) -> V8<B> {
+    let v = (V8::splat(eye) - p).normalize_or_zero();
+    let mut sum = V8::splat(Vec3::ZERO);
+    for (light, k) in lights.iter().zip(constants) {
+        sum = sum + light_terms::<M, B>(m, light, k, p, n, v).sum();
+    }
+    sum.clamp01()
+}
+
+/// One light's terms at point `p` with unit normal `n` and unit view
+/// vector `v`, and the light's sample there (None for ambient lights and
+/// a light sitting at p).
+#[inline]
+pub fn evaluate(
+    model: LightingModel,
+    m: &PreparedMaterial,
+    light: &PreparedLight,
+    p: Vec3,
+    n: Vec3,
+    v: Vec3,
+) -> (LightTerms, Option<LightSample>) {
+    let k = constants(model, m, light);
+    let terms = one_light(model, m, light, &k, p, n, v);
+    (terms, light.sample(p))
+}
+
+/// [`light_terms`] of one point for a model known at run time.
+fn one_light(
+    model: LightingModel,
+    m: &PreparedMaterial,
+    light: &PreparedLight,
+    k: &TermConstants,
+    p: Vec3,
+    n: Vec3,
+    v: Vec3,
+) -> LightTerms {
+    struct One<'a> {
+        m: &'a PreparedMaterial,
+        light: &'a PreparedLight,
+        k: &'a TermConstants,
+        p: Vec3,
+        n: Vec3,
+        v: Vec3,
+    }
+    impl Visit for One<'_> {
+        type Output = LightTerms;
+        fn visit<M: Model>(self) -> LightTerms {
+            light_terms::<M, Scalar>(
+                self.m,
+                self.light,
+                self.k,
+                V8::splat(self.p),
+                V8::splat(self.n),
+                V8::splat(self.v),
+            )
+            .to_scalar()
+        }
+    }
+    model.visit(One {
+        m,
+        light,
+        k,
+        p,
+        n,
+        v,
+    })
+}
+
+/// Receives every light's terms as [`shade_traced`] computes them.
+pub trait Trace {
+    /// Called once per light, in scene order.
+    fn light(&mut self, index: usize, terms: &LightTerms, sample: Option<&LightSample>);
+}
+
+/// The no-op trace used by the renderer (compiles to nothing).
+impl Trace for () {
+    #[inline(always)]
+    fn light(&mut self, _: usize, _: &LightTerms, _: Option<&LightSample>) {}
+}
+
+/// The final colour at p: the sum over all lights, each channel clamped to
+/// [0, 1]. `n` must be unit (or zero); `eye` is the observer.
+#[inline]
+pub fn shade(
+    model: LightingModel,
+    m: &PreparedMaterial,
+    lights: &[PreparedLight],
+    eye: Vec3,
+    p: Vec3,
+    n: Vec3,
+) -> Vec3 {
+    shade_traced(model, m, lights, eye, p, n, &mut ())
+}
+
+/// [`shade`], reporting each light's terms to `trace`. Returns the clamped
+/// colour; the unclamped sum is the sum of the traced terms.
+pub fn shade_traced<T: Trace>(
+    model: LightingModel,
+    m: &PreparedMaterial,
+    lights: &[PreparedLight],
+    eye: Vec3,
+    p: Vec3,
+    n: Vec3,
+    trace: &mut T,
+) -> Vec3 {
+    struct Traced<'a, T> {
+        m: &'a PreparedMaterial,
+        lights: &'a [PreparedLight],
+        eye: Vec3,
+        p: Vec3,
+        n: Vec3,
+        trace: &'a mut T,
+    }
+    impl<T: Trace> Visit for Traced<'_, T> {
+        type Output = Vec3;
+        fn visit<M: Model>(self) -> Vec3 {
+            let v = view_vector(self.eye, self.p);
+            let mut sum = V8::<Scalar>::splat(Vec3::ZERO);
+            for (i, light) in self.lights.iter().enumerate() {
+                let k = constants_of::<M>(self.m, light);
+                let (p, n, v) = (V8::splat(self.p), V8::splat(self.n), V8::splat(v));
+                let terms = light_terms::<M, Scalar>(self.m, light, &k, p, n, v);
+                self.trace
+                    .light(i, &terms.to_scalar(), light.sample(self.p).as_ref());
+                sum = sum + terms.sum();
+            }
+            let sum = sum.lane(0);
+            Vec3::new(clamp01(sum.x), clamp01(sum.y), clamp01(sum.z))
+        }
+    }
+    model.visit(Traced {
+        m,
+        lights,
+        eye,
+        p,
+        n,
+        trace,
+    })
+}
+
+/// The worked numbers of model `model` for one light at one point (None
+/// for an ambient light or a light sitting at p, whose terms need none).
+pub fn worked_steps(
+    model: LightingModel,
+    m: &PreparedMaterial,
+    light: &PreparedLight,
+    p: Vec3,
+    n: Vec3,
+    v: Vec3,
+) -> Option<Steps> {
+    let s = light.sample(p)?;
+    let x = Local::<Scalar> {
+        n: V8::splat(n),
+        l: V8::splat(s.l),
+        v: V8::splat(v),
+        nl: V8::<Scalar>::splat(n).dot(V8::splat(s.l)),
+        scale: crate::lanes::F8::splat(s.scale),
+    };
+    struct Explain<'a>(Worked<'a>);
+    impl Visit for Explain<'_> {
+        type Output = Steps;
+        fn visit<M: Model>(self) -> Steps {
+            M::explain(&self.0)
+        }
+    }
+    Some(model.visit(Explain(Worked {
+        x: &x,
+        m,
+        i: s.i,
+        cl: light.colour,
+    })))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{defaults, Colour, Material};
+
+    /// Lights of every kind, a coloured material, an eye and eight points
+    /// with normals.
+    fn fixture() -> (Vec<PreparedLight>, Material, Vec3, [Vec3; 8], [Vec3; 8]) {
+        let mut lights = Vec::new();
+        for (kind, at) in [
+            (LightType::Point, Vec3::new(7.0, 8.0, 8.0)),
+            (LightType::Spotlight, Vec3::new(5.0, 9.0, 5.0)),
+            (LightType::Directional, Vec3::new(1.0, 9.0, 2.0)),
+            (LightType::Ambient, Vec3::new(1.0, 1.0, 1.0)),
+        ] {
+            let mut l = defaults::light(kind, Vec3::splat(10.0));
+            l.position = at;
+            l.direction = Vec3::new(5.0, 1.0, 5.0) - at;
+            lights.push(PreparedLight::new(&l));
+        }
+        let mat = Material {
+            base_colour: Colour::new(200, 120, 40),
+            spec_colour: Colour::new(250, 200, 150),
+            alpha: 37,
+            roughness: 0.3,
+            minnaert_k: 0.7,
+            bands: 4,
+            ..Default::default()
+        };
+        let eye = Vec3::new(5.0, 3.0, 9.5);
+        let p = std::array::from_fn(|i| {
+            Vec3::new((3.0 + i as f32) * 0.5, 1.25, (4.0 + i as f32) * 0.3)
+        });
+        let n = std::array::from_fn(|i| {
+            crate::lanes::normalize_or_zero(Vec3::new(
+                (i as f32 - 4.0) * 0.2,
+                0.8,
+                (i as f32 - 1.0) * 0.1,
+            ))
+        });
+        (lights, mat, eye, p, n)
+    }
+
+    /// The first `B::LANES` of `v` (repeated as needed) as lanes.
+    fn lanes<B: Backend>(v: &[Vec3; 8]) -> V8<B> {
+        use crate::lanes::F8;
+        let mut c = [B::Floats::default(); 3];
+        for (i, p) in (0..B::LANES).map(|i| (i, v[i % 8])) {
+            c[0].as_mut()[i] = p.x;
+            c[1].as_mut()[i] = p.y;
+            c[2].as_mut()[i] = p.z;
+        }
+        V8 {
+            x: F8::from_array(c[0]),
+            y: F8::from_array(c[1]),
+            z: F8::from_array(c[2]),
+        }
+    }
+
+    /// shade8 on backend `B` for every model, each lane against the scalar shade.
+    struct Check<B>(std::marker::PhantomData<B>);
+    impl<B: Backend> Visit for Check<B> {
+        type Output = ();
+        #[inline(always)]
+        fn visit<M: Model>(self) {
+            let (lights, mat, eye, p, n) = fixture();
+            let model = LightingModel::ALL
+                .iter()
+                .copied()
+                .find(|m| m.descriptor() == &M::DESCRIPTOR)
+                .unwrap();
+            let m = PreparedMaterial::new(&mat, model);
+            let (pl, nl) = (lanes::<B>(&p), lanes::<B>(&n));
+            let k: Vec<_> = lights.iter().map(|l| constants_of::<M>(&m, l)).collect();
+            let c = shade8::<M, B>(&m, &lights, &k, eye, pl, nl);
+            for i in 0..B::LANES {
+                let want = shade(model, &m, &lights, eye, p[i % 8], n[i % 8]);
+                assert_eq!(c.lane(i), want, "{model:?} lane {i}");
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn check<B: Backend>() {
+        for model in LightingModel::ALL {
+            model.visit(Check::<B>(std::marker::PhantomData));
+        }
+    }
+
+    #[test]
+    fn every_lane_equals_the_scalar_shade() {
+        check::<crate::lanes::Native>();
+        check::<crate::lanes::Portable>();
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn every_avx_lane_equals_the_scalar_shade() {
+        #[target_feature(enable = "avx2")]
+        unsafe fn on_avx() {
+            check::<crate::lanes::Avx>();
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU has AVX2.
+            unsafe { on_avx() };
+        } else {
+            eprintln!("no AVX2 here: the AVX lanes are not tested");
+        }
+    }
+
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn every_avx512_lane_equals_the_scalar_shade() {
+        use crate::lanes::InstructionSet;
+        #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
+        unsafe fn on_avx512() {
+            check::<crate::lanes::Avx512Wide>();
+        }
+        if InstructionSet::detect() == InstructionSet::Avx512 {
+            // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
+            unsafe { on_avx512() };
+        } else {
+            eprintln!("no AVX-512 here: the sixteen lanes are not tested");
+        }
+    }
+}
