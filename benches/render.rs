@@ -1,7 +1,7 @@
 //! Frame-time benchmark of the speed-target cases, with a peer.
 //!
 //! 1. `lightlab/<scene>/<shading>/<W>x<H>`: one criterion benchmark per case
-//!    of [`lightlab::bench::target_cases`], rendered with a reused
+//!    of [`lightlab::bench::classic_cases`], rendered with a reused
 //!    [`Renderer`].
 //! 2. `euc/<scene>/phong/<W>x<H>`: the same triangles drawn by the `euc`
 //!    software rasteriser with an equivalent pipeline: per-pixel Blinn-Phong
@@ -34,7 +34,7 @@ use euc::{DepthStrategy, Interpolate, Pipeline, Target};
 use glam::Vec3;
 use rayon::prelude::*;
 
-use lightlab::bench::{target_cases, Case};
+use lightlab::bench::{classic_cases, Case};
 use lightlab::lighting::{LightingModel, PreparedLight, PreparedMaterial};
 use lightlab::render::camera::NEAR;
 use lightlab::render::prepare::Geometry;
@@ -514,7 +514,7 @@ fn criterion_groups(c: &mut Criterion, cases: &[Case]) {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let benchmarking = args.iter().any(|a| a == "--bench") && !args.iter().any(|a| a == "--test");
-    let cases = target_cases();
+    let cases = classic_cases();
 
     let mut c = Criterion::default().configure_from_args();
     criterion_groups(&mut c, &cases);

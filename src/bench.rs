@@ -21,12 +21,14 @@ pub struct Case {
 }
 
 impl Case {
-    /// `"scene shading WIDTHxHEIGHT"`, e.g. `"default phong 1280x720"`.
+    /// `"scene shading WIDTHxHEIGHT lighting"`, e.g.
+    /// `"default phong 1280x720 blinn-phong"`.
     pub fn label(&self) -> String {
         let shading = self.options.shading.map(|s| s.name()).unwrap_or("scene");
+        let lighting = self.options.lighting.map(|l| l.name()).unwrap_or("scene");
         format!(
-            "{} {} {}x{}",
-            self.name, shading, self.options.width, self.options.height
+            "{} {} {}x{} {}",
+            self.name, shading, self.options.width, self.options.height, lighting
         )
     }
 }
@@ -101,8 +103,39 @@ fn case(
 
 /// The cases of the speed targets: default scene (Phong shading, Blinn-Phong
 /// lighting) at 1280×720 and 640×480, Gouraud and Flat at 1280×720, the
-/// 262,144-triangle sphere and the teapot at 1280×720.
+/// 262,144-triangle sphere and the teapot at 1280×720, then the default
+/// scene at 1280×720 with Phong shading under every other lighting model
+/// ([`model_cases`]).
 pub fn target_cases() -> Vec<Case> {
+    let mut cases = classic_cases();
+    cases.extend(
+        model_cases()
+            .into_iter()
+            .filter(|c| c.options.lighting != Some(LightingModel::BlinnPhong)),
+    );
+    cases
+}
+
+/// The default scene at 1280×720 with Phong shading, one case per lighting
+/// model.
+pub fn model_cases() -> Vec<Case> {
+    LightingModel::ALL
+        .iter()
+        .map(|&m| {
+            case(
+                "default",
+                Scene::default(),
+                1280,
+                720,
+                ShadingModel::Phong,
+                m,
+            )
+        })
+        .collect()
+}
+
+/// The speed targets' own cases (the first rows of [`target_cases`]).
+pub fn classic_cases() -> Vec<Case> {
     use LightingModel::BlinnPhong as B;
     use ShadingModel::*;
     vec![

@@ -19,7 +19,7 @@ pub struct BenchArgs {
     /// Worker threads (default: one per core).
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Run only the cases whose "scene shading WIDTHxHEIGHT" contains this text.
+    /// Run only the cases whose "scene shading WIDTHxHEIGHT lighting" contains this text.
     #[arg(long)]
     pub only: Option<String>,
     /// Lanes' instruction set: baseline, avx2 or avx512 (default: the

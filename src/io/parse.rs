@@ -752,7 +752,7 @@ impl<'t> Ctx<'t> {
                 v,
                 "LightingModel",
                 names::lighting,
-                &LightingModel::names(),
+                &LightingModel::ALL.map(LightingModel::title),
                 ErrorCode::InvalidLightingModel,
             )
         });

@@ -177,10 +177,12 @@ pub(crate) fn handle<'b>(
             Body::Static(assets::FAVICON_SVG.as_bytes()),
         ),
         "/api/scene" if get => Response::json(200, shared.scene_json.clone().into_bytes()),
+        "/api/models" if get => Response::json(200, super::catalogue::catalogue_json()),
         "/api/render" if post => api_render(req.body, shared, bufs),
         "/api/explain" if post => api_explain(req.body),
         "/api/check" if post => api_check(req.body),
-        "/" | "/index.html" | "/app.js" | "/style.css" | "/favicon.ico" | "/api/scene" => {
+        "/" | "/index.html" | "/app.js" | "/style.css" | "/favicon.ico" | "/api/scene"
+        | "/api/models" => {
             wrong_method(req, "GET, HEAD")
         }
         "/api/render" | "/api/explain" | "/api/check" => wrong_method(req, "POST"),
@@ -188,7 +190,7 @@ pub(crate) fn handle<'b>(
             404,
             Problem::new(
                 ErrorCode::InvalidFileName,
-                "no such page; the lab serves /, /app.js, /style.css, /api/scene, /api/render, /api/explain and /api/check",
+                "no such page; the lab serves /, /app.js, /style.css, /api/scene, /api/models, /api/render, /api/explain and /api/check",
             )
             .field("path")
             .value(short(req.path)),

@@ -14,6 +14,7 @@
 //! | `GET /` | | the page (HTML) |
 //! | `GET /app.js`, `GET /style.css` | | its script and style |
 //! | `GET /api/scene` | | the starting scene as scene-file JSON |
+//! | `GET /api/models` | | [`catalogue::Catalogue`]: the lighting models, material parameters, shading models, compare grids, light types and shapes the page builds its controls from |
 //! | `POST /api/render` | [`RenderRequest`] | the picture, see below |
 //! | `POST /api/explain` | [`ExplainRequest`] | [`crate::explain::Explanation`] as JSON |
 //! | `POST /api/check` | [`CheckRequest`] | [`CheckAnswer`] as JSON |
@@ -24,10 +25,11 @@
 //! picture: `X-Width`, `X-Height` (the whole picture), `X-Columns`, `X-Rows`,
 //! `X-Panel-Width`, `X-Panel-Height` and `X-Panels`, a comma-separated list of
 //! `lighting/shading` model names, one per panel, row by row. Without
-//! `compare` there is one panel; `"compare": "lighting"` gives the four
-//! lighting models in a 2×2 grid, `"shading"` the three shading models side by
-//! side, `"both"` all twelve (a row per lighting model, a column per shading
-//! model). `width` and `height` are the size of one panel. `Server-Timing`
+//! `compare` there is one panel; `"compare": "lighting"` gives every
+//! lighting model, at most four a row, `"shading"` the three shading models
+//! side by side, `"both"` every combination (a row per lighting model, a
+//! column per shading model): the grids of [`crate::compare::CompareBy::grid`],
+//! listed by `GET /api/models`. `width` and `height` are the size of one panel. `Server-Timing`
 //! gives the time spent drawing (and encoding) the picture.
 //!
 //! # Errors
@@ -68,6 +70,7 @@
 
 mod api;
 mod assets;
+pub mod catalogue;
 mod http;
 mod pool;
 

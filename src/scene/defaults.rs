@@ -16,11 +16,18 @@ pub const POSITIONAL_INTENSITY: f32 = 40.0;
 /// Default intensity of directional and ambient lights.
 pub const UNIFORM_INTENSITY: f32 = 1.0;
 
+/// Where the default light sits, as a share of the room's extent on each axis.
+pub const LIGHT_AT: [f32; 3] = [0.75, 0.8, 0.8];
+/// Where the default observer stands, as a share of the room's extents.
+pub const OBSERVER_AT: [f32; 3] = [0.5, 0.3, 0.95];
+/// The point the default observer looks at, as a share of the room's extents.
+pub const OBSERVER_LOOKS_AT: [f32; 3] = [0.5, 0.15, 0.5];
+
 /// Default light position: near the top front right of the room.
 /// The front of the room is the wall at z = depth, where the default
 /// observer stands looking towards −z (so +x is to its right).
 pub fn light_position(room: Vec3) -> Vec3 {
-    room * Vec3::new(0.75, 0.8, 0.8)
+    room * Vec3::from(LIGHT_AT)
 }
 
 /// Default light direction: from `position` towards the room centre
@@ -46,8 +53,8 @@ pub fn light_intensity(kind: LightType) -> Vec3 {
 /// Default observer: near the front wall, a little above the floor, looking
 /// at a point low in the room centre.
 pub fn observer(room: Vec3) -> Observer {
-    let position = room * Vec3::new(0.5, 0.3, 0.95);
-    let target = room * Vec3::new(0.5, 0.15, 0.5);
+    let position = room * Vec3::from(OBSERVER_AT);
+    let target = room * Vec3::from(OBSERVER_LOOKS_AT);
     Observer {
         position,
         direction: target - position,

@@ -298,6 +298,30 @@ async function main() {
       assert.ok(highSpot.max > lowSpot.max, `its peak too: ${lowSpot.max} -> ${highSpot.max}`);
     });
 
+    await step('the menus come from /api/models; GGX shows its roughness slider, which changes the picture', async () => {
+      const models = await page.evaluate(async () => (await (await fetch('/api/models')).json()).lighting.map((m) => m.name));
+      const menu = await page.$$eval('#lighting option', (o) => o.map((e) => e.value));
+      assert.deepEqual(menu, models, 'one menu entry per model the server lists, in its order');
+      assert.ok(models.includes('GGX') && models.length >= 12, models.join(', '));
+      assert.ok(await page.isHidden('#roughness-row'), 'Phong reads no roughness');
+      await andDrawn(page, () => page.selectOption('#lighting', 'GGX'));
+      assert.ok(await page.isVisible('#roughness-row'), 'GGX reads roughness');
+      assert.ok(await page.isHidden('#alpha-row'), 'GGX reads no alpha');
+      assert.match(await page.textContent('#model-doc'), /docs\/MODELS\.md#ggx/);
+      await setSlider(page, 'roughness', 0.1);
+      const sharp = await stats(page);
+      const sharpHash = await page.evaluate(() => window.__t.hash({ x: 0, y: 0, w: 800, h: 600 }));
+      await setSlider(page, 'roughness', 0.8);
+      const rough = await stats(page);
+      assert.equal(await page.textContent('#roughness-out'), '0.8');
+      const scene = JSON.parse(await page.evaluate(() => window.__lab.shown.scene));
+      assert.equal(scene.LightingModel, 'GGX');
+      assert.equal(scene.Object[0].roughness, 0.8);
+      assert.notEqual(await page.evaluate(() => window.__t.hash({ x: 0, y: 0, w: 800, h: 600 })), sharpHash);
+      assert.ok(sharp.max >= rough.max, `a smooth surface has the brighter highlight: ${sharp.max} >= ${rough.max}`);
+      await andDrawn(page, () => page.selectOption('#lighting', 'Phong'));
+    });
+
     await step('dragging a slider draws only the newest state', async () => {
       const n = await renders(page);
       await page.evaluate(() => {
@@ -314,24 +338,30 @@ async function main() {
       assert.equal(scene.Object[0].ka, 0.5, 'the picture shows the last value');
     });
 
-    await step('compare shows the four lighting models, labelled, then the three shading models', async () => {
+    await step('compare shows every lighting model, labelled, then the three shading models', async () => {
+      const cat = await page.evaluate(async () => (await fetch('/api/models')).json());
       await andDrawn(page, () => page.selectOption('#compare', 'lighting'));
       const labels = await page.$$eval('#labels .panel span', (s) => s.map((e) => e.textContent));
-      assert.deepEqual(labels, ['Lambert', 'Half-Lambert', 'Phong', 'Blinn-Phong']);
+      assert.deepEqual(labels, cat.lighting.map((m) => m.name));
+      const grid = cat.compare.find((c) => c.value === 'lighting');
       const shown = await page.evaluate(() => window.__lab.shown);
-      assert.equal(shown.width, 800);
-      assert.equal(shown.height, 600);
-      const hashes = await page.evaluate(() => [0, 1, 2, 3].map((i) =>
-        window.__t.hash({ x: (i % 2) * 400, y: Math.floor(i / 2) * 300, w: 400, h: 300 })));
-      assert.equal(new Set(hashes).size, 4, 'four different panels');
+      assert.equal(shown.columns, grid.columns);
+      assert.equal(shown.rows, grid.rows);
+      // Panels keep the picture's shape and their rows its width.
+      const [pw, ph] = [Math.floor(800 / grid.columns), Math.floor(600 / grid.columns)];
+      assert.equal(shown.width, pw * grid.columns);
+      assert.equal(shown.height, ph * grid.rows);
+      const hashes = await page.evaluate(([n, cols, w, h]) => [...Array(n).keys()].map((i) =>
+        window.__t.hash({ x: (i % cols) * w, y: Math.floor(i / cols) * h, w, h })), [labels.length, grid.columns, pw, ph]);
+      assert.equal(new Set(hashes).size, labels.length, 'a different panel for every model');
       // Each label sits over its own panel.
       const boxes = await page.$$eval('#labels .panel', (ps) => ps.map((p) => {
         const r = p.getBoundingClientRect();
         return [Math.round(r.left), Math.round(r.top), Math.round(r.width), Math.round(r.height)];
       }));
       const frame = await page.$eval('#view', (c) => { const r = c.getBoundingClientRect(); return [r.left, r.top, r.width]; });
-      assert.equal(new Set(boxes.map((b) => `${b[0]},${b[1]}`)).size, 4);
-      assert.ok(Math.abs(boxes[3][0] - (frame[0] + frame[2] / 2)) <= 2, 'the fourth panel is the bottom right one');
+      assert.equal(new Set(boxes.map((b) => `${b[0]},${b[1]}`)).size, labels.length);
+      assert.ok(Math.abs(boxes[1][0] - (frame[0] + frame[2] / grid.columns)) <= 2, 'the second panel is right of the first');
       await andDrawn(page, () => page.selectOption('#compare', 'shading'));
       const labels3 = await page.$$eval('#labels .panel span', (s) => s.map((e) => e.textContent));
       assert.deepEqual(labels3, ['Flat', 'Gouraud', 'Phong']);

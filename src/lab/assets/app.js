@@ -30,7 +30,7 @@
   const ctx = canvas.getContext('2d');
 
   // ------------------------------------------------- scene-file helpers
-  // Keys of scene files match case-insensitively (SPEC §3).
+  // Keys of scene files match case-insensitively (docs/SCENE_FORMAT.md).
   function keyOf(obj, name) {
     if (!obj || typeof obj !== 'object') return null;
     const low = name.toLowerCase();
@@ -53,7 +53,8 @@
   const clone = (v) => JSON.parse(JSON.stringify(v));
 
   function room() {
-    return [get(lab.scene, 'Width', 10), get(lab.scene, 'Height', 10), get(lab.scene, 'Depth', 10)]
+    const d = CAT.scene.room;
+    return [get(lab.scene, 'Width', d), get(lab.scene, 'Height', d), get(lab.scene, 'Depth', d)]
       .map(Number);
   }
 
@@ -73,44 +74,54 @@
     put(lab.scene, name, [entry]);
     return entry;
   }
-  const object = () => firstOf('Object', () => ({ type: 'sphere', position: [5, 1.5, 5], size: 1.5 }));
-  const light = () => firstOf('LightSource', () => {
-    const r = room();
-    return { type: 'point', position: [r[0] * 0.75, r[1] * 0.8, r[2] * 0.8] };
-  });
+  const share = (s) => room().map((v, i) => v * s[i]);
+  const object = () => firstOf('Object', () => ({ type: CAT.shapes[0].name }));
+  const light = () => firstOf('LightSource', () => ({ type: CAT.lights[0].name,
+    position: share(CAT.scene.light_at) }));
   function observer() {
     let v = get(lab.scene, 'Observer', undefined);
     if (Array.isArray(v)) v = v[0];
-    const r = room();
-    const pos = get(v, 'position', [r[0] * 0.5, r[1] * 0.3, r[2] * 0.95]);
-    const target = [r[0] * 0.5, r[1] * 0.15, r[2] * 0.5];
+    const pos = get(v, 'position', share(CAT.scene.observer_at));
+    const target = share(CAT.scene.observer_looks_at);
     const dir = get(v, 'direction', [0, 1, 2].map((i) => target[i] - pos[i]));
     return { position: pos.map(Number), direction: dir.map(Number) };
   }
 
-  // SPEC §3 defaults, for keys a scene leaves out.
-  const LIGHTING = { lambert: 'Lambert', diffuse: 'Lambert', lambertian: 'Lambert',
-    halflambert: 'Half-Lambert', modlambert: 'Half-Lambert', diffusewrap: 'Half-Lambert',
-    phong: 'Phong', blinnphong: 'Blinn-Phong' };
-  const SHADING = { flat: 'Flat', gouraud: 'Gouraud', phong: 'Phong' };
-  const LIGHT_TYPES = { point: 'point', spotlight: 'spotlight', spot: 'spotlight',
-    directional: 'directional', ambient: 'ambient' };
-  const SHAPES = { sphere: 'sphere', cube: 'cube', torus: 'torus', teapot: 'teapot' };
-  const DETAILS = {
-    sphere: { def: 64, choices: [8, 16, 32, 64, 128, 256] },
-    torus: { def: 48, choices: [8, 16, 24, 48, 96, 192] },
-    cube: { def: 1, choices: [1, 2, 4, 8, 16] },
-    teapot: { def: 8, choices: [2, 4, 8, 16, 32] },
-  };
-  const defaultIntensity = (type) => (type === 'point' || type === 'spotlight' ? 40 : 1);
-  const lightingOf = () => LIGHTING[norm(get(lab.scene, 'LightingModel', 'Lambert'))] || 'Lambert';
-  const shadingOf = () => SHADING[norm(get(lab.scene, 'ShadingModel', 'Gouraud'))] || 'Gouraud';
-  const lightTypeOf = () => LIGHT_TYPES[norm(get(light(), 'type', 'point'))] || 'point';
-  const shapeOf = () => SHAPES[norm(get(object(), 'type', 'sphere'))] || 'sphere';
+  // What the server knows about models, parameters, lights and shapes
+  // (GET /api/models): the menus, sliders and defaults are built from it,
+  // so the page repeats none of the server's names or defaults.
+  let CAT = null;
+  const byName = {};        // folded name or alias → { kind, value }
+  function learn(kind, value, names) {
+    for (const n of names) byName[kind + ':' + norm(n)] = value;
+  }
+  function catalogue(cat) {
+    CAT = cat;
+    for (const m of cat.lighting) learn('lighting', m, [m.name, m.key, ...m.aliases]);
+    for (const s of cat.shading) learn('shading', s, [s]);
+    for (const l of cat.lights) learn('light', l, [l.name]);
+    learn('light', cat.lights.find((l) => l.name === 'spotlight'), ['spot']);
+    for (const s of cat.shapes) learn('shape', s, [s.name]);
+  }
+  const find = (kind, name) => byName[kind + ':' + norm(name || '')];
+  const modelOf = () => find('lighting', get(lab.scene, 'LightingModel', CAT.scene.lighting))
+    || find('lighting', CAT.scene.lighting);
+  const lightingOf = () => modelOf().name;
+  const shadingOf = () => find('shading', get(lab.scene, 'ShadingModel', CAT.scene.shading))
+    || CAT.scene.shading;
+  const lightTypeOf = () => (find('light', get(light(), 'type', '')) || CAT.lights[0]).name;
+  const shapeOf = () => (find('shape', get(object(), 'type', '')) || CAT.shapes[0]).name;
+  const defaultIntensity = (type) => find('light', type).intensity;
+  const paramOf = (key) => CAT.params.find((p) => p.key === key);
+  // A parameter's default under the current lighting model (a model may
+  // have its own, as Half-Lambert's kd).
+  function paramDefault(key) {
+    const own = modelOf().defaults.find(([k]) => k === key);
+    return own ? own[1] : paramOf(key).default;
+  }
 
   function lightPosition() {
-    const r = room();
-    return get(light(), 'position', [r[0] * 0.75, r[1] * 0.8, r[2] * 0.8]).map(Number);
+    return get(light(), 'position', share(CAT.scene.light_at)).map(Number);
   }
   function intensityOf() {
     const i = get(light(), 'intensity', defaultIntensity(lightTypeOf()));
@@ -162,17 +173,21 @@
     const shape = shapeOf();
     $('shape').value = shape;
     fillDetail(shape, get(o, 'detail', null));
-    for (const k of ['ka', 'kd', 'ks']) {
-      const dflt = { ka: 0.1, kd: 1.0, ks: 0.5 }[k];
-      const v = Number(get(o, k, dflt));
-      $(k).value = v;
-      $(k + '-out').textContent = fmt(v);
+    // The current model's parameters, each at the object's value or its default.
+    const model = modelOf();
+    $('model-note').textContent = model.summary + '.';
+    $('model-doc').textContent = model.doc;
+    for (const p of CAT.params) {
+      const row = $(p.key + '-row');
+      row.hidden = !model.params.includes(p.key);
+      const v = get(o, p.key, paramDefault(p.key));
+      if (p.kind === 'colour') {
+        $(p.key).value = hex(v);
+      } else {
+        $(p.key).value = logScale(p) ? toLog(Number(v)) : Number(v);
+        $(p.key + '-out').textContent = fmt(Number(v));
+      }
     }
-    const alpha = Number(get(o, 'alpha', 10));
-    $('alpha').value = toLog(alpha);
-    $('alpha-out').textContent = String(alpha);
-    $('base_colour').value = hex(get(o, 'base_colour', [255, 255, 255]));
-    $('spec_colour').value = hex(get(o, 'spec_colour', [255, 255, 255]));
 
     const l = light();
     const type = lightTypeOf();
@@ -181,7 +196,7 @@
     const inten = intensityOf();
     $('intensity').value = toLog(inten);
     $('intensity-out').textContent = fmt(inten);
-    const angle = Number(get(l, 'angle', 30));
+    const angle = Number(get(l, 'angle', CAT.scene.spot_angle));
     $('angle').value = angle;
     $('angle-out').textContent = fmt(angle) + '°';
     $('angle').disabled = type !== 'spotlight';
@@ -198,7 +213,13 @@
 
   function fillDetail(shape, detail) {
     const sel = $('detail');
-    const d = DETAILS[shape];
+    const s = find('shape', shape);
+    // Halvings and doublings of the default, within the shape's limits.
+    const d = { def: s.detail, choices: [] };
+    for (let k = -3; k <= 2; k++) {
+      const c = Math.round(s.detail * 2 ** k);
+      if (c >= s.min_detail && c <= s.max_detail && !d.choices.includes(c)) d.choices.push(c);
+    }
     sel.innerHTML = '';
     const add = (value, text) => {
       const opt = document.createElement('option');
@@ -227,7 +248,7 @@
     });
   }
 
-  onInput('lighting', (v) => put(lab.scene, 'LightingModel', v));
+  onInput('lighting', (v) => { put(lab.scene, 'LightingModel', v); syncControls(); });
   onInput('shading', (v) => put(lab.scene, 'ShadingModel', v));
   onInput('compare', (v) => { lab.compare = v; });
   onInput('size', (v) => { lab.size = v.split('x').map(Number); });
@@ -240,19 +261,95 @@
     if (v === '') remove(object(), 'detail');
     else put(object(), 'detail', Number(v));
   });
-  for (const k of ['ka', 'kd', 'ks']) {
-    onInput(k, (v) => {
-      put(object(), k, Number(v));
-      $(k + '-out').textContent = fmt(Number(v));
-    });
+  // An integer parameter with a wide range (alpha) gets a logarithmic slider.
+  const logScale = (p) => p.kind === 'integer' && p.max >= 100;
+
+  // One control per material parameter, from the catalogue; those the
+  // current model does not read are hidden.
+  function buildParams() {
+    const box = $('params');
+    box.innerHTML = '';
+    const colours = el('div', 'colours');
+    for (const p of CAT.params) {
+      if (p.kind === 'colour') {
+        const label = el('label', null, titleOf(p) + ' ');
+        label.id = p.key + '-row';
+        label.title = p.doc;
+        const input = el('input');
+        input.type = 'color';
+        input.id = p.key;
+        label.appendChild(input);
+        colours.appendChild(label);
+        input.addEventListener('input', () => { put(object(), p.key, unhex(input.value)); changed(); });
+        continue;
+      }
+      const row = el('div', 'slider');
+      row.id = p.key + '-row';
+      const label = el('label', null, titleOf(p));
+      label.htmlFor = p.key;
+      label.title = p.doc;
+      const input = el('input');
+      input.type = 'range';
+      input.id = p.key;
+      if (logScale(p)) {
+        input.min = 0; input.max = 1000; input.step = 1;
+        input.title = `${p.min}–${p.max} on a logarithmic scale`;
+      } else {
+        input.min = p.min; input.max = p.max;
+        input.step = p.kind === 'integer' ? 1 : (p.max - p.min) / 100;
+      }
+      const out = el('output');
+      out.id = p.key + '-out';
+      out.htmlFor = p.key;
+      row.append(label, input, out);
+      box.appendChild(row);
+      input.addEventListener('input', () => {
+        let v = Number(input.value);
+        if (logScale(p)) v = Math.round(fromLog(v));
+        else if (p.kind === 'integer') v = Math.round(v);
+        else v = Math.round(v * 10000) / 10000;
+        put(object(), p.key, v);
+        out.textContent = fmt(v);
+        changed();
+      });
+    }
+    box.appendChild(colours);
   }
-  onInput('alpha', (v) => {
-    const a = Math.round(fromLog(Number(v)));
-    put(object(), 'alpha', a);
-    $('alpha-out').textContent = String(a);
-  });
-  onInput('base_colour', (v) => put(object(), 'base_colour', unhex(v)));
-  onInput('spec_colour', (v) => put(object(), 'spec_colour', unhex(v)));
+  const titleOf = (p) => ({ Cb: 'Base colour', Cs: 'Specular colour' }[p.symbol]
+    || `${p.key.replace(/_/g, ' ')}${p.symbol !== p.key ? ` (${p.symbol})` : ''}`);
+
+  // The menus, from the catalogue.
+  function buildMenus() {
+    const opt = (sel, value, text) => {
+      const o = el('option', null, text);
+      o.value = value;
+      sel.appendChild(o);
+    };
+    const lighting = $('lighting');
+    lighting.innerHTML = '';
+    const groups = {};
+    for (const m of CAT.lighting) {
+      if (!groups[m.group]) {
+        groups[m.group] = el('optgroup');
+        groups[m.group].label = m.group_title;
+        lighting.appendChild(groups[m.group]);
+      }
+      opt(groups[m.group], m.name, m.name);
+    }
+    const shading = $('shading');
+    shading.innerHTML = '';
+    CAT.shading.forEach((s) => opt(shading, s, s));
+    const compare = $('compare');
+    compare.innerHTML = '';
+    CAT.compare.forEach((c) => opt(compare, c.value, c.label));
+    const shape = $('shape');
+    shape.innerHTML = '';
+    CAT.shapes.forEach((s) => opt(shape, s.name, s.name[0].toUpperCase() + s.name.slice(1)));
+    const type = $('light-type');
+    type.innerHTML = '';
+    CAT.lights.forEach((l) => opt(type, l.name,
+      `${l.name[0].toUpperCase() + l.name.slice(1)} (${l.name[0]})`));
+  }
   onInput('light_colour', (v) => put(light(), 'light_colour', unhex(v)));
   onInput('light-type', (v) => setLightType(v));
   onInput('intensity', (v) => {
@@ -276,7 +373,7 @@
     const l = light();
     put(l, 'type', type);
     setIntensity(defaultIntensity(type));
-    if (type !== 'point' && type !== 'spotlight') remove(l, 'falloff');
+    if (!find('light', type).positional) remove(l, 'falloff');
     aim();
     syncControls();
     const words = { point: 'a point light', spotlight: 'a spotlight', directional: 'a directional light',
@@ -428,15 +525,11 @@
   }
 
   // ------------------------------------------------------------ render
+  // Panels keep the picture's shape, and their rows its width.
   function panelSize() {
     const [w, h] = lab.size;
-    switch (lab.compare) {
-      case 'lighting': return [Math.floor(w / 2), Math.floor(h / 2)];
-      // Panels keep the picture's shape: 3 in a row, or 3 × 4 of a quarter size.
-      case 'shading': return [Math.floor(w / 3), Math.floor(h / 3)];
-      case 'both': return [Math.floor(w / 4), Math.floor(h / 4)];
-      default: return [w, h];
-    }
+    const grid = CAT.compare.find((c) => c.value === lab.compare) || { columns: 1 };
+    return [Math.floor(w / grid.columns), Math.floor(h / grid.columns)];
   }
 
   // Only the newest state is drawn: one request at a time, and when the
@@ -525,9 +618,10 @@
   }
 
   // Model names as titles (any spelling the scene-file rules accept).
-  const TITLE_OF = { lambert: 'Lambert', halflambert: 'Half-Lambert', phong: 'Phong',
-    blinnphong: 'Blinn-Phong', flat: 'Flat', gouraud: 'Gouraud' };
-  const title = (name) => TITLE_OF[norm(name || '')] || name;
+  const title = (name) => {
+    const m = find('lighting', name);
+    return m ? m.name : find('shading', name) || name;
+  };
   function drawLabels() {
     const box = $('labels');
     box.innerHTML = '';
@@ -680,7 +774,7 @@
     'evaluations', 'combine', 'colour', 'output', 'final']);
   const LIGHT_KNOWN = new Set(['index', 'type', 'position', 'direction', 'colour', 'intensity', 'falloff',
     'i_formula', 'distance', 'cone', 'i', 'L', 'n_dot_l', 'R', 'r_dot_v', 'H', 'n_dot_h', 'specular_vector',
-    'terms', 'sum']);
+    'quantities', 'terms', 'sum']);
 
   function showExplanation(ex, where) {
     lab.explained = ex;
@@ -741,11 +835,17 @@
     const material = get(ex, 'material', null);
     if (material && typeof material === 'object') {
       const sec = section(grid, 'Material');
-      const t = facts(material, [['base', 'Cb (base)'], ['spec', 'Cs (specular)'], ['ka', 'ka'], ['kd', 'kd'],
-        ['ks', 'ks'], ['alpha', 'alpha']]);
+      // The parameters the explained model reads (the document names the
+      // colours base, spec, cool and warm).
+      const model = find('lighting', lighting) || modelOf();
+      const infoKey = (k) => k.replace(/_colour$/, '');
+      const t = facts(material, model.params.map((k) => {
+        const p = paramOf(k);
+        return [infoKey(k), p.kind === 'colour' ? `${p.symbol} (${infoKey(k)})` : p.symbol];
+      }));
       for (const k of ['base', 'spec']) {
         const v = get(material, k, null);
-        const row = [...t.rows].find((r) => r.firstChild.textContent.includes(k === 'base' ? 'base' : 'specular'));
+        const row = [...t.rows].find((r) => r.firstChild.textContent.includes(`(${k})`));
         if (row && isNumArray(v)) row.lastChild.prepend(swatch(v));
       }
       sec.appendChild(t);
@@ -863,6 +963,21 @@
     }
     if (vectors.rows.length) div.appendChild(vectors);
 
+    // The model's own quantities (D, G, F, q, …) before its terms.
+    const quantities = get(l, 'quantities', []);
+    if (Array.isArray(quantities) && quantities.length) {
+      const q = el('table', 'quantities');
+      for (const x of quantities) {
+        const tr = el('tr');
+        tr.appendChild(el('th', null, String(get(x, 'name', ''))));
+        const v = get(x, 'value', []);
+        tr.appendChild(el('td', 'num', Array.isArray(v) && v.length === 1 ? fmt(v[0]) : termText(v)));
+        tr.appendChild(el('td', 'formula', String(get(x, 'formula', ''))));
+        q.appendChild(tr);
+      }
+      div.appendChild(q);
+    }
+
     const terms = get(l, 'terms', null);
     if (terms && typeof terms === 'object') {
       const t = el('table', 'terms');
@@ -910,7 +1025,7 @@
 
   // ------------------------------------------------------------ overlay
   // The explained point's vectors drawn over the picture, projected with
-  // the SPEC §2 camera (N white, L amber, V cyan, R magenta, H green).
+  // the camera of docs/MODELS.md#camera (N white, L amber, V cyan, R magenta, H green).
   function project(eye, dir, fov, w, h, p) {
     const f = normalize(dir);
     const up = Math.abs(f[1]) > 1 - 1e-6 ? (f[1] > 0 ? [0, 0, -1] : [0, 0, 1]) : [0, 1, 0];
@@ -1069,6 +1184,9 @@
   // ------------------------------------------------------------- start
   async function start() {
     try {
+      catalogue(await (await fetch('/api/models')).json());
+      buildMenus();
+      buildParams();
       const res = await fetch('/api/scene');
       lab.start = await res.json();
     } catch (err) {

@@ -1,0 +1,93 @@
+//! The tables of `docs/MODELS.md`, made from the model list and the
+//! parameter definitions (a test keeps the document equal to them).
+
+use super::models::LightingModel;
+use super::params::{Param, ParamKind, ParamValue};
+
+/// The models table: name, aliases, group, parameters read, summary.
+pub fn models_table() -> String {
+    let mut t = String::from(
+        "| model | also accepted | group | reads | what it shows |\n|---|---|---|---|---|\n",
+    );
+    for m in LightingModel::ALL {
+        let d = m.descriptor();
+        let aliases = if d.aliases.is_empty() {
+            "–".to_string()
+        } else {
+            d.aliases
+                .iter()
+                .map(|a| format!("`{a}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let reads = d
+            .params
+            .iter()
+            .map(|p| {
+                let own = d.defaults.iter().find(|(q, _)| q == p);
+                match own {
+                    Some((_, v)) => format!("`{}` (default {v})", p.key()),
+                    None => format!("`{}`", p.key()),
+                }
+            })
+            .collect::<Vec<_>>()
+            .join(", ");
+        t.push_str(&format!(
+            "| [{}](#{}) | {aliases} | {} | {reads} | {} |\n",
+            d.name,
+            d.key,
+            d.group.title(),
+            d.summary
+        ));
+    }
+    t
+}
+
+/// The parameters table: key, symbol, kind and range, default, meaning.
+pub fn params_table() -> String {
+    let mut t =
+        String::from("| key | symbol | value | default | meaning |\n|---|---|---|---|---|\n");
+    for p in Param::ALL {
+        let s = p.spec();
+        let value = match s.kind {
+            ParamKind::Number => format!("number {}–{}", s.min, s.max),
+            ParamKind::Integer => format!("integer {}–{}", s.min, s.max),
+            ParamKind::Colour => "[r, g, b], each 0–255".to_string(),
+        };
+        let default = match s.default {
+            ParamValue::Number(x) => x.to_string(),
+            ParamValue::Integer(n) => n.to_string(),
+            ParamValue::Colour([r, g, b]) => format!("[{r}, {g}, {b}]"),
+        };
+        // The models with a default of their own for it.
+        let own: Vec<String> = LightingModel::ALL
+            .iter()
+            .filter_map(|m| {
+                let d = m.descriptor();
+                d.defaults
+                    .iter()
+                    .find(|(q, _)| *q == p)
+                    .map(|(_, v)| format!("{}: {v}", d.name))
+            })
+            .collect();
+        let default = if own.is_empty() {
+            default
+        } else {
+            format!("{default} ({})", own.join(", "))
+        };
+        t.push_str(&format!(
+            "| `{}` | {} | {value} | {default} | {} |\n",
+            s.key, s.symbol, s.doc
+        ));
+    }
+    t
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn print_tables() {
+        println!("{}", super::models_table());
+        println!("{}", super::params_table());
+    }
+}
