@@ -7,16 +7,25 @@
 //! file and a rename. The format is described in `docs/SCENE_FORMAT.md`.
 
 pub mod atomic;
+mod decode_light;
+mod decode_object;
+mod decode_observer;
+mod decode_scene;
+mod jsonc;
+mod keys;
 pub mod names;
 mod parse;
+mod paths;
+mod problems;
 mod read;
+mod source;
+mod values;
 mod write;
 
 pub use atomic::write_atomic;
-pub use parse::{
-    ASKED_KEYS, LIGHT_KEYS, MAX_BYTES, MAX_DEPTH, MAX_PROBLEMS, OBJECT_KEYS, OBSERVER_KEYS,
-    TOP_KEYS,
-};
+pub use jsonc::{MAX_BYTES, MAX_DEPTH};
+pub use keys::{ASKED_KEYS, LIGHT_KEYS, OBJECT_KEYS, OBSERVER_KEYS, TOP_KEYS};
+pub use problems::MAX_PROBLEMS;
 pub use read::read_scene_text;
 
 use std::path::Path;

@@ -4,7 +4,7 @@ use std::fs;
 use std::io::Read;
 use std::path::Path;
 
-use super::parse::MAX_BYTES;
+use super::jsonc::MAX_BYTES;
 use crate::error::{ErrorCode, Problem, Result};
 
 /// Reads a scene file as text.

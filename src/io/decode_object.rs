@@ -1,0 +1,86 @@
+//! Decoding one entry of `Object`: its shape, placement and material.
+
+use glam::Vec3;
+use jsonc_parser::ast::Value;
+use jsonc_parser::common::Ranged;
+
+use super::keys::OBJECT_KEYS;
+use super::names;
+use super::problems::Ctx;
+use crate::error::ErrorCode;
+use crate::scene::{defaults, validate, Object, Shape};
+
+impl Ctx<'_> {
+    pub(super) fn object(&mut self, v: &Value, i: usize, room: Vec3) -> Object {
+        let path = format!("Object[{i}]");
+        let mut placeholder = defaults::object(Shape::Sphere, room);
+        placeholder.position = Vec3::NAN;
+        let Value::Object(obj) = v else {
+            self.mismatch(v, &path, "an object");
+            return placeholder;
+        };
+        self.sites.insert(path.clone(), v.range());
+        let f = self.fields(obj, &path, OBJECT_KEYS);
+        let p = |k: &str| format!("{path}.{k}");
+        let shape = match f.get("type") {
+            Some(t) => self.name(
+                t,
+                &p("type"),
+                names::shape,
+                names::SHAPE_NAMES,
+                ErrorCode::InvalidShape,
+            ),
+            None => {
+                self.report(
+                    ErrorCode::MissingField,
+                    v.range(),
+                    &p("type"),
+                    None,
+                    format!(
+                        "every object needs a `type`: one of {}",
+                        names::SHAPE_NAMES.join(", ")
+                    ),
+                );
+                None
+            }
+        };
+        if shape.is_none() {
+            // The detail range depends on the shape.
+            self.errored.push(p("detail"));
+        }
+        let mut o = defaults::object(shape.unwrap_or(Shape::Sphere), room);
+        if let Some(x) = f.get("position") {
+            o.position = self.vec3(x, &p("position")).unwrap_or(Vec3::NAN);
+        }
+        if let Some(x) = f.get("size") {
+            o.size = self.float(x, &p("size")).unwrap_or(o.size);
+        }
+        let m = &mut o.material;
+        if let Some(x) = f.get("base_colour") {
+            m.base_colour = self.colour(x, &p("base_colour")).unwrap_or(m.base_colour);
+        }
+        if let Some(x) = f.get("spec_colour") {
+            m.spec_colour = self.colour(x, &p("spec_colour")).unwrap_or(m.spec_colour);
+        }
+        for (key, slot) in [("ka", &mut m.ka), ("kd", &mut m.kd), ("ks", &mut m.ks)] {
+            if let Some(x) = f.get(key) {
+                *slot = self.float(x, &p(key)).unwrap_or(*slot);
+            }
+        }
+        if let Some(x) = f.get("alpha") {
+            let rule = format!("0 ≤ alpha ≤ {}, integer", validate::MAX_ALPHA);
+            m.alpha = self.integer(x, &p("alpha"), &rule).unwrap_or(m.alpha);
+        }
+        if let Some(x) = f.get("detail") {
+            let s = o.shape;
+            let rule = format!(
+                "{} ≤ detail ≤ {} for a {}, integer",
+                s.min_detail(),
+                s.max_detail(),
+                s.name()
+            );
+            o.detail = self.integer(x, &p("detail"), &rule);
+        }
+        o
+    }
+}

@@ -1,0 +1,113 @@
+//! The keys of a scene file and how written keys are matched to them:
+//! case-insensitively, each at most once, an unknown key reported with a
+//! "did you mean" hint.
+
+use std::collections::HashMap;
+
+use jsonc_parser::ast::{self, ObjectPropName, Value};
+use jsonc_parser::common::Ranged;
+
+use super::names;
+use super::paths::join;
+use super::problems::Ctx;
+use super::source::shorten;
+use crate::error::{ErrorCode, Problem};
+
+/// The top-level keys, as spelled in the SPEC.
+pub const TOP_KEYS: &[&str] = &[
+    "Height",
+    "Width",
+    "Depth",
+    "LightingModel",
+    "ShadingModel",
+    "Room",
+    "Object",
+    "LightSource",
+    "Observer",
+];
+/// The keys of an object.
+pub const OBJECT_KEYS: &[&str] = &[
+    "type",
+    "position",
+    "size",
+    "base_colour",
+    "spec_colour",
+    "ka",
+    "kd",
+    "ks",
+    "alpha",
+    "detail",
+];
+/// The keys of a light.
+pub const LIGHT_KEYS: &[&str] = &[
+    "type",
+    "position",
+    "direction",
+    "light_colour",
+    "intensity",
+    "angle",
+    "falloff",
+];
+/// The keys of the observer.
+pub const OBSERVER_KEYS: &[&str] = &["position", "direction", "fov"];
+
+/// The top-level keys that are asked for (or need `--defaults`) when missing.
+pub const ASKED_KEYS: &[&str] = &["Height", "Width", "Depth", "ShadingModel", "LightingModel"];
+
+/// The values of the known keys of one JSON object, by key.
+pub(super) type Fields<'b, 'a> = HashMap<&'static str, &'b Value<'a>>;
+
+impl Ctx<'_> {
+    /// The known keys of `obj`, matched case-insensitively; unknown and
+    /// repeated keys are reported as UNKNOWN_FIELD.
+    pub(super) fn fields<'b, 'a>(
+        &mut self,
+        obj: &'b ast::Object<'a>,
+        prefix: &str,
+        known: &[&'static str],
+    ) -> Fields<'b, 'a> {
+        let mut out: Fields<'b, 'a> = HashMap::new();
+        let mut first: HashMap<&'static str, usize> = HashMap::new();
+        for prop in &obj.properties {
+            let name = match &prop.name {
+                ObjectPropName::String(s) => s.value.as_ref(),
+                ObjectPropName::Word(w) => w.value,
+            };
+            let at = prop.name.range();
+            match known.iter().find(|k| k.eq_ignore_ascii_case(name)) {
+                Some(&key) => {
+                    let path = join(prefix, key);
+                    if let Some(&prev) = first.get(key) {
+                        let (line, col) = self.loc(prev);
+                        let mut p = Problem::new(
+                            ErrorCode::UnknownField,
+                            format!(
+                                "duplicate key: `{key}` is already given at line {line}, column {col} (keys match case-insensitively); give each key once"
+                            ),
+                        )
+                        .field(path);
+                        p = p.value(shorten(name, 80));
+                        self.push(p, Some(at.start));
+                    } else {
+                        first.insert(key, at.start);
+                        self.sites.insert(path, prop.value.range());
+                        out.insert(key, &prop.value);
+                    }
+                }
+                None => {
+                    let hint = names::hint(name, known);
+                    let rule = if hint.is_empty() {
+                        format!("unknown key; the keys here are {}", known.join(", "))
+                    } else {
+                        format!("unknown key{hint}")
+                    };
+                    let p = Problem::new(ErrorCode::UnknownField, rule)
+                        .field(join(prefix, &shorten(name, 80)))
+                        .value(self.src(prop.value.range()));
+                    self.push(p, Some(at.start));
+                }
+            }
+        }
+        out
+    }
+}
