@@ -7,7 +7,8 @@ use std::fmt;
 
 macro_rules! error_codes {
     ($($variant:ident => $name:literal),* $(,)?) => {
-        /// The stable error codes of SPEC §7 (named after the seed's exceptions).
+        /// The stable error codes: those of SPEC §7 (named after the seed's
+        /// exceptions), with INVALID_FALLOFF and INVALID_OPTION added.
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
         pub enum ErrorCode {
             $(
@@ -18,7 +19,7 @@ macro_rules! error_codes {
         }
 
         impl ErrorCode {
-            /// Every code, in SPEC order.
+            /// Every code, in SPEC order (the added ones beside their kin).
             pub const ALL: &'static [ErrorCode] = &[$(ErrorCode::$variant),*];
 
             /// The code as written in messages, e.g. `PARSE_ERROR`.
@@ -56,6 +57,7 @@ error_codes! {
     OverlappingPositions => "OVERLAPPING_POSITIONS",
     InvalidShape => "INVALID_SHAPE",
     InvalidLightType => "INVALID_LIGHT_TYPE",
+    InvalidFalloff => "INVALID_FALLOFF",
     InvalidShadingModel => "INVALID_SHADING_MODEL",
     InvalidLightingModel => "INVALID_LIGHTING_MODEL",
     InvalidDirection => "INVALID_DIRECTION",
@@ -67,6 +69,7 @@ error_codes! {
     TooManyEntries => "TOO_MANY_ENTRIES",
     ImageTooLarge => "IMAGE_TOO_LARGE",
     NoDataToWrite => "NO_DATA_TO_WRITE",
+    InvalidOption => "INVALID_OPTION",
 }
 
 impl fmt::Display for ErrorCode {

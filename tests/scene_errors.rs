@@ -380,6 +380,45 @@ fn trailing_commas_and_comments_are_accepted() {
     assert_eq!((s.width, s.height, s.depth), (50.0, 50.0, 50.0));
 }
 
+#[test]
+fn unquoted_keys_may_hold_underscores() {
+    // The scene-format doc allows unquoted keys; `light_colour` and
+    // `base_colour` hold an underscore.
+    let text = "{Height:10, Width:10, Depth:10, LightingModel:'Phong', ShadingModel:'Flat', \
+        Object:[{type:'cube', position:[5,1,5], base_colour:[1,2,3], spec_colour:[4,5,6]}], \
+        LightSource:[{type:'point', light_colour:[255,0,0]}]}";
+    let s = accept(text);
+    assert_eq!(s.lights[0].colour.to_array(), [255, 0, 0]);
+    assert_eq!(s.objects[0].material.base_colour.to_array(), [1, 2, 3]);
+    assert_eq!(s.objects[0].material.spec_colour.to_array(), [4, 5, 6]);
+    // An unquoted key that is not a key is still an unknown key, with its hint.
+    let text = with_light("light_color: [1, 2, 3]");
+    let p = one_at(
+        &text,
+        ErrorCode::UnknownField,
+        "LightSource[0].light_color",
+        "light_color",
+    );
+    assert!(p.rule.contains("did you mean `light_colour`?"), "{p}");
+    // Numbers stay JSON numbers: the JSON5 forms are malformed JSON.
+    for (number, what) in [
+        ("0x0A", "Hexadecimal"),
+        ("+10", "plus"),
+        (".5", "decimal point"),
+        ("10.", "decimal point"),
+        ("Infinity", "token"),
+        ("NaN", "token"),
+    ] {
+        let text = format!("{{\"Height\": {number}}}");
+        let err = refuse(&text);
+        assert_eq!(err.problems.len(), 1, "{number}: {err}");
+        let p = &err.problems[0];
+        assert_eq!(p.code, ErrorCode::ParseError, "{number}: {p}");
+        assert!(p.rule.contains(what), "{number}: {p}");
+        assert_eq!(pos(&p), Some((1, 12)), "{number}: {p}");
+    }
+}
+
 // ---------------------------------------------------------- TYPE_MISMATCH
 
 #[test]
@@ -523,6 +562,20 @@ fn unknown_key_suggests_the_key_meant() {
     let p = one_at(&text, ErrorCode::UnknownField, "Observer.zoom", "\"zoom\"");
     // No close key: the keys are listed instead.
     assert!(p.rule.contains("position, direction, fov"), "{p}");
+
+    // Two letters swapped count as one slip, at the top level too.
+    for (typo, meant) in [
+        ("Widht", "Width"),
+        ("Dpeth", "Depth"),
+        ("Ovserver", "Observer"),
+    ] {
+        let text = format!("{{{HEAD}, \"{typo}\": 10}}");
+        let p = one_at(&text, ErrorCode::UnknownField, typo, &format!("\"{typo}\""));
+        assert!(p.rule.contains(&format!("did you mean `{meant}`?")), "{p}");
+    }
+    let text = with_object(r#""base_colour": [1, 2, 3], "bsae_colour": [1, 2, 3]"#);
+    let p = one(&text, ErrorCode::UnknownField, "Object[0].bsae_colour");
+    assert!(p.rule.contains("did you mean `base_colour`?"), "{p}");
 }
 
 #[test]
@@ -536,6 +589,32 @@ fn keys_match_case_insensitively_and_duplicates_are_refused() {
     let text = with_object(r#""KA": 0.3, "ka": 0.4"#);
     let p = one_at(&text, ErrorCode::UnknownField, "Object[0].ka", "\"ka\"");
     assert!(p.rule.contains("duplicate"), "{p}");
+    // The value shown is the repeated key's value, not its name; the rule
+    // names both spellings and where the first one is.
+    assert_eq!(p.value.as_deref(), Some("0.4"), "{p}");
+    let (line, col) = at(&text, "\"KA\"");
+    assert!(
+        p.rule.contains("`ka`")
+            && !p.rule.contains("`KA`")
+            && p.rule.contains(&format!("line {line}, column {col}")),
+        "{p}"
+    );
+
+    let text = format!("{{{HEAD}, \"height\": 12}}");
+    let p = one_at(&text, ErrorCode::UnknownField, "Height", "\"height\"");
+    assert_eq!(p.value.as_deref(), Some("12"), "{p}");
+    assert!(
+        p.to_string()
+            .contains("Height = 12: duplicate key: `height`"),
+        "{p}"
+    );
+    let text = format!("{{{HEAD}, \"Height\": 12}}");
+    let p = one_at(&text, ErrorCode::UnknownField, "Height", "\"Height\": 12");
+    assert!(
+        p.rule
+            .starts_with("duplicate key: `Height` is already given at line 1, column 2"),
+        "{p}"
+    );
 }
 
 // ---------------------------------------------------------- MISSING_FIELD
@@ -872,7 +951,7 @@ fn invalid_names() {
     let text = with_light(r#""falloff": "quadratic""#);
     one_at(
         &text,
-        ErrorCode::InvalidLightType,
+        ErrorCode::InvalidFalloff,
         "LightSource[0].falloff",
         "\"quadratic\"",
     );
@@ -896,6 +975,137 @@ fn invalid_names() {
 }
 
 // ------------------------------------------------------- INVALID_DIRECTION
+
+/// The problems' (code, field, line and column), in order.
+fn found(err: &Error) -> Vec<(ErrorCode, String, Option<(usize, usize)>)> {
+    err.problems
+        .iter()
+        .map(|p| (p.code, p.field.clone().unwrap_or_default(), pos(p)))
+        .collect()
+}
+
+#[test]
+fn an_unknown_type_hides_no_other_problem() {
+    // A misspelt light type: checked as the type meant, so its position
+    // outside the room is reported too.
+    let text = scene_with(
+        OBJ,
+        r#"{"type": "spotlite", "position": [50, 50, 50], "angle": 95}"#,
+        OBS,
+    );
+    assert_eq!(
+        found(&refuse(&text)),
+        [
+            (
+                ErrorCode::InvalidLightType,
+                "LightSource[0].type".into(),
+                Some(at(&text, "\"spotlite\""))
+            ),
+            (
+                ErrorCode::InvalidLightPosition,
+                "LightSource[0].position".into(),
+                Some(at(&text, "[50, 50, 50]"))
+            ),
+            (
+                ErrorCode::CoefficientTooHigh,
+                "LightSource[0].angle".into(),
+                Some(at(&text, "95"))
+            ),
+        ]
+    );
+    // Misspelt as a directional light, whose position does not matter.
+    let text = scene_with(
+        OBJ,
+        r#"{"type": "directionl", "position": [50, 50, 50], "direction": [0, 0, 0]}"#,
+        OBS,
+    );
+    let codes: Vec<ErrorCode> = refuse(&text).problems.iter().map(|p| p.code).collect();
+    assert_eq!(
+        codes,
+        [ErrorCode::InvalidLightType, ErrorCode::InvalidDirection]
+    );
+    // No type suggested, and no type at all: every rule a light has applies.
+    for light in [
+        r#"{"type": "laser", "position": [-1, 5, 5], "direction": [0, 0, 0]}"#,
+        r#"{"position": [-1, 5, 5], "direction": [0, 0, 0]}"#,
+    ] {
+        let text = scene_with(OBJ, light, OBS);
+        let codes: Vec<ErrorCode> = refuse(&text).problems.iter().map(|p| p.code).collect();
+        let first = if light.contains("laser") {
+            ErrorCode::InvalidLightType
+        } else {
+            ErrorCode::MissingField
+        };
+        assert_eq!(
+            codes,
+            [
+                first,
+                ErrorCode::InvalidLightPosition,
+                ErrorCode::InvalidDirection
+            ],
+            "{light}"
+        );
+    }
+
+    // Objects: checked as the shape meant, detail included.
+    let text = scene_with(
+        r#"{"type": "teapt", "position": [5, 20, 5], "detail": 500, "ka": 2}"#,
+        LIGHT,
+        OBS,
+    );
+    assert_eq!(
+        found(&refuse(&text)),
+        [
+            (
+                ErrorCode::InvalidShape,
+                "Object[0].type".into(),
+                Some(at(&text, "\"teapt\""))
+            ),
+            (
+                ErrorCode::InvalidObjectPosition,
+                "Object[0].position".into(),
+                Some(at(&text, "[5, 20, 5]"))
+            ),
+            (
+                ErrorCode::CoefficientTooHigh,
+                "Object[0].detail".into(),
+                Some(at(&text, "500"))
+            ),
+            (
+                ErrorCode::CoefficientTooHigh,
+                "Object[0].ka".into(),
+                Some(at(&text, "2}"))
+            ),
+        ]
+    );
+    let p = &refuse(&text).problems[2];
+    assert!(p.rule.contains("for a teapot"), "{p}");
+    // No shape suggested: a detail is refused only when no shape takes it.
+    let text = scene_with(
+        r#"{"type": "blob", "position": [5, 1, 5], "detail": 300}"#,
+        LIGHT,
+        OBS,
+    );
+    one(&text, ErrorCode::InvalidShape, "Object[0].type");
+    let text = scene_with(
+        r#"{"type": "blob", "position": [5, 1, 5], "detail": 5000}"#,
+        LIGHT,
+        OBS,
+    );
+    let err = refuse(&text);
+    assert_eq!(err.problems.len(), 2, "{err}");
+    let p = &err.problems[1];
+    assert_eq!(p.code, ErrorCode::CoefficientTooHigh, "{p}");
+    assert_eq!(pos(p), Some(at(&text, "5000")), "{p}");
+    assert!(p.rule.contains("1 ≤ detail ≤ 1400"), "{p}");
+    let text = scene_with(
+        r#"{"type": "blob", "position": [5, 1, 5], "detail": 0}"#,
+        LIGHT,
+        OBS,
+    );
+    let err = refuse(&text);
+    assert_eq!(err.problems[1].code, ErrorCode::CoefficientTooLow, "{err}");
+}
 
 #[test]
 fn zero_directions() {
@@ -1072,6 +1282,7 @@ const NOT_FROM_SCENE_FILES: &[ErrorCode] = &[
     ErrorCode::TooManyPoints,
     ErrorCode::ImageTooLarge,
     ErrorCode::NoDataToWrite,
+    ErrorCode::InvalidOption,
 ];
 
 #[test]
@@ -1094,6 +1305,7 @@ fn every_scene_file_code_is_produced() {
         "{\"Height\": 0, \"Width\": 0, \"Depth\": 0, \"Heigth\": 1}".into(),
         "{\"Height\": 1000, \"Width\": 1000, \"Depth\": 1000}".into(),
         with_object(r#""base_colour": [-1, -1, -1], "ka": -1, "kd": 2"#),
+        with_light(r#""falloff": "cubic""#),
         scene_with(
             r#"{"type": "blob", "position": [11, 0, 0]}, {}"#,
             r#"{"type": "x"}, {"type": "spot", "position": [-1, 0, 0], "direction": [0, 0, 0]}"#,

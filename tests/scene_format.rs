@@ -319,3 +319,21 @@ fn byte_order_mark_and_unquoted_keys() {
     );
     assert_eq!((s.height, s.width, s.depth), (1.0, 2.0, 3.0));
 }
+
+// JSON becomes a scene only through the validating reader: the scene types
+// serialise but have no second, unvalidated way in through serde.
+static_assertions::assert_not_impl_any!(Scene: serde::de::DeserializeOwned);
+static_assertions::assert_not_impl_any!(lightlab::scene::Object: serde::de::DeserializeOwned);
+static_assertions::assert_not_impl_any!(lightlab::scene::LightSource: serde::de::DeserializeOwned);
+static_assertions::assert_not_impl_any!(lightlab::scene::Observer: serde::de::DeserializeOwned);
+static_assertions::assert_not_impl_any!(lightlab::scene::Material: serde::de::DeserializeOwned);
+
+#[test]
+fn from_json_str_is_the_way_in_and_it_validates() {
+    // What serde would have taken (the scene types' own field names) is not
+    // a scene file, and a value the rules refuse is refused.
+    let e = Scene::from_json_str(r#"{"objects": [], "lights": [], "observer": {}}"#).unwrap_err();
+    assert!(e.has(lightlab::ErrorCode::UnknownField), "{e}");
+    let e = Scene::from_json_str(r#"{"Width": 1000}"#).unwrap_err();
+    assert!(e.has(lightlab::ErrorCode::WidthTooLarge), "{e}");
+}

@@ -8,6 +8,7 @@ use jsonc_parser::common::Ranged;
 use super::keys::LIGHT_KEYS;
 use super::names;
 use super::problems::Ctx;
+use super::values::suggested;
 use crate::error::ErrorCode;
 use crate::scene::{defaults, LightSource};
 
@@ -44,19 +45,18 @@ impl Ctx<'_> {
                 None
             }
         };
-        let mut l = defaults::light(kind.unwrap_or(LightType::Point), room);
+        // With its `type` unknown, the light is checked as the type the name
+        // suggests ("spotlite": a spotlight), and otherwise as a spotlight,
+        // the type with every rule a light has.
+        let kind = kind
+            .or_else(|| suggested(f.get("type"), names::LIGHT_TYPE_NAMES, names::light_type))
+            .unwrap_or(LightType::Spotlight);
+        let mut l = defaults::light(kind, room);
         let mut direction_from = l.position;
-        if kind.is_none() {
-            // The position rules depend on the type.
-            l.position = Vec3::NAN;
-            self.errored.push(p("position"));
-        }
         if let Some(x) = f.get("position") {
             match self.vec3(x, &p("position")) {
                 Some(pos) => {
-                    if kind.is_some() {
-                        l.position = pos;
-                    }
+                    l.position = pos;
                     if pos.is_finite() {
                         direction_from = pos;
                     }
@@ -101,7 +101,7 @@ impl Ctx<'_> {
                     &p("falloff"),
                     names::falloff,
                     names::FALLOFF_NAMES,
-                    ErrorCode::InvalidLightType,
+                    ErrorCode::InvalidFalloff,
                 )
                 .unwrap_or(l.falloff);
         }

@@ -7,6 +7,7 @@ use jsonc_parser::common::Ranged;
 use super::keys::OBJECT_KEYS;
 use super::names;
 use super::problems::Ctx;
+use super::values::suggested;
 use crate::error::ErrorCode;
 use crate::scene::{defaults, validate, Object, Shape};
 
@@ -44,10 +45,10 @@ impl Ctx<'_> {
                 None
             }
         };
-        if shape.is_none() {
-            // The detail range depends on the shape.
-            self.errored.push(p("detail"));
-        }
+        // With its `type` unknown, the object is checked as the shape the name
+        // suggests ("sphre": a sphere), and otherwise as a sphere except for
+        // `detail`, whose range depends on the shape.
+        let shape = shape.or_else(|| suggested(f.get("type"), names::SHAPE_NAMES, names::shape));
         let mut o = defaults::object(shape.unwrap_or(Shape::Sphere), room);
         if let Some(x) = f.get("position") {
             o.position = self.vec3(x, &p("position")).unwrap_or(Vec3::NAN);
@@ -72,15 +73,45 @@ impl Ctx<'_> {
             m.alpha = self.integer(x, &p("alpha"), &rule).unwrap_or(m.alpha);
         }
         if let Some(x) = f.get("detail") {
-            let s = o.shape;
-            let rule = format!(
-                "{} ≤ detail ≤ {} for a {}, integer",
-                s.min_detail(),
-                s.max_detail(),
-                s.name()
-            );
-            o.detail = self.integer(x, &p("detail"), &rule);
+            match shape {
+                Some(s) => {
+                    let rule = format!(
+                        "{} ≤ detail ≤ {} for a {}, integer",
+                        s.min_detail(),
+                        s.max_detail(),
+                        s.name()
+                    );
+                    o.detail = self.integer(x, &p("detail"), &rule);
+                }
+                None => self.detail_of_any_shape(x, &p("detail")),
+            }
         }
         o
+    }
+
+    /// A `detail` of an object whose shape is unknown: only a detail that no
+    /// shape takes is reported.
+    fn detail_of_any_shape(&mut self, v: &Value, path: &str) {
+        let lo = Shape::ALL.map(Shape::min_detail).into_iter().min();
+        let hi = Shape::ALL.map(Shape::max_detail).into_iter().max();
+        let (lo, hi) = (lo.unwrap_or(1), hi.unwrap_or(u32::MAX));
+        let rule = format!(
+            "{lo} ≤ detail ≤ {hi} for some shape (the range depends on the object's `type`), integer"
+        );
+        if let Some(d) = self.integer(v, path, &rule) {
+            let code = if d < lo {
+                Some(ErrorCode::CoefficientTooLow)
+            } else if d > hi {
+                Some(ErrorCode::CoefficientTooHigh)
+            } else {
+                None
+            };
+            if let Some(code) = code {
+                let value = self.src(v.range());
+                self.report(code, v.range(), path, Some(value), rule);
+            }
+        }
+        // The value rules would judge it by a sphere's range.
+        self.errored.push(path.to_string());
     }
 }

@@ -52,8 +52,7 @@ impl<'t> Ctx<'t> {
                 format!("arrays and objects nested deeper than {MAX_DEPTH} levels"),
             ));
         }
-        let parsed = match parse_to_ast(text, &CollectOptions::default(), &ParseOptions::default())
-        {
+        let parsed = match parse_to_ast(text, &CollectOptions::default(), &syntax()) {
             Ok(p) => p,
             Err(e) => {
                 let kind = e.kind();
@@ -130,6 +129,26 @@ impl<'t> Ctx<'t> {
         p.snippet = Some(self.source.line_of(at));
         self.push(p, Some(at));
         self.stop()
+    }
+}
+
+/// The syntax accepted (docs/SCENE_FORMAT.md, "Writing a scene file"): JSON
+/// plus comments, trailing commas, unquoted keys (letters, digits, `_`, `-`
+/// and `$`) and single-quoted strings. The other JSON5 extensions (hex
+/// numbers, `+1`, `.5`, `Infinity`, `\x41` escapes) are refused, and a
+/// missing comma is found by [`missing_comma`], which says where.
+fn syntax() -> ParseOptions {
+    ParseOptions {
+        allow_comments: true,
+        allow_loose_object_property_names: true,
+        allow_trailing_commas: true,
+        allow_missing_commas: true,
+        allow_single_quoted_strings: true,
+        allow_hexadecimal_numbers: false,
+        allow_unary_plus_numbers: false,
+        allow_bare_decimal_point_numbers: false,
+        allow_non_finite_numbers: false,
+        allow_extended_string_escapes: false,
     }
 }
 

@@ -79,14 +79,20 @@ impl Ctx<'_> {
                     let path = join(prefix, key);
                     if let Some(&prev) = first.get(key) {
                         let (line, col) = self.loc(prev);
-                        let mut p = Problem::new(
+                        let written = shorten(name, 80);
+                        let what = if name == key {
+                            format!("`{key}`")
+                        } else {
+                            format!("`{written}` (keys match case-insensitively, so `{key}`)")
+                        };
+                        let p = Problem::new(
                             ErrorCode::UnknownField,
                             format!(
-                                "duplicate key: `{key}` is already given at line {line}, column {col} (keys match case-insensitively); give each key once"
+                                "duplicate key: {what} is already given at line {line}, column {col}; give each key once"
                             ),
                         )
-                        .field(path);
-                        p = p.value(shorten(name, 80));
+                        .field(path)
+                        .value(self.src(prop.value.range()));
                         self.push(p, Some(at.start));
                     } else {
                         first.insert(key, at.start);

@@ -11,20 +11,11 @@ pub fn fold(name: &str) -> String {
         .collect()
 }
 
-/// Levenshtein distance between two strings, by characters.
+/// Edit distance between two strings, by characters: insertions,
+/// deletions, substitutions and swaps of two neighbours (`Widht` → `Width`)
+/// each count one (optimal string alignment).
 pub fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    let mut cur = vec![0; b.len() + 1];
-    for (i, ca) in a.chars().enumerate() {
-        cur[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let cost = usize::from(ca != *cb);
-            cur[j + 1] = (prev[j] + cost).min(prev[j + 1] + 1).min(cur[j] + 1);
-        }
-        std::mem::swap(&mut prev, &mut cur);
-    }
-    prev[b.len()]
+    strsim::osa_distance(a, b)
 }
 
 /// The candidate closest to `name` (compared folded), if it is close enough
@@ -143,6 +134,8 @@ mod tests {
         assert_eq!(edit_distance("", ""), 0);
         assert_eq!(edit_distance("postion", "position"), 1);
         assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(edit_distance("widht", "width"), 1);
+        assert_eq!(edit_distance("ab", "ba"), 1);
     }
 
     #[test]
@@ -157,6 +150,10 @@ mod tests {
         // Two keys contain it: no guess.
         assert_eq!(suggest("colour", &["base_colour", "spec_colour"]), None);
         assert_eq!(suggest("pos", &["position"]), None);
+        assert_eq!(
+            suggest("Widht", &["Height", "Width", "Depth"]),
+            Some("Width")
+        );
     }
 
     #[test]

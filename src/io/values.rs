@@ -225,3 +225,16 @@ impl Ctx<'_> {
         }
     }
 }
+
+/// The name a string `v` most likely meant, among `candidates` (the "did you
+/// mean" of [`names::hint`]), parsed by `parse`.
+pub(super) fn suggested<T>(
+    v: Option<&&Value>,
+    candidates: &[&str],
+    parse: fn(&str) -> Option<T>,
+) -> Option<T> {
+    match v {
+        Some(Value::StringLit(s)) => names::suggest(&s.value, candidates).and_then(parse),
+        _ => None,
+    }
+}

@@ -3,7 +3,9 @@
 //!
 //! Every value here has already been validated (SPEC §3); constructing one
 //! by hand from Rust is allowed, and [`crate::scene::validate`] re-checks a
-//! scene built that way.
+//! scene built that way. A scene is read from JSON only through
+//! [`crate::io`], which validates it: the scene types serialise but do not
+//! deserialise.
 
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
@@ -42,7 +44,7 @@ impl Colour {
 }
 
 /// A surface material (SPEC §3 object keys, §6 coefficients).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Material {
     /// Base (diffuse) colour Cb.
     pub base_colour: Colour,
@@ -162,7 +164,7 @@ impl Shape {
 }
 
 /// One object in the scene (SPEC §3).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Object {
     /// Its shape.
     pub shape: Shape,
@@ -255,7 +257,7 @@ impl Falloff {
 
 /// One light source (SPEC §3, §5). All fields are resolved: defaults have
 /// been applied, so the renderer never guesses.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LightSource {
     /// The kind of light.
     pub kind: LightType,
@@ -274,7 +276,7 @@ pub struct LightSource {
 }
 
 /// The one observer: a pinhole camera (SPEC §2).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Observer {
     /// The eye position, inside the room.
     pub position: Vec3,
@@ -373,7 +375,7 @@ impl ShadingModel {
 }
 
 /// A whole scene: one room, objects, lights and one observer (SPEC §3).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Scene {
     /// Room extent along x.
     pub width: f32,
