@@ -1,5 +1,5 @@
 //! `lightlab render` as a user runs it: output file, size, overwriting,
-//! limits and write failures (SPEC §2, §7; issue: "Limits and errors").
+//! limits and write failures (SPEC §2, §7).
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -398,4 +398,44 @@ fn unknown_model_names_list_the_allowed_values() {
     );
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     assert_eq!(dir.entries(), vec!["lightlab.png"]);
+}
+
+#[test]
+fn an_output_that_is_a_directory_or_of_another_format_is_refused_at_once() {
+    let dir = TempDir::new("outputs");
+    fs::create_dir(dir.join("somedir")).unwrap();
+    // A directory: said at once, with or without --force; never "exists".
+    for force in [false, true] {
+        let mut args = vec!["render", "-o", "somedir", "--size", "8x8"];
+        if force {
+            args.push("--force");
+        }
+        let out = run(dir.path(), &args);
+        let err = stderr(&out);
+        assert_eq!(code(&out), 1, "{err}");
+        assert!(
+            err.contains("INVALID_FILE_NAME somedir: the output path is a directory"),
+            "{err}"
+        );
+        assert!(!err.contains("exists"), "{err}");
+    }
+    // A name of another format: refused, not written as PNG bytes.
+    for name in ["out.jpg", "out.JPEG", "out.svg", "out.png.txt"] {
+        let out = run(dir.path(), &["render", "-o", name, "--size", "8x8"]);
+        let err = stderr(&out);
+        assert_eq!(code(&out), 2, "{name}: {err}");
+        assert!(
+            err.contains(&format!("INVALID_FILE_TYPE --output = {name}")),
+            "{err}"
+        );
+        assert!(err.contains("PNG (.png)"), "{err}");
+    }
+    assert_eq!(dir.entries(), vec!["somedir"]);
+    // The extension matches case-insensitively, and a name without one is
+    // taken as it is.
+    for name in ["OUT.PNG", "plain"] {
+        let out = run(dir.path(), &["render", "-o", name, "--size", "8x8"]);
+        assert_eq!(code(&out), 0, "{name}: {}", stderr(&out));
+        assert_eq!(decode_png(&dir.join(name)).0, 8);
+    }
 }

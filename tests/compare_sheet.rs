@@ -177,3 +177,53 @@ fn the_command_writes_the_sheet_and_never_overwrites() {
     assert_eq!(bad.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn the_command_names_the_sheet_size_and_the_largest_panel() {
+    // The sheet's size from the documented layout: cells GAP apart, each a
+    // LABEL_HEIGHT strip above its panel, no outer margin.
+    let sheet = |cols: u32, rows: u32, w: u32, h: u32| {
+        (
+            cols * w + (cols - 1) * GAP,
+            rows * (LABEL_HEIGHT + h) + (rows - 1) * GAP,
+        )
+    };
+    let dir = std::env::temp_dir().join(format!("lightlab-sheet-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (by, flag) in [
+        (CompareBy::Lighting, "lighting"),
+        (CompareBy::Shading, "shading"),
+        (CompareBy::Both, "both"),
+    ] {
+        let (cols, rows) = by.grid();
+        // The largest panel, searched for side by side.
+        let max_w = (1..=8192)
+            .rev()
+            .find(|&w| sheet(cols, rows, w, 1).0 <= 8192)
+            .unwrap();
+        let max_h = (1..=8192)
+            .rev()
+            .find(|&h| sheet(cols, rows, 1, h).1 <= 8192)
+            .unwrap();
+        for (w, h) in [(max_w + 1, 10), (10, max_h + 1), (8192, 8192)] {
+            let size = format!("{w}x{h}");
+            let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+                .args(["compare", "--by", flag, "--size", &size, "-o"])
+                .arg(dir.join("sheet.png"))
+                .output()
+                .unwrap();
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(2), "{flag} {size}: {err}");
+            let (sw, sh) = sheet(cols, rows, w, h);
+            for text in [
+                format!("IMAGE_TOO_LARGE --size = {size}: "),
+                format!("would be {sw}x{sh} pixels"),
+                format!("each panel may be at most {max_w}x{max_h}"),
+            ] {
+                assert!(err.contains(&text), "{flag} {size}: want {text:?} in {err}");
+            }
+        }
+    }
+    assert!(!dir.join("sheet.png").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -415,7 +415,7 @@ fn unquoted_keys_may_hold_underscores() {
         let p = &err.problems[0];
         assert_eq!(p.code, ErrorCode::ParseError, "{number}: {p}");
         assert!(p.rule.contains(what), "{number}: {p}");
-        assert_eq!(pos(&p), Some((1, 12)), "{number}: {p}");
+        assert_eq!(pos(p), Some((1, 12)), "{number}: {p}");
     }
 }
 
@@ -976,8 +976,11 @@ fn invalid_names() {
 
 // ------------------------------------------------------- INVALID_DIRECTION
 
-/// The problems' (code, field, line and column), in order.
-fn found(err: &Error) -> Vec<(ErrorCode, String, Option<(usize, usize)>)> {
+/// A problem's code, field and (line, column).
+type Found = (ErrorCode, String, Option<(usize, usize)>);
+
+/// The problems' code, field and place, in order.
+fn found(err: &Error) -> Vec<Found> {
     err.problems
         .iter()
         .map(|p| (p.code, p.field.clone().unwrap_or_default(), pos(p)))

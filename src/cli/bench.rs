@@ -10,14 +10,14 @@ pub struct BenchArgs {
     /// Print a JSON array, one object per case.
     #[arg(long)]
     pub json: bool,
-    /// Frames measured per case (after warm-up).
-    #[arg(long, default_value_t = 50)]
+    /// Frames measured per case (after warm-up), at least 1.
+    #[arg(long, default_value_t = 50, value_parser = at_least_one)]
     pub frames: usize,
     /// Also run the scaling grid (4 sizes × 3 triangle counts).
     #[arg(long)]
     pub scaling: bool,
-    /// Worker threads (default: one per core).
-    #[arg(long)]
+    /// Worker threads, at least 1 (default: one per core).
+    #[arg(long, value_parser = at_least_one)]
     pub threads: Option<usize>,
     /// Run only the cases whose "scene shading WIDTHxHEIGHT" contains this text.
     #[arg(long)]
@@ -26,6 +26,14 @@ pub struct BenchArgs {
     /// widest this CPU has; a wider one than it has falls back to that).
     #[arg(long, value_parser = parse_isa)]
     pub isa: Option<InstructionSet>,
+}
+
+fn at_least_one(s: &str) -> Result<usize, String> {
+    match s.parse::<usize>() {
+        Ok(0) => Err("must be at least 1".into()),
+        Ok(n) => Ok(n),
+        Err(e) => Err(format!("{s:?} is not a whole number: {e}")),
+    }
 }
 
 fn parse_isa(s: &str) -> Result<InstructionSet, String> {
@@ -39,7 +47,7 @@ fn parse_isa(s: &str) -> Result<InstructionSet, String> {
 pub fn run(args: BenchArgs) -> i32 {
     if let Some(n) = args.threads {
         if let Err(e) = rayon::ThreadPoolBuilder::new()
-            .num_threads(n.max(1))
+            .num_threads(n)
             .build_global()
         {
             eprintln!("cannot set {n} threads: {e}");
@@ -51,7 +59,19 @@ pub fn run(args: BenchArgs) -> i32 {
         cases.extend(scaling_cases());
     }
     if let Some(only) = &args.only {
+        let labels: Vec<String> = cases.iter().map(|c| c.label()).collect();
         cases.retain(|c| c.label().contains(only.as_str()));
+        if cases.is_empty() {
+            let e = lightlab::Error::one(
+                lightlab::Problem::new(
+                    lightlab::ErrorCode::InvalidOption,
+                    format!("matches none of the cases: {}", labels.join("; ")),
+                )
+                .field("--only")
+                .value(only.as_str()),
+            );
+            return super::report(&e);
+        }
     }
     let mut results: Vec<Measurement> = Vec::new();
     if !args.json {

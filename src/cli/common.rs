@@ -71,7 +71,7 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), Error> {
             Err(_) => Err(bad()),
         }
     };
-    Ok((parse(w)?, parse(h)?))
+    super::size::checked(text, (parse(w)?, parse(h)?))
 }
 
 /// Parses a lighting model name or alias (SPEC §3).

@@ -3,10 +3,12 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use lightlab::lobe::{lobe_curves, lobe_png, lobe_svg, LobeParams, SAMPLES};
+use lightlab::lobe::{check_plot_size, lobe_curves, lobe_png, lobe_svg, LobeParams, SAMPLES};
 use lightlab::scene::LightingModel;
 
 use super::common::{parse_lighting, parse_size};
+use super::output::{self, Format};
+use super::size;
 
 /// Arguments of `lightlab lobe`.
 #[derive(Args, Debug)]
@@ -29,7 +31,8 @@ pub struct LobeArgs {
     /// Shininess exponent (0..=1000).
     #[arg(long, default_value_t = 10)]
     pub alpha: u32,
-    /// The file to write: a PNG, or an SVG when the name ends in .svg.
+    /// The file to write: an SVG when the name ends in .svg, otherwise a PNG
+    /// (named .png, or without an extension).
     #[arg(short, long, default_value = "lobe.png")]
     pub output: PathBuf,
     /// Also write the plot as SVG, next to the PNG with the extension .svg.
@@ -57,24 +60,33 @@ fn models(args: &LobeArgs) -> Result<Vec<LightingModel>, lightlab::Error> {
     Ok(out)
 }
 
-fn refuse_existing(path: &std::path::Path) -> lightlab::Error {
-    lightlab::Error::one(
-        lightlab::Problem::new(
-            lightlab::ErrorCode::InvalidFileName,
-            "the file exists; lightlab never overwrites a file unless --force is given",
-        )
-        .file(path.display().to_string()),
-    )
+/// The plot size: `--size` checked for a lobe plot.
+fn plot_size(text: &str) -> Result<(u32, u32), lightlab::Error> {
+    let (w, h) = parse_size(text)?;
+    check_plot_size(w, h).map_err(|e| size::on_flag(e, text))?;
+    Ok((w, h))
+}
+
+/// The files to write, each with whether it is the SVG drawing.
+fn outputs(args: &LobeArgs) -> Result<Vec<(PathBuf, bool)>, lightlab::Error> {
+    let format = output::check(&args.output, args.force, &[Format::Png, Format::Svg])?;
+    let mut writes = vec![(args.output.clone(), format == Format::Svg)];
+    if args.svg && format == Format::Png {
+        let svg = args.output.with_extension("svg");
+        output::writable(&svg, args.force)?;
+        writes.push((svg, true));
+    }
+    Ok(writes)
 }
 
 /// Runs `lightlab lobe`.
 pub fn run(args: LobeArgs) -> i32 {
-    let models = match models(&args) {
-        Ok(m) => m,
-        Err(e) => return super::report(&e),
-    };
-    let (width, height) = match parse_size(&args.size) {
-        Ok(s) => s,
+    let checked = super::both(
+        super::both(models(&args), plot_size(&args.size)),
+        outputs(&args),
+    );
+    let ((models, (width, height)), writes) = match checked {
+        Ok(c) => c,
         Err(e) => return super::report(&e),
     };
     let params = LobeParams {
@@ -88,24 +100,6 @@ pub fn run(args: LobeArgs) -> i32 {
         Ok(c) => c,
         Err(e) => return super::report(&e),
     };
-    let svg_only = args
-        .output
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("svg"));
-    let mut writes: Vec<(PathBuf, bool)> = Vec::new();
-    if svg_only {
-        writes.push((args.output.clone(), true));
-    } else {
-        writes.push((args.output.clone(), false));
-        if args.svg {
-            writes.push((args.output.with_extension("svg"), true));
-        }
-    }
-    if !args.force {
-        if let Some((p, _)) = writes.iter().find(|(p, _)| p.exists()) {
-            return super::report(&refuse_existing(p));
-        }
-    }
     for (path, svg) in &writes {
         let result = if *svg {
             lobe_svg(&curves, &params, width, height)

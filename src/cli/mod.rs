@@ -1,6 +1,7 @@
 //! Command-line interface: argument parsing and dispatch to one module per
-//! subcommand. Exit codes: 0 success, 2 invalid input (scene or arguments),
-//! 1 any other failure.
+//! subcommand. Exit codes: 0 success, 2 invalid input (a scene with
+//! problems, an unknown flag, a flag's value or combination refused), 1 any
+//! other failure (a file that cannot be read or written).
 
 use clap::{Parser, Subcommand};
 
@@ -11,9 +12,11 @@ mod compare;
 mod explain;
 mod init;
 mod lobe;
+mod output;
 mod render;
 pub mod scene_arg;
 mod serve;
+mod size;
 
 /// lightlab: classic lighting and shading models, rendered in software.
 #[derive(Parser, Debug)]
@@ -73,16 +76,80 @@ pub fn report(err: &lightlab::Error) -> i32 {
     exit_code(err)
 }
 
-/// 2 when every problem is about the input's content, 1 otherwise.
+/// The exit code for `err`: 2 when any problem is about the input (a
+/// scene's content, a flag's value), 1 when every one is about something
+/// else (a file that cannot be read or written, an encoding failure).
 pub fn exit_code(err: &lightlab::Error) -> i32 {
-    use lightlab::ErrorCode::*;
-    let other = err
-        .problems
-        .iter()
-        .all(|p| matches!(p.code, InvalidFileName | NoDataToWrite));
-    if other {
-        1
-    } else {
+    if err.problems.iter().any(is_invalid_input) {
         2
+    } else {
+        1
+    }
+}
+
+/// Whether a problem is about the input: a flag's value (its field names the
+/// flag) or any code but the two about files and writing.
+fn is_invalid_input(p: &lightlab::Problem) -> bool {
+    use lightlab::ErrorCode::*;
+    if p.field.as_deref().is_some_and(|f| f.starts_with("--")) {
+        return true;
+    }
+    match p.code {
+        InvalidFileName | NoDataToWrite => false,
+        InvalidFileType
+        | FileEmpty
+        | ParseError
+        | TypeMismatch
+        | UnknownField
+        | MissingField
+        | InvalidR
+        | InvalidG
+        | InvalidB
+        | CoefficientTooLow
+        | CoefficientTooHigh
+        | HeightTooSmall
+        | HeightTooLarge
+        | WidthTooSmall
+        | WidthTooLarge
+        | DepthTooSmall
+        | DepthTooLarge
+        | InvalidObjectPosition
+        | InvalidLightPosition
+        | InvalidObsvPosition
+        | OverlappingPositions
+        | InvalidShape
+        | InvalidLightType
+        | InvalidFalloff
+        | InvalidShadingModel
+        | InvalidLightingModel
+        | InvalidDirection
+        | SamePoints
+        | InvalidMesh
+        | PolygonShapesMismatch
+        | TooFewPoints
+        | TooManyPoints
+        | TooManyEntries
+        | ImageTooLarge
+        | InvalidOption => true,
+    }
+}
+
+/// Both results, or every problem of the two.
+pub fn both<A, B>(
+    a: Result<A, lightlab::Error>,
+    b: Result<B, lightlab::Error>,
+) -> Result<(A, B), lightlab::Error> {
+    match (a, b) {
+        (Ok(a), Ok(b)) => Ok((a, b)),
+        (a, b) => {
+            let mut problems = Vec::new();
+            if let Err(e) = a {
+                problems.extend(e.problems);
+            }
+            if let Err(e) = b {
+                problems.extend(e.problems);
+            }
+            Err(lightlab::Error { problems })
+        }
     }
 }

@@ -7,13 +7,14 @@ use lightlab::render::Renderer;
 use lightlab::Scene;
 
 use super::common::ModelArgs;
+use super::output::{self, Format};
 
 /// Arguments of `lightlab render`.
 #[derive(Args, Debug)]
 pub struct RenderArgs {
     /// The scene file; the built-in default scene when left out.
     pub scene: Option<PathBuf>,
-    /// The PNG file to write.
+    /// The PNG file to write (named .png, or without an extension).
     #[arg(short, long, default_value = "lightlab.png")]
     pub output: PathBuf,
     #[command(flatten)]
@@ -28,25 +29,19 @@ pub struct RenderArgs {
 
 /// Runs `lightlab render`.
 pub fn run(args: RenderArgs) -> i32 {
+    // The options first: they are cheap to check, and all reported together.
+    let checked = super::both(
+        args.models.options(),
+        output::check(&args.output, args.force, &[Format::Png]),
+    );
+    let opts = match checked {
+        Ok((opts, _)) => opts,
+        Err(e) => return super::report(&e),
+    };
     let scene = match load(&args) {
         Ok(s) => s,
         Err(code) => return code,
     };
-    let opts = match args.models.options() {
-        Ok(o) => o,
-        Err(e) => return super::report(&e),
-    };
-    if !args.force && args.output.exists() {
-        // Refuse before spending time on the render; write_atomic checks again.
-        let e = lightlab::Error::one(
-            lightlab::Problem::new(
-                lightlab::ErrorCode::InvalidFileName,
-                "the file exists; lightlab never overwrites a file unless --force is given",
-            )
-            .file(args.output.display().to_string()),
-        );
-        return super::report(&e);
-    }
     let start = std::time::Instant::now();
     let mut renderer = Renderer::new();
     let result = renderer.render(&scene, &opts).map(|_| ());

@@ -1,10 +1,12 @@
 //! `lightlab serve`: the interactive lab page.
 
 use std::io::Write;
+use std::net::{SocketAddr, ToSocketAddrs};
 use std::path::PathBuf;
 
 use clap::Args;
 use lightlab::lab::Lab;
+use lightlab::{Error, ErrorCode, Problem};
 
 /// Arguments of `lightlab serve`.
 #[derive(Args, Debug)]
@@ -23,16 +25,45 @@ pub struct ServeArgs {
     pub defaults: bool,
 }
 
+/// The addresses `--host` names (an IP address, with or without `[ ]`, or
+/// a name this machine resolves), with `port`; INVALID_OPTION otherwise.
+fn addresses(host: &str, port: u16) -> Result<Vec<SocketAddr>, Error> {
+    let bare = host.trim_start_matches('[').trim_end_matches(']');
+    let refuse = |why: String| -> Error {
+        Problem::new(
+            ErrorCode::InvalidOption,
+            format!("not an IP address or a host name this machine resolves ({why})"),
+        )
+        .field("--host")
+        .value(host)
+        .into()
+    };
+    match (bare, port).to_socket_addrs() {
+        Ok(list) => {
+            let list: Vec<SocketAddr> = list.collect();
+            if list.is_empty() {
+                Err(refuse("it names no address".into()))
+            } else {
+                Ok(list)
+            }
+        }
+        Err(e) => Err(refuse(e.to_string())),
+    }
+}
+
 /// Runs `lightlab serve`: prints the page's address and serves until stopped.
 pub fn run(args: ServeArgs) -> i32 {
+    let addrs = match addresses(&args.host, args.port) {
+        Ok(a) => a,
+        Err(e) => return super::report(&e),
+    };
     // The same loading as every subcommand: on a terminal a missing size
     // or model is asked about (SPEC §7).
     let scene = match super::scene_arg::load_scene_arg(args.scene.as_deref(), args.defaults) {
         Ok(scene) => scene,
         Err(code) => return code,
     };
-    let host = args.host.trim_start_matches('[').trim_end_matches(']');
-    let lab = match Lab::bind((host, args.port), &scene) {
+    let lab = match Lab::bind(&addrs[..], &scene) {
         Ok(lab) => lab,
         Err(e) => {
             eprintln!("cannot listen on {}:{}: {e}", args.host, args.port);

@@ -15,7 +15,7 @@
 
 mod plot;
 
-pub use plot::{lobe_png, lobe_svg, model_colour, PlotGeometry};
+pub use plot::{check_plot_size, lobe_png, lobe_svg, model_colour, PlotGeometry};
 
 use glam::Vec3;
 

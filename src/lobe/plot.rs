@@ -119,7 +119,9 @@ fn title(params: &LobeParams) -> String {
     )
 }
 
-fn check(width: u32, height: u32) -> Result<()> {
+/// Checks a plot size: each side at least 64 pixels (room for the axes and
+/// labels) and within the image limits.
+pub fn check_plot_size(width: u32, height: u32) -> Result<()> {
     check_size(width, height)?;
     if width < 64 || height < 64 {
         return Err(Error::new(
@@ -138,7 +140,7 @@ pub fn lobe_png(
     width: u32,
     height: u32,
 ) -> Result<Image> {
-    check(width, height)?;
+    check_plot_size(width, height)?;
     let g = PlotGeometry::new(width, height, curves);
     let mut img = Image::new(width, height);
     fill_rect(&mut img, 0, 0, width as i64, height as i64, BACKGROUND);
@@ -275,7 +277,7 @@ pub fn lobe_svg(
     width: u32,
     height: u32,
 ) -> Result<String> {
-    check(width, height)?;
+    check_plot_size(width, height)?;
     let g = PlotGeometry::new(width, height, curves);
     let mut s = String::new();
     let _ = writeln!(

@@ -1,0 +1,316 @@
+//! The exit status of every subcommand, as the README's table says: 0
+//! success; 2 invalid input (a scene with problems, an unknown flag, a
+//! flag's value or combination refused); 1 anything else (a scene file that
+//! does not exist, an output that exists or is a directory, a write that
+//! fails, a port in use). Each refusal also names its code and flag, and
+//! writes nothing.
+
+use std::fs;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+
+const BIN: &str = env!("CARGO_BIN_EXE_lightlab");
+
+/// A scene whose only problem is an object outside the room.
+const BAD_SCENE: &str = r#"{
+  "Height": 10, "Width": 10, "Depth": 10,
+  "LightingModel": "Phong", "ShadingModel": "Gouraud",
+  "Object": {"type": "sphere", "position": [50, 1, 5]}
+}"#;
+
+struct Dir(PathBuf);
+
+impl Dir {
+    fn new(tag: &str) -> Dir {
+        let p = std::env::temp_dir().join(format!("lightlab-exit-{tag}-{}", std::process::id()));
+        let _ = fs::remove_dir_all(&p);
+        fs::create_dir_all(p.join("a-dir")).unwrap();
+        fs::write(p.join("bad.json"), BAD_SCENE).unwrap();
+        Dir(p)
+    }
+
+    fn entries(&self) -> Vec<String> {
+        let mut v: Vec<String> = fs::read_dir(&self.0)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+}
+
+impl Drop for Dir {
+    fn drop(&mut self) {
+        let _ = fs::remove_dir_all(&self.0);
+    }
+}
+
+fn run(dir: &Path, args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .output()
+        .expect("run lightlab")
+}
+
+/// (arguments, exit status, text the error must hold).
+type Case = (&'static [&'static str], i32, &'static str);
+
+/// Every subcommand with a bad flag, a bad scene and a missing file (where
+/// it reads one), and the other refusals of the table.
+const CASES: &[Case] = &[
+    // render
+    (
+        &["render", "--size", "0x10"],
+        2,
+        "NO_DATA_TO_WRITE --size = 0x10",
+    ),
+    (
+        &["render", "--size", "9000x10"],
+        2,
+        "IMAGE_TOO_LARGE --size = 9000x10",
+    ),
+    (&["render", "--bogus"], 2, "--bogus"),
+    (
+        &["render", "-o", "out.jpg"],
+        2,
+        "INVALID_FILE_TYPE --output = out.jpg",
+    ),
+    (
+        &["render", "bad.json"],
+        2,
+        "INVALID_OBJECT_POSITION bad.json",
+    ),
+    (
+        &["render", "missing.json"],
+        1,
+        "INVALID_FILE_NAME missing.json",
+    ),
+    (
+        &["render", "-o", "a-dir"],
+        1,
+        "INVALID_FILE_NAME a-dir: the output path is a directory",
+    ),
+    (
+        &["render", "-o", "a-dir", "--force"],
+        1,
+        "the output path is a directory",
+    ),
+    (
+        &["render", "-o", "no-dir/x.png", "--size", "8x8"],
+        1,
+        "INVALID_FILE_NAME no-dir/x.png",
+    ),
+    // compare
+    (
+        &["compare", "--by", "shading", "--shading", "gouraud"],
+        2,
+        "INVALID_OPTION --shading = gouraud",
+    ),
+    (
+        &["compare", "--by", "lighting", "--lighting", "phong"],
+        2,
+        "INVALID_OPTION --lighting = phong",
+    ),
+    (
+        &["compare", "--size", "8192x8192", "--by", "both"],
+        2,
+        "IMAGE_TOO_LARGE --size = 8192x8192",
+    ),
+    (
+        &["compare", "--size", "0x10"],
+        2,
+        "NO_DATA_TO_WRITE --size = 0x10",
+    ),
+    (
+        &["compare", "-o", "c.jpg"],
+        2,
+        "INVALID_FILE_TYPE --output = c.jpg",
+    ),
+    (
+        &["compare", "bad.json"],
+        2,
+        "INVALID_OBJECT_POSITION bad.json",
+    ),
+    (
+        &["compare", "missing.json"],
+        1,
+        "INVALID_FILE_NAME missing.json",
+    ),
+    (
+        &["compare", "-o", "a-dir"],
+        1,
+        "the output path is a directory",
+    ),
+    // explain
+    (
+        &["explain", "--pixel", "1,2,3"],
+        2,
+        "TYPE_MISMATCH --pixel = 1,2,3",
+    ),
+    (
+        &["explain", "--pixel", "1,1", "--size", "0x10"],
+        2,
+        "NO_DATA_TO_WRITE --size = 0x10",
+    ),
+    (
+        &["explain", "--pixel", "5000,5000"],
+        2,
+        "the pixel must lie in the 800x600 image",
+    ),
+    (
+        &["explain", "--pixel", "1,1", "bad.json"],
+        2,
+        "INVALID_OBJECT_POSITION bad.json",
+    ),
+    (
+        &["explain", "--pixel", "1,1", "missing.json"],
+        1,
+        "INVALID_FILE_NAME missing.json",
+    ),
+    // check
+    (&["check", "--bogus", "bad.json"], 2, "--bogus"),
+    (&["check"], 2, "<SCENE>"),
+    (
+        &["check", "bad.json"],
+        2,
+        "INVALID_OBJECT_POSITION bad.json",
+    ),
+    (
+        &["check", "missing.json"],
+        1,
+        "INVALID_FILE_NAME missing.json",
+    ),
+    // init
+    (&["init", "--bogus", "s.json"], 2, "--bogus"),
+    (
+        &["init", "bad.json"],
+        1,
+        "INVALID_FILE_NAME bad.json: the file exists",
+    ),
+    (
+        &["init", "a-dir"],
+        1,
+        "INVALID_FILE_NAME a-dir: the output path is a directory",
+    ),
+    (
+        &["init", "no-dir/s.json"],
+        1,
+        "INVALID_FILE_NAME no-dir/s.json",
+    ),
+    // lobe
+    (
+        &["lobe", "--size", "10x10", "-o", "l.png"],
+        2,
+        "NO_DATA_TO_WRITE --size = 10x10",
+    ),
+    (
+        &["lobe", "-o", "l.jpg"],
+        2,
+        "INVALID_FILE_TYPE --output = l.jpg",
+    ),
+    (&["lobe", "--ka", "2"], 2, "--ka = 2"),
+    (
+        &["lobe", "-o", "a-dir"],
+        1,
+        "the output path is a directory",
+    ),
+    (
+        &["lobe", "-o", "no-dir/l.png"],
+        1,
+        "INVALID_FILE_NAME no-dir/l.png",
+    ),
+    // serve (each refused before it listens)
+    (
+        &["serve", "--host", "0.0.0.0x", "--port", "0"],
+        2,
+        "INVALID_OPTION --host = 0.0.0.0x",
+    ),
+    (&["serve", "--port", "70000"], 2, "--port"),
+    (
+        &["serve", "bad.json", "--port", "0"],
+        2,
+        "INVALID_OBJECT_POSITION bad.json",
+    ),
+    (
+        &["serve", "missing.json", "--port", "0"],
+        1,
+        "INVALID_FILE_NAME missing.json",
+    ),
+    // bench (refused before it measures)
+    (
+        &["bench", "--only", "no such case"],
+        2,
+        "INVALID_OPTION --only = no such case",
+    ),
+    (&["bench", "--frames", "0"], 2, "--frames"),
+    (&["bench", "--threads", "0"], 2, "--threads"),
+    (&["bench", "--isa", "mmx"], 2, "--isa"),
+];
+
+#[test]
+fn every_subcommand_exits_as_the_readme_says() {
+    let dir = Dir::new("table");
+    let before = dir.entries();
+    let mut failures = Vec::new();
+    for (args, status, says) in CASES {
+        let out = run(&dir.0, args);
+        let err = String::from_utf8_lossy(&out.stderr);
+        if out.status.code() != Some(*status) || !err.contains(says) {
+            failures.push(format!(
+                "{args:?}: exit {:?} (want {status}), stderr:\n{err}(want it to hold {says:?})",
+                out.status.code()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    assert_eq!(dir.entries(), before, "a refused run wrote something");
+    // Every subcommand is in the table.
+    for sub in [
+        "render", "serve", "bench", "check", "init", "explain", "compare", "lobe",
+    ] {
+        let n = CASES.iter().filter(|(a, _, _)| a[0] == sub).count();
+        assert!(n >= 2, "{sub} has {n} cases");
+    }
+}
+
+#[test]
+fn a_port_in_use_is_exit_1() {
+    let dir = Dir::new("port");
+    let busy = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
+    let port = busy.local_addr().unwrap().port().to_string();
+    let out = run(&dir.0, &["serve", "--host", "127.0.0.1", "--port", &port]);
+    assert_eq!(out.status.code(), Some(1), "{out:?}");
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot listen"));
+}
+
+#[test]
+fn problems_of_several_flags_are_reported_together() {
+    let dir = Dir::new("together");
+    let out = run(&dir.0, &["render", "--size", "0x10", "-o", "out.jpg"]);
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--size") && err.contains("out.jpg"), "{err}");
+    let out = run(
+        &dir.0,
+        &[
+            "compare",
+            "--by",
+            "both",
+            "--lighting",
+            "phong",
+            "--shading",
+            "flat",
+            "--size",
+            "4000x10",
+        ],
+    );
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.lines().count(), 3, "{err}");
+    assert!(
+        err.contains("--lighting") && err.contains("--shading") && err.contains("IMAGE_TOO_LARGE"),
+        "{err}"
+    );
+}
