@@ -1,5 +1,5 @@
 //! `lightlab render` as a user runs it: output file, size, overwriting,
-//! limits and write failures (SPEC §2, §7).
+//! limits, write failures and writes killed midway (SPEC §2, §7).
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -398,6 +398,104 @@ fn unknown_model_names_list_the_allowed_values() {
     );
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     assert_eq!(dir.entries(), vec!["lightlab.png"]);
+}
+
+/// Starts `lightlab args` in `dir` with the test hook that pauses a write
+/// once its data is written and synced, waits (on its standard error, not
+/// on a clock) until it has paused, and kills it with SIGKILL.
+fn kill_mid_write(dir: &Path, args: &[&str], portable: bool) {
+    use std::io::{BufRead, BufReader};
+    use std::os::unix::process::ExitStatusExt;
+    let mut cmd = Command::new(BIN);
+    cmd.args(args)
+        .current_dir(dir)
+        .env("LIGHTLAB_TEST_PAUSE_WRITE", "1")
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped());
+    if portable {
+        cmd.env("LIGHTLAB_TEST_PORTABLE_WRITE", "1");
+    }
+    let mut child = cmd.spawn().expect("start lightlab");
+    let mut lines = BufReader::new(child.stderr.take().unwrap()).lines();
+    let said = lines.next().and_then(Result::ok);
+    assert_eq!(
+        said.as_deref(),
+        Some("lightlab: write paused"),
+        "{args:?} did not reach the write"
+    );
+    child.kill().unwrap();
+    let status = child.wait().unwrap();
+    assert_eq!(status.signal(), Some(9), "{status:?}");
+}
+
+#[test]
+fn a_write_killed_midway_leaves_no_file_and_no_temporary_file() {
+    let dir = TempDir::new("kill");
+    // A new picture: nothing at all is left.
+    kill_mid_write(
+        dir.path(),
+        &["render", "-o", "new.png", "--size", "64x48"],
+        false,
+    );
+    assert_eq!(dir.entries(), Vec::<String>::new());
+    // A new scene file, likewise.
+    kill_mid_write(dir.path(), &["init", "scene.json"], false);
+    assert_eq!(dir.entries(), Vec::<String>::new());
+    // Replacing a file (--force): the old one stays whole, nothing is added.
+    let old = b"someone's file\n".to_vec();
+    fs::write(dir.join("old.json"), &old).unwrap();
+    kill_mid_write(dir.path(), &["init", "old.json", "--force"], false);
+    assert_eq!(dir.entries(), vec!["old.json"]);
+    assert_eq!(fs::read(dir.join("old.json")).unwrap(), old);
+    // The hook pauses real writes: without it the same runs complete.
+    let out = run(dir.path(), &["init", "old.json", "--force"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert!(fs::read_to_string(dir.join("old.json"))
+        .unwrap()
+        .contains("\"Height\""));
+    assert_eq!(dir.entries(), vec!["old.json"]);
+}
+
+#[test]
+fn a_temporary_file_left_by_a_killed_write_is_removed_by_the_next() {
+    // The portable path (a named temporary file, used where there are no
+    // unnamed files) can leave `.NAME.PID.tmp` when killed; the next write
+    // of that file removes it, as its process no longer exists.
+    let dir = TempDir::new("sweep");
+    kill_mid_write(
+        dir.path(),
+        &["render", "-o", "p.png", "--size", "64x48"],
+        true,
+    );
+    let left = dir.entries();
+    assert_eq!(left.len(), 1, "{left:?}");
+    assert!(
+        left[0].starts_with(".p.png.") && left[0].ends_with(".tmp"),
+        "{left:?}"
+    );
+    // A temporary file of a live process (this test's) is left alone.
+    let live = format!(".p.png.{}.tmp", std::process::id());
+    fs::write(dir.join(&live), b"a write in progress").unwrap();
+    let out = run(dir.path(), &["render", "-o", "p.png", "--size", "64x48"]);
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert_eq!(dir.entries(), vec![live.clone(), "p.png".to_string()]);
+    assert_eq!(decode_png(&dir.join("p.png")).0, 64);
+    // Killed on the portable path while replacing: the old picture stays.
+    let before = fs::read(dir.join("p.png")).unwrap();
+    kill_mid_write(
+        dir.path(),
+        &["render", "-o", "p.png", "--size", "32x24", "--force"],
+        true,
+    );
+    assert_eq!(fs::read(dir.join("p.png")).unwrap(), before);
+    let out = run(
+        dir.path(),
+        &["render", "-o", "p.png", "--size", "32x24", "--force"],
+    );
+    assert_eq!(code(&out), 0, "{}", stderr(&out));
+    assert_eq!(dir.entries(), vec![live, "p.png".to_string()]);
+    assert_eq!(decode_png(&dir.join("p.png")).0, 32);
 }
 
 #[test]
