@@ -3,7 +3,9 @@
 //!
 //! Every value here has already been validated (SPEC §3); constructing one
 //! by hand from Rust is allowed, and [`crate::scene::validate`] re-checks a
-//! scene built that way.
+//! scene built that way. A scene is read from JSON only through
+//! [`crate::io`], which validates it: the scene types serialise but do not
+//! deserialise.
 
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
@@ -48,7 +50,7 @@ impl Colour {
 /// A surface material: the object keys the lighting models read
 /// (`docs/MODELS.md#parameters`; each key's range and default are
 /// defined once, in [`crate::lighting::Param`]).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Material {
     /// Base (diffuse) colour Cb.
     pub base_colour: Colour,
@@ -237,7 +239,7 @@ impl Shape {
 }
 
 /// One object in the scene (SPEC §3).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Object {
     /// Its shape.
     pub shape: Shape,
@@ -330,7 +332,7 @@ impl Falloff {
 
 /// One light source (SPEC §3, §5). All fields are resolved: defaults have
 /// been applied, so the renderer never guesses.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LightSource {
     /// The kind of light.
     pub kind: LightType,
@@ -349,7 +351,7 @@ pub struct LightSource {
 }
 
 /// The one observer: a pinhole camera (SPEC §2).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Observer {
     /// The eye position, inside the room.
     pub position: Vec3,
@@ -400,7 +402,7 @@ impl ShadingModel {
 }
 
 /// A whole scene: one room, objects, lights and one observer (SPEC §3).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Scene {
     /// Room extent along x.
     pub width: f32,
