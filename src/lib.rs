@@ -19,7 +19,7 @@ pub mod explain;
 pub mod geometry;
 pub mod io;
 pub mod lab;
-pub mod lanes;
+pub(crate) mod lanes;
 pub mod lighting;
 pub mod lobe;
 pub mod render;

@@ -21,15 +21,24 @@ fn crop(img: &Image, x: u32, y: u32, w: u32, h: u32) -> Image {
 }
 
 /// (lighting, shading) of the panel at (column, row), as the layout is
-/// documented: lighting across, shading down.
-fn models(by: CompareBy, col: u32, row: u32, scene: &Scene) -> (LightingModel, ShadingModel) {
+/// documented: the lighting models four a row, the shading models in one
+/// row, and for both a row per lighting model, a column per shading model.
+/// `None` for a cell past the last panel.
+fn models(
+    by: CompareBy,
+    col: u32,
+    row: u32,
+    scene: &Scene,
+) -> Option<(LightingModel, ShadingModel)> {
     match by {
-        CompareBy::Lighting => (LightingModel::ALL[col as usize], scene.shading),
-        CompareBy::Shading => (scene.lighting, ShadingModel::ALL[col as usize]),
-        CompareBy::Both => (
-            LightingModel::ALL[col as usize],
-            ShadingModel::ALL[row as usize],
-        ),
+        CompareBy::Lighting => LightingModel::ALL
+            .get((row * 4 + col) as usize)
+            .map(|&l| (l, scene.shading)),
+        CompareBy::Shading => Some((scene.lighting, ShadingModel::ALL[col as usize])),
+        CompareBy::Both => Some((
+            LightingModel::ALL[row as usize],
+            ShadingModel::ALL[col as usize],
+        )),
     }
 }
 
@@ -38,10 +47,11 @@ fn sheets_have_the_documented_layout_labels_and_panels() {
     const { assert!(LABEL_HEIGHT >= 16, "room for 2x text") };
     let scene = Scene::default();
     let opts = RenderOptions::sized(W, H);
+    let n = LightingModel::COUNT as u32;
     for (by, cols, rows) in [
-        (CompareBy::Lighting, 4, 1),
+        (CompareBy::Lighting, 4, n.div_ceil(4)),
         (CompareBy::Shading, 3, 1),
-        (CompareBy::Both, 4, 3),
+        (CompareBy::Both, 3, n),
     ] {
         let sheet = compare(&scene, &opts, by).unwrap();
         assert_eq!(sheet.width, cols * W + (cols - 1) * GAP, "{by:?}");
@@ -53,6 +63,9 @@ fn sheets_have_the_documented_layout_labels_and_panels() {
         let mut strips = Vec::new();
         for row in 0..rows {
             for col in 0..cols {
+                let Some((l, s)) = models(by, col, row, &scene) else {
+                    continue;
+                };
                 let x = col * (W + GAP);
                 let label_y = row * (LABEL_HEIGHT + H + GAP);
                 // The label strip carries text: pixels other than its background.
@@ -67,7 +80,6 @@ fn sheets_have_the_documented_layout_labels_and_panels() {
                 assert_eq!(strip.pixel(0, 0), LABEL_BACKGROUND);
                 strips.push(strip);
                 // The panel is the render of its models, pixel for pixel.
-                let (l, s) = models(by, col, row, &scene);
                 let single = render(
                     &scene,
                     &RenderOptions {
@@ -115,7 +127,7 @@ fn tiny_panels_and_huge_sheets_are_handled() {
     let scene = Scene::default();
     // Labels too wide for the panel are cut, not a panic.
     let sheet = compare(&scene, &RenderOptions::sized(20, 10), CompareBy::Both).unwrap();
-    assert_eq!(sheet.width, 4 * 20 + 3 * GAP);
+    assert_eq!(sheet.width, 3 * 20 + 2 * GAP);
     // A sheet beyond the size limit is refused with IMAGE_TOO_LARGE.
     let err = compare(&scene, &RenderOptions::sized(4000, 100), CompareBy::Both).unwrap_err();
     assert_eq!(err.problems[0].code, lightlab::ErrorCode::ImageTooLarge);

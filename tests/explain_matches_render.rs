@@ -135,7 +135,8 @@ fn final_equals_rendered_pixel_for_every_combination() {
             }
         }
     }
-    assert_eq!(hits, 48 * (W * H) as usize);
+    // Every pixel of 4 shapes × 3 shading models × every lighting model.
+    assert_eq!(hits, 4 * 3 * LightingModel::COUNT * (W * H) as usize);
     assert!(
         mismatches.is_empty(),
         "{} mismatches, first: {:?}",

@@ -10,6 +10,7 @@ use std::net::{SocketAddr, TcpStream};
 use std::time::Duration;
 
 use lightlab::lab::{self, LabHandle};
+use lightlab::scene::LightingModel;
 use lightlab::Scene;
 use serde_json::{json, Value};
 
@@ -274,17 +275,18 @@ fn compare_gives_one_labelled_panel_per_model_each_equal_to_its_own_render() {
     let addr = lab.local_addr();
     let scene = default_scene(addr);
     let (pw, ph) = (120u32, 90u32);
+    // Every lighting model, at most four a row.
+    let every: Vec<String> = LightingModel::ALL
+        .iter()
+        .map(|m| format!("{}/gouraud", m.name()))
+        .collect();
+    let n = LightingModel::COUNT as u32;
     let cases = [
         (
             "lighting",
-            2u32,
-            2u32,
-            vec![
-                "lambert/gouraud",
-                "half-lambert/gouraud",
-                "phong/gouraud",
-                "blinn-phong/gouraud",
-            ],
+            4u32,
+            n.div_ceil(4),
+            every.iter().map(String::as_str).collect(),
         ),
         (
             "shading",
@@ -545,7 +547,7 @@ fn bad_requests_get_4xx_with_problems_and_the_server_goes_on() {
     let a = post(
         addr,
         "/api/render",
-        &json!({ "scene": scene, "lighting": "toon" }),
+        &json!({ "scene": scene, "lighting": "tooon" }),
     );
     assert_eq!(a.status, 422);
     assert_eq!(a.codes(), ["INVALID_LIGHTING_MODEL"]);

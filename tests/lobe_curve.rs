@@ -13,9 +13,12 @@ use lightlab::ErrorCode;
 fn oracle(model: LightingModel, p: &LobeParams, theta_o: f64) -> f64 {
     let ti = (p.incidence as f64).to_radians();
     let to = theta_o.to_radians();
+    // cos 90° is 0, not f64's 6e-17 (which would make Minnaert's
+    // (N·V)^(k−1) huge at grazing).
+    let snap = |x: f64| if x.abs() < 1e-12 { 0.0 } else { x };
     let n = [0.0, 1.0, 0.0];
-    let l = [-ti.sin(), ti.cos(), 0.0];
-    let vv = [to.sin(), to.cos(), 0.0];
+    let l = [-ti.sin(), snap(ti.cos()), 0.0];
+    let vv = [to.sin(), snap(to.cos()), 0.0];
     oracle_colour(model, &p.material(), n, l, vv, [1.0; 3], [1.0; 3])[0]
 }
 
@@ -280,7 +283,7 @@ fn the_command_writes_png_and_svg() {
     let svg = std::fs::read_to_string(dir.join("lobe.svg")).unwrap();
     assert_eq!(svg.matches("<polyline").count(), 3);
     // Bad input: exit 2 with the code.
-    let bad = run(&["--lighting", "toon", "-o", o, "--force"]);
+    let bad = run(&["--lighting", "tooon-shading", "-o", o, "--force"]);
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("INVALID_LIGHTING_MODEL"));
     let bad = run(&["--incidence", "-5", "-o", o, "--force"]);

@@ -46,20 +46,20 @@ fn every_model_has_its_section() {
         let d = m.descriptor();
         // GitHub's anchor for "### Name" is the name in lower case.
         assert!(
-            doc.lines().any(|l| l == format!("### {}", d.name)),
+            doc.lines().any(|l| l == format!("### {}", d.title)),
             "docs/MODELS.md has no section `### {}`",
-            d.name
+            d.title
         );
         assert_eq!(
             d.doc_link(),
-            format!("docs/MODELS.md#{}", d.name.to_lowercase())
+            format!("docs/MODELS.md#{}", d.title.to_lowercase())
         );
         // Every term explain prints is multiplied by the light's colour.
         for f in [d.formulas.ambient, d.formulas.diffuse, d.formulas.specular]
             .into_iter()
             .flatten()
         {
-            assert!(f.contains("⊙ Cl"), "{}: {f}", d.name);
+            assert!(f.contains("⊙ Cl"), "{}: {f}", d.title);
         }
     }
 }

@@ -376,12 +376,18 @@ fn saved_file_uses_the_spec_keys() {
         "base_colour",
         "spec_colour",
         "ka",
-        "kd",
         "ks",
         "alpha",
+        "roughness",
+        "minnaert_k",
+        "bands",
+        "cool_colour",
+        "warm_colour",
     ] {
         assert!(o.get(key).is_some(), "Object[0].{key} in {text}");
     }
+    // A kd the scene leaves to the lighting model stays out.
+    assert!(o.get("kd").is_none(), "{text}");
     let l = &v["LightSource"][0];
     for key in [
         "type",

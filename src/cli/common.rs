@@ -11,8 +11,8 @@ pub struct ModelArgs {
     /// Image size as WIDTHxHEIGHT (each side 1..=8192).
     #[arg(long, default_value = "800x600")]
     pub size: String,
-    /// Override the scene's lighting model (lambert, half-lambert, phong, blinn-phong).
-    #[arg(long)]
+    /// Override the scene's lighting model.
+    #[arg(long, long_help = lighting_help("Override the scene's lighting model"))]
     pub lighting: Option<String>,
     /// Override the scene's shading model (flat, gouraud, phong).
     #[arg(long)]
@@ -23,6 +23,16 @@ pub struct ModelArgs {
     /// Use the defaults for a missing scene size, shading or lighting model.
     #[arg(long)]
     pub defaults: bool,
+}
+
+/// The long help of a `--lighting` flag: `lead`, then every model, from the
+/// model list.
+pub fn lighting_help(lead: &str) -> String {
+    let names: Vec<&str> = LightingModel::ALL.iter().map(|m| m.name()).collect();
+    format!(
+        "{lead}: {} (docs/MODELS.md; case, '-', '_' and spaces do not matter).",
+        names.join(", ")
+    )
 }
 
 impl ModelArgs {
@@ -68,10 +78,10 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), Error> {
 
 /// Parses a lighting model name or alias (`docs/MODELS.md`).
 pub fn parse_lighting(text: &str) -> Result<LightingModel, Error> {
-    lightlab::io::names::lighting_model(text, "--lighting").map_err(Error::one)
+    lightlab::io::names::lighting_model(text, "--lighting")
 }
 
 /// Parses a shading model name.
 pub fn parse_shading(text: &str) -> Result<ShadingModel, Error> {
-    lightlab::io::names::shading_model(text, "--shading").map_err(Error::one)
+    lightlab::io::names::shading_model(text, "--shading")
 }

@@ -15,7 +15,9 @@ use super::size;
 #[derive(Args, Debug)]
 pub struct LobeArgs {
     /// The lighting models to plot (repeat or comma-separate); every model when left out.
-    #[arg(long, value_delimiter = ',')]
+    #[arg(long, value_delimiter = ',', long_help = super::common::lighting_help(
+        "The lighting models to plot (repeat or comma-separate; every model when left out)"
+    ))]
     pub lighting: Vec<String>,
     /// Angle of the incoming light from the normal, degrees (0..=90).
     #[arg(long, default_value_t = 45.0, allow_negative_numbers = true)]

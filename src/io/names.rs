@@ -1,7 +1,7 @@
 //! Name matching for scene files: case-insensitive keys, forgiving shape,
 //! model and type names (SPEC §3), and "did you mean" hints.
 
-use crate::error::{ErrorCode, Problem};
+use crate::error::{Error, ErrorCode, Problem};
 use crate::scene::{Falloff, LightType, LightingModel, ShadingModel, Shape};
 
 /// A name folded for comparison: lower case, without '-', '_' and spaces.
@@ -121,27 +121,31 @@ pub fn name_rule(given: &str, names: &[&str], candidates: &[&str]) -> String {
 
 /// The lighting model `text` names, or the problem with it, for a flag or
 /// request field `field`.
-pub fn lighting_model(text: &str, field: &str) -> Result<LightingModel, Problem> {
+pub fn lighting_model(text: &str, field: &str) -> Result<LightingModel, Error> {
     lighting(text).ok_or_else(|| {
         let names: Vec<&str> = LightingModel::ALL.iter().map(|m| m.title()).collect();
-        Problem::new(
-            ErrorCode::InvalidLightingModel,
-            name_rule(text, &names, &LightingModel::names()),
+        Error::one(
+            Problem::new(
+                ErrorCode::InvalidLightingModel,
+                name_rule(text, &names, &LightingModel::names()),
+            )
+            .field(field)
+            .value(shortened(text)),
         )
-        .field(field)
-        .value(shortened(text))
     })
 }
 
 /// The shading model `text` names, or the problem with it.
-pub fn shading_model(text: &str, field: &str) -> Result<ShadingModel, Problem> {
+pub fn shading_model(text: &str, field: &str) -> Result<ShadingModel, Error> {
     shading(text).ok_or_else(|| {
-        Problem::new(
-            ErrorCode::InvalidShadingModel,
-            name_rule(text, SHADING_NAMES, SHADING_NAMES),
+        Error::one(
+            Problem::new(
+                ErrorCode::InvalidShadingModel,
+                name_rule(text, SHADING_NAMES, SHADING_NAMES),
+            )
+            .field(field)
+            .value(shortened(text)),
         )
-        .field(field)
-        .value(shortened(text))
     })
 }
 

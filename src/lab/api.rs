@@ -281,12 +281,12 @@ fn overrides(
     let mut problems = Vec::new();
     let l = lighting.and_then(|name| {
         names::lighting_model(name, "lighting")
-            .map_err(|p| problems.push(p))
+            .map_err(|e| problems.extend(e.problems))
             .ok()
     });
     let s = shading.and_then(|name| {
         names::shading_model(name, "shading")
-            .map_err(|p| problems.push(p))
+            .map_err(|e| problems.extend(e.problems))
             .ok()
     });
     if problems.is_empty() {
@@ -668,7 +668,8 @@ mod tests {
             names::lighting_model("toon", "lighting"),
             Ok(LightingModel::Toon)
         );
-        let p = names::lighting_model("phongg", "lighting").unwrap_err();
+        let e = names::lighting_model("phongg", "lighting").unwrap_err();
+        let p = &e.problems[0];
         assert_eq!(p.code, ErrorCode::InvalidLightingModel);
         assert!(p.rule.contains("did you mean `Phong`"), "{}", p.rule);
         assert_eq!(

@@ -426,6 +426,7 @@ backend_impl!(
 /// Arrays and lane loops: the backend of architectures without one of
 /// their own. Built everywhere, so the tests on x86-64 check it too.
 #[derive(Debug, Clone, Copy)]
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
 pub struct Portable;
 backend_impl!(Portable, portable, 8);
 

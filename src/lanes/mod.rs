@@ -140,15 +140,20 @@ mod values;
 mod avx;
 #[cfg(target_arch = "x86_64")]
 mod avx512;
+// The portable backend is the native one elsewhere; on x86-64 only the
+// tests run it.
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
 mod portable;
 mod scalar;
 #[cfg(target_arch = "x86_64")]
 mod sse;
 
+#[cfg_attr(target_arch = "x86_64", allow(unused_imports))]
+pub use backend::Portable;
 use backend::{store_block_lanes, store_rgb_at_lanes};
 #[cfg(target_arch = "x86_64")]
 pub use backend::{Avx, Avx512Wide, Sse};
-pub use backend::{Backend, BlockOut, Portable, Scalar};
+pub use backend::{Backend, BlockOut, Scalar};
 pub use values::{store_block, F8, M8, V8};
 
 /// The backend every CPU of this architecture has (what the scalar

@@ -154,16 +154,6 @@ impl<B: Backend> F8<B> {
         F8::from_array(a)
     }
 
-    /// [`F8::map`] over two lane values.
-    #[inline(always)]
-    pub fn zip_map(self, o: F8<B>, f: impl Fn(f32, f32) -> f32) -> F8<B> {
-        let (mut a, b) = (self.to_array(), o.to_array());
-        for (v, w) in a.as_mut().iter_mut().zip(b.as_ref()) {
-            *v = f(*v, *w);
-        }
-        F8::from_array(a)
-    }
-
     /// min(x, o) per lane: x where x < o, else o.
     #[inline(always)]
     pub fn min(self, o: F8<B>) -> F8<B> {
@@ -224,13 +214,6 @@ impl<B: Backend> F8<B> {
     #[inline(always)]
     pub fn select(m: M8<B>, a: F8<B>, b: F8<B>) -> F8<B> {
         F8(B::select(m.0, a.0, b.0))
-    }
-
-    /// Truncates three channels (each lane in 0..256) and packs each lane as
-    /// the bytes r, g, b, 0 of a little-endian u32.
-    #[inline(always)]
-    pub fn pack_rgb(r: F8<B>, g: F8<B>, b: F8<B>) -> B::Words {
-        B::pack_rgb(r.0, g.0, b.0)
     }
 
     /// x^n for a non-negative integer n by repeated squaring, the same
@@ -338,22 +321,10 @@ impl<B: Backend> M8<B> {
         M8(B::and(self.0, o.0))
     }
 
-    /// Lane-wise or.
-    #[inline(always)]
-    pub fn or(self, o: M8<B>) -> M8<B> {
-        M8(B::or(self.0, o.0))
-    }
-
     /// One bit per lane, lane i at bit i.
     #[inline(always)]
     pub fn bits(self) -> u32 {
         B::bits(self.0)
-    }
-
-    /// Whether every lane is set.
-    #[inline(always)]
-    pub fn all(self) -> bool {
-        self.bits() == ((1u64 << B::LANES) - 1) as u32
     }
 
     /// Whether any lane is set.

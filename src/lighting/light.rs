@@ -144,7 +144,7 @@ impl PreparedLight {
 /// the lanes' points (`docs/MODELS.md#lights`). An ambient light has no L:
 /// its lanes hold −direction and scale 1, which nothing reads.
 #[inline(always)]
-pub fn sample_lanes<B: Backend>(light: &PreparedLight, p: V8<B>) -> (V8<B>, F8<B>, M8<B>) {
+pub(crate) fn sample_lanes<B: Backend>(light: &PreparedLight, p: V8<B>) -> (V8<B>, F8<B>, M8<B>) {
     match light.kind {
         // Directional: L = −direction, i = I.
         LightType::Directional | LightType::Ambient => (

@@ -16,10 +16,9 @@ pub mod terms;
 
 pub use light::{LightSample, PreparedLight};
 pub use material::PreparedMaterial;
-pub use models::{Descriptor, LightingModel, Model, Visit};
+pub use models::{Descriptor, LightingModel};
+pub(crate) use models::{Model, Visit};
 pub use params::{Param, ParamKind, ParamSpec};
-pub use shade::{
-    constants, constants_of, evaluate, light_terms, shade, shade8, shade_traced, worked_steps,
-    Trace,
-};
+pub(crate) use shade::{constants, shade8};
+pub use shade::{evaluate, shade, shade_traced, worked_steps, Trace};
 pub use terms::{half_vector, reflect, specular_power, view_vector, LightTerms, TermConstants};

@@ -17,7 +17,7 @@ use crate::scene::LightType;
 /// The constants of `light`'s terms on material `m` under model `M`. An
 /// ambient light adds ka · I · Cb ⊙ Cl in every model.
 #[inline]
-pub fn constants_of<M: Model>(m: &PreparedMaterial, light: &PreparedLight) -> TermConstants {
+pub(crate) fn constants_of<M: Model>(m: &PreparedMaterial, light: &PreparedLight) -> TermConstants {
     if light.kind == LightType::Ambient {
         return TermConstants {
             ambient: m.base * light.radiance * m.ka,
@@ -46,7 +46,7 @@ pub fn constants(
 /// One light's terms at the lanes' points `p` with unit normals `n` and
 /// unit view vectors `v`, under model `M`; `k` is [`constants_of`].
 #[inline(always)]
-pub fn light_terms<M: Model, B: Backend>(
+pub(crate) fn light_terms<M: Model, B: Backend>(
     m: &PreparedMaterial,
     light: &PreparedLight,
     k: &TermConstants,
@@ -74,7 +74,7 @@ pub fn light_terms<M: Model, B: Backend>(
 /// The clamped colour at the lanes' points under model `M`: the sum of
 /// every light's [`light_terms`]; `constants[k]` belong to `lights[k]`.
 #[inline(always)]
-pub fn shade8<M: Model, B: Backend>(
+pub(crate) fn shade8<M: Model, B: Backend>(
     m: &PreparedMaterial,
     lights: &[PreparedLight],
     constants: &[TermConstants],

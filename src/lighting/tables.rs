@@ -34,8 +34,8 @@ pub fn models_table() -> String {
             .join(", ");
         t.push_str(&format!(
             "| [{}](#{}) | {aliases} | {} | {reads} | {} |\n",
+            d.title,
             d.name,
-            d.key,
             d.group.title(),
             d.summary
         ));
@@ -67,7 +67,7 @@ pub fn params_table() -> String {
                 d.defaults
                     .iter()
                     .find(|(q, _)| *q == p)
-                    .map(|(_, v)| format!("{}: {v}", d.name))
+                    .map(|(_, v)| format!("{}: {v}", d.title))
             })
             .collect();
         let default = if own.is_empty() {

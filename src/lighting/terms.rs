@@ -15,7 +15,7 @@ use crate::lanes::{Backend, Scalar, F8, M8, V8};
 /// The geometry of one light at the lanes' points: what every model's
 /// terms are a function of.
 #[derive(Debug, Clone, Copy)]
-pub struct Local<B: Backend> {
+pub(crate) struct Local<B: Backend> {
     /// N, unit.
     pub n: V8<B>,
     /// L, unit.
@@ -64,7 +64,7 @@ impl<B: Backend> Local<B> {
 /// One light's contribution at the lanes' points, split into the three
 /// terms a learner sees; each includes i(p) and ⊙ Cl.
 #[derive(Debug, Clone, Copy)]
-pub struct Terms<B: Backend> {
+pub(crate) struct Terms<B: Backend> {
     /// The ambient term.
     pub ambient: V8<B>,
     /// The diffuse term (Gooch: the cool-to-warm blend).
@@ -115,7 +115,7 @@ impl<B: Backend> Terms<B> {
 impl Terms<Scalar> {
     /// The one lane as plain vectors.
     #[inline(always)]
-    pub fn to_scalar(&self) -> LightTerms {
+    pub fn to_scalar(self) -> LightTerms {
         LightTerms {
             ambient: self.ambient.lane(0),
             diffuse: self.diffuse.lane(0),
@@ -163,7 +163,7 @@ pub struct TermConstants {
 /// max(0, x)^alpha with 0^0 = 1, by repeated squaring: the same products,
 /// in the same order, on every backend.
 #[inline(always)]
-pub fn power<B: Backend>(x: F8<B>, alpha: i32) -> F8<B> {
+pub(crate) fn power<B: Backend>(x: F8<B>, alpha: i32) -> F8<B> {
     x.max0().powi(alpha.max(0) as u32)
 }
 

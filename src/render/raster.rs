@@ -300,7 +300,7 @@ pub fn rasterize_into_band(
 /// spans and span ends are packed into full lanes before shading.
 #[inline(always)]
 #[allow(clippy::too_many_arguments)]
-pub fn draw_into_band<B: Backend, S: LaneShader>(
+pub(crate) fn draw_into_band<B: Backend, S: LaneShader>(
     tri: &RasterTriangle,
     id: u32,
     shader: &S,

@@ -122,7 +122,7 @@ pub fn srgb(x: f32) -> f32 {
 /// The lanes' colours to 8-bit output: [`to_rgb8`] lane by lane up to the last
 /// step, c·255 + 0.5 per channel, which the block store truncates to bytes.
 #[inline(always)]
-pub fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [F8<B>; 3] {
+pub(crate) fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [F8<B>; 3] {
     let mut c = c.clamp01();
     if gamma {
         for ch in [&mut c.x, &mut c.y, &mut c.z] {
@@ -140,7 +140,7 @@ pub fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [F8<B>; 3] {
 }
 
 /// A fragment shader on the lanes' pixels of one triangle.
-pub trait LaneShader {
+pub(crate) trait LaneShader {
     /// Whether [`LaneShader::shade`] reads the barycentrics.
     const NEEDS_BARY: bool;
     /// Whether the scan converter should gather the pixels of partial
@@ -185,7 +185,7 @@ impl LaneShader for GouraudShader {
 /// pixel; `FLAT` when the triangle's three normals are one
 /// ([`same_unit_normal`]), so the normal needs no interpolation.
 #[derive(Debug, Clone, Copy)]
-pub struct PhongShader<'a, M: Model, const FLAT: bool> {
+pub(crate) struct PhongShader<'a, M: Model, const FLAT: bool> {
     /// The three vertices' positions.
     pub positions: [Vec3; 3],
     /// The three vertices' normals.

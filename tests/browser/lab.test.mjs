@@ -299,7 +299,7 @@ async function main() {
     });
 
     await step('the menus come from /api/models; GGX shows its roughness slider, which changes the picture', async () => {
-      const models = await page.evaluate(async () => (await (await fetch('/api/models')).json()).lighting.map((m) => m.name));
+      const models = await page.evaluate(async () => (await (await fetch('/api/models')).json()).lighting.map((m) => m.title));
       const menu = await page.$$eval('#lighting option', (o) => o.map((e) => e.value));
       assert.deepEqual(menu, models, 'one menu entry per model the server lists, in its order');
       assert.ok(models.includes('GGX') && models.length >= 12, models.join(', '));
@@ -342,7 +342,7 @@ async function main() {
       const cat = await page.evaluate(async () => (await fetch('/api/models')).json());
       await andDrawn(page, () => page.selectOption('#compare', 'lighting'));
       const labels = await page.$$eval('#labels .panel span', (s) => s.map((e) => e.textContent));
-      assert.deepEqual(labels, cat.lighting.map((m) => m.name));
+      assert.deepEqual(labels, cat.lighting.map((m) => m.title));
       const grid = cat.compare.find((c) => c.value === 'lighting');
       const shown = await page.evaluate(() => window.__lab.shown);
       assert.equal(shown.columns, grid.columns);

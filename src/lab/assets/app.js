@@ -97,7 +97,7 @@
   }
   function catalogue(cat) {
     CAT = cat;
-    for (const m of cat.lighting) learn('lighting', m, [m.name, m.key, ...m.aliases]);
+    for (const m of cat.lighting) learn('lighting', m, [m.title, m.name, ...m.aliases]);
     for (const s of cat.shading) learn('shading', s, [s]);
     for (const l of cat.lights) learn('light', l, [l.name]);
     learn('light', cat.lights.find((l) => l.name === 'spotlight'), ['spot']);
@@ -106,7 +106,7 @@
   const find = (kind, name) => byName[kind + ':' + norm(name || '')];
   const modelOf = () => find('lighting', get(lab.scene, 'LightingModel', CAT.scene.lighting))
     || find('lighting', CAT.scene.lighting);
-  const lightingOf = () => modelOf().name;
+  const lightingOf = () => modelOf().title;
   const shadingOf = () => find('shading', get(lab.scene, 'ShadingModel', CAT.scene.shading))
     || CAT.scene.shading;
   const lightTypeOf = () => (find('light', get(light(), 'type', '')) || CAT.lights[0]).name;
@@ -334,7 +334,7 @@
         groups[m.group].label = m.group_title;
         lighting.appendChild(groups[m.group]);
       }
-      opt(groups[m.group], m.name, m.name);
+      opt(groups[m.group], m.title, m.title);
     }
     const shading = $('shading');
     shading.innerHTML = '';
@@ -620,7 +620,7 @@
   // Model names as titles (any spelling the scene-file rules accept).
   const title = (name) => {
     const m = find('lighting', name);
-    return m ? m.name : find('shading', name) || name;
+    return m ? m.title : find('shading', name) || name;
   };
   function drawLabels() {
     const box = $('labels');

@@ -18,8 +18,8 @@ pub struct BlinnPhong;
 
 impl Model for BlinnPhong {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "Blinn-Phong",
-        key: "blinn-phong",
+        title: "Blinn-Phong",
+        name: "blinn-phong",
         aliases: &[],
         group: Group::Classic,
         summary: "Phong with the highlight measured by the half vector H: OpenGL's fixed-function light",

@@ -99,8 +99,8 @@ pub(super) fn explain_microfacet(w: &Worked<'_>, s: &mut Steps, d: f32, g: f32, 
 
 impl Model for CookTorrance {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "Cook-Torrance",
-        key: "cook-torrance",
+        title: "Cook-Torrance",
+        name: "cook-torrance",
         aliases: &[],
         group: Group::Microfacet,
         summary: "a physically based highlight from Beckmann-distributed microfacets, with Fresnel",

@@ -34,8 +34,8 @@ pub fn smith_g1<B: Backend>(x: F8<B>, a2: f32) -> F8<B> {
 
 impl Model for Ggx {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "GGX",
-        key: "ggx",
+        title: "GGX",
+        name: "ggx",
         aliases: &["Trowbridge-Reitz"],
         group: Group::Microfacet,
         summary: "the microfacet highlight of today's game engines: a bright core with a long soft tail",

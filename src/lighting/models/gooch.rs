@@ -22,8 +22,8 @@ pub fn tones(m: &PreparedMaterial) -> (Vec3, Vec3) {
 
 impl Model for Gooch {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "Gooch",
-        key: "gooch",
+        title: "Gooch",
+        name: "gooch",
         aliases: &[],
         group: Group::Stylised,
         summary: "technical illustration: warm towards the light, cool away from it, never black",

@@ -15,8 +15,8 @@ pub struct HalfLambert;
 
 impl Model for HalfLambert {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "Half-Lambert",
-        key: "half-lambert",
+        title: "Half-Lambert",
+        name: "half-lambert",
         aliases: &["Mod-Lambert", "Diffuse-Wrap"],
         group: Group::Classic,
         summary: "diffuse light wrapped past the terminator, so the far side is not black",

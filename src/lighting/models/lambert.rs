@@ -14,8 +14,8 @@ pub struct Lambert;
 
 impl Model for Lambert {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "Lambert",
-        key: "lambert",
+        title: "Lambert",
+        name: "lambert",
         aliases: &["Diffuse", "Lambertian"],
         group: Group::Classic,
         summary: "an ideal matte surface: brightness follows the cosine of the light's angle",

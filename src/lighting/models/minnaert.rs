@@ -16,8 +16,8 @@ pub struct Minnaert;
 
 impl Model for Minnaert {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "Minnaert",
-        key: "minnaert",
+        title: "Minnaert",
+        name: "minnaert",
         aliases: &[],
         group: Group::RoughDiffuse,
         summary: "darkened or brightened rims: velvet and the Moon (k < 1), Lambert at k = 1",

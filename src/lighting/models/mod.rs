@@ -15,7 +15,8 @@
 
 mod steps;
 
-pub use steps::{num, rgb, Quantity, Step, Steps, Worked};
+pub(crate) use steps::Worked;
+pub use steps::{num, rgb, Quantity, Step, Steps};
 
 use glam::Vec3;
 use serde::Serialize;
@@ -42,10 +43,10 @@ pub struct Formulas {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Descriptor {
     /// The scene-file name, e.g. `Blinn-Phong` (also its display name).
-    pub name: &'static str,
-    /// The lower-case hyphenated key, e.g. `blinn-phong`: the name in JSON
+    pub title: &'static str,
+    /// The lower-case hyphenated name, e.g. `blinn-phong`: the name in JSON
     /// documents and bench rows, and the section of `docs/MODELS.md`.
-    pub key: &'static str,
+    pub name: &'static str,
     /// Other names accepted for it.
     pub aliases: &'static [&'static str],
     /// Which part of the family it belongs to.
@@ -79,7 +80,7 @@ impl Descriptor {
 
     /// Its section in the models document, e.g. `docs/MODELS.md#ggx`.
     pub fn doc_link(&self) -> String {
-        format!("docs/MODELS.md#{}", self.key)
+        format!("docs/MODELS.md#{}", self.name)
     }
 }
 
@@ -109,8 +110,9 @@ impl Group {
     }
 }
 
-/// A lighting model: its descriptor and its math.
-pub trait Model: 'static {
+/// A lighting model: its descriptor and its math (crate-internal: its
+/// terms run on the renderer's lanes, which only the crate may touch).
+pub(crate) trait Model: 'static {
     /// Names, parameters and formulas.
     const DESCRIPTOR: Descriptor;
 
@@ -128,7 +130,7 @@ pub trait Model: 'static {
 /// Something to do with a model known only at run time: [`LightingModel::visit`]
 /// calls [`Visit::visit`] with the model's type, so the work is compiled
 /// once per model with the model's math inlined.
-pub trait Visit {
+pub(crate) trait Visit {
     /// What the visit gives back.
     type Output;
     /// The work, for model `M`.
@@ -138,7 +140,7 @@ pub trait Visit {
 macro_rules! lighting_models {
     ($($(#[$doc:meta])* $variant:ident => $module:ident :: $ty:ident,)*) => {
         $(mod $module;)*
-        $(pub use $module::$ty;)*
+        $(pub(crate) use $module::$ty;)*
 
         /// A lighting model (`docs/MODELS.md`).
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -162,7 +164,7 @@ macro_rules! lighting_models {
 
             /// Runs `v` with this model's type.
             #[inline(always)]
-            pub fn visit<V: Visit>(self, v: V) -> V::Output {
+            pub(crate) fn visit<V: Visit>(self, v: V) -> V::Output {
                 match self {
                     $(LightingModel::$variant => v.visit::<$ty>(),)*
                 }
@@ -209,12 +211,12 @@ impl Default for LightingModel {
 impl LightingModel {
     /// The scene-file name, e.g. `Blinn-Phong`.
     pub fn title(self) -> &'static str {
-        self.descriptor().name
+        self.descriptor().title
     }
 
     /// The lower-case hyphenated key, e.g. `blinn-phong`.
     pub fn name(self) -> &'static str {
-        self.descriptor().key
+        self.descriptor().name
     }
 
     /// Every name accepted for a model, aliases included, in list order.
@@ -223,7 +225,7 @@ impl LightingModel {
             .iter()
             .flat_map(|m| {
                 let d = m.descriptor();
-                std::iter::once(d.name).chain(d.aliases.iter().copied())
+                std::iter::once(d.title).chain(d.aliases.iter().copied())
             })
             .collect()
     }
@@ -234,7 +236,7 @@ impl LightingModel {
         let f = fold(name);
         LightingModel::ALL.iter().copied().find(|m| {
             let d = m.descriptor();
-            fold(d.name) == f || d.aliases.iter().any(|a| fold(a) == f)
+            fold(d.title) == f || d.aliases.iter().any(|a| fold(a) == f)
         })
     }
 
@@ -273,8 +275,8 @@ mod tests {
         for (i, a) in LightingModel::ALL.iter().enumerate() {
             for b in &LightingModel::ALL[i + 1..] {
                 let (da, db) = (a.descriptor(), b.descriptor());
-                for x in std::iter::once(&da.name).chain(da.aliases) {
-                    for y in std::iter::once(&db.name).chain(db.aliases) {
+                for x in std::iter::once(&da.title).chain(da.aliases) {
+                    for y in std::iter::once(&db.title).chain(db.aliases) {
                         assert_ne!(fold(x), fold(y), "{x} and {y} fold alike");
                     }
                 }
@@ -282,14 +284,14 @@ mod tests {
         }
         for m in LightingModel::ALL {
             let d = m.descriptor();
+            assert_eq!(LightingModel::from_name(d.title), Some(m));
             assert_eq!(LightingModel::from_name(d.name), Some(m));
-            assert_eq!(LightingModel::from_name(d.key), Some(m));
             for a in d.aliases {
                 assert_eq!(LightingModel::from_name(a), Some(m));
             }
             assert_eq!(
-                d.key,
-                d.name.to_lowercase(),
+                d.name,
+                d.title.to_lowercase(),
                 "the key is the name in lower case"
             );
             assert_eq!(LightingModel::ALL[m.index()], m);

@@ -24,8 +24,8 @@ pub fn normalisation(alpha: i32) -> f32 {
 
 impl Model for NormalizedBlinnPhong {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "Normalized-Blinn-Phong",
-        key: "normalized-blinn-phong",
+        title: "Normalized-Blinn-Phong",
+        name: "normalized-blinn-phong",
         aliases: &["Energy-Conserving-Blinn-Phong"],
         group: Group::Microfacet,
         summary: "Blinn-Phong scaled by (alpha + 8)/8, so a sharper highlight is brighter, not dimmer",

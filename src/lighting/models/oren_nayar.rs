@@ -47,8 +47,8 @@ pub fn angles<B: Backend>(x: &Local<B>) -> (F8<B>, F8<B>, F8<B>) {
 
 impl Model for OrenNayar {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "Oren-Nayar",
-        key: "oren-nayar",
+        title: "Oren-Nayar",
+        name: "oren-nayar",
         aliases: &["OrenNayar"],
         group: Group::RoughDiffuse,
         summary: "rough matte surfaces (clay, plaster, the Moon): flatter than Lambert, brighter towards the light",

@@ -100,8 +100,8 @@ pub(super) fn classic_terms<B: Backend>(
 
 impl Model for Phong {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "Phong",
-        key: "phong",
+        title: "Phong",
+        name: "phong",
         aliases: &[],
         group: Group::Classic,
         summary: "ambient and diffuse light with a highlight around the mirror direction R",

@@ -10,7 +10,7 @@ use crate::lighting::PreparedMaterial;
 
 /// What a model's `explain` works from: one point and one light.
 #[derive(Debug, Clone, Copy)]
-pub struct Worked<'a> {
+pub(crate) struct Worked<'a> {
     /// N, L, V, N·L and the intensity scale at the point.
     pub x: &'a Local<Scalar>,
     /// The material.

@@ -26,8 +26,8 @@ pub fn band<B: Backend>(nl: F8<B>, bands: u32) -> F8<B> {
 
 impl Model for Toon {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "Toon",
-        key: "toon",
+        title: "Toon",
+        name: "toon",
         aliases: &["Cel"],
         group: Group::Stylised,
         summary: "cartoon shading: the diffuse light in a few flat bands and a hard highlight",

@@ -30,8 +30,8 @@ pub fn lobe<B: Backend>(nl: F8<B>, nv: F8<B>, nh: F8<B>, a: f32) -> F8<B> {
 
 impl Model for Ward {
     const DESCRIPTOR: Descriptor = Descriptor {
-        name: "Ward",
-        key: "ward",
+        title: "Ward",
+        name: "ward",
         aliases: &[],
         group: Group::Microfacet,
         summary: "an empirical highlight fitted to measured surfaces, Gaussian in the half-vector angle",
