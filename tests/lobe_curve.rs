@@ -22,6 +22,16 @@ fn oracle(model: LightingModel, p: &LobeParams, theta_o: f64) -> f64 {
     oracle_colour(model, &p.material(), n, l, vv, [1.0; 3], [1.0; 3])[0]
 }
 
+/// Whether a Toon sample sits on one of its steps (a band edge, N·L·B a
+/// whole number, or the highlight's edge, (N·H)^alpha = 0.5), where f32 and
+/// f64 may fall on either side.
+fn on_toon_edge(p: &LobeParams, theta_o: f64) -> bool {
+    let ti = (p.incidence as f64).to_radians();
+    let nl_b = ti.cos() * p.bands as f64;
+    let nh = ((theta_o.to_radians() - ti) / 2.0).cos();
+    (nl_b - nl_b.round()).abs() < 1e-5 || (nh.max(0.0).powi(p.alpha as i32) - 0.5).abs() < 1e-5
+}
+
 fn params(incidence: f32) -> LobeParams {
     LobeParams {
         incidence,
@@ -47,6 +57,9 @@ fn curves_follow_the_spec_formulas() {
                 assert_eq!(c.points[0].angle, -90.0);
                 assert_eq!(c.points[180].angle, 90.0);
                 for pt in &c.points {
+                    if c.model == LightingModel::Toon && on_toon_edge(&p, pt.angle as f64) {
+                        continue;
+                    }
                     let want = oracle(c.model, &p, pt.angle as f64);
                     assert!(
                         (want - pt.intensity as f64).abs() < 1e-4 * want.abs().max(1.0),

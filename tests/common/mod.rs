@@ -268,11 +268,19 @@ pub fn model_terms(model: LightingModel, m: &Material, n: V, ll: V, vv: V, i: V,
             }
         }
         LightingModel::Minnaert => {
-            if !seen {
+            // 0 where NL ≤ 0 or NV ≤ 0, but for k = 1 (0^0 = 1: Lambert).
+            let k = m.minnaert_k as f64;
+            let view = if nv > 0.0 {
+                nv.powf(k - 1.0)
+            } else if k == 1.0 {
+                1.0
+            } else {
+                0.0
+            };
+            if nl <= 0.0 {
                 [zero; 3]
             } else {
-                let k = m.minnaert_k as f64;
-                [zero, mul(icb, nl.powf(k) * nv.powf(k - 1.0)), zero]
+                [zero, mul(icb, nl.powf(k) * view), zero]
             }
         }
         LightingModel::NormalizedBlinnPhong => {

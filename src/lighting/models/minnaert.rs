@@ -1,11 +1,12 @@
 //! Minnaert (`docs/MODELS.md#minnaert`), after Minnaert (1941):
-//! c = i·Cb·((N·L)⁺)^k·((N·V)⁺)^(k−1) ⊙ Cl, 0 where N·L ≤ 0 or N·V ≤ 0;
-//! k = 1 is Lambert.
+//! c = i·Cb·((N·L)⁺)^k·((N·V)⁺)^(k−1) ⊙ Cl, 0 where N·L ≤ 0 or N·V ≤ 0 —
+//! except that at k = 1 the view factor is 0^0 = 1, so k = 1 is Lambert
+//! everywhere, silhouettes included.
 
 use glam::Vec3;
 
 use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
-use crate::lanes::{Backend, V8};
+use crate::lanes::{Backend, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{Local, TermConstants, Terms};
 use crate::lighting::PreparedMaterial;
@@ -42,12 +43,14 @@ impl Model for Minnaert {
     #[inline(always)]
     fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let e = m.minnaert_k;
-        let nv = x.nv();
         // powf has no lane instruction: the same library call per lane.
         let light = x.nl.max0().map(|c| c.powf(e));
-        let view = nv.max0().map(|c| c.powf(e - 1.0));
+        // Where N·V ≤ 0 this is 0^(k − 1): 0 for k > 1, 1 for k = 1 and
+        // infinite for k < 1, which the select below makes 0.
+        let view = x.nv().max0().map(|c| c.powf(e - 1.0));
         let diffuse = V8::splat(k.diffuse).scale(light * view * x.scale);
-        Terms::select(x.lit_and_seen(nv), Terms::diffuse(diffuse))
+        let finite = view.le(F8::splat(f32::MAX));
+        Terms::select(x.lit().and(finite), Terms::diffuse(diffuse))
     }
 
     fn explain(w: &Worked<'_>) -> Steps {
@@ -57,7 +60,8 @@ impl Model for Minnaert {
         let note = if w.nl() <= 0.0 {
             w.far_side()
         } else {
-            (w.nv() <= 0.0).then(|| "0 because N·V ≤ 0: the surface faces away from the eye".into())
+            (w.nv() <= 0.0 && k != 1.0)
+                .then(|| "0 because N·V ≤ 0: the surface faces away from the eye".into())
         };
         s.diffuse = Some(Step::noted(
             format!(
