@@ -7,7 +7,8 @@ use std::fmt;
 
 macro_rules! error_codes {
     ($($variant:ident => $name:literal),* $(,)?) => {
-        /// The stable error codes of SPEC §7 (named after the seed's exceptions).
+        /// The stable error codes of SPEC §7 (named after the seed's
+        /// exceptions), then those of the lab's HTTP answers.
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
         pub enum ErrorCode {
             $(
@@ -67,6 +68,12 @@ error_codes! {
     TooManyEntries => "TOO_MANY_ENTRIES",
     ImageTooLarge => "IMAGE_TOO_LARGE",
     NoDataToWrite => "NO_DATA_TO_WRITE",
+    NotFound => "NOT_FOUND",
+    MethodNotAllowed => "METHOD_NOT_ALLOWED",
+    BodyTooLarge => "BODY_TOO_LARGE",
+    ForbiddenHost => "FORBIDDEN_HOST",
+    Busy => "BUSY",
+    Internal => "INTERNAL",
 }
 
 impl fmt::Display for ErrorCode {

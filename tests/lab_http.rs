@@ -3,9 +3,13 @@
 //! change with the model, explain and check answer with the documented JSON,
 //! bad requests get 4xx with structured problems and the server goes on
 //! serving, and concurrent clients each get their own scene's picture.
+//! HTTP as clients send it (keep-alive, chunked bodies, `Expect:
+//! 100-continue`), requests addressed to other hosts or sent by other
+//! sites refused, and neither a flood of half-sent requests nor random
+//! bytes keep the server from serving.
 
 use std::collections::HashMap;
-use std::io::{BufRead, BufReader, Write};
+use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpStream};
 use std::time::Duration;
 
@@ -98,7 +102,7 @@ fn connect(addr: SocketAddr) -> TcpStream {
 fn request(addr: SocketAddr, method: &str, path: &str, body: &[u8]) -> Answer {
     let mut s = connect(addr);
     let head = format!(
-        "{method} {path} HTTP/1.1\r\nHost: test\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
         body.len()
     );
     s.write_all(head.as_bytes()).unwrap();
@@ -594,21 +598,29 @@ fn bad_requests_get_4xx_with_problems_and_the_server_goes_on() {
     // Unknown path, wrong method.
     let a = get(addr, "/secret/../../etc/passwd");
     assert_eq!(a.status, 404);
-    assert_eq!(a.problems(), [("INVALID_FILE_NAME".into(), "path".into())]);
+    assert_eq!(a.problems(), [("NOT_FOUND".into(), "path".into())]);
     let a = get(addr, "/api/render");
     assert_eq!(a.status, 405);
     assert_eq!(a.header("allow"), "POST");
+    assert_eq!(
+        a.problems(),
+        [("METHOD_NOT_ALLOWED".into(), "method".into())]
+    );
     // An oversized body, sent in full.
     let big = vec![b' '; lab::MAX_BODY + 1];
     let a = request(addr, "POST", "/api/check", &big);
     assert_eq!(a.status, 413);
-    assert_eq!(a.problems(), [("TOO_MANY_ENTRIES".into(), "body".into())]);
+    assert_eq!(a.problems(), [("BODY_TOO_LARGE".into(), "body".into())]);
     // An absurd Content-Length with no body behind it.
     let mut s = connect(addr);
-    s.write_all(b"POST /api/render HTTP/1.1\r\nHost: t\r\nContent-Length: 999999999999999\r\n\r\n")
-        .unwrap();
+    s.write_all(
+        format!("POST /api/render HTTP/1.1\r\nHost: {addr}\r\nContent-Length: 999999999999999\r\n\r\n")
+            .as_bytes(),
+    )
+    .unwrap();
     let a = read_answer(&mut BufReader::new(s));
     assert_eq!(a.status, 413);
+    assert_eq!(a.problems(), [("BODY_TOO_LARGE".into(), "body".into())]);
     // A malformed request head, and an oversized one.
     let mut s = connect(addr);
     s.write_all(b"\x01\x02 nonsense\r\n\r\n").unwrap();
@@ -619,6 +631,10 @@ fn bad_requests_get_4xx_with_problems_and_the_server_goes_on() {
         "a".repeat(lab::MAX_HEAD + 10)
     );
     let _ = s.write_all(long.as_bytes());
+    assert_eq!(read_answer(&mut BufReader::new(s)).status, 431);
+    let mut s = connect(addr);
+    let many: String = (0..100).map(|i| format!("X-H{i}: {i}\r\n")).collect();
+    let _ = s.write_all(format!("GET / HTTP/1.1\r\nHost: {addr}\r\n{many}\r\n").as_bytes());
     assert_eq!(read_answer(&mut BufReader::new(s)).status, 431);
 
     // Still serving, pictures included.
@@ -637,7 +653,7 @@ fn one_connection_serves_many_requests() {
     let mut reader = BufReader::new(s.try_clone().unwrap());
     for i in 0..5 {
         let head = format!(
-            "POST /api/render HTTP/1.1\r\nHost: t\r\nContent-Length: {}\r\n\r\n",
+            "POST /api/render HTTP/1.1\r\nHost: {addr}\r\nContent-Length: {}\r\n\r\n",
             body.len()
         );
         s.write_all(head.as_bytes()).unwrap();
@@ -645,7 +661,8 @@ fn one_connection_serves_many_requests() {
         let a = read_answer(&mut reader);
         assert_eq!(a.status, 200, "request {i}");
         assert_eq!(a.body.len(), 80 * 60 * 4);
-        assert_eq!(a.header("connection"), "keep-alive");
+        // HTTP/1.1 keeps the connection open unless told otherwise.
+        assert_ne!(a.header("connection"), "close");
     }
 }
 
@@ -790,4 +807,410 @@ fn every_change_shows_even_when_the_renderer_is_reused() {
     let (_, _, b) = render_rgba(addr, &json!({ "scene": high, "width": w, "height": h }));
     assert!(a.iter().zip(&b).all(|(x, y)| (0..3).all(|c| y[c] >= x[c])));
     assert!(a != b);
+}
+
+// ------------------------------------------------------- HTTP hardening
+
+/// Reads the rest of `s` until the server closes it (or `limit` bytes).
+fn read_to_close(s: &mut TcpStream, limit: usize) -> std::io::Result<Vec<u8>> {
+    let mut all = Vec::new();
+    let mut chunk = [0u8; 8192];
+    while all.len() < limit {
+        match s.read(&mut chunk) {
+            Ok(0) => break,
+            Ok(n) => all.extend_from_slice(&chunk[..n]),
+            Err(e) if e.kind() == std::io::ErrorKind::ConnectionReset => break,
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(all)
+}
+
+/// `body` in HTTP chunked encoding, cut into pieces of `piece` bytes.
+fn chunked(body: &[u8], piece: usize) -> Vec<u8> {
+    let mut out = Vec::new();
+    for part in body.chunks(piece) {
+        out.extend_from_slice(format!("{:x}\r\n", part.len()).as_bytes());
+        out.extend_from_slice(part);
+        out.extend_from_slice(b"\r\n");
+    }
+    out.extend_from_slice(b"0\r\n\r\n");
+    out
+}
+
+/// A small deterministic generator for the random-bytes test.
+struct XorShift(u64);
+
+impl XorShift {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn below(&mut self, n: u64) -> usize {
+        (self.next() % n) as usize
+    }
+    fn bytes(&mut self, n: usize) -> Vec<u8> {
+        (0..n).map(|_| self.next() as u8).collect()
+    }
+}
+
+#[test]
+fn a_chunked_render_request_gets_the_same_picture() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+    let req = json!({ "scene": scene, "width": 96, "height": 72, "lighting": "Phong" });
+    let (_, _, want) = render_rgba(addr, &req);
+    let body = req.to_string();
+    let mut s = connect(addr);
+    let mut reader = BufReader::new(s.try_clone().unwrap());
+    // Twice on one connection: the chunked body is read to its end.
+    for piece in [7, 1000] {
+        let head = format!(
+            "POST /api/render HTTP/1.1\r\nHost: {addr}\r\nContent-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n"
+        );
+        s.write_all(head.as_bytes()).unwrap();
+        s.write_all(&chunked(body.as_bytes(), piece)).unwrap();
+        let a = read_answer(&mut reader);
+        assert_eq!(
+            a.status,
+            200,
+            "chunked in pieces of {piece}: {}",
+            String::from_utf8_lossy(&a.body)
+        );
+        assert_eq!((a.header("x-width"), a.header("x-height")), ("96", "72"));
+        assert!(rgb_of(&a.body) == want, "the picture of the scene sent");
+    }
+    // A chunked body over the limit is refused as it arrives.
+    let mut s = connect(addr);
+    let head = format!(
+        "POST /api/check HTTP/1.1\r\nHost: {addr}\r\nTransfer-Encoding: chunked\r\n\r\n"
+    );
+    s.write_all(head.as_bytes()).unwrap();
+    let big = vec![b' '; lab::MAX_BODY + 10];
+    let _ = s.write_all(&chunked(&big, 64 << 10));
+    let a = read_answer(&mut BufReader::new(s));
+    assert_eq!(a.status, 413);
+    assert_eq!(a.problems(), [("BODY_TOO_LARGE".into(), "body".into())]);
+}
+
+#[test]
+fn expect_100_continue_is_answered_before_the_body_is_sent() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+    let body = json!({ "scene": scene, "width": 40, "height": 30 }).to_string();
+    let mut s = connect(addr);
+    let mut reader = BufReader::new(s.try_clone().unwrap());
+    let head = format!(
+        "POST /api/render HTTP/1.1\r\nHost: {addr}\r\nContent-Length: {}\r\nExpect: 100-continue\r\n\r\n",
+        body.len()
+    );
+    s.write_all(head.as_bytes()).unwrap();
+    // The interim answer comes first, with no body sent yet.
+    let mut line = String::new();
+    reader.read_line(&mut line).unwrap();
+    assert!(line.starts_with("HTTP/1.1 100"), "{line:?}");
+    line.clear();
+    reader.read_line(&mut line).unwrap();
+    assert_eq!(line, "\r\n");
+    s.write_all(body.as_bytes()).unwrap();
+    let a = read_answer(&mut reader);
+    assert_eq!(a.status, 200);
+    assert_eq!(a.body.len(), 40 * 30 * 4);
+
+    // Too large a body is refused at once, without asking for it.
+    let mut s = connect(addr);
+    let head = format!(
+        "POST /api/render HTTP/1.1\r\nHost: {addr}\r\nContent-Length: {}\r\nExpect: 100-continue\r\n\r\n",
+        lab::MAX_BODY + 1
+    );
+    s.write_all(head.as_bytes()).unwrap();
+    let a = read_answer(&mut BufReader::new(s));
+    assert_eq!(a.status, 413);
+    assert_eq!(a.problems(), [("BODY_TOO_LARGE".into(), "body".into())]);
+}
+
+#[test]
+fn requests_of_different_kinds_share_one_connection() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let mut s = connect(addr);
+    let mut reader = BufReader::new(s.try_clone().unwrap());
+    s.write_all(format!("GET /api/scene HTTP/1.1\r\nHost: {addr}\r\n\r\n").as_bytes())
+        .unwrap();
+    let first = read_answer(&mut reader);
+    assert_eq!(first.status, 200);
+    let scene = first.json();
+    let body = json!({ "scene": scene, "width": 8, "height": 6 }).to_string();
+    // Two requests written at once (pipelined) are answered in order.
+    let two = format!(
+        "POST /api/render HTTP/1.1\r\nHost: {addr}\r\nContent-Length: {}\r\n\r\n{body}GET /nope HTTP/1.1\r\nHost: {addr}\r\n\r\n",
+        body.len()
+    );
+    s.write_all(two.as_bytes()).unwrap();
+    let a = read_answer(&mut reader);
+    assert_eq!(a.status, 200);
+    assert_eq!(a.body.len(), 8 * 6 * 4);
+    let b = read_answer(&mut reader);
+    assert_eq!(b.status, 404);
+    assert_eq!(b.codes(), ["NOT_FOUND"]);
+    // `Connection: close` is honoured: the answer, then the end.
+    s.write_all(format!("GET / HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n").as_bytes())
+        .unwrap();
+    let c = read_answer(&mut reader);
+    assert_eq!(c.status, 200);
+    let mut rest = Vec::new();
+    reader.read_to_end(&mut rest).unwrap();
+    assert!(rest.is_empty());
+}
+
+/// A GET of `path` with `Host: host` (and `extra` headers) on a new connection.
+fn get_as(addr: SocketAddr, host: &str, path: &str) -> Answer {
+    let mut s = connect(addr);
+    s.write_all(format!("GET {path} HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n\r\n").as_bytes())
+        .unwrap();
+    read_answer(&mut BufReader::new(s))
+}
+
+/// A POST to `/api/check` with `Origin: origin`.
+fn check_from(addr: SocketAddr, origin: &str) -> Answer {
+    let body = json!({ "text": "{}", "defaults": true }).to_string();
+    let mut s = connect(addr);
+    s.write_all(
+        format!(
+            "POST /api/check HTTP/1.1\r\nHost: {addr}\r\nOrigin: {origin}\r\nContent-Type: text/plain\r\nContent-Length: {}\r\nConnection: close\r\n\r\n{body}",
+            body.len()
+        )
+        .as_bytes(),
+    )
+    .unwrap();
+    read_answer(&mut BufReader::new(s))
+}
+
+#[test]
+fn requests_for_another_host_or_from_another_site_are_refused() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let port = addr.port();
+    for host in [
+        format!("127.0.0.1:{port}"),
+        format!("localhost:{port}"),
+        format!("[::1]:{port}"),
+    ] {
+        assert_eq!(get_as(addr, &host, "/").status, 200, "{host}");
+    }
+    for host in [
+        "evil.example".to_string(),
+        format!("evil.example:{port}"),
+        format!("127.0.0.1:{}", port ^ 1),
+        format!("localhost.evil.example:{port}"),
+    ] {
+        let a = get_as(addr, &host, "/api/scene");
+        assert_eq!(a.status, 403, "{host}");
+        let v = a.json();
+        assert_eq!(v["problems"][0]["code"], "FORBIDDEN_HOST");
+        assert_eq!(v["problems"][0]["field"], "Host");
+        assert_eq!(v["problems"][0]["value"], json!(host));
+    }
+    // No Host at all (HTTP/1.0 lets one leave it out).
+    let mut s = connect(addr);
+    s.write_all(b"GET / HTTP/1.0\r\n\r\n").unwrap();
+    let a = read_answer(&mut BufReader::new(s));
+    assert_eq!(a.status, 403);
+    assert_eq!(a.codes(), ["FORBIDDEN_HOST"]);
+
+    // A POST from a page of another site is refused; from the lab's own
+    // page, or from no page at all, it is answered.
+    for origin in ["http://evil.example", "null", &format!("http://evil.example:{port}")] {
+        let a = check_from(addr, origin);
+        assert_eq!(a.status, 403, "{origin}");
+        assert_eq!(a.problems(), [("FORBIDDEN_HOST".into(), "Origin".into())]);
+    }
+    for origin in [format!("http://127.0.0.1:{port}"), format!("http://localhost:{port}")] {
+        assert_eq!(check_from(addr, &origin).status, 200, "{origin}");
+    }
+    assert_eq!(
+        post(addr, "/api/check", &json!({ "text": "{}", "defaults": true })).status,
+        200
+    );
+}
+
+#[test]
+fn allowed_hosts_are_served_under_their_name() {
+    let allowed: lab::AllowedHost = "lab.example".parse().unwrap();
+    let lab = lab::Lab::bind("127.0.0.1:0", &Scene::default())
+        .unwrap()
+        .allow_host(allowed)
+        .spawn()
+        .unwrap();
+    let addr = lab.local_addr();
+    assert_eq!(get_as(addr, "lab.example", "/").status, 200);
+    assert_eq!(get_as(addr, "LAB.example:8443", "/").status, 200);
+    assert_eq!(get_as(addr, &addr.to_string(), "/").status, 200);
+    assert_eq!(get_as(addr, "other.example", "/").status, 403);
+    assert_eq!(check_from(addr, "https://lab.example").status, 200);
+    assert_eq!(check_from(addr, "https://other.example").status, 403);
+}
+
+/// Starts `lightlab serve --port 0 ARGS`; the child and the address printed.
+fn serve_child(args: &[&str]) -> (std::process::Child, SocketAddr) {
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+        .args(["serve", "--port", "0"])
+        .args(args)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut line = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut line)
+        .unwrap();
+    let addr = line
+        .split_whitespace()
+        .find_map(|w| w.strip_prefix("http://"))
+        .and_then(|w| w.trim_end_matches('/').parse().ok());
+    match addr {
+        Some(addr) => (child, addr),
+        None => {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("serve printed {line:?}");
+        }
+    }
+}
+
+#[test]
+fn serve_allow_host_serves_under_another_name_and_refuses_bad_names() {
+    let (mut child, addr) = serve_child(&["--allow-host", "lab.example", "--allow-host", "other.example:9"]);
+    let answers = [
+        get_as(addr, "lab.example", "/").status,
+        get_as(addr, "other.example:9", "/").status,
+        get_as(addr, "other.example", "/").status,
+        get_as(addr, "evil.example", "/").status,
+        get_as(addr, &addr.to_string(), "/").status,
+    ];
+    let _ = child.kill();
+    let _ = child.wait();
+    assert_eq!(answers, [200, 200, 403, 403, 200]);
+
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+        .args(["serve", "--port", "0", "--allow-host", "http://lab.example/"])
+        .stdin(std::process::Stdio::null())
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(err.contains("--allow-host") && err.contains("http://lab.example/"), "{err}");
+}
+
+/// Opens `n` connections that each send part of a request and then nothing.
+fn half_sent(addr: SocketAddr, n: usize) -> Vec<TcpStream> {
+    (0..n)
+        .map(|i| {
+            let mut s = connect(addr);
+            let part = match i % 3 {
+                0 => "POST /api/render HTTP/1.1\r\nHost: 127".to_string(),
+                1 => format!("POST /api/render HTTP/1.1\r\nHost: {addr}\r\nContent-Length: 5000\r\n\r\n{{\"scene\":"),
+                _ => "G".to_string(),
+            };
+            s.write_all(part.as_bytes()).unwrap();
+            s
+        })
+        .collect()
+}
+
+/// A new client is served while `flood` is open (a read timeout of several
+/// seconds bounds the wait, so a server that makes it wait for the flood's
+/// timeouts fails).
+fn served_despite(addr: SocketAddr, scene: &Value) {
+    let mut s = TcpStream::connect(addr).unwrap();
+    s.set_read_timeout(Some(Duration::from_secs(5))).unwrap();
+    s.write_all(format!("GET / HTTP/1.1\r\nHost: {addr}\r\n\r\n").as_bytes())
+        .unwrap();
+    let mut reader = BufReader::new(s.try_clone().unwrap());
+    assert_eq!(read_answer(&mut reader).status, 200);
+    let body = json!({ "scene": scene, "width": 32, "height": 24 }).to_string();
+    s.write_all(
+        format!(
+            "POST /api/render HTTP/1.1\r\nHost: {addr}\r\nContent-Length: {}\r\n\r\n{body}",
+            body.len()
+        )
+        .as_bytes(),
+    )
+    .unwrap();
+    let a = read_answer(&mut reader);
+    assert_eq!(a.status, 200);
+    assert_eq!(a.body.len(), 32 * 24 * 4);
+}
+
+#[test]
+fn three_hundred_half_sent_requests_do_not_keep_a_new_client_out() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+    let flood = half_sent(addr, 300);
+    served_despite(addr, &scene);
+    served_despite(addr, &scene);
+    drop(flood);
+}
+
+#[test]
+fn past_the_connection_limit_the_longest_idle_connections_make_room() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+    let mut flood = half_sent(addr, lab::MAX_CONNECTIONS + 40);
+    served_despite(addr, &scene);
+    // The first connections of the flood, idle the longest, were closed to
+    // make room: reading one ends at once instead of waiting for a timeout.
+    let first = &mut flood[0];
+    first
+        .set_read_timeout(Some(Duration::from_secs(5)))
+        .unwrap();
+    let got = read_to_close(first, 1 << 16).expect("closed, not timed out");
+    assert!(got.is_empty(), "closed without an answer: {:?}", String::from_utf8_lossy(&got));
+    drop(flood);
+    served_despite(addr, &scene);
+}
+
+#[test]
+fn random_bytes_do_not_stop_the_server() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+    let mut rng = XorShift(0x9E37_79B9_7F4A_7C15);
+    let heads = [
+        String::new(),
+        "GET / HTTP/1.1\r\n".to_string(),
+        format!("POST /api/render HTTP/1.1\r\nHost: {addr}\r\n"),
+        format!("POST /api/render HTTP/1.1\r\nHost: {addr}\r\nContent-Length: 64\r\n\r\n"),
+        format!("POST /api/check HTTP/1.1\r\nHost: {addr}\r\nTransfer-Encoding: chunked\r\n\r\n"),
+    ];
+    let mut statuses = HashMap::new();
+    for i in 0..1500 {
+        let mut s = connect(addr);
+        s.set_read_timeout(Some(Duration::from_secs(20))).unwrap();
+        let mut msg = heads[i % heads.len()].as_bytes().to_vec();
+        let n = 1 + rng.below(2048);
+        msg.extend(rng.bytes(n));
+        let _ = s.write_all(&msg);
+        // No more to send: the server must answer or close, not wait.
+        let _ = s.shutdown(std::net::Shutdown::Write);
+        let got = read_to_close(&mut s, 1 << 20).expect("an answer or a close, not a hang");
+        let status = std::str::from_utf8(&got[..got.len().min(12)])
+            .ok()
+            .and_then(|l| l.strip_prefix("HTTP/1.1 "))
+            .and_then(|l| l.get(..3))
+            .unwrap_or("none")
+            .to_string();
+        *statuses.entry(status).or_insert(0) += 1;
+    }
+    // Random bytes are never a request the lab would carry out.
+    assert!(!statuses.contains_key("200"), "{statuses:?}");
+    assert!(statuses.keys().any(|k| k.starts_with('4')), "{statuses:?}");
+    served_despite(addr, &scene);
 }

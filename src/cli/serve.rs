@@ -1,10 +1,11 @@
 //! `lightlab serve`: the interactive lab page.
 
 use std::io::Write;
+use std::net::IpAddr;
 use std::path::PathBuf;
 
 use clap::Args;
-use lightlab::lab::Lab;
+use lightlab::lab::{AllowedHost, Lab};
 
 /// Arguments of `lightlab serve`.
 #[derive(Args, Debug)]
@@ -17,6 +18,12 @@ pub struct ServeArgs {
     /// The address to listen on. The default serves this machine only.
     #[arg(long, default_value = "127.0.0.1")]
     pub host: String,
+    /// Also answer requests addressed to NAME (e.g. `lab.example`, on any
+    /// port, or `lab.example:8080`), for a lab reached under another name.
+    /// Without it the lab answers only to 127.0.0.1, localhost, [::1] and
+    /// the --host address, on its port. May be given more than once.
+    #[arg(long = "allow-host", value_name = "NAME")]
+    pub allow_host: Vec<AllowedHost>,
     /// Use the defaults for a missing room size, shading or lighting model
     /// without asking.
     #[arg(long)]
@@ -32,13 +39,27 @@ pub fn run(args: ServeArgs) -> i32 {
         Err(code) => return code,
     };
     let host = args.host.trim_start_matches('[').trim_end_matches(']');
-    let lab = match Lab::bind((host, args.port), &scene) {
+    let mut lab = match Lab::bind((host, args.port), &scene) {
         Ok(lab) => lab,
         Err(e) => {
             eprintln!("cannot listen on {}:{}: {e}", args.host, args.port);
             return 1;
         }
     };
+    // A --host given by name is a name the lab answers to, on its port.
+    if host.parse::<IpAddr>().is_err() {
+        let port = lab.local_addr().map_or(args.port, |a| a.port());
+        match format!("{host}:{port}").parse::<AllowedHost>() {
+            Ok(name) => lab = lab.allow_host(name),
+            Err(e) => {
+                eprintln!("--host: {e}");
+                return 2;
+            }
+        }
+    }
+    for name in args.allow_host {
+        lab = lab.allow_host(name);
+    }
     let mut out = std::io::stdout();
     let _ = writeln!(out, "lightlab lab: {}", lab.url());
     let _ = writeln!(out, "Open it in a browser; press Ctrl+C to stop.");

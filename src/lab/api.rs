@@ -185,7 +185,7 @@ pub(crate) fn handle<'b>(
         _ => Response::problem(
             404,
             Problem::new(
-                ErrorCode::InvalidFileName,
+                ErrorCode::NotFound,
                 "no such page; the lab serves /, /app.js, /style.css, /api/scene, /api/render, /api/explain and /api/check",
             )
             .field("path")
@@ -198,7 +198,7 @@ fn wrong_method(req: &Request<'_>, allow: &'static str) -> Response<'static> {
     Response::problem(
         405,
         Problem::new(
-            ErrorCode::InvalidFileName,
+            ErrorCode::MethodNotAllowed,
             format!("{} accepts {allow}", short(req.path)),
         )
         .field("method")
@@ -688,7 +688,7 @@ fn api_check(body: &[u8]) -> Response<'static> {
         Err(e) => Response::problem(
             500,
             Problem::new(
-                ErrorCode::NoDataToWrite,
+                ErrorCode::Internal,
                 format!("JSON encoding failed: {e}"),
             ),
         ),

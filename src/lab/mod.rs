@@ -32,19 +32,44 @@
 //!
 //! # Errors
 //!
-//! Every refused request gets a 4xx status and a JSON body
+//! Every refused request gets a 4xx or 5xx status and a JSON body
 //! `{"problems": [...]}`, the serde form of [`crate::Error`]:
 //!
 //! | status | when | codes |
 //! |---|---|---|
 //! | 400 | the body is not JSON, or a request field is missing, unknown or of the wrong type | PARSE_ERROR, FILE_EMPTY, MISSING_FIELD, UNKNOWN_FIELD, TYPE_MISMATCH |
-//! | 404 | unknown path | INVALID_FILE_NAME (field `path`) |
-//! | 405 | known path, wrong method | INVALID_FILE_NAME (field `method`) |
-//! | 411 | a chunked body (send `Content-Length`) | TYPE_MISMATCH |
-//! | 413 | the body is over [`MAX_BODY`] bytes | TOO_MANY_ENTRIES (field `body`) |
+//! | 403 | `Host` (or an absolute request target) names another host than the lab, or a request other than `GET`/`HEAD` comes from a page of another site (`Origin`); see below | FORBIDDEN_HOST (field `Host` or `Origin`) |
+//! | 404 | unknown path | NOT_FOUND (field `path`) |
+//! | 405 | known path, wrong method (the `Allow` header lists the right ones) | METHOD_NOT_ALLOWED (field `method`) |
+//! | 413 | the body is over [`MAX_BODY`] bytes (by `Content-Length`, or as a chunked body arrives) | BODY_TOO_LARGE (field `body`) |
 //! | 422 | the scene or a value is invalid, the picture or the scene too large | as `lightlab check`; IMAGE_TOO_LARGE; INVALID_MESH (field `Object`); INVALID_LIGHTING_MODEL, INVALID_SHADING_MODEL for the overrides |
-//! | 431 | the request head is over 16 KiB | TOO_MANY_ENTRIES (field `head`) |
-//! | 500 | an internal failure (the server goes on serving) | NO_DATA_TO_WRITE |
+//! | 500 | an internal failure (the server goes on serving) | INTERNAL |
+//! | 503 | all [`MAX_CONNECTIONS`] connections have a request being answered | BUSY |
+//!
+//! A request head the HTTP layer cannot parse gets 400, and one over
+//! [`MAX_HEAD`] bytes or of more than 64 headers 431, both with an empty
+//! body, and the connection is closed.
+//!
+//! # HTTP
+//!
+//! HTTP/1.1 as clients send it: keep-alive, `Content-Length` or chunked
+//! request bodies, `Expect: 100-continue`. A connection must send each
+//! request head within [`HEAD_TIMEOUT`] (of opening, or of its previous
+//! answer: an idle keep-alive connection is closed then) and its body within
+//! [`BODY_TIMEOUT`], or it is closed; so is one whose client stops reading
+//! its answer for [`WRITE_TIMEOUT`]. Past [`MAX_CONNECTIONS`] open
+//! connections, the one idle the longest (not being answered) is closed to
+//! make room, so connections that send nothing cannot keep others out.
+//! Drawing runs on a few handler threads, never on the thread that reads
+//! and writes the connections.
+//!
+//! The lab answers only requests addressed to itself, against DNS
+//! rebinding (a page of another site pointing its own name at this
+//! machine): `Host` must be `127.0.0.1:PORT`, `localhost:PORT`,
+//! `[::1]:PORT`, the address listened on (any IP address when that is
+//! `0.0.0.0` or `::`), or a name given with [`Lab::allow_host`]
+//! (`lightlab serve --allow-host NAME`). A request other than `GET` and
+//! `HEAD` that carries an `Origin` must come from one of those too.
 //!
 //! A scene in `/api/render` and `/api/explain` that leaves out the room size
 //! or the models gets the defaults (the page always sends whole scenes);
@@ -68,17 +93,23 @@
 
 mod api;
 mod assets;
+mod body;
+mod hosts;
 mod http;
 mod pool;
+mod server;
 
 pub use api::{AskedDefault, CheckAnswer, CheckRequest, ExplainRequest, RenderRequest};
+pub use hosts::AllowedHost;
+pub use server::{BODY_TIMEOUT, HEAD_TIMEOUT, WRITE_TIMEOUT};
 
 use std::io;
-use std::net::{SocketAddr, TcpListener, TcpStream, ToSocketAddrs};
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::net::{SocketAddr, TcpListener, ToSocketAddrs};
 use std::sync::Arc;
 use std::thread;
-use std::time::Duration;
+use std::sync::atomic::AtomicU64;
+
+use tokio::sync::Notify;
 
 use crate::scene::Scene;
 
@@ -97,43 +128,51 @@ pub const MAX_SIDE: u32 = 4096;
 /// (the limit of one shape, SPEC §3).
 pub const MAX_TRIANGLES: u64 = crate::geometry::shapes::MAX_TRIANGLES;
 
-/// The most connections served at once; more are answered 503 and closed.
-pub const MAX_CONNECTIONS: usize = 128;
-
-/// How long an idle keep-alive connection stays open.
-const IDLE_TIMEOUT: Duration = Duration::from_secs(60);
+/// The most connections open at once. Past it, the connection idle the
+/// longest is closed to make room; when every one has a request being
+/// answered, a new connection gets 503 (BUSY).
+pub const MAX_CONNECTIONS: usize = 512;
 
 /// What every connection shares: the starting scene, the renderers, the
-/// stop flag and the connection count.
+/// names the lab answers to and the stop signal.
 pub(crate) struct Shared {
     /// The starting scene as scene-file JSON.
     pub(crate) scene_json: String,
     /// Renderers reused from request to request.
     pub(crate) renderers: pool::RendererPool,
-    stop: AtomicBool,
-    connections: AtomicUsize,
+    /// The names the lab answers to.
+    hosts: hosts::Hosts,
+    /// Notified to stop serving.
+    stop: Notify,
+    /// A count of connections' events (openings, requests, answers), to
+    /// tell which connection has been idle the longest.
+    ticks: AtomicU64,
 }
 
 /// A bound, not yet running lab server.
 pub struct Lab {
     listener: TcpListener,
-    shared: Arc<Shared>,
+    scene_json: String,
+    allowed: Vec<AllowedHost>,
 }
 
 impl Lab {
     /// Binds the server to `addr` (use port 0 for an ephemeral port);
     /// `scene` is what `GET /api/scene` and the page start from.
     pub fn bind(addr: impl ToSocketAddrs, scene: &Scene) -> io::Result<Lab> {
-        let listener = TcpListener::bind(addr)?;
+        let listener = listen(addr)?;
         Ok(Lab {
             listener,
-            shared: Arc::new(Shared {
-                scene_json: crate::io::scene_to_json(scene),
-                renderers: pool::RendererPool::for_machine(),
-                stop: AtomicBool::new(false),
-                connections: AtomicUsize::new(0),
-            }),
+            scene_json: crate::io::scene_to_json(scene),
+            allowed: Vec::new(),
         })
+    }
+
+    /// Also answers requests addressed to `host` (see [`AllowedHost`]), for
+    /// a lab reached under another name, e.g. through a proxy.
+    pub fn allow_host(mut self, host: AllowedHost) -> Lab {
+        self.allowed.push(host);
+        self
     }
 
     /// The address actually bound (with the real port when 0 was asked for).
@@ -149,30 +188,34 @@ impl Lab {
         }
     }
 
+    fn into_parts(self) -> io::Result<(TcpListener, Arc<Shared>)> {
+        let addr = self.listener.local_addr()?;
+        let shared = Arc::new(Shared {
+            scene_json: self.scene_json,
+            renderers: pool::RendererPool::for_machine(),
+            hosts: hosts::Hosts::new(addr, self.allowed),
+            stop: Notify::new(),
+            ticks: AtomicU64::new(0),
+        });
+        Ok((self.listener, shared))
+    }
+
     /// Serves until the process ends (or [`LabHandle::stop`] is called on a
-    /// spawned server). Each connection gets its own thread and buffers.
+    /// spawned server). Runs its own small runtime on this thread, so call
+    /// it from outside any async runtime.
     pub fn run(self) -> io::Result<()> {
-        let Lab { listener, shared } = self;
-        for stream in listener.incoming() {
-            if shared.stop.load(Ordering::SeqCst) {
-                break;
-            }
-            match stream {
-                Ok(stream) => accept(stream, &shared),
-                // Out of file descriptors and the like: wait a moment, go on.
-                Err(_) => thread::sleep(Duration::from_millis(10)),
-            }
-        }
-        Ok(())
+        let (listener, shared) = self.into_parts()?;
+        server::run(listener, shared)
     }
 
     /// Serves on a background thread; the handle stops it.
     pub fn spawn(self) -> io::Result<LabHandle> {
-        let addr = self.local_addr()?;
-        let shared = Arc::clone(&self.shared);
+        let (listener, shared) = self.into_parts()?;
+        let addr = listener.local_addr()?;
+        let serving = Arc::clone(&shared);
         let thread = thread::Builder::new()
-            .name("lab-accept".into())
-            .spawn(move || self.run())?;
+            .name("lab-server".into())
+            .spawn(move || server::run(listener, serving))?;
         Ok(LabHandle {
             addr,
             shared,
@@ -211,16 +254,14 @@ impl LabHandle {
         url_of(self.addr)
     }
 
-    /// Stops accepting connections and waits for the accept thread to end
-    /// (open connections finish their current request).
+    /// Stops accepting connections and waits for the server to end (open
+    /// connections finish the request being answered).
     pub fn stop(mut self) {
         self.stop_now();
     }
 
     fn stop_now(&mut self) {
-        self.shared.stop.store(true, Ordering::SeqCst);
-        // Wake the accept loop.
-        let _ = TcpStream::connect_timeout(&self.addr, Duration::from_secs(1));
+        self.shared.stop.notify_one();
         if let Some(t) = self.thread.take() {
             let _ = t.join();
         }
@@ -235,36 +276,37 @@ impl Drop for LabHandle {
     }
 }
 
+/// How many connections the system may hold for the server before it
+/// accepts them (the listen backlog): a burst of new connections waits
+/// there instead of being turned away.
+const BACKLOG: i32 = 1024;
+
+/// Binds a listener to the first of `addr`'s addresses that can be bound.
+fn listen(addr: impl ToSocketAddrs) -> io::Result<TcpListener> {
+    use socket2::{Domain, Protocol, Socket, Type};
+    let mut last = io::Error::new(io::ErrorKind::InvalidInput, "no address to listen on");
+    for addr in addr.to_socket_addrs()? {
+        let bound = Socket::new(Domain::for_address(addr), Type::STREAM, Some(Protocol::TCP))
+            .and_then(|socket| {
+                // As the standard library does: rebinding a port whose old
+                // connections are still closing works.
+                #[cfg(unix)]
+                socket.set_reuse_address(true)?;
+                socket.bind(&addr.into())?;
+                socket.listen(BACKLOG)?;
+                Ok(socket)
+            });
+        match bound {
+            Ok(socket) => return Ok(socket.into()),
+            Err(e) => last = e,
+        }
+    }
+    Err(last)
+}
+
 fn url_of(addr: SocketAddr) -> String {
     match addr {
         SocketAddr::V4(a) => format!("http://{}:{}/", a.ip(), a.port()),
         SocketAddr::V6(a) => format!("http://[{}]:{}/", a.ip(), a.port()),
-    }
-}
-
-/// Hands a new connection to its own thread, or refuses it when too many
-/// are open.
-fn accept(stream: TcpStream, shared: &Arc<Shared>) {
-    if shared.stop.load(Ordering::SeqCst) {
-        return;
-    }
-    let open = shared.connections.fetch_add(1, Ordering::SeqCst);
-    if open >= MAX_CONNECTIONS {
-        shared.connections.fetch_sub(1, Ordering::SeqCst);
-        http::refuse_busy(stream);
-        return;
-    }
-    let _ = stream.set_nodelay(true);
-    let _ = stream.set_read_timeout(Some(IDLE_TIMEOUT));
-    let _ = stream.set_write_timeout(Some(IDLE_TIMEOUT));
-    let conn_shared = Arc::clone(shared);
-    let spawned = thread::Builder::new()
-        .name("lab-conn".into())
-        .spawn(move || {
-            http::serve_connection(stream, &conn_shared);
-            conn_shared.connections.fetch_sub(1, Ordering::SeqCst);
-        });
-    if spawned.is_err() {
-        shared.connections.fetch_sub(1, Ordering::SeqCst);
     }
 }
