@@ -614,8 +614,10 @@ fn bad_requests_get_4xx_with_problems_and_the_server_goes_on() {
     // An absurd Content-Length with no body behind it.
     let mut s = connect(addr);
     s.write_all(
-        format!("POST /api/render HTTP/1.1\r\nHost: {addr}\r\nContent-Length: 999999999999999\r\n\r\n")
-            .as_bytes(),
+        format!(
+            "POST /api/render HTTP/1.1\r\nHost: {addr}\r\nContent-Length: 999999999999999\r\n\r\n"
+        )
+        .as_bytes(),
     )
     .unwrap();
     let a = read_answer(&mut BufReader::new(s));
@@ -885,9 +887,8 @@ fn a_chunked_render_request_gets_the_same_picture() {
     }
     // A chunked body over the limit is refused as it arrives.
     let mut s = connect(addr);
-    let head = format!(
-        "POST /api/check HTTP/1.1\r\nHost: {addr}\r\nTransfer-Encoding: chunked\r\n\r\n"
-    );
+    let head =
+        format!("POST /api/check HTTP/1.1\r\nHost: {addr}\r\nTransfer-Encoding: chunked\r\n\r\n");
     s.write_all(head.as_bytes()).unwrap();
     let big = vec![b' '; lab::MAX_BODY + 10];
     let _ = s.write_all(&chunked(&big, 64 << 10));
@@ -970,8 +971,10 @@ fn requests_of_different_kinds_share_one_connection() {
 /// A GET of `path` with `Host: host` (and `extra` headers) on a new connection.
 fn get_as(addr: SocketAddr, host: &str, path: &str) -> Answer {
     let mut s = connect(addr);
-    s.write_all(format!("GET {path} HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n\r\n").as_bytes())
-        .unwrap();
+    s.write_all(
+        format!("GET {path} HTTP/1.1\r\nHost: {host}\r\nConnection: close\r\n\r\n").as_bytes(),
+    )
+    .unwrap();
     read_answer(&mut BufReader::new(s))
 }
 
@@ -1024,16 +1027,28 @@ fn requests_for_another_host_or_from_another_site_are_refused() {
 
     // A POST from a page of another site is refused; from the lab's own
     // page, or from no page at all, it is answered.
-    for origin in ["http://evil.example", "null", &format!("http://evil.example:{port}")] {
+    for origin in [
+        "http://evil.example",
+        "null",
+        &format!("http://evil.example:{port}"),
+    ] {
         let a = check_from(addr, origin);
         assert_eq!(a.status, 403, "{origin}");
         assert_eq!(a.problems(), [("FORBIDDEN_HOST".into(), "Origin".into())]);
     }
-    for origin in [format!("http://127.0.0.1:{port}"), format!("http://localhost:{port}")] {
+    for origin in [
+        format!("http://127.0.0.1:{port}"),
+        format!("http://localhost:{port}"),
+    ] {
         assert_eq!(check_from(addr, &origin).status, 200, "{origin}");
     }
     assert_eq!(
-        post(addr, "/api/check", &json!({ "text": "{}", "defaults": true })).status,
+        post(
+            addr,
+            "/api/check",
+            &json!({ "text": "{}", "defaults": true })
+        )
+        .status,
         200
     );
 }
@@ -1085,7 +1100,12 @@ fn serve_child(args: &[&str]) -> (std::process::Child, SocketAddr) {
 
 #[test]
 fn serve_allow_host_serves_under_another_name_and_refuses_bad_names() {
-    let (mut child, addr) = serve_child(&["--allow-host", "lab.example", "--allow-host", "other.example:9"]);
+    let (mut child, addr) = serve_child(&[
+        "--allow-host",
+        "lab.example",
+        "--allow-host",
+        "other.example:9",
+    ]);
     let answers = [
         get_as(addr, "lab.example", "/").status,
         get_as(addr, "other.example:9", "/").status,
@@ -1098,13 +1118,22 @@ fn serve_allow_host_serves_under_another_name_and_refuses_bad_names() {
     assert_eq!(answers, [200, 200, 403, 403, 200]);
 
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .args(["serve", "--port", "0", "--allow-host", "http://lab.example/"])
+        .args([
+            "serve",
+            "--port",
+            "0",
+            "--allow-host",
+            "http://lab.example/",
+        ])
         .stdin(std::process::Stdio::null())
         .output()
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
-    assert!(err.contains("--allow-host") && err.contains("http://lab.example/"), "{err}");
+    assert!(
+        err.contains("--allow-host") && err.contains("http://lab.example/"),
+        "{err}"
+    );
 }
 
 /// Opens `n` connections that each send part of a request and then nothing.
@@ -1172,7 +1201,11 @@ fn past_the_connection_limit_the_longest_idle_connections_make_room() {
         .set_read_timeout(Some(Duration::from_secs(5)))
         .unwrap();
     let got = read_to_close(first, 1 << 16).expect("closed, not timed out");
-    assert!(got.is_empty(), "closed without an answer: {:?}", String::from_utf8_lossy(&got));
+    assert!(
+        got.is_empty(),
+        "closed without an answer: {:?}",
+        String::from_utf8_lossy(&got)
+    );
     drop(flood);
     served_despite(addr, &scene);
 }

@@ -687,10 +687,7 @@ fn api_check(body: &[u8]) -> Response<'static> {
         Ok(json) => Response::json(status, json),
         Err(e) => Response::problem(
             500,
-            Problem::new(
-                ErrorCode::Internal,
-                format!("JSON encoding failed: {e}"),
-            ),
+            Problem::new(ErrorCode::Internal, format!("JSON encoding failed: {e}")),
         ),
     }
 }

@@ -106,7 +106,8 @@ pub(crate) struct Lent {
 
 impl Drop for Lent {
     fn drop(&mut self) {
-        self.home.give_back(self.slot, std::mem::take(&mut self.buf));
+        self.home
+            .give_back(self.slot, std::mem::take(&mut self.buf));
     }
 }
 
@@ -239,6 +240,9 @@ mod tests {
         let addr = bufs.png[90..].as_ptr() as usize;
         assert!(lend(&mut bufs, addr, 20, &home).is_none());
         assert_eq!(bufs.png.len(), 100);
-        assert!(matches!(lend(&mut bufs, addr, 10, &home), Some(Chunk::Lent(_))));
+        assert!(matches!(
+            lend(&mut bufs, addr, 10, &home),
+            Some(Chunk::Lent(_))
+        ));
     }
 }

@@ -17,7 +17,7 @@ use hyper::header::{HeaderMap, HOST, ORIGIN};
 use hyper::http::uri::Authority;
 use hyper::{Method, Uri};
 
-use crate::error::{ErrorCode, Problem};
+use crate::error::{Error, ErrorCode, Problem};
 
 /// Another name the lab answers to (`--allow-host`), e.g. `lab.example`
 /// (on any port) or `lab.example:8080` (on that port only); host names,
@@ -148,11 +148,13 @@ impl Hosts {
         method: &Method,
         uri: &Uri,
         headers: &HeaderMap,
-    ) -> Result<(), Problem> {
+    ) -> Result<(), Error> {
         let refuse = |field: &str, value: &str| {
-            Problem::new(ErrorCode::ForbiddenHost, self.rule())
-                .field(field)
-                .value(short(value))
+            Error::one(
+                Problem::new(ErrorCode::ForbiddenHost, self.rule())
+                    .field(field)
+                    .value(short(value)),
+            )
         };
         if let Some(authority) = uri.authority() {
             if !self.allows_authority(authority.as_str(), None) {
@@ -234,7 +236,8 @@ mod tests {
     fn host_ok(h: &Hosts, host: &str) -> bool {
         let mut headers = HeaderMap::new();
         headers.insert(HOST, host.parse().unwrap());
-        h.check(&Method::GET, &Uri::from_static("/"), &headers).is_ok()
+        h.check(&Method::GET, &Uri::from_static("/"), &headers)
+            .is_ok()
     }
 
     fn origin_ok(h: &Hosts, origin: &str) -> bool {
@@ -332,14 +335,21 @@ mod tests {
         let err = h
             .check(&Method::POST, &Uri::from_static("/api/render"), &headers)
             .unwrap_err();
-        assert_eq!(err.code, ErrorCode::ForbiddenHost);
-        assert_eq!(err.field.as_deref(), Some("Origin"));
-        assert_eq!(err.value.as_deref(), Some("http://evil.example"));
+        let p = &err.problems[0];
+        assert_eq!(p.code, ErrorCode::ForbiddenHost);
+        assert_eq!(p.field.as_deref(), Some("Origin"));
+        assert_eq!(p.value.as_deref(), Some("http://evil.example"));
     }
 
     #[test]
     fn allowed_host_names_are_checked() {
-        for ok in ["lab.example", "lab.example:8080", "10.0.0.2", "[fe80::1]:80", "my_host"] {
+        for ok in [
+            "lab.example",
+            "lab.example:8080",
+            "10.0.0.2",
+            "[fe80::1]:80",
+            "my_host",
+        ] {
             let a: AllowedHost = ok.parse().unwrap();
             assert_eq!(a.to_string(), ok.to_ascii_lowercase());
         }

@@ -105,9 +105,9 @@ pub use server::{BODY_TIMEOUT, HEAD_TIMEOUT, WRITE_TIMEOUT};
 
 use std::io;
 use std::net::{SocketAddr, TcpListener, ToSocketAddrs};
+use std::sync::atomic::AtomicU64;
 use std::sync::Arc;
 use std::thread;
-use std::sync::atomic::AtomicU64;
 
 use tokio::sync::Notify;
 

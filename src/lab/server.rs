@@ -12,8 +12,8 @@
 //! room for the new one; only when every one of them is being answered does
 //! a new connection get 503.
 
-use std::convert::Infallible;
 use std::collections::HashMap;
+use std::convert::Infallible;
 use std::io;
 use std::net::TcpListener as StdListener;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -41,7 +41,7 @@ use super::api::{self, Buffers};
 use super::body::{lend, Chunk, Home, OutBody};
 use super::http::{Body, Request, Response};
 use super::{Shared, MAX_BODY, MAX_CONNECTIONS, MAX_HEAD};
-use crate::error::{ErrorCode, Problem};
+use crate::error::{Error, ErrorCode, Problem};
 
 /// How long a connection may take to send a whole request head, counted
 /// from when it opens or from its previous answer (so also how long an idle
@@ -200,9 +200,14 @@ async fn serve(listener: StdListener, shared: Arc<Shared>) -> io::Result<()> {
             },
         }
     }
-    // Stop: no new connections; the open ones finish what they are
-    // answering and close.
+    // Stop: no new connections; idle ones close now, and those with a
+    // request being answered finish it and close.
     drop(listener);
+    for (abort, conn) in conns.open.values() {
+        if !conn.busy.load(Ordering::Relaxed) {
+            abort.abort();
+        }
+    }
     let _ = stop_tx.send(true);
     let _ = timeout(STOP_GRACE, async {
         while conns.tasks.join_next().await.is_some() {}
@@ -249,13 +254,13 @@ fn refuse_busy(stream: TcpStream) {
         .max_header_size(MAX_HEAD);
     let service = service_fn(|req: hyper::Request<Incoming>| async move {
         let expect_continue = expects_continue(&req);
-        let problem = Problem::new(
+        let err = Error::new(
             ErrorCode::Busy,
             format!(
                 "the lab is answering {MAX_CONNECTIONS} connections' requests at once; try again in a moment"
             ),
         );
-        Ok::<_, Infallible>(refuse(503, problem, req.into_body(), expect_continue))
+        Ok::<_, Infallible>(refuse(503, err, req.into_body(), expect_continue))
     });
     let connection = builder.serve_connection(TokioIo::new(stream), service);
     tokio::spawn(async move {
@@ -282,13 +287,15 @@ fn expects_continue<B>(req: &hyper::Request<B>) -> bool {
         .is_some_and(|v| v.as_bytes().eq_ignore_ascii_case(b"100-continue"))
 }
 
-fn too_large(value: String) -> Problem {
-    Problem::new(
-        ErrorCode::BodyTooLarge,
-        format!("the request body must be at most {MAX_BODY} bytes"),
+fn too_large(value: String) -> Error {
+    Error::one(
+        Problem::new(
+            ErrorCode::BodyTooLarge,
+            format!("the request body must be at most {MAX_BODY} bytes"),
+        )
+        .field("body")
+        .value(value),
     )
-    .field("body")
-    .value(value)
 }
 
 /// One request: the host check, the body, then the route on a handler
@@ -301,11 +308,11 @@ async fn respond(
     conn.touch(&shared);
     let expect_continue = expects_continue(&req);
     let (parts, mut body) = req.into_parts();
-    if let Err(problem) = shared
+    if let Err(err) = shared
         .hosts
         .check(&parts.method, &parts.uri, &parts.headers)
     {
-        return Ok(refuse(403, problem, body, expect_continue));
+        return Ok(refuse(403, err, body, expect_continue));
     }
     let declared = body.size_hint().lower();
     if declared > MAX_BODY as u64 {
@@ -332,9 +339,9 @@ async fn respond(
         let path = parts.uri.path().to_owned();
         tokio::task::spawn_blocking(move || answer(&method, &path, buf, &shared, &conn))
     };
-    let resp = job.await.unwrap_or_else(|_| {
-        internal("the request's handler stopped; the server goes on serving")
-    });
+    let resp = job
+        .await
+        .unwrap_or_else(|_| internal("the request's handler stopped; the server goes on serving"));
     drop(busy);
     conn.touch(&shared);
     Ok(resp)
@@ -371,14 +378,14 @@ async fn read_body(body: &mut Incoming, buf: &mut Vec<u8>) -> Result<(), BodyErr
 /// it is told not to send it at all.
 fn refuse(
     status: u16,
-    problem: Problem,
+    err: Error,
     body: Incoming,
     expect_continue: bool,
 ) -> hyper::Response<OutBody> {
     if !expect_continue && !body.is_end_stream() {
         tokio::spawn(drain(body));
     }
-    plain(Response::problem(status, problem))
+    plain(Response::problems(status, &err))
 }
 
 async fn drain(mut body: Incoming) {
@@ -424,11 +431,13 @@ fn answer(
             Ok(chunk) => chunk,
             Err((addr, len)) => match lend(&mut bufs, addr, len, &conn.home) {
                 Some(chunk) => chunk,
-                None => return internal("the answer's bytes are in none of the connection's buffers"),
+                None => {
+                    return internal("the answer's bytes are in none of the connection's buffers")
+                }
             },
         };
         wire(status, content_type, &headers, chunk)
-            .unwrap_or_else(|problem| plain(Response::problem(500, problem)))
+            .unwrap_or_else(|err| plain(Response::problems(500, &err)))
     }));
     let resp = match outcome {
         Ok(resp) => resp,
@@ -446,7 +455,10 @@ fn answer(
 
 /// A 500 answer.
 fn internal(rule: &str) -> hyper::Response<OutBody> {
-    plain(Response::problem(500, Problem::new(ErrorCode::Internal, rule)))
+    plain(Response::problem(
+        500,
+        Problem::new(ErrorCode::Internal, rule),
+    ))
 }
 
 /// An answer that borrows nothing.
@@ -475,13 +487,15 @@ fn wire(
     content_type: &str,
     headers: &[(&'static str, String)],
     chunk: Chunk,
-) -> Result<hyper::Response<OutBody>, Problem> {
+) -> Result<hyper::Response<OutBody>, Error> {
     let bad = |what: &str, value: &str| {
-        Problem::new(
-            ErrorCode::Internal,
-            format!("the answer has an invalid {what}"),
+        Error::one(
+            Problem::new(
+                ErrorCode::Internal,
+                format!("the answer has an invalid {what}"),
+            )
+            .value(value.chars().take(200).collect::<String>()),
         )
-        .value(value.chars().take(200).collect::<String>())
     };
     let mut resp = hyper::Response::new(OutBody::new(chunk));
     *resp.status_mut() =
