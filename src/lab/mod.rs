@@ -50,6 +50,18 @@
 //! [`MAX_HEAD`] bytes or of more than 64 headers 431, both with an empty
 //! body, and the connection is closed.
 //!
+//! A scene in `/api/render` and `/api/explain` that leaves out the room size
+//! or the models gets the defaults (the page always sends whole scenes);
+//! `/api/check` refuses such a scene unless asked for the defaults, and when
+//! those keys are all that is wrong lists them in `missing` (with their
+//! `defaults`) so the page can ask.
+//!
+//! Pictures are drawn by [`crate::render::Renderer`]s kept in a pool and
+//! reused from request to request: after a tab's first frame, its next
+//! frames of the same size allocate no picture buffers and re-tessellate
+//! nothing unless the shapes changed. A picture is at most [`MAX_SIDE`]
+//! pixels on a side and a scene at most [`MAX_TRIANGLES`] triangles.
+//!
 //! # HTTP
 //!
 //! HTTP/1.1 as clients send it: keep-alive, `Content-Length` or chunked
@@ -70,18 +82,6 @@
 //! `0.0.0.0` or `::`), or a name given with [`Lab::allow_host`]
 //! (`lightlab serve --allow-host NAME`). A request other than `GET` and
 //! `HEAD` that carries an `Origin` must come from one of those too.
-//!
-//! A scene in `/api/render` and `/api/explain` that leaves out the room size
-//! or the models gets the defaults (the page always sends whole scenes);
-//! `/api/check` refuses such a scene unless asked for the defaults, and when
-//! those keys are all that is wrong lists them in `missing` (with their
-//! `defaults`) so the page can ask.
-//!
-//! Pictures are drawn by [`crate::render::Renderer`]s kept in a pool and
-//! reused from request to request: after a tab's first frame, its next
-//! frames of the same size allocate no picture buffers and re-tessellate
-//! nothing unless the shapes changed. A picture is at most [`MAX_SIDE`]
-//! pixels on a side and a scene at most [`MAX_TRIANGLES`] triangles.
 //!
 //! ```no_run
 //! use lightlab::{lab::Lab, Scene};

@@ -1,4 +1,4 @@
-//! A pool of [`Renderer`]s shared by the connection threads.
+//! A pool of [`Renderer`]s shared by the threads that answer requests.
 //!
 //! A renderer keeps its buffers and the scene's tessellation between frames,
 //! so a tab that drags a slider gets every frame after the first without
