@@ -1070,37 +1070,43 @@ fn allowed_hosts_are_served_under_their_name() {
     assert_eq!(check_from(addr, "https://other.example").status, 403);
 }
 
+/// A `lightlab serve` child process, killed when dropped.
+struct Served(std::process::Child);
+
+impl Drop for Served {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
 /// Starts `lightlab serve --port 0 ARGS`; the child and the address printed.
-fn serve_child(args: &[&str]) -> (std::process::Child, SocketAddr) {
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .args(["serve", "--port", "0"])
-        .args(args)
-        .stdin(std::process::Stdio::null())
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::null())
-        .spawn()
-        .unwrap();
+fn serve_child(args: &[&str]) -> (Served, SocketAddr) {
+    let mut child = Served(
+        std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+            .args(["serve", "--port", "0"])
+            .args(args)
+            .stdin(std::process::Stdio::null())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::null())
+            .spawn()
+            .unwrap(),
+    );
     let mut line = String::new();
-    BufReader::new(child.stdout.take().unwrap())
+    BufReader::new(child.0.stdout.take().unwrap())
         .read_line(&mut line)
         .unwrap();
     let addr = line
         .split_whitespace()
         .find_map(|w| w.strip_prefix("http://"))
-        .and_then(|w| w.trim_end_matches('/').parse().ok());
-    match addr {
-        Some(addr) => (child, addr),
-        None => {
-            let _ = child.kill();
-            let _ = child.wait();
-            panic!("serve printed {line:?}");
-        }
-    }
+        .and_then(|w| w.trim_end_matches('/').parse().ok())
+        .unwrap_or_else(|| panic!("serve printed {line:?}"));
+    (child, addr)
 }
 
 #[test]
 fn serve_allow_host_serves_under_another_name_and_refuses_bad_names() {
-    let (mut child, addr) = serve_child(&[
+    let (child, addr) = serve_child(&[
         "--allow-host",
         "lab.example",
         "--allow-host",
@@ -1113,8 +1119,7 @@ fn serve_allow_host_serves_under_another_name_and_refuses_bad_names() {
         get_as(addr, "evil.example", "/").status,
         get_as(addr, &addr.to_string(), "/").status,
     ];
-    let _ = child.kill();
-    let _ = child.wait();
+    drop(child);
     assert_eq!(answers, [200, 200, 403, 403, 200]);
 
     let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
@@ -1189,8 +1194,9 @@ fn three_hundred_half_sent_requests_do_not_keep_a_new_client_out() {
 
 #[test]
 fn past_the_connection_limit_the_longest_idle_connections_make_room() {
-    let lab = server();
-    let addr = lab.local_addr();
+    // In a process of its own, so the server's and the flood's sockets do
+    // not add up against one process's file limit.
+    let (_lab, addr) = serve_child(&[]);
     let scene = default_scene(addr);
     let mut flood = half_sent(addr, lab::MAX_CONNECTIONS + 40);
     served_despite(addr, &scene);

@@ -108,6 +108,11 @@ impl Drop for BusyGuard<'_> {
 /// Serves on `listener` until [`Shared::stop`] is notified, then lets the
 /// requests being answered finish (for at most [`STOP_GRACE`]).
 pub(crate) fn run(listener: StdListener, shared: Arc<Shared>) -> io::Result<()> {
+    if tokio::runtime::Handle::try_current().is_ok() {
+        return Err(io::Error::other(
+            "the lab runs its own runtime: start it from a plain thread (Lab::spawn), not from async code",
+        ));
+    }
     listener.set_nonblocking(true)?;
     let runtime = tokio::runtime::Builder::new_current_thread()
         .enable_io()
