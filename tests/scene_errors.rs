@@ -1072,6 +1072,13 @@ const NOT_FROM_SCENE_FILES: &[ErrorCode] = &[
     ErrorCode::TooManyPoints,
     ErrorCode::ImageTooLarge,
     ErrorCode::NoDataToWrite,
+    // The lab's HTTP answers.
+    ErrorCode::NotFound,
+    ErrorCode::MethodNotAllowed,
+    ErrorCode::BodyTooLarge,
+    ErrorCode::ForbiddenHost,
+    ErrorCode::Busy,
+    ErrorCode::Internal,
 ];
 
 #[test]
