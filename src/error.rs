@@ -7,8 +7,10 @@ use std::fmt;
 
 macro_rules! error_codes {
     ($($variant:ident => $name:literal),* $(,)?) => {
-        /// The stable error codes: those of SPEC §7 (named after the seed's
-        /// exceptions), with INVALID_FALLOFF and INVALID_OPTION added.
+        /// The stable error codes: those of the scene format
+        /// (docs/SCENE_FORMAT.md#error-codes, named after the seed's
+        /// exceptions), with INVALID_FALLOFF and INVALID_OPTION added, then
+        /// those of the lab's HTTP answers.
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
         pub enum ErrorCode {
             $(
@@ -70,6 +72,12 @@ error_codes! {
     ImageTooLarge => "IMAGE_TOO_LARGE",
     NoDataToWrite => "NO_DATA_TO_WRITE",
     InvalidOption => "INVALID_OPTION",
+    NotFound => "NOT_FOUND",
+    MethodNotAllowed => "METHOD_NOT_ALLOWED",
+    BodyTooLarge => "BODY_TOO_LARGE",
+    ForbiddenHost => "FORBIDDEN_HOST",
+    Busy => "BUSY",
+    Internal => "INTERNAL",
 }
 
 impl fmt::Display for ErrorCode {

@@ -189,7 +189,7 @@ pub(crate) fn handle<'b>(
         _ => Response::problem(
             404,
             Problem::new(
-                ErrorCode::InvalidFileName,
+                ErrorCode::NotFound,
                 "no such page; the lab serves /, /app.js, /style.css, /api/scene, /api/models, /api/render, /api/explain and /api/check",
             )
             .field("path")
@@ -202,7 +202,7 @@ fn wrong_method(req: &Request<'_>, allow: &'static str) -> Response<'static> {
     Response::problem(
         405,
         Problem::new(
-            ErrorCode::InvalidFileName,
+            ErrorCode::MethodNotAllowed,
             format!("{} accepts {allow}", short(req.path)),
         )
         .field("method")
@@ -634,10 +634,7 @@ fn api_check(body: &[u8]) -> Response<'static> {
         Ok(json) => Response::json(status, json),
         Err(e) => Response::problem(
             500,
-            Problem::new(
-                ErrorCode::NoDataToWrite,
-                format!("JSON encoding failed: {e}"),
-            ),
+            Problem::new(ErrorCode::Internal, format!("JSON encoding failed: {e}")),
         ),
     }
 }
