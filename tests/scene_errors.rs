@@ -1286,6 +1286,13 @@ const NOT_FROM_SCENE_FILES: &[ErrorCode] = &[
     ErrorCode::ImageTooLarge,
     ErrorCode::NoDataToWrite,
     ErrorCode::InvalidOption,
+    // The lab's HTTP answers.
+    ErrorCode::NotFound,
+    ErrorCode::MethodNotAllowed,
+    ErrorCode::BodyTooLarge,
+    ErrorCode::ForbiddenHost,
+    ErrorCode::Busy,
+    ErrorCode::Internal,
 ];
 
 #[test]

@@ -95,7 +95,10 @@ fn is_invalid_input(p: &lightlab::Problem) -> bool {
         return true;
     }
     match p.code {
-        InvalidFileName | NoDataToWrite => false,
+        // The lab's failures of its own (answered 503 and 500).
+        InvalidFileName | NoDataToWrite | Busy | Internal => false,
+        // A request the lab refuses.
+        NotFound | MethodNotAllowed | BodyTooLarge | ForbiddenHost => true,
         InvalidFileType
         | FileEmpty
         | ParseError
