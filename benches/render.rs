@@ -5,9 +5,9 @@
 //!    [`Renderer`].
 //! 2. `euc/<scene>/phong/<W>x<H>`: the same triangles drawn by the `euc`
 //!    software rasteriser with an equivalent pipeline: per-pixel Blinn-Phong
-//!    (SPEC §6) on the interpolated world position and normal, the scene's
+//!    (docs/MODELS.md#lighting-models) on the interpolated world position and normal, the scene's
 //!    lights and materials, a depth test, back-face culling, the camera of
-//!    SPEC §2 and a colour buffer of the same size.
+//!    docs/MODELS.md#camera and a colour buffer of the same size.
 //! 3. A plain table of medians measured in this process with
 //!    [`Instant`]: `case | lightlab ms | euc ms | ratio | euc 1-thread ms`.
 //!
@@ -114,7 +114,7 @@ impl<T: Clone> Target for Band<'_, T> {
 /// The uniforms of one draw call: camera, band mapping, material, lights.
 struct BlinnPhong<'a> {
     camera: &'a Camera,
-    /// Clip-space scale of camera x and y (SPEC §2: 1/(t·aspect), 1/t).
+    /// Clip-space scale of camera x and y (docs/MODELS.md#camera: 1/(t·aspect), 1/t).
     sx: f32,
     sy: f32,
     /// The band's NDC y is `band_a · y + band_b` of the whole image's.
@@ -130,7 +130,7 @@ impl Pipeline for BlinnPhong<'_> {
     type VsOut = Attr;
     type Pixel = u32;
 
-    /// SPEC §2: camera coordinates (x, y, z), NDC (x/(z·t·aspect), y/(z·t)),
+    /// docs/MODELS.md#camera: camera coordinates (x, y, z), NDC (x/(z·t·aspect), y/(z·t)),
     /// with clip w = z. Depth is −1/z: increasing with distance, so euc's
     /// "less passes" test keeps the nearest surface, with no far plane.
     #[inline(always)]
@@ -161,9 +161,9 @@ impl Pipeline for BlinnPhong<'_> {
     }
 }
 
-/// Blinn-Phong (SPEC §6) at world point `p` with interpolated normal `n`
-/// (renormalised, SPEC §4 Phong shading), clamped to [0, 1].
-/// Point lights (SPEC §5 falloff) and ambient lights only.
+/// Blinn-Phong (docs/MODELS.md#lighting-models) at world point `p` with interpolated normal `n`
+/// (renormalised, docs/MODELS.md#normals-and-shading Phong shading), clamped to [0, 1].
+/// Point lights (docs/MODELS.md#lights falloff) and ambient lights only.
 #[inline(always)]
 fn blinn_phong(
     m: &PreparedMaterial,
@@ -184,7 +184,7 @@ fn blinn_phong(
                 let dist2 = d.length_squared();
                 let dist = dist2.sqrt();
                 let l = d / dist;
-                // SPEC §5: i(p) = I / d², I / d or I.
+                // docs/MODELS.md#lights: i(p) = I / d², I / d or I.
                 let atten = match light.falloff {
                     Falloff::InverseSquare => 1.0 / dist2,
                     Falloff::InverseLinear => 1.0 / dist,
@@ -283,7 +283,7 @@ impl EucPeer {
         let (positions, normals) = (&self.positions[..], &self.normals[..]);
         let surface_triangles = &self.surface_triangles;
 
-        // Clipping pass: drop back faces, clip at the near plane (SPEC §2),
+        // Clipping pass: drop back faces, clip at the near plane (docs/MODELS.md#camera),
         // emit three vertices per triangle.
         self.jobs.par_iter_mut().for_each(|job| {
             job.stream.clear();

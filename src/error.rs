@@ -1,5 +1,5 @@
 //! Errors as values: every rejected input becomes one or more [`Problem`]s,
-//! each with a stable [`ErrorCode`] (SPEC §7), the place it was found and the
+//! each with a stable [`ErrorCode`] (docs/SCENE_FORMAT.md#error-codes), the place it was found and the
 //! rule it broke. An [`Error`] carries all problems found in one run.
 
 use serde::Serialize;
@@ -21,7 +21,7 @@ macro_rules! error_codes {
         }
 
         impl ErrorCode {
-            /// Every code, in SPEC order (the added ones beside their kin).
+            /// Every code, in the order the docs list them (the added ones beside their kin).
             pub const ALL: &'static [ErrorCode] = &[$(ErrorCode::$variant),*];
 
             /// The code as written in messages, e.g. `PARSE_ERROR`.

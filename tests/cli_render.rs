@@ -1,5 +1,5 @@
 //! `lightlab render` as a user runs it: output file, size, overwriting,
-//! limits, write failures and writes killed midway (SPEC §2, §7).
+//! limits, write failures and writes killed midway (docs/MODELS.md#camera, docs/SCENE_FORMAT.md#error-codes).
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -108,7 +108,7 @@ fn render_writes_lightlab_png_of_800x600() {
     let (w, h, data) = decode_png(&dir.join("lightlab.png"));
     assert_eq!((w, h), (800, 600));
     assert_eq!(data.len(), 800 * 600 * 3);
-    // SPEC §8: the default sphere's lit side is bright; the picture is not blank.
+    // docs/SCENE_FORMAT.md#the-default-scene: the default sphere's lit side is bright; the picture is not blank.
     assert!(data.iter().any(|&c| c >= 200), "no bright pixel");
     assert!(data.iter().any(|&c| c < 50), "no dark pixel");
 }
@@ -220,7 +220,7 @@ fn size_above_8192_is_image_too_large() {
 #[test]
 fn tessellation_over_the_bound_is_a_clear_error() {
     let dir = TempDir::new("detail");
-    // SPEC §3: no shape exceeds 2 million triangles; each shape's largest
+    // docs/SCENE_FORMAT.md: no shape exceeds 2 million triangles; each shape's largest
     // detail stays under it and one more is refused.
     for (shape, detail) in [
         ("sphere", 1401u64),
@@ -246,7 +246,7 @@ fn tessellation_over_the_bound_is_a_clear_error() {
     }
 }
 
-/// 64 teapots each at the largest detail keep every shape under the SPEC
+/// 64 teapots each at the largest detail keep every shape under the scene format's
 /// bound, but together they are 127 million triangles. lightlab must refuse
 /// such a scene with a clear error rather than be killed for lack of memory.
 /// The run is confined to 4 GiB of address space, so a failure cannot hurt
@@ -383,7 +383,7 @@ fn unknown_model_names_list_the_allowed_values() {
             "{allowed} not listed: {err}"
         );
     }
-    // Names match case-insensitively and ignore '-', '_' and spaces (SPEC §3).
+    // Names match case-insensitively and ignore '-', '_' and spaces (docs/SCENE_FORMAT.md).
     let out = run(
         dir.path(),
         &[

@@ -1,5 +1,5 @@
-//! explain's numbers against the SPEC formulas, recomputed here in f64 from
-//! the SPEC text (§2 camera, §4 normals, §5 i(p), §6 lighting models), and
+//! explain's numbers against the formulas of docs/MODELS.md, recomputed here in f64 from
+//! the text (camera, normals, i(p), lighting models), and
 //! its point p against an analytic ray–sphere intersection.
 
 #[path = "common/mod.rs"]
@@ -113,7 +113,7 @@ fn scene() -> Scene {
     s
 }
 
-/// The SPEC §2 camera: the unit ray through continuous pixel (px, py), and
+/// The docs/MODELS.md#camera camera: the unit ray through continuous pixel (px, py), and
 /// the projection of a point to continuous pixel coordinates.
 struct Cam {
     eye: V,
@@ -164,7 +164,7 @@ fn hit_sphere(o: V, d: V) -> Option<f64> {
     (disc >= 0.0).then(|| -b - disc.sqrt())
 }
 
-/// SPEC §5 and §6 for one light at (p, n) seen from `eye`: checks every
+/// docs/MODELS.md#lights and docs/MODELS.md#lighting-models for one light at (p, n) seen from `eye`: checks every
 /// number explain gives for it and returns the light's sum.
 #[allow(clippy::too_many_arguments)]
 fn check_light(
@@ -184,7 +184,7 @@ fn check_light(
     let ka = m.ka as f64;
     close(cl, c.colour, 1e-6, what);
     if light.kind == LightType::Ambient {
-        // SPEC §6: an ambient light adds ka · i · Cb ⊙ Cl, i = I (SPEC §5).
+        // docs/MODELS.md#lighting-models: an ambient light adds ka · i · Cb ⊙ Cl, i = I (docs/MODELS.md#lights).
         close(big_i, c.i, tol, what);
         assert!(c.l.is_none());
         let amb = mul(had(had(big_i, cb), cl), ka);
@@ -193,7 +193,7 @@ fn check_light(
         close(amb, c.sum, tol, what);
         return amb;
     }
-    // SPEC §5: L and i(p).
+    // docs/MODELS.md#lights: L and i(p).
     let (l, i) = match light.kind {
         LightType::Directional => (mul(norm(vg(light.direction)), -1.0), big_i),
         _ => {
@@ -219,7 +219,7 @@ fn check_light(
     };
     close(l, c.l.unwrap(), tol, &format!("{what} L"));
     close(i, c.i, tol, &format!("{what} i(p)"));
-    // SPEC §6: N·L, R, H.
+    // docs/MODELS.md#lighting-models: N·L, R, H.
     let nl = dot(n, l);
     let r = sub(mul(n, 2.0 * nl), l);
     let h = norm(add(l, vv));
@@ -257,7 +257,7 @@ fn check_light(
     sum
 }
 
-/// Checks one evaluation against SPEC §6 at its own p and N and returns the
+/// Checks one evaluation against docs/MODELS.md#lighting-models at its own p and N and returns the
 /// clamped colour.
 fn check_evaluation(scene: &Scene, model: LightingModel, ev: &Evaluation, what: &str) -> V {
     let p = v(ev.p);
@@ -275,7 +275,7 @@ fn check_evaluation(scene: &Scene, model: LightingModel, ev: &Evaluation, what: 
         sum = add(sum, s);
     }
     close(sum, ev.sum, 2e-4, &format!("{what} sum"));
-    // SPEC §6: each channel clamped to [0, 1].
+    // docs/MODELS.md#lighting-models: each channel clamped to [0, 1].
     let clamped = sum.map(|x| x.clamp(0.0, 1.0));
     close(clamped, ev.clamped, 2e-4, &format!("{what} clamped"));
     clamped
@@ -283,7 +283,7 @@ fn check_evaluation(scene: &Scene, model: LightingModel, ev: &Evaluation, what: 
 
 fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> bool {
     let what = format!("{:?}/{:?} ({x},{y})", e.lighting, e.shading);
-    // SPEC §2: the ray through the pixel centre.
+    // docs/MODELS.md#camera: the ray through the pixel centre.
     let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
     let d = cam.ray(px, py);
     close(d, e.ray.direction, 1e-5, &format!("{what} ray"));
@@ -337,7 +337,7 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
     let verts: Vec<V> = e.vertices.iter().map(|vx| v(vx.position)).collect();
     let pw = (0..3).fold([0.0; 3], |acc, k| add(acc, mul(verts[k], w[k])));
     close(pw, e.p.unwrap(), 1e-4, &format!("{what} p from weights"));
-    // SPEC §4 vertex normals of a fine sphere are radial.
+    // docs/MODELS.md#normals-and-shading vertex normals of a fine sphere are radial.
     for vx in &e.vertices {
         close(
             norm(sub(v(vx.position), CENTRE)),
@@ -349,7 +349,7 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
     let normal = e.normal.as_ref().unwrap();
     let colour = match e.shading {
         ShadingModel::Flat => {
-            // SPEC §4: the polygon's surface normal, at its centroid.
+            // docs/MODELS.md#normals-and-shading: the polygon's surface normal, at its centroid.
             assert_eq!(normal.source, "face");
             let poly = e.polygon.unwrap();
             if poly.kind == "triangle" {
@@ -375,7 +375,7 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
             check_evaluation(scene, e.lighting, &e.evaluations[0], &what)
         }
         ShadingModel::Gouraud => {
-            // SPEC §4: each vertex lit with its vertex normal, the clamped
+            // docs/MODELS.md#normals-and-shading: each vertex lit with its vertex normal, the clamped
             // colours interpolated with the barycentric weights.
             assert_eq!(normal.source, "vertex");
             assert_eq!(e.evaluations.len(), 3);
@@ -396,7 +396,7 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
             c
         }
         ShadingModel::Phong => {
-            // SPEC §4: the interpolated vertex normal, renormalised, at p.
+            // docs/MODELS.md#normals-and-shading: the interpolated vertex normal, renormalised, at p.
             assert_eq!(normal.source, "interpolated");
             let ni = norm((0..3).fold([0.0; 3], |acc, k| {
                 add(acc, mul(v(e.vertices[k].normal), w[k]))
@@ -414,7 +414,7 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
         }
     };
     close(colour, e.colour.unwrap(), 2e-4, &format!("{what} colour"));
-    // SPEC §1: the output is the clamped result times 255, rounded.
+    // docs/MODELS.md#conventions: the output is the clamped result times 255, rounded.
     for ch in 0..3 {
         let expect = colour[ch].clamp(0.0, 1.0) * 255.0;
         assert!(

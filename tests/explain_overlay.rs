@@ -1,4 +1,4 @@
-//! The overlay: light markers where the SPEC §2 camera puts the lights, and
+//! The overlay: light markers where the docs/MODELS.md#camera camera puts the lights, and
 //! the vectors of an explained point drawn from that point in their screen
 //! directions; and the `explain` command's output.
 
@@ -10,7 +10,7 @@ use lightlab::{render, Image, RenderOptions};
 const W: u32 = 320;
 const H: u32 = 240;
 
-/// SPEC §2 projection, written out again (f64).
+/// docs/MODELS.md#camera projection, written out again (f64).
 fn project(o: &Observer, p: Vec3) -> (f64, f64) {
     let v = |a: Vec3| [a.x as f64, a.y as f64, a.z as f64];
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];

@@ -1,4 +1,4 @@
-//! The cube (SPEC §3, §4).
+//! The cube (docs/MODELS.md#normals-and-shading).
 
 use glam::Vec3;
 use lightlab::geometry::shapes::unit_shape;

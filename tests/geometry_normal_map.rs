@@ -1,4 +1,4 @@
-//! NormalMap (SPEC §4): Flat gives each polygon's surface normal; Gouraud
+//! NormalMap (docs/MODELS.md#normals-and-shading): Flat gives each polygon's surface normal; Gouraud
 //! and Phong give, at a vertex, the normalised sum of the surface normals of
 //! all polygons sharing that position, interpolated (and renormalised)
 //! inside a polygon. Expected values are worked out by hand.
@@ -335,7 +335,7 @@ fn teapot_poles_and_every_polygon_give_finite_normals() {
                 probes.push((pts[1] + pts[2]) * 0.5);
                 // At detail 1 the spout's two tip patches collapse to a line
                 // (their four corners are collinear): zero area, so no normal
-                // (SPEC §4). Every other polygon, the poles' included, has one.
+                // (docs/MODELS.md#normals-and-shading). Every other polygon, the poles' included, has one.
                 let degenerate = m.surface_normal(i) == Vec3::ZERO;
                 assert!(
                     !degenerate || (detail == 1 && !at_pole),

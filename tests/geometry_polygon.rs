@@ -1,4 +1,4 @@
-//! The seed's Polygon (SPEC §4) on hand-built polygons: its errors, points,
+//! The seed's Polygon (docs/MODELS.md#normals-and-shading) on hand-built polygons: its errors, points,
 //! edges, bounds and surface normal, against values worked out by hand.
 
 use glam::Vec3;
@@ -361,7 +361,7 @@ fn degenerate_polygons_have_zero_normal_never_nan() {
     let pole = Polygon::new(&[v(0., 0., 0.), v(1., 0., 0.), v(1., 0., 0.), v(0., 1., 0.)]).unwrap();
     assert!(close(pole.surface_normal(), Vec3::Z, 1e-7));
     // Three collinear corners, one repeated point, all at one place: no area,
-    // no normal (SPEC §4), and nothing NaN.
+    // no normal (docs/MODELS.md#normals-and-shading), and nothing NaN.
     for pts in [
         vec![v(0., 0., 0.), v(1., 1., 1.), v(2., 2., 2.)],
         vec![v(0., 0., 0.), v(0., 0., 0.), v(2., 0., 0.)],

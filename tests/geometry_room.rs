@@ -1,4 +1,4 @@
-//! The room's six surfaces (SPEC §1): inward normals, exact coverage.
+//! The room's six surfaces (docs/MODELS.md#conventions): inward normals, exact coverage.
 
 use glam::Vec3;
 use lightlab::geometry::{room_meshes, Wall, ROOM_SUBDIVISIONS};

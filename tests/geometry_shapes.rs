@@ -1,4 +1,4 @@
-//! The four shapes (SPEC §3, §4): counts, closedness, orientation, fit,
+//! The four shapes (docs/MODELS.md#normals-and-shading): counts, closedness, orientation, fit,
 //! exact radii, finite normals, detail limits.
 
 use glam::Vec3;

@@ -1,4 +1,4 @@
-//! The Newell teapot (SPEC §3): orientation, scale, seams, poles.
+//! The Newell teapot (docs/SCENE_FORMAT.md): orientation, scale, seams, poles.
 
 use glam::Vec3;
 use lightlab::geometry::shapes::teapot::{patches, raw_teapot, unit_teapot, PATCH_COUNT};

@@ -202,7 +202,7 @@ fn render_has_the_asked_size_and_changes_with_the_lighting_model() {
     let addr = lab.local_addr();
     let scene = default_scene(addr);
 
-    // The default size is 800×600 (SPEC §2).
+    // The default size is 800×600 (docs/MODELS.md#camera).
     let (w, h, _) = render_rgba(addr, &json!({ "scene": scene }));
     assert_eq!((w, h), (800, 600));
 
@@ -219,7 +219,7 @@ fn render_has_the_asked_size_and_changes_with_the_lighting_model() {
         lambert, phong,
         "the picture changes with the lighting model"
     );
-    // SPEC §6 with the default material (kd = 1): Phong adds an ambient and a
+    // docs/MODELS.md#lighting-models with the default material (kd = 1): Phong adds an ambient and a
     // specular term to Lambert's diffuse, so no pixel gets darker and the
     // picture as a whole gets brighter.
     let sum = |img: &[[u8; 3]]| -> u64 { img.iter().flatten().map(|&c| u64::from(c)).sum() };
@@ -350,7 +350,7 @@ fn explain_answers_with_the_final_colour_of_the_rendered_pixel() {
         &json!({ "scene": scene, "width": w, "height": h, "lighting": "Blinn-Phong" }),
     );
     // The image centre is the sphere's centre (the default observer looks
-    // at it, SPEC §8), and a corner is the room.
+    // at it, docs/SCENE_FORMAT.md#the-default-scene), and a corner is the room.
     for (x, y) in [(w / 2, h / 2), (3, 3), (w - 1, h - 1)] {
         let a = post(
             addr,
@@ -488,7 +488,7 @@ fn check_asks_about_a_missing_size_or_model_and_applies_the_defaults() {
         .iter()
         .map(|d| (d["key"].as_str().unwrap(), d["default"].as_str().unwrap()))
         .collect();
-    // SPEC §3 defaults.
+    // docs/SCENE_FORMAT.md defaults.
     assert_eq!(defaults["Width"], "10");
     assert_eq!(defaults["LightingModel"], "Lambert");
     assert_eq!(defaults["ShadingModel"], "Gouraud");
@@ -555,7 +555,7 @@ fn bad_requests_get_4xx_with_problems_and_the_server_goes_on() {
     );
     assert_eq!(a.status, 422);
     assert_eq!(a.codes(), ["INVALID_LIGHTING_MODEL"]);
-    // Huge sizes: over SPEC §2's limit, over the lab's, and a whole compare
+    // Huge sizes: over docs/MODELS.md#camera's limit, over the lab's, and a whole compare
     // grid over the lab's.
     for req in [
         json!({ "scene": scene, "width": 100000, "height": 600 }),
@@ -690,7 +690,7 @@ fn concurrent_clients_with_different_scenes_get_their_own_pictures() {
         .map(|s| render_rgba(addr, &json!({ "scene": s, "width": w, "height": h })).2)
         .collect();
     assert_ne!(refs[0], refs[1]);
-    // The image centre shows the object (SPEC §8's observer looks at it):
+    // The image centre shows the object (docs/SCENE_FORMAT.md#the-default-scene's observer looks at it):
     // white light on a red or blue base gives only that channel.
     let centre = ((h / 2) * w + w / 2) as usize;
     assert!(refs[0][centre][0] > 0 && refs[0][centre][1] == 0 && refs[0][centre][2] == 0);
@@ -801,7 +801,7 @@ fn every_change_shows_even_when_the_renderer_is_reused() {
         }
         previous = Some(got);
     }
-    // SPEC §6: more ks, more specular light, never less.
+    // docs/MODELS.md#lighting-models: more ks, more specular light, never less.
     let mut low = base.clone();
     low["LightingModel"] = json!("Phong");
     low["Object"][0]["ks"] = json!(0.1);

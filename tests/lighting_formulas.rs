@@ -1,4 +1,4 @@
-//! Hand-derived values of the SPEC §5 light intensities and §6 lighting
+//! Hand-derived values of the docs/MODELS.md#lights light intensities and docs/MODELS.md#lighting-models lighting
 //! models. Each expected number is worked out in the comment beside it.
 
 use glam::Vec3;

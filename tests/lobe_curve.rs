@@ -1,4 +1,4 @@
-//! Lobe curves against the SPEC §6 formulas written out for the plane of
+//! Lobe curves against the docs/MODELS.md#lighting-models formulas written out for the plane of
 //! incidence, and the plots' geometry.
 
 mod common;
@@ -8,7 +8,7 @@ use lightlab::lobe::{lobe_curves, lobe_png, lobe_svg, model_colour, LobeParams, 
 use lightlab::scene::LightingModel;
 use lightlab::ErrorCode;
 
-/// SPEC §6 and §6b in the plane of incidence: N = +y, L at −θi, V at θo
+/// docs/MODELS.md#lighting-models and docs/MODELS.md#the-family in the plane of incidence: N = +y, L at −θi, V at θo
 /// (degrees), white material and light, i = 1 (the shared f64 oracle).
 fn oracle(model: LightingModel, p: &LobeParams, theta_o: f64) -> f64 {
     let ti = (p.incidence as f64).to_radians();

@@ -1,6 +1,6 @@
 #![allow(clippy::field_reassign_with_default)]
 //! The rendered sphere against an analytic ray cast of the ideal sphere
-//! (SPEC §2 camera, §5 lights, §6 formulas, computed independently in f64).
+//! (docs/MODELS.md#camera camera, docs/MODELS.md#lights lights, docs/MODELS.md#lighting-models formulas, computed independently in f64).
 
 mod common;
 

@@ -1,6 +1,6 @@
 #![allow(clippy::field_reassign_with_default)]
 //! Behaviour the original project's system tests checked, as automatic
-//! image checks, plus the camera mapping and clipping (SPEC §2).
+//! image checks, plus the camera mapping and clipping (docs/MODELS.md#camera).
 
 mod common;
 
@@ -159,7 +159,7 @@ fn black_base_with_phong_leaves_only_the_highlight() {
             "highlight pixels are grey (white specular only), got {c:?}"
         );
     }
-    // The highlight sits where the SPEC formula puts it: compare the centroid
+    // The highlight sits where the formula of docs/MODELS.md puts it: compare the centroid
     // of the brightest rendered pixels with that of the oracle's.
     let cam = Cam::new(&s.observer, W, H);
     let o = &s.objects[0];

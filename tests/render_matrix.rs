@@ -3,10 +3,10 @@
 //! lighting × 4 light types; 16 lights and 64 objects; the room on or off;
 //! the observer anywhere in the room, with objects partly behind it).
 //!
-//! The oracles are independent of the renderer: the SPEC §2 camera and ray
+//! The oracles are independent of the renderer: the docs/MODELS.md#camera camera and ray
 //! casts against ideal spheres and boxes (tests/common), bounding spheres
 //! that no drawn pixel may lie outside, interior points whose pixels must be
-//! drawn, and the SPEC §6 ambient term, which is exact.
+//! drawn, and the docs/MODELS.md#lighting-models ambient term, which is exact.
 
 mod common;
 
@@ -39,7 +39,7 @@ const LIGHTS: [LightType; 4] = [
 ];
 
 /// Base colour (200, 100, 50) and the same specular colour, so with white
-/// lights every lit colour is k·(200, 100, 50) before rounding (SPEC §6:
+/// lights every lit colour is k·(200, 100, 50) before rounding (docs/MODELS.md#lighting-models:
 /// every term is a multiple of Cb or Cs).
 fn material() -> Material {
     Material {
@@ -53,14 +53,14 @@ fn material() -> Material {
     }
 }
 
-/// SPEC §6 ambient term for the material above under one white ambient
+/// docs/MODELS.md#lighting-models ambient term for the material above under one white ambient
 /// light of intensity 1: ka·i·Cb = 0.1·(200, 100, 50)/255, times 255.
 const AMBIENT: [u8; 3] = [20, 10, 5];
 /// The room's ambient colour: 0.1·(200, 200, 200).
 const ROOM_AMBIENT: [u8; 3] = [20, 20, 20];
 
 /// The radius of a sphere around `position` that holds the whole shape
-/// (each shape fits the cube [−s, s]³, SPEC §3; the sphere and torus fit
+/// (each shape fits the cube [−s, s]³, docs/SCENE_FORMAT.md; the sphere and torus fit
 /// the ball of radius s).
 fn bounding_radius(o: &Object) -> f64 {
     let s = o.size as f64;
@@ -176,7 +176,7 @@ fn check_single(scene: &Scene, image: &lightlab::Image, what: &str) -> usize {
             }
             drawn += 1;
             if ambient {
-                // SPEC §6: an ambient light adds ka·i·Cb in every model, and
+                // docs/MODELS.md#lighting-models: an ambient light adds ka·i·Cb in every model, and
                 // that is all there is.
                 assert_eq!(px, AMBIENT, "{what}: pixel ({i},{j})");
             } else {
@@ -225,7 +225,7 @@ fn every_shape_shading_lighting_and_light_type_renders() {
 #[test]
 fn ambient_only_light_gives_the_exact_ambient_colour_on_a_flat_cube() {
     // A coloured ambient light and a non-default ka: c = ka·i·Cb ⊙ Cl
-    // (SPEC §6) = 0.25·0.8·(200, 100, 50)/255 ⊙ (255, 128, 64)/255, times
+    // (docs/MODELS.md#lighting-models) = 0.25·0.8·(200, 100, 50)/255 ⊙ (255, 128, 64)/255, times
     // 255: (40.0, 10.04, 2.51) → (40, 10, 3).
     let want = [40u8, 10, 3];
     let mut scene = matrix_scene(Shape::Cube, LightType::Ambient);
@@ -265,7 +265,7 @@ fn ambient_only_light_gives_the_exact_ambient_colour_on_a_flat_cube() {
         // The face is 2.4 wide at 2.8 from the eye: 2.4/2.8/(2·tan 25°)·72 ≈ 66 rows.
         assert!(face > 60 * 60, "{lighting:?}: {face} face pixels");
     }
-    // Two ambient lights add up (SPEC §6: sum over lights, then clamp).
+    // Two ambient lights add up (docs/MODELS.md#lighting-models: sum over lights, then clamp).
     scene.lights.push(scene.lights[0]);
     scene.lights[1].colour = Colour::WHITE;
     scene.lights[1].position = Vec3::new(1.0, 1.0, 1.0);
@@ -277,7 +277,7 @@ fn ambient_only_light_gives_the_exact_ambient_colour_on_a_flat_cube() {
 /// 64 objects on an 8×8 grid in the plane z = 3, cycling through the
 /// shapes, seen from the front; 16 lights in front of them, four of each
 /// type. The ambient ones (1 in all) keep every surface above black: each
-/// adds ka·i·Cb in every lighting model (SPEC §6).
+/// adds ka·i·Cb in every lighting model (docs/MODELS.md#lighting-models).
 fn crowded_scene() -> Scene {
     let mut s = Scene::default();
     s.room = false;
@@ -443,7 +443,7 @@ fn first_seen(o: V, d: V, shapes: &[Ideal], outer: bool) -> Option<usize> {
 }
 
 /// Colours of the per-pixel scenes: under one white ambient light of
-/// intensity 1 each object shows ka·Cb exactly (SPEC §6).
+/// intensity 1 each object shows ka·Cb exactly (docs/MODELS.md#lighting-models).
 const OBJECT_BASE: [[u8; 3]; 3] = [[200, 100, 50], [50, 200, 100], [100, 50, 200]];
 
 fn ambient_of(base: [u8; 3]) -> [u8; 3] {

@@ -1,5 +1,5 @@
 #![allow(clippy::field_reassign_with_default)]
-//! Flat and Gouraud shading against values derived from SPEC §4 and §6.
+//! Flat and Gouraud shading against values derived from docs/MODELS.md#normals-and-shading and docs/MODELS.md#lighting-models.
 
 mod common;
 
@@ -121,7 +121,7 @@ fn gouraud_pixels_at_projected_vertices_equal_the_formula_at_the_vertex() {
     let cam = Cam::new(&s.observer, w, h);
     let o = &s.objects[0];
     let lights: Vec<L> = s.lights.iter().map(L::of).collect();
-    // SPEC §4 vertex normals, recomputed in f64 from the mesh's polygons.
+    // docs/MODELS.md#normals-and-shading vertex normals, recomputed in f64 from the mesh's polygons.
     let mesh = tessellate(o).unwrap();
     let n_poly = mesh.indices.len() / 3;
     let mut sums = vec![[0.0f64; 3]; mesh.positions.len()];

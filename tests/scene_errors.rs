@@ -1,4 +1,4 @@
-//! Every SPEC §7 error code a scene file can trigger, each fed a bad file and
+//! Every docs/SCENE_FORMAT.md#error-codes error code a scene file can trigger, each fed a bad file and
 //! checked for its code, field path and (where the text shows it) line and
 //! column. Expected positions are found by searching the test's own text,
 //! not taken from the reader.

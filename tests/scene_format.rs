@@ -1,6 +1,6 @@
-//! The scene format of SPEC §3 as accepted: names and aliases, the forms a
+//! The scene format of docs/SCENE_FORMAT.md as accepted: names and aliases, the forms a
 //! list key takes, and the default of every key left out (values from the
-//! SPEC text).
+//! docs/SCENE_FORMAT.md).
 
 use glam::Vec3;
 use lightlab::io::{parse_scene, Missing};
@@ -174,7 +174,7 @@ fn every_key_is_read() {
 
 #[test]
 fn top_level_defaults() {
-    // Only the asked keys given: everything else takes its SPEC §3 default.
+    // Only the asked keys given: everything else takes its docs/SCENE_FORMAT.md default.
     let s = load(&format!("{{{HEAD}}}"));
     assert!(s.room, "Room defaults to true");
     assert_eq!(s.objects.len(), 1, "one default sphere");

@@ -1,4 +1,4 @@
-//! Nothing panics on any input (SPEC §7): well over 100,000 generated inputs
+//! Nothing panics on any input (docs/SCENE_FORMAT.md#error-codes): well over 100,000 generated inputs
 //! — random bytes, mutated valid files, token soup, deep nesting, huge
 //! numbers, NaN-like tokens, very long strings and keys — are thrown at the
 //! scene reader. Each must end in a scene or a structured error with at

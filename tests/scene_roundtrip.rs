@@ -1,6 +1,6 @@
 //! Save then load gives an equal scene, for generated valid scenes of every
 //! shape, light type, model, colour and float; the default scene matches
-//! SPEC §8 and its saved file loads without asking for anything.
+//! docs/SCENE_FORMAT.md#the-default-scene and its saved file loads without asking for anything.
 
 use std::path::PathBuf;
 
@@ -407,7 +407,7 @@ fn saved_file_uses_the_spec_keys() {
     assert!(text.lines().count() > 30, "{text}");
 }
 
-// ------------------------------------------------- the default scene (§8)
+// ------------------------------------------------- the default scene (docs/SCENE_FORMAT.md#the-default-scene)
 
 fn f(v: Vec3) -> [f64; 3] {
     [v.x as f64, v.y as f64, v.z as f64]
@@ -434,7 +434,7 @@ fn default_scene_matches_spec_section_8() {
     let s = Scene::default();
     // "a 10×10×10 room"
     assert_eq!((s.width, s.height, s.depth), (10.0, 10.0, 10.0));
-    // §3: Room defaults to true.
+    // docs/SCENE_FORMAT.md: Room defaults to true.
     assert!(s.room);
     // "Gouraud shading, Lambert lighting"
     assert_eq!(s.shading, ShadingModel::Gouraud);
@@ -446,10 +446,10 @@ fn default_scene_matches_spec_section_8() {
     assert_eq!(o.shape, Shape::Sphere);
     assert_eq!(o.size, 1.5);
     assert_eq!(o.material.base_colour, Colour::new(255, 255, 255));
-    // A sphere of size s has radius s (§3): resting on the floor y = 0.
+    // A sphere of size s has radius s (docs/SCENE_FORMAT.md): resting on the floor y = 0.
     assert_eq!(o.position.y - o.size, 0.0);
     assert!((o.position.x - 5.0).abs() <= 1.0 && (o.position.z - 5.0).abs() <= 1.0);
-    // The other material values are the §3 defaults.
+    // The other material values are the docs/SCENE_FORMAT.md defaults.
     assert_eq!(o.material.spec_colour, Colour::new(255, 255, 255));
     assert_eq!(
         (
@@ -470,7 +470,7 @@ fn default_scene_matches_spec_section_8() {
     let front_z = if eye.z > s.depth / 2.0 { s.depth } else { 0.0 };
     let to_sphere = sub(f(o.position), f(eye));
     assert!(angle_deg(f(s.observer.direction), to_sphere) < 1.0);
-    // §2: fov defaults to 60.
+    // docs/MODELS.md#camera: fov defaults to 60.
     assert_eq!(s.observer.fov, 60.0);
     // "The whole sphere is in view": its angular radius plus its offset from
     // the view axis fits in half the vertical field of view (the narrower
@@ -493,7 +493,7 @@ fn default_scene_matches_spec_section_8() {
         "in front of the sphere"
     );
     assert!((l.position.x - o.position.x).abs() >= 1.0, "to one side");
-    // §3 light defaults.
+    // docs/SCENE_FORMAT.md light defaults.
     assert_eq!(l.angle, 30.0);
     assert_eq!(l.falloff, Falloff::InverseSquare);
     let c = f(Vec3::splat(5.0));
@@ -502,7 +502,7 @@ fn default_scene_matches_spec_section_8() {
     assert_eq!(l.intensity.y, l.intensity.z);
 
     // "its lit side is bright (some pixel ≥ 200) and its far side dark":
-    // Lambert (§6) with inverse-square falloff (§5) on the white sphere, at
+    // Lambert (docs/MODELS.md#lighting-models) with inverse-square falloff (docs/MODELS.md#lights) on the white sphere, at
     // the points of the sphere the observer sees.
     let centre = f(o.position);
     let r = o.size as f64;
@@ -542,7 +542,7 @@ fn default_scene_matches_spec_section_8() {
 
 #[test]
 fn default_scene_matches_its_saved_text() {
-    // The saved default scene, as SPEC §8 describes it, written out here.
+    // The saved default scene, as docs/SCENE_FORMAT.md#the-default-scene describes it, written out here.
     let v: serde_json::Value = serde_json::from_str(&Scene::default().to_json_string()).unwrap();
     assert_eq!(v["Height"], 10);
     assert_eq!(v["Width"], 10);

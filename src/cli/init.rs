@@ -15,7 +15,7 @@ pub struct InitArgs {
     pub force: bool,
 }
 
-/// Runs `lightlab init`: writes the default scene (SPEC §8), atomically,
+/// Runs `lightlab init`: writes the default scene (docs/SCENE_FORMAT.md#the-default-scene), atomically,
 /// refusing to overwrite an existing file unless `--force`.
 pub fn run(args: InitArgs) -> i32 {
     match Scene::default().save(&args.scene, args.force) {

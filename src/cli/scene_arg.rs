@@ -1,4 +1,4 @@
-//! Loading the scene named on the command line, with the SPEC §7 handling of
+//! Loading the scene named on the command line, with the docs/SCENE_FORMAT.md#error-codes handling of
 //! a missing scene size, shading model or lighting model.
 
 use std::io::{BufRead, IsTerminal, Write};

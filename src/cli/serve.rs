@@ -64,7 +64,7 @@ pub fn run(args: ServeArgs) -> i32 {
         Err(e) => return super::report(&e),
     };
     // The same loading as every subcommand: on a terminal a missing size
-    // or model is asked about (SPEC §7).
+    // or model is asked about (docs/SCENE_FORMAT.md#error-codes).
     let scene = match super::scene_arg::load_scene_arg(args.scene.as_deref(), args.defaults) {
         Ok(scene) => scene,
         Err(code) => return code,

@@ -6,7 +6,7 @@
 //! again through the very code the renderer uses
 //! ([`crate::lighting::shade_traced`]), recording every light's terms:
 //!
-//! - Flat shading (SPEC §4): once, at the polygon's centroid with its surface
+//! - Flat shading (docs/MODELS.md#normals-and-shading): once, at the polygon's centroid with its surface
 //!   normal;
 //! - Gouraud shading: at each of the triangle's three vertices with its
 //!   vertex normal, then the clamped colours weighted by the barycentrics;
@@ -43,7 +43,7 @@ use crate::scene::{Falloff, LightType, LightingModel, Scene, ShadingModel};
 /// The version of the JSON document; bumped only on incompatible changes.
 pub const FORMAT_VERSION: u32 = 1;
 
-/// The colour of a pixel where nothing is hit (SPEC §2).
+/// The colour of a pixel where nothing is hit (docs/MODELS.md#camera).
 pub const BACKGROUND: [u8; 3] = [0, 0, 0];
 
 /// Everything about one pixel's colour (see `docs/EXPLAIN_JSON.md`).
@@ -135,7 +135,7 @@ pub struct PolygonInfo {
     pub part: u32,
     /// The triangle's index in the frame's triangle list.
     pub triangle: u32,
-    /// The polygon's unit surface normal (SPEC §4).
+    /// The polygon's unit surface normal (docs/MODELS.md#normals-and-shading).
     pub face_normal: [f32; 3],
     /// The polygon's centroid.
     pub centroid: [f32; 3],
@@ -148,7 +148,7 @@ pub struct VertexInfo {
     pub index: u32,
     /// Its world position.
     pub position: [f32; 3],
-    /// Its vertex normal (SPEC §4).
+    /// Its vertex normal (docs/MODELS.md#normals-and-shading).
     pub normal: [f32; 3],
     /// Its barycentric weight at p.
     pub weight: f32,
@@ -160,7 +160,7 @@ pub struct NormalInfo {
     /// `"face"` (Flat), `"vertex"` (Gouraud: each vertex its own normal) or
     /// `"interpolated"` (Phong).
     pub source: &'static str,
-    /// In words, after SPEC §4.
+    /// In words, after docs/MODELS.md#normals-and-shading.
     pub description: String,
     /// The normal N used at p (Flat: the face normal; Phong: the
     /// interpolated, renormalised vertex normal); `None` for Gouraud, whose
@@ -218,7 +218,7 @@ pub struct Evaluation {
     pub lights: Vec<LightContribution>,
     /// The sum over all lights, unclamped.
     pub sum: [f32; 3],
-    /// The sum with each channel clamped to [0, 1] (SPEC §6).
+    /// The sum with each channel clamped to [0, 1] (docs/MODELS.md#lighting-models).
     pub clamped: [f32; 3],
 }
 
@@ -240,7 +240,7 @@ pub struct LightContribution {
     pub intensity: [f32; 3],
     /// Its falloff (point, spotlight).
     pub falloff: Option<Falloff>,
-    /// The SPEC §5 formula for i(p) for this light.
+    /// The docs/MODELS.md#lights formula for i(p) for this light.
     pub i_formula: String,
     /// |p − p0| (point, spotlight).
     pub distance: Option<f32>,
@@ -292,7 +292,7 @@ pub struct Terms {
 pub struct Term {
     /// Whether the model (for this light) has this term at all.
     pub used: bool,
-    /// The SPEC §6 formula; `None` when unused.
+    /// The docs/MODELS.md#lighting-models formula; `None` when unused.
     pub formula: Option<String>,
     /// The formula with this point's scalars substituted; `None` when unused.
     pub substituted: Option<String>,
@@ -462,7 +462,7 @@ pub fn explain_rendered(
     let lights = &l.lights[..];
     let colour = match l.shading {
         ShadingModel::Flat => {
-            // SPEC §4: lit once at the centroid with the surface normal.
+            // docs/MODELS.md#normals-and-shading: lit once at the centroid with the surface normal.
             let (c, n) = (g.centroids[polygon], g.polygon_normals[polygon]);
             let mut rec = Recorder::default();
             let clamped = shade_traced(l.model, m, lights, l.eye, c, n, &mut rec);
@@ -488,7 +488,7 @@ pub fn explain_rendered(
             colour
         }
         ShadingModel::Gouraud => {
-            // SPEC §4: lit at each vertex with its vertex normal; the clamped
+            // docs/MODELS.md#normals-and-shading: lit at each vertex with its vertex normal; the clamped
             // colours interpolated perspective-correctly.
             for (k, (&v, &weight)) in tri.v.iter().zip(&weights).enumerate() {
                 let v = v as usize;
@@ -532,7 +532,7 @@ pub fn explain_rendered(
             c
         }
         ShadingModel::Phong => {
-            // SPEC §4: the interpolated position and renormalised normal,
+            // docs/MODELS.md#normals-and-shading: the interpolated position and renormalised normal,
             // evaluated by the renderer's own fragment function.
             let n = f.phong_normal(g);
             let mut rec = Recorder::default();
@@ -558,9 +558,9 @@ pub fn explain_rendered(
     };
     e.colour = Some(colour.to_array());
     e.output = if options.gamma {
-        "final = round(255 · srgb(clamp(colour, 0, 1))) per channel (SPEC §1, --gamma)".into()
+        "final = round(255 · srgb(clamp(colour, 0, 1))) per channel (docs/MODELS.md#output, --gamma)".into()
     } else {
-        "final = round(255 · clamp(colour, 0, 1)) per channel (SPEC §1)".into()
+        "final = round(255 · clamp(colour, 0, 1)) per channel (docs/MODELS.md#output)".into()
     };
     e.final_colour = to_rgb8(colour, options.gamma);
     Ok(e)
@@ -626,7 +626,7 @@ fn evaluation(
     }
 }
 
-/// The SPEC §5 formula for i(p).
+/// The docs/MODELS.md#lights formula for i(p).
 fn i_formula(light: &PreparedLight) -> String {
     let base = match light.falloff {
         Falloff::InverseSquare => "I / |p − p0|²",
@@ -710,7 +710,7 @@ fn contribution(
         sum: terms.sum().to_array(),
     };
     if light.kind == LightType::Ambient {
-        // SPEC §6: an ambient light adds ka · i · Cb ⊙ Cl in every model.
+        // docs/MODELS.md#lighting-models: an ambient light adds ka · i · Cb ⊙ Cl in every model.
         c.i = light.intensity.to_array();
         c.terms.ambient = term(
             "ka · i · Cb ⊙ Cl",
@@ -734,7 +734,7 @@ fn contribution(
     if light.kind == LightType::Spotlight {
         c.cone = Some(s.cone);
     }
-    // The vectors of SPEC §6, through the same functions the models use.
+    // The vectors of docs/MODELS.md#lighting-models, through the same functions the models use.
     let n_dot_l = n.dot(s.l);
     let r = reflect(n, s.l);
     let h = half_vector(s.l, v);

@@ -46,7 +46,7 @@ impl Default for OverlayStyle {
     }
 }
 
-/// The renderer's camera for this image (SPEC §2).
+/// The renderer's camera for this image (docs/MODELS.md#camera).
 fn camera_for(image: &Image, scene: &Scene) -> Camera {
     Camera::new(&scene.observer, image.width.max(1), image.height.max(1))
 }

@@ -1,5 +1,5 @@
 //! Quad grids on the faces of an axis-aligned box, shared by the cube
-//! (SPEC §3) and the room (SPEC §1).
+//! (docs/SCENE_FORMAT.md) and the room (docs/MODELS.md#conventions).
 
 use glam::Vec3;
 

@@ -1,5 +1,5 @@
 //! Geometry: meshes, polygons, the shapes, the room, normals and ray hits
-//! (SPEC §3, §4).
+//! (docs/MODELS.md#normals-and-shading).
 
 mod grid;
 pub mod mesh;

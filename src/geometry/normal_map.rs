@@ -1,4 +1,4 @@
-//! The seed's NormalMap (SPEC §4): the normals a shading model lights a
+//! The seed's NormalMap (docs/MODELS.md#normals-and-shading): the normals a shading model lights a
 //! mesh with, computed once.
 //!
 //! - Flat: every point of polygon i has its surface normal.

@@ -1,4 +1,4 @@
-//! The seed's Polygon (SPEC §4): a triangle or a quad given by its corners,
+//! The seed's Polygon (docs/MODELS.md#normals-and-shading): a triangle or a quad given by its corners,
 //! counter-clockwise seen from the side its normal points to.
 
 use glam::Vec3;
@@ -196,7 +196,7 @@ impl Polygon {
             .collect()
     }
 
-    /// The unit surface normal (SPEC §4): the normalised cross product of the
+    /// The unit surface normal (docs/MODELS.md#normals-and-shading): the normalised cross product of the
     /// two edges from one corner, the corner spanning the largest area, so a
     /// quad with a collapsed edge still has one. Zero for a degenerate
     /// (zero-area) polygon.

@@ -1,4 +1,4 @@
-//! The seed's Mesh access programs (SPEC §4 last paragraph): polygons,
+//! The seed's Mesh access programs (docs/MODELS.md#normals-and-shading last paragraph): polygons,
 //! edges, vertices, polygons at a vertex, membership of a polygon or a
 //! point, and ray intersection.
 //!
@@ -165,7 +165,7 @@ impl Mesh {
     }
 
     /// The polygons that have `position` as a corner (the polygons sharing
-    /// that vertex, SPEC §4), in ascending order; empty when it is not a
+    /// that vertex, docs/MODELS.md#normals-and-shading), in ascending order; empty when it is not a
     /// vertex of the mesh.
     pub fn polygons_sharing(&self, position: Vec3) -> Vec<usize> {
         let Some(v) = self.vertex_index(position) else {

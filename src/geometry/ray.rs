@@ -14,7 +14,7 @@ pub struct Ray {
 }
 
 impl Ray {
-    /// A ray from `origin` along `direction`, normalised (SPEC §1).
+    /// A ray from `origin` along `direction`, normalised (docs/MODELS.md#conventions).
     ///
     /// Errors: INVALID_DIRECTION for a zero or non-finite direction. (A ray
     /// with a non-finite origin hits nothing.)

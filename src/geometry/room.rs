@@ -1,4 +1,4 @@
-//! The room (SPEC §1): the box (0,0,0)..(width, height, depth) seen from
+//! The room (docs/MODELS.md#conventions): the box (0,0,0)..(width, height, depth) seen from
 //! inside. Its floor, ceiling and four walls are six separate quad-grid
 //! meshes, so their normals are not welded across the room's edges.
 //!

@@ -97,7 +97,7 @@ impl Ctx<'_> {
         }
     }
 
-    /// A top-level key whose absence is asked about (SPEC §7).
+    /// A top-level key whose absence is asked about (docs/SCENE_FORMAT.md#error-codes).
     pub(super) fn asked<T>(
         &mut self,
         f: &Fields,

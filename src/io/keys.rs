@@ -14,7 +14,7 @@ use super::source::shorten;
 use crate::error::{ErrorCode, Problem};
 use crate::lighting::Param;
 
-/// The top-level keys, as spelled in the SPEC.
+/// The top-level keys, as docs/SCENE_FORMAT.md spells them.
 pub const TOP_KEYS: &[&str] = &[
     "Height",
     "Width",

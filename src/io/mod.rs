@@ -1,9 +1,9 @@
-//! Scene files in and out (SPEC §3, §7).
+//! Scene files in and out (docs/SCENE_FORMAT.md#error-codes).
 //!
 //! Reading accepts JSON with `//` and `/* */` comments and trailing commas;
 //! keys match case-insensitively; every problem found is reported together,
 //! each with its file, line, column, field path, value and rule. Writing uses
-//! the SPEC key spelling, writes every field and goes through a temporary
+//! the the scene format's key spelling, writes every field and goes through a temporary
 //! file and a rename. The format is described in `docs/SCENE_FORMAT.md`.
 
 pub mod atomic;
@@ -34,7 +34,7 @@ use crate::error::{Error, ErrorCode, Result};
 use crate::scene::Scene;
 
 /// What to do when a file leaves out the scene size, shading model or
-/// lighting model (SPEC §7).
+/// lighting model (docs/SCENE_FORMAT.md#error-codes).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Missing {
     /// Refuse with one MISSING_FIELD problem per missing key.
@@ -49,7 +49,7 @@ pub enum Missing {
 /// MISSING_FIELD problem; the rest of the file is still checked as if the
 /// default were given, so when those are the only problems, parsing again
 /// with [`Missing::UseDefaults`] succeeds. Other missing keys take their
-/// SPEC §3 defaults in both modes.
+/// docs/SCENE_FORMAT.md defaults in both modes.
 pub fn parse_scene(text: &str, file: Option<&str>, missing: Missing) -> Result<Scene> {
     parse::parse(text, file, missing)
 }
@@ -63,7 +63,7 @@ pub fn load_scene(path: &Path, missing: Missing) -> Result<Scene> {
 
 /// The scene as an indented scene file (loads back to an equal scene).
 ///
-/// Every field is written explicitly, with the SPEC spelling of the keys, so
+/// Every field is written explicitly, with the scene format's spelling of the keys, so
 /// a saved file loads without asking for defaults. `detail: None` is left
 /// out. A light's intensity is one number when its channels are equal.
 pub fn scene_to_json(scene: &Scene) -> String {

@@ -1,5 +1,5 @@
 //! Name matching for scene files: case-insensitive keys, forgiving shape,
-//! model and type names (SPEC §3), and "did you mean" hints.
+//! model and type names (docs/SCENE_FORMAT.md), and "did you mean" hints.
 
 use crate::error::{Error, ErrorCode, Problem};
 use crate::scene::{Falloff, LightType, LightingModel, ShadingModel, Shape};

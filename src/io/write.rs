@@ -1,4 +1,4 @@
-//! [`Scene`] to scene-file text: SPEC key spelling, every field explicit,
+//! [`Scene`] to scene-file text: the scene format's key spelling, every field explicit,
 //! indented, numbers in the shortest form that reads back identically.
 
 use std::fmt::Write;

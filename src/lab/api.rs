@@ -63,7 +63,7 @@ pub struct RenderRequest<'a> {
     /// `lighting`, `shading` or `both`: a grid of panels, one per model.
     #[serde(default)]
     pub compare: Option<String>,
-    /// Apply the sRGB curve (SPEC §1).
+    /// Apply the sRGB curve (docs/MODELS.md#conventions).
     #[serde(default)]
     pub gamma: bool,
     /// `rgba` (default: raw bytes) or `png`.
@@ -125,7 +125,7 @@ pub struct CheckAnswer {
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub problems: Vec<Problem>,
     /// When the only problems are a missing room size or model (the keys
-    /// SPEC §7 asks about): those keys. The page then asks whether to use
+    /// docs/SCENE_FORMAT.md#error-codes asks about): those keys. The page then asks whether to use
     /// the defaults and, on yes, checks again with `defaults: true`.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub missing: Vec<String>,
@@ -368,7 +368,7 @@ fn api_render<'b>(body: &[u8], shared: &Shared, bufs: &'b mut Buffers) -> Respon
     }
 }
 
-/// Checks the size of a whole picture: SPEC §2's limit, then the lab's own.
+/// Checks the size of a whole picture: docs/MODELS.md#camera's limit, then the lab's own.
 fn check_lab_size(width: u32, height: u32) -> Result<(), Error> {
     check_size(width, height)?;
     if width > super::MAX_SIDE || height > super::MAX_SIDE {
@@ -389,7 +389,7 @@ fn check_lab_size(width: u32, height: u32) -> Result<(), Error> {
 
 /// Checks the scene's size in triangles against the lab's budget, so one
 /// request cannot make the server tessellate gigabytes (each shape alone is
-/// already bounded by SPEC §3; 64 of them at their finest are not).
+/// already bounded by docs/SCENE_FORMAT.md; 64 of them at their finest are not).
 fn check_triangles(scene: &Scene) -> Result<(), Error> {
     let total: u64 = scene
         .objects
@@ -601,7 +601,7 @@ fn api_check(body: &[u8]) -> Response<'static> {
             defaults: Vec::new(),
         },
         Err(err) => {
-            // SPEC §7: when only the size or the models are missing, the
+            // docs/SCENE_FORMAT.md#error-codes: when only the size or the models are missing, the
             // page asks whether to use the defaults.
             let asked = if req.defaults {
                 None

@@ -3,7 +3,7 @@
 //! picture change at once.
 //!
 //! The server is stateless: every tab holds its own scene (as scene-file
-//! JSON, SPEC §3 keys) and sends it with each request, so any number of tabs
+//! JSON, docs/SCENE_FORMAT.md keys) and sends it with each request, so any number of tabs
 //! work at once. Every scene sent goes through [`crate::io::parse_scene`], so
 //! an invalid scene gets the same problems as `lightlab check`.
 //!
@@ -128,7 +128,7 @@ pub const MAX_HEAD: usize = 16 << 10;
 pub const MAX_SIDE: u32 = 4096;
 
 /// The most triangles a scene the lab draws may have, all objects together
-/// (the limit of one shape, SPEC §3).
+/// (the limit of one shape, docs/SCENE_FORMAT.md).
 pub const MAX_TRIANGLES: u64 = crate::geometry::shapes::MAX_TRIANGLES;
 
 /// The most connections open at once. Past it, the connection idle the

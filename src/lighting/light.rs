@@ -1,4 +1,4 @@
-//! Light intensity at a point, i(p), and the light vector L (SPEC §5).
+//! Light intensity at a point, i(p), and the light vector L (docs/MODELS.md#lights).
 
 use glam::Vec3;
 
@@ -70,7 +70,7 @@ pub struct LightSample {
     pub distance: f32,
 }
 
-/// The distance attenuation of SPEC §5: 1/d², 1/d or 1.
+/// The distance attenuation of docs/MODELS.md#lights: 1/d², 1/d or 1.
 #[inline]
 pub fn attenuation(falloff: Falloff, distance: f32) -> f32 {
     attenuation_recip(falloff, 1.0 / distance)
@@ -86,7 +86,7 @@ pub fn attenuation_recip(falloff: Falloff, r: f32) -> f32 {
     }
 }
 
-/// The spotlight cone factor of SPEC §5:
+/// The spotlight cone factor of docs/MODELS.md#lights:
 /// clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1),
 /// θ the angle between the spot direction and p − p0.
 #[inline]
@@ -101,7 +101,7 @@ pub fn cone_factor_scaled(cos_theta: f32, cos_outer: f32, scale: f32) -> f32 {
 }
 
 impl PreparedLight {
-    /// L and i(p) at surface point `p` (SPEC §5), or `None` for an ambient
+    /// L and i(p) at surface point `p` (docs/MODELS.md#lights), or `None` for an ambient
     /// light (which has no direction) and for a point or spot light sitting
     /// exactly at `p` (no direction is defined there).
     ///

@@ -10,7 +10,7 @@
 //! (positive towards the mirror side; the mirror direction is θo = θi).
 //! The material is white (Cb = Cs = 1) with the given ka, kd, ks and alpha.
 //! The intensity plotted at θo is the model's colour there before clamping
-//! (SPEC §6: every term, ambient included), computed by the same lighting
+//! (docs/MODELS.md#lighting-models: every term, ambient included), computed by the same lighting
 //! code the renderer uses ([`crate::lighting::evaluate`]).
 
 mod plot;

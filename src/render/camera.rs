@@ -1,4 +1,4 @@
-//! The pinhole camera of SPEC §2.
+//! The pinhole camera of docs/MODELS.md#camera.
 
 use glam::{Vec2, Vec3};
 
@@ -26,11 +26,11 @@ pub struct Camera {
     pub height: u32,
 }
 
-/// The near clipping distance: geometry closer than this is clipped (SPEC §2).
+/// The near clipping distance: geometry closer than this is clipped (docs/MODELS.md#camera).
 pub const NEAR: f32 = 1e-3;
 
 impl Camera {
-    /// The camera of SPEC §2. World up is +y; when the direction is parallel
+    /// The camera of docs/MODELS.md#camera. World up is +y; when the direction is parallel
     /// to +y the up vector is −z, when parallel to −y it is +z. A zero
     /// direction (refused by validation) looks along −z.
     pub fn new(observer: &Observer, width: u32, height: u32) -> Camera {

@@ -1,4 +1,4 @@
-//! Clipping in clip space (SPEC §2: geometry behind the camera or closer than
+//! Clipping in clip space (docs/MODELS.md#camera: geometry behind the camera or closer than
 //! the near plane is clipped, never drawn mirrored).
 //!
 //! A clip-space vertex is (x, y, w) with x = x_cam / (t·aspect), y = y_cam / t

@@ -1,4 +1,4 @@
-//! The fragment stage: one shader per shading model (SPEC §4), from a
+//! The fragment stage: one shader per shading model (docs/MODELS.md#normals-and-shading), from a
 //! pixel's perspective-correct barycentrics to its colour.
 //!
 //! Each model has two forms that compute the same bits:
@@ -40,7 +40,7 @@ fn interpolate8<B: Backend>(v: &[Vec3; 3], b: &[F8<B>; 3]) -> V8<B> {
     V8::splat(v[0]).scale(b[0]) + V8::splat(v[1]).scale(b[1]) + V8::splat(v[2]).scale(b[2])
 }
 
-/// The Phong-shading normal from three vertex normals (SPEC §4): their
+/// The Phong-shading normal from three vertex normals (docs/MODELS.md#normals-and-shading): their
 /// interpolation, renormalised (zero if it vanishes). Where the three are
 /// one and the same unit normal (a flat wall) that is the normal itself.
 #[inline(always)]
@@ -73,21 +73,21 @@ impl Fragment {
     }
 }
 
-/// Flat shading (SPEC §4): the polygon's colour, lit once at its centroid
+/// Flat shading (docs/MODELS.md#normals-and-shading): the polygon's colour, lit once at its centroid
 /// with its surface normal.
 #[inline]
 pub fn flat_fragment(f: &Fragment, l: &Lighting) -> Vec3 {
     l.polygon_colours[f.triangle.polygon as usize]
 }
 
-/// Gouraud shading (SPEC §4): the clamped vertex colours interpolated
+/// Gouraud shading (docs/MODELS.md#normals-and-shading): the clamped vertex colours interpolated
 /// perspective-correctly.
 #[inline]
 pub fn gouraud_fragment(f: &Fragment, l: &Lighting) -> Vec3 {
     interpolate(f.triangle.v.map(|i| l.vertex_colours[i as usize]), f.bary)
 }
 
-/// Phong shading (SPEC §4): position and vertex normal interpolated
+/// Phong shading (docs/MODELS.md#normals-and-shading): position and vertex normal interpolated
 /// perspective-correctly, the normal renormalised, the lighting model
 /// evaluated at the pixel.
 #[inline]
@@ -98,7 +98,7 @@ pub fn phong_fragment<T: Trace>(f: &Fragment, g: &Geometry, l: &Lighting, trace:
     shade_traced(l.model, m, &l.lights, l.eye, p, n, trace)
 }
 
-/// A colour in 0..1 to 8-bit output (SPEC §1): clamped, optionally sRGB
+/// A colour in 0..1 to 8-bit output (docs/MODELS.md#conventions): clamped, optionally sRGB
 /// encoded, times 255, rounded half up.
 #[inline]
 pub fn to_rgb8(c: Vec3, gamma: bool) -> [u8; 3] {

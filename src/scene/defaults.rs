@@ -1,4 +1,4 @@
-//! Defaults of SPEC §3 and the built-in default scene of SPEC §8.
+//! Defaults of docs/SCENE_FORMAT.md and the built-in default scene of docs/SCENE_FORMAT.md#the-default-scene.
 
 use glam::Vec3;
 
@@ -41,7 +41,7 @@ pub fn light_direction(room: Vec3, position: Vec3) -> Vec3 {
     }
 }
 
-/// Default intensity for a light type (SPEC §3).
+/// Default intensity for a light type (docs/SCENE_FORMAT.md).
 pub fn light_intensity(kind: LightType) -> Vec3 {
     if kind.is_positional() {
         Vec3::splat(POSITIONAL_INTENSITY)
@@ -88,7 +88,7 @@ pub fn object(shape: Shape, room: Vec3) -> Object {
 }
 
 impl Default for Scene {
-    /// The default scene of SPEC §8: a 10×10×10 room, a white sphere of size
+    /// The default scene of docs/SCENE_FORMAT.md#the-default-scene: a 10×10×10 room, a white sphere of size
     /// 1.5 resting on the floor near the centre, a white point light above and
     /// in front of it to the right, the observer near the front wall looking
     /// at the sphere; Gouraud shading, Lambert lighting.

@@ -1,4 +1,4 @@
-//! The scene: model types, defaults and validation (SPEC §3, §8).
+//! The scene: model types, defaults and validation (docs/SCENE_FORMAT.md#the-default-scene).
 
 pub mod defaults;
 pub mod model;

@@ -1,7 +1,7 @@
 //! The scene model: plain data types mirroring the seed's modules
 //! (Colour, Material, Object, LightSource, Observer, Scene).
 //!
-//! Every value here has already been validated (SPEC §3); constructing one
+//! Every value here has already been validated (docs/SCENE_FORMAT.md); constructing one
 //! by hand from Rust is allowed, and [`crate::scene::validate`] re-checks a
 //! scene built that way. A scene is read from JSON only through
 //! [`crate::io`], which validates it: the scene types serialise but do not
@@ -14,7 +14,7 @@ use crate::lighting::params::ParamValue;
 pub use crate::lighting::LightingModel;
 use crate::lighting::Param;
 
-/// An 8-bit-per-channel colour as written in scene files (SPEC §1).
+/// An 8-bit-per-channel colour as written in scene files (docs/MODELS.md#conventions).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct Colour {
     /// Red, 0..=255.
@@ -36,7 +36,7 @@ impl Colour {
         Colour { r, g, b }
     }
 
-    /// The colour as used inside the computation: c / 255 per channel (SPEC §1).
+    /// The colour as used inside the computation: c / 255 per channel (docs/MODELS.md#output).
     pub fn to_unit(self) -> Vec3 {
         Vec3::new(self.r as f32, self.g as f32, self.b as f32) / 255.0
     }
@@ -164,7 +164,7 @@ impl From<[u8; 3]> for Colour {
     }
 }
 
-/// The shapes an object can have (SPEC §3).
+/// The shapes an object can have (docs/SCENE_FORMAT.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Shape {
@@ -179,7 +179,7 @@ pub enum Shape {
 }
 
 impl Shape {
-    /// All shapes, in SPEC order.
+    /// All shapes, in the order the docs list them.
     pub const ALL: [Shape; 4] = [Shape::Sphere, Shape::Cube, Shape::Torus, Shape::Teapot];
 
     /// The canonical lower-case name used in scene files.
@@ -200,7 +200,7 @@ impl Shape {
         }
     }
 
-    /// The largest `detail` accepted: no shape exceeds 2 million triangles (SPEC §3).
+    /// The largest `detail` accepted: no shape exceeds 2 million triangles (docs/SCENE_FORMAT.md).
     pub fn max_detail(self) -> u32 {
         match self {
             Shape::Sphere | Shape::Torus => 1400,
@@ -238,7 +238,7 @@ impl Shape {
     }
 }
 
-/// One object in the scene (SPEC §3).
+/// One object in the scene (docs/SCENE_FORMAT.md).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Object {
     /// Its shape.
@@ -260,7 +260,7 @@ impl Object {
     }
 }
 
-/// The kinds of light (SPEC §5).
+/// The kinds of light (docs/MODELS.md#lights).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum LightType {
@@ -275,7 +275,7 @@ pub enum LightType {
 }
 
 impl LightType {
-    /// All light types, in SPEC order.
+    /// All light types, in the order the docs list them.
     pub const ALL: [LightType; 4] = [
         LightType::Point,
         LightType::Spotlight,
@@ -304,7 +304,7 @@ impl LightType {
     }
 }
 
-/// How a point or spot light's intensity falls off with distance (SPEC §5).
+/// How a point or spot light's intensity falls off with distance (docs/MODELS.md#lights).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 pub enum Falloff {
     /// i = I / d².
@@ -330,7 +330,7 @@ impl Falloff {
     }
 }
 
-/// One light source (SPEC §3, §5). All fields are resolved: defaults have
+/// One light source (docs/MODELS.md#lights). All fields are resolved: defaults have
 /// been applied, so the renderer never guesses.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LightSource {
@@ -350,7 +350,7 @@ pub struct LightSource {
     pub falloff: Falloff,
 }
 
-/// The one observer: a pinhole camera (SPEC §2).
+/// The one observer: a pinhole camera (docs/MODELS.md#camera).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Observer {
     /// The eye position, inside the room.
@@ -361,7 +361,7 @@ pub struct Observer {
     pub fov: f32,
 }
 
-/// The shading models (SPEC §4).
+/// The shading models (docs/MODELS.md#normals-and-shading).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ShadingModel {
@@ -375,7 +375,7 @@ pub enum ShadingModel {
 }
 
 impl ShadingModel {
-    /// All shading models, in SPEC order.
+    /// All shading models, in the order the docs list them.
     pub const ALL: [ShadingModel; 3] = [
         ShadingModel::Flat,
         ShadingModel::Gouraud,
@@ -401,7 +401,7 @@ impl ShadingModel {
     }
 }
 
-/// A whole scene: one room, objects, lights and one observer (SPEC §3).
+/// A whole scene: one room, objects, lights and one observer (docs/SCENE_FORMAT.md).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Scene {
     /// Room extent along x.

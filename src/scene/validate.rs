@@ -1,9 +1,9 @@
-//! Validation of a scene (SPEC §3 rules).
+//! Validation of a scene (docs/SCENE_FORMAT.md rules).
 //!
 //! [`validate`] checks a scene built in Rust; the scene-file reader runs the
 //! same checks ([`problems`]) and adds the file, line and column to each.
 //!
-//! Codes for rules the SPEC leaves open:
+//! Codes for rules the scene format leaves open:
 //! - `size`, `ka`, `kd`, `ks`, `alpha`, `detail`, `intensity`, `angle`,
 //!   `fov`: COEFFICIENT_TOO_LOW below the range (NaN counts as too low),
 //!   COEFFICIENT_TOO_HIGH above it (infinity counts as too high).
@@ -33,7 +33,7 @@ pub const MAX_LIGHTS: usize = 16;
 /// Largest `alpha`.
 pub const MAX_ALPHA: u32 = Param::Alpha.spec().max as u32;
 
-/// Checks every SPEC §3 rule on an already-built scene; all problems found
+/// Checks every docs/SCENE_FORMAT.md rule on an already-built scene; all problems found
 /// are returned together.
 pub fn validate(scene: &Scene) -> Result<()> {
     let problems = problems(scene);
@@ -44,7 +44,7 @@ pub fn validate(scene: &Scene) -> Result<()> {
     }
 }
 
-/// Every SPEC §3 rule the scene breaks, each with its field path (e.g.
+/// Every docs/SCENE_FORMAT.md rule the scene breaks, each with its field path (e.g.
 /// `Object[0].ka`), the value and the rule; empty when the scene is valid.
 pub fn problems(scene: &Scene) -> Vec<Problem> {
     let mut out = Vec::new();
@@ -219,7 +219,7 @@ fn position(out: &mut Vec<Problem>, path: String, p: Vec3, room: Option<Vec3>, c
     }
 }
 
-/// A direction that is used must be normalisable (SPEC §1): finite and
+/// A direction that is used must be normalisable (docs/MODELS.md#conventions): finite and
 /// non-zero, and not so short or long that its length under- or overflows.
 fn direction(out: &mut Vec<Problem>, path: String, d: Vec3, needed: bool) {
     let rule = if !d.is_finite() {

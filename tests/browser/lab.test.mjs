@@ -179,7 +179,7 @@ const EXPLAIN_EXAMPLE = {
   }],
   combine: { formula: 'the colour evaluated at p', weights: [1], value: [0.5382, 0.5382, 0.5382] },
   colour: [0.5382, 0.5382, 0.5382],
-  output: 'final = round(255 · clamp(colour, 0, 1)) per channel (SPEC §1)',
+  output: 'final = round(255 · clamp(colour, 0, 1)) per channel (docs/MODELS.md#output)',
   final: [137, 137, 137],
   future_field: { from: 'a newer explain', numbers: [1, 2, 3] },
 };
@@ -214,7 +214,7 @@ async function main() {
       const after = await stats(page);
       const h1 = await page.evaluate((r) => window.__t.hash(r), whole);
       assert.notEqual(h0, h1, 'the picture changed');
-      // SPEC §6 with kd = 1: Phong = Lambert's diffuse + ambient + specular.
+      // docs/MODELS.md#lighting-models with kd = 1: Phong = Lambert's diffuse + ambient + specular.
       assert.ok(after.sum > before.sum, `brighter: ${after.sum} > ${before.sum}`);
       const scene = await page.evaluate(() => window.__lab.shown.scene);
       assert.match(scene, /"LightingModel":"Phong"/);

@@ -1,6 +1,6 @@
-//! Independent oracles for the render tests: the SPEC §2 camera, ray casts
-//! against ideal shapes and the SPEC §5/§6 formulas, all re-derived here in
-//! f64 from the SPEC text (no lightlab code is used to compute expectations).
+//! Independent oracles for the render tests: the docs/MODELS.md#camera camera, ray casts
+//! against ideal shapes and the docs/MODELS.md#lights/docs/MODELS.md#lighting-models formulas, all re-derived here in
+//! f64 from the formulas of docs/MODELS.md (no lightlab code is used to compute expectations).
 #![allow(dead_code)]
 
 use lightlab::scene::{Falloff, LightType, LightingModel, Material, Observer};
@@ -44,7 +44,7 @@ pub fn norm(a: V) -> V {
     }
 }
 
-/// The SPEC §2 camera, written out again.
+/// The docs/MODELS.md#camera camera, written out again.
 pub struct Cam {
     pub eye: V,
     pub f: V,
@@ -82,7 +82,7 @@ impl Cam {
         }
     }
 
-    /// Continuous pixel position of a world point (SPEC §2).
+    /// Continuous pixel position of a world point (docs/MODELS.md#camera).
     pub fn project(&self, p: V) -> Option<(f64, f64)> {
         let d = sub(p, self.eye);
         let (x, y, z) = (dot(d, self.r), dot(d, self.u), dot(d, self.f));
@@ -167,7 +167,7 @@ pub fn unit(c: [u8; 3]) -> V {
     ]
 }
 
-/// SPEC §5: (L, i(p)) for a non-ambient light.
+/// docs/MODELS.md#lights: (L, i(p)) for a non-ambient light.
 pub fn light_at(l: &L, p: V) -> (V, V) {
     match l.kind {
         LightType::Directional => (mul(norm(l.dir), -1.0), l.intensity),
@@ -192,7 +192,7 @@ pub fn light_at(l: &L, p: V) -> (V, V) {
     }
 }
 
-/// The diffuse coefficient: the material's, or SPEC §3's default (0.5 under
+/// The diffuse coefficient: the material's, or docs/SCENE_FORMAT.md's default (0.5 under
 /// Half-Lambert, 1 otherwise).
 pub fn kd_of(model: LightingModel, m: &Material) -> f64 {
     match m.kd {
@@ -202,7 +202,7 @@ pub fn kd_of(model: LightingModel, m: &Material) -> f64 {
     }
 }
 
-/// SPEC §6 and §6b: one non-ambient light's terms (ambient, diffuse,
+/// docs/MODELS.md#lighting-models and docs/MODELS.md#the-family: one non-ambient light's terms (ambient, diffuse,
 /// specular; unclamped, each ⊙ Cl) at a point with unit normal `n`, unit
 /// `ll` towards the light, unit `vv` towards the eye, intensity `i` per
 /// channel and light colour `cl`. Phong's "A" is the ambient term, Gooch's
@@ -226,7 +226,7 @@ pub fn model_terms(model: LightingModel, m: &Material, n: V, ll: V, vv: V, i: V,
     // "A" and the diffuse term of Phong.
     let ambient = mul(icb, ka);
     let diffuse = mul(icb, kd * nl.max(0.0));
-    // Specular terms of §6b are 0 where NL ≤ 0 or NV ≤ 0.
+    // Specular terms of docs/MODELS.md#the-family are 0 where NL ≤ 0 or NV ≤ 0.
     let seen = nl > 0.0 && nv > 0.0;
     let rough = (m.roughness as f64).max(0.02);
     let fresnel = |c: f64| c + (1.0 - c) * (1.0 - vh).powi(5);
@@ -346,7 +346,7 @@ pub fn model_colour(model: LightingModel, m: &Material, n: V, ll: V, vv: V, i: V
     add(add(a, d), s)
 }
 
-/// SPEC §6: the final colour (clamped, 0..1) at p with unit normal n.
+/// docs/MODELS.md#lighting-models: the final colour (clamped, 0..1) at p with unit normal n.
 pub fn spec_colour(model: LightingModel, m: &Material, lights: &[L], eye: V, p: V, n: V) -> V {
     let cb = unit(m.base_colour.to_array());
     let ka = m.ka as f64;

@@ -1,4 +1,4 @@
-//! The cube (SPEC §3: axis-aligned, edge `2·size`): each face a
+//! The cube (docs/SCENE_FORMAT.md: axis-aligned, edge `2·size`): each face a
 //! `detail`×`detail` grid of quads, so Flat shading gives one colour per face.
 
 use glam::Vec3;
@@ -10,7 +10,7 @@ use crate::geometry::mesh::{Mesh, PolygonKind};
 /// The cube [−1, 1]³ centred on the origin, each face a `detail`×`detail`
 /// grid of quads (`detail` ≥ 1), wound counter-clockwise seen from outside.
 /// Edges and corners are welded, so a corner's vertex normal is the
-/// normalised diagonal (SPEC §4).
+/// normalised diagonal (docs/MODELS.md#normals-and-shading).
 pub fn unit_cube(detail: u32) -> Result<Mesh> {
     let n = detail.max(1);
     let mut positions = Vec::with_capacity(6 * ((n + 1) * (n + 1)) as usize);

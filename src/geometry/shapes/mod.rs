@@ -1,4 +1,4 @@
-//! Tessellation of the scene's shapes (SPEC §3). Every shape is built at
+//! Tessellation of the scene's shapes (docs/SCENE_FORMAT.md). Every shape is built at
 //! unit size centred on the origin (fitting [−1, 1]³ and touching two
 //! opposite faces of it), then scaled by `size` and moved to `position`.
 
@@ -11,7 +11,7 @@ use crate::error::{Error, ErrorCode, Result};
 use crate::geometry::mesh::Mesh;
 use crate::scene::{Object, Shape};
 
-/// The most triangles one shape's mesh may have (SPEC §3).
+/// The most triangles one shape's mesh may have (docs/SCENE_FORMAT.md).
 pub const MAX_TRIANGLES: u64 = 2_000_000;
 
 /// The most triangles all of a scene's objects together may have: keeps a
@@ -85,7 +85,7 @@ pub fn unit_shape(shape: Shape, detail: u32) -> Result<Mesh> {
 }
 
 /// The object's mesh in world space: its shape at its effective detail,
-/// scaled by `size` and moved to `position` (SPEC §3).
+/// scaled by `size` and moved to `position` (docs/SCENE_FORMAT.md).
 ///
 /// Errors: as [`unit_shape`].
 pub fn tessellate(object: &Object) -> Result<Mesh> {

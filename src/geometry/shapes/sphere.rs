@@ -1,4 +1,4 @@
-//! The UV sphere (SPEC §3: radius `size`, `detail` segments around,
+//! The UV sphere (docs/SCENE_FORMAT.md: radius `size`, `detail` segments around,
 //! `detail/2` rings).
 
 use glam::Vec3;

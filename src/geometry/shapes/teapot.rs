@@ -1,4 +1,4 @@
-//! The Newell teapot (SPEC §3): 32 bicubic Bézier patches from
+//! The Newell teapot (docs/SCENE_FORMAT.md): 32 bicubic Bézier patches from
 //! `data/teapot.txt`, each tessellated as a `detail`×`detail` grid of quads,
 //! rotated from the data's z-up to +y-up by the proper rotation
 //! (x, y, z) ↦ (x, z, −y), then centred (bounding-box centre) on the origin

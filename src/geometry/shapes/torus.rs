@@ -1,4 +1,4 @@
-//! The torus (SPEC §3): lying flat (axis +y), tube radius `size/3`, ring
+//! The torus (docs/SCENE_FORMAT.md): lying flat (axis +y), tube radius `size/3`, ring
 //! radius `2·size/3`, so it fits [−size, size] across and [−size/3, size/3]
 //! in height. All quads: `detail` segments around the ring and
 //! max(3, detail/2) around the tube.
