@@ -58,6 +58,8 @@
 //! nothing unless the shapes changed. A picture is at most [`MAX_SIDE`]
 //! pixels on a side and a scene at most [`MAX_TRIANGLES`] triangles.
 //!
+//! A [`Responder`] gives the same answers without a server.
+//!
 //! ```no_run
 //! use lightlab::{lab::Lab, Scene};
 //!
@@ -70,8 +72,10 @@ mod api;
 mod assets;
 mod http;
 mod pool;
+mod respond;
 
 pub use api::{AskedDefault, CheckAnswer, CheckRequest, ExplainRequest, RenderRequest};
+pub use respond::{Answer, Responder};
 
 use std::io;
 use std::net::{SocketAddr, TcpListener, TcpStream, ToSocketAddrs};
