@@ -85,6 +85,8 @@
 //! (`lightlab serve --allow-host NAME`). A request other than `GET` and
 //! `HEAD` that carries an `Origin` must come from one of those too.
 //!
+//! A [`Responder`] gives the same answers without a server.
+//!
 //! ```no_run
 //! use lightlab::{lab::Lab, Scene};
 //!
@@ -100,11 +102,13 @@ mod body;
 mod hosts;
 mod http;
 mod pool;
+mod respond;
 mod server;
 
 pub use api::{AskedDefault, CheckAnswer, CheckRequest, ExplainRequest, RenderRequest};
 pub use hosts::AllowedHost;
 pub use server::{BODY_TIMEOUT, HEAD_TIMEOUT, WRITE_TIMEOUT};
+pub use respond::{Answer, Responder};
 
 use std::io;
 use std::net::{SocketAddr, TcpListener, ToSocketAddrs};
