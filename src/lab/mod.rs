@@ -97,8 +97,8 @@
 
 mod api;
 mod assets;
-pub mod catalogue;
 mod body;
+pub mod catalogue;
 mod hosts;
 mod http;
 mod pool;
@@ -107,8 +107,8 @@ mod server;
 
 pub use api::{AskedDefault, CheckAnswer, CheckRequest, ExplainRequest, RenderRequest};
 pub use hosts::AllowedHost;
-pub use server::{BODY_TIMEOUT, HEAD_TIMEOUT, WRITE_TIMEOUT};
 pub use respond::{Answer, Responder};
+pub use server::{BODY_TIMEOUT, HEAD_TIMEOUT, WRITE_TIMEOUT};
 
 use std::io;
 use std::net::{SocketAddr, TcpListener, ToSocketAddrs};

@@ -55,10 +55,7 @@ impl Responder {
                 scene_json: crate::io::scene_to_json(scene),
                 renderers: pool::RendererPool::new(1),
                 // No connections, so no Host to check and nothing to stop.
-                hosts: hosts::Hosts::new(
-                    SocketAddr::from(([127, 0, 0, 1], 0)),
-                    Vec::new(),
-                ),
+                hosts: hosts::Hosts::new(SocketAddr::from(([127, 0, 0, 1], 0)), Vec::new()),
                 stop: Notify::new(),
                 ticks: AtomicU64::new(0),
             },
