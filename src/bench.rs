@@ -21,14 +21,14 @@ pub struct Case {
 }
 
 impl Case {
-    /// `"scene shading WIDTHxHEIGHT lighting"`, e.g.
-    /// `"default phong 1280x720 blinn-phong"`.
+    /// `"scene shading lighting WIDTHxHEIGHT"`, e.g.
+    /// `"default phong blinn-phong 1280x720"`.
     pub fn label(&self) -> String {
         let shading = self.options.shading.map(|s| s.name()).unwrap_or("scene");
         let lighting = self.options.lighting.map(|l| l.name()).unwrap_or("scene");
         format!(
-            "{} {} {}x{} {}",
-            self.name, shading, self.options.width, self.options.height, lighting
+            "{} {} {} {}x{}",
+            self.name, shading, lighting, self.options.width, self.options.height
         )
     }
 }

@@ -17,7 +17,13 @@ fn json(o: &Output) -> Vec<serde_json::Value> {
 
 #[test]
 fn json_has_one_object_per_case_with_the_fields_asked_for() {
-    let o = bench(&["--json", "--frames", "3", "--only", "default phong 640x480"]);
+    let o = bench(&[
+        "--json",
+        "--frames",
+        "3",
+        "--only",
+        "default phong blinn-phong 640x480",
+    ]);
     let cases = json(&o);
     assert_eq!(cases.len(), 1, "{cases:?}");
     let c = &cases[0];
@@ -37,6 +43,32 @@ fn json_has_one_object_per_case_with_the_fields_asked_for() {
     assert!(c["threads"].as_u64().unwrap() >= 1);
     let isa = c["instruction_set"].as_str().unwrap();
     assert!(["baseline", "avx2", "avx512"].contains(&isa), "{isa}");
+}
+
+#[test]
+fn there_is_a_row_per_lighting_model() {
+    // The default scene at 1280×720 with Phong shading, once per model.
+    let o = bench(&["--json", "--frames", "1", "--only", "default phong"]);
+    let rows: Vec<(String, u64)> = json(&o)
+        .iter()
+        .filter(|c| c["width"] == 1280)
+        .map(|c| {
+            (
+                c["lighting"].as_str().unwrap().to_string(),
+                c["height"].as_u64().unwrap(),
+            )
+        })
+        .collect();
+    let names: Vec<&str> = lightlab::scene::LightingModel::ALL
+        .iter()
+        .map(|m| m.name())
+        .collect();
+    let mut got: Vec<&str> = rows.iter().map(|(l, _)| l.as_str()).collect();
+    got.sort();
+    let mut want = names.clone();
+    want.sort();
+    assert_eq!(got, want);
+    assert!(rows.iter().all(|(_, h)| *h == 720));
 }
 
 #[test]

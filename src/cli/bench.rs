@@ -19,7 +19,7 @@ pub struct BenchArgs {
     /// Worker threads, at least 1 (default: one per core).
     #[arg(long, value_parser = at_least_one)]
     pub threads: Option<usize>,
-    /// Run only the cases whose "scene shading WIDTHxHEIGHT lighting" contains this text.
+    /// Run only the cases whose "scene shading lighting WIDTHxHEIGHT" contains this text.
     #[arg(long)]
     pub only: Option<String>,
     /// Lanes' instruction set: baseline, avx2 or avx512 (default: the
