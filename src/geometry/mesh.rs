@@ -1,4 +1,4 @@
-//! Polygon meshes (SPEC §4): welded positions, polygons that are all
+//! Polygon meshes (docs/MODELS.md#normals-and-shading): welded positions, polygons that are all
 //! triangles or all quads, surface and vertex normals.
 
 use glam::Vec3;
@@ -6,7 +6,7 @@ use std::collections::HashMap;
 
 use crate::error::{Error, ErrorCode, Result};
 
-/// Whether a mesh's polygons are triangles or quads (never mixed, SPEC §4).
+/// Whether a mesh's polygons are triangles or quads (never mixed, docs/MODELS.md#normals-and-shading).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum PolygonKind {
     /// Three points per polygon.
@@ -56,7 +56,7 @@ impl PolygonKind {
 /// `indices` holds `kind.arity()` indices into `positions` per polygon,
 /// counter-clockwise seen from outside. Equal positions are welded when the
 /// mesh is built, so a vertex normal is shared by all polygons touching that
-/// position (SPEC §4).
+/// position (docs/MODELS.md#normals-and-shading).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mesh {
     /// Triangles or quads.
@@ -165,7 +165,7 @@ impl Mesh {
         }
     }
 
-    /// The unit surface normal of polygon `i` (SPEC §4), or zero for a
+    /// The unit surface normal of polygon `i` (docs/MODELS.md#normals-and-shading), or zero for a
     /// degenerate (zero-area) polygon. For a quad the corner whose two edges
     /// span the largest area is used, so a quad with a collapsed edge (a
     /// triangle in disguise, as at the teapot's poles) still gets its normal.
@@ -206,7 +206,7 @@ impl Mesh {
             / idx.len() as f32
     }
 
-    /// Vertex normals (SPEC §4): the normalised sum of the surface normals of
+    /// Vertex normals (docs/MODELS.md#normals-and-shading): the normalised sum of the surface normals of
     /// all polygons sharing each (welded) position; zero where that sum is zero.
     pub fn vertex_normals(&self) -> Vec<Vec3> {
         let mut sum = vec![Vec3::ZERO; self.positions.len()];

@@ -1,4 +1,4 @@
-//! Atomic file writing (SPEC §7): never overwrite without permission, never
+//! Atomic file writing (docs/SCENE_FORMAT.md#error-codes): never overwrite without permission, never
 //! leave a half-written file, and leave no temporary file behind.
 //!
 //! On Linux the data is written to an unnamed file in the destination's

@@ -17,7 +17,7 @@ pub use renderer::{FrameStats, Renderer};
 use crate::error::{Error, ErrorCode, Result};
 use crate::scene::{LightingModel, Scene, ShadingModel};
 
-/// The largest image side accepted (SPEC §2).
+/// The largest image side accepted (docs/MODELS.md#camera).
 pub const MAX_SIDE: u32 = 8192;
 
 /// How to render: image size, model overrides, output encoding.
@@ -31,12 +31,12 @@ pub struct RenderOptions {
     pub lighting: Option<LightingModel>,
     /// Overrides the scene's shading model.
     pub shading: Option<ShadingModel>,
-    /// Encode the output with the sRGB curve instead of linear (SPEC §1).
+    /// Encode the output with the sRGB curve instead of linear (docs/MODELS.md#conventions).
     pub gamma: bool,
 }
 
 impl Default for RenderOptions {
-    /// 800×600, the scene's own models, no gamma (SPEC §2).
+    /// 800×600, the scene's own models, no gamma (docs/MODELS.md#camera).
     fn default() -> Self {
         RenderOptions {
             width: 800,
@@ -64,7 +64,7 @@ impl RenderOptions {
     }
 }
 
-/// Checks an image size against SPEC §2's limit.
+/// Checks an image size against docs/MODELS.md#camera's limit.
 pub fn check_size(width: u32, height: u32) -> Result<()> {
     if width > MAX_SIDE || height > MAX_SIDE {
         return Err(Error::one(

@@ -1,5 +1,5 @@
 //! Scene preparation: every surface's mesh in world space, flattened into
-//! one vertex and triangle list, with normals (SPEC §4) and, for Flat and
+//! one vertex and triangle list, with normals (docs/MODELS.md#normals-and-shading) and, for Flat and
 //! Gouraud shading, the colours lit per polygon or per vertex.
 
 use glam::Vec3;
@@ -57,7 +57,7 @@ pub struct Geometry {
     pub surfaces: Vec<Surface>,
     /// All vertex positions.
     pub positions: Vec<Vec3>,
-    /// All vertex normals (SPEC §4: normalised sum of the surface normals
+    /// All vertex normals (docs/MODELS.md#normals-and-shading: normalised sum of the surface normals
     /// of the polygons sharing the welded position).
     pub normals: Vec<Vec3>,
     /// All polygons' unit surface normals (zero for degenerate polygons).
@@ -162,7 +162,7 @@ impl Geometry {
             self.centroids.push(mesh.centroid(p));
             self.polygon_surface.push(surface);
             let polygon = first_polygon + p as u32;
-            // Degenerate polygons carry no normal and add nothing (SPEC §4).
+            // Degenerate polygons carry no normal and add nothing (docs/MODELS.md#normals-and-shading).
             if normal == Vec3::ZERO {
                 continue;
             }
@@ -205,10 +205,10 @@ pub struct Lighting {
     /// The observer's position.
     pub eye: Vec3,
     /// Flat shading: each polygon's clamped colour, lit at its centroid with
-    /// its surface normal (SPEC §4). Empty otherwise.
+    /// its surface normal (docs/MODELS.md#normals-and-shading). Empty otherwise.
     pub polygon_colours: Vec<Vec3>,
     /// Gouraud shading: each vertex's clamped colour, lit with its vertex
-    /// normal (SPEC §4). Empty otherwise.
+    /// normal (docs/MODELS.md#normals-and-shading). Empty otherwise.
     pub vertex_colours: Vec<Vec3>,
     /// Each surface's material, prepared for the lighting model.
     pub materials: Vec<PreparedMaterial>,

@@ -2,7 +2,7 @@
 //!
 //! Setup projects each clipped triangle to pixel coordinates, culls back
 //! faces, snaps the vertices to a 1/256-pixel grid and precomputes:
-//! - three integer edge functions, exact, with the top-left fill rule (SPEC §2);
+//! - three integer edge functions, exact, with the top-left fill rule (docs/MODELS.md#camera);
 //! - the plane of 1/w (depth, larger is nearer) over the screen;
 //! - the planes of the perspective-correct barycentric numerators of the
 //!   ORIGINAL triangle, so the shading stage recovers exact attributes even
@@ -109,7 +109,7 @@ fn setup_piece(
     out: &mut Vec<RasterTriangle>,
 ) {
     let (w, h) = (width as f32, height as f32);
-    // Pixel coordinates (SPEC §2): column (ndc.x + 1)/2·W, row (1 − ndc.y)/2·H.
+    // Pixel coordinates (docs/MODELS.md#camera): column (ndc.x + 1)/2·W, row (1 − ndc.y)/2·H.
     let mut sx = [0.0f32; 3];
     let mut sy = [0.0f32; 3];
     let mut inv_w = [0.0f32; 3];
@@ -213,7 +213,7 @@ impl Edges {
 
     /// The edge functions of `tri` at the centre of pixel (x, y). Edge k runs
     /// from vertex k to vertex k+1: E(p) = dx·(p.y − a.y) − dy·(p.x − a.x),
-    /// biased by the top-left rule (SPEC §2): a pixel centre exactly on an
+    /// biased by the top-left rule (docs/MODELS.md#camera): a pixel centre exactly on an
     /// edge is inside only if the edge is a left edge (dy < 0) or a top edge
     /// (dy = 0, dx > 0).
     #[inline(always)]
