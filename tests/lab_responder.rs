@@ -7,7 +7,9 @@ use std::io::{Read, Write};
 use std::net::{SocketAddr, TcpStream};
 use std::time::Duration;
 
+use lightlab::compare::CompareBy;
 use lightlab::lab::{self, Responder};
+use lightlab::scene::LightingModel;
 use lightlab::Scene;
 use serde_json::json;
 
@@ -23,7 +25,7 @@ fn http(addr: SocketAddr, method: &str, path: &str, body: &[u8]) -> HttpAnswer {
     let mut s = TcpStream::connect(addr).expect("connect");
     s.set_read_timeout(Some(Duration::from_secs(60))).unwrap();
     let head = format!(
-        "{method} {path} HTTP/1.1\r\nHost: test\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
+        "{method} {path} HTTP/1.1\r\nHost: {addr}\r\nContent-Length: {}\r\nConnection: close\r\n\r\n",
         body.len()
     );
     s.write_all(head.as_bytes()).unwrap();
@@ -131,8 +133,9 @@ fn a_responder_draws_pictures_of_the_asked_size() {
     let answer = responder.respond("POST", "/api/render", body.to_string().as_bytes());
     assert_eq!(answer.status, 200);
     assert_eq!(answer.content_type, "application/octet-stream");
-    // A 2×2 grid of 10×7 panels, 4 bytes a pixel.
-    assert_eq!(answer.body.len(), 20 * 14 * 4);
+    // The lighting grid of 10×7 panels, 4 bytes a pixel.
+    let (columns, rows) = CompareBy::Lighting.grid();
+    assert_eq!(answer.body.len(), (10 * columns * 7 * rows * 4) as usize);
     let header = |n: &str| {
         answer
             .headers
@@ -140,6 +143,9 @@ fn a_responder_draws_pictures_of_the_asked_size() {
             .find(|(k, _)| *k == n)
             .map(|(_, v)| v.clone())
     };
-    assert_eq!(header("X-Width").as_deref(), Some("20"));
-    assert_eq!(header("X-Panels").map(|p| p.split(',').count()), Some(4));
+    assert_eq!(header("X-Width"), Some((10 * columns).to_string()));
+    assert_eq!(
+        header("X-Panels").map(|p| p.split(',').count()),
+        Some(LightingModel::COUNT)
+    );
 }
