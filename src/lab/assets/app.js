@@ -175,7 +175,7 @@
     fillDetail(shape, get(o, 'detail', null));
     // The current model's parameters, each at the object's value or its default.
     const model = modelOf();
-    $('model-note').textContent = model.summary + '.';
+    $('model-note').textContent = model.summary[0].toUpperCase() + model.summary.slice(1) + '.';
     $('model-doc').textContent = model.doc;
     for (const p of CAT.params) {
       const row = $(p.key + '-row');
