@@ -1,13 +1,13 @@
 //! Frame-time benchmark of the speed-target cases, with a peer.
 //!
 //! 1. `lightlab/<scene>/<shading>/<W>x<H>`: one criterion benchmark per case
-//!    of [`lightlab::bench::target_cases`], rendered with a reused
+//!    of [`lightlab::bench::classic_cases`], rendered with a reused
 //!    [`Renderer`].
 //! 2. `euc/<scene>/phong/<W>x<H>`: the same triangles drawn by the `euc`
 //!    software rasteriser with an equivalent pipeline: per-pixel Blinn-Phong
-//!    (SPEC §6) on the interpolated world position and normal, the scene's
+//!    (docs/MODELS.md#lighting-models) on the interpolated world position and normal, the scene's
 //!    lights and materials, a depth test, back-face culling, the camera of
-//!    SPEC §2 and a colour buffer of the same size.
+//!    docs/MODELS.md#camera and a colour buffer of the same size.
 //! 3. A plain table of medians measured in this process with
 //!    [`Instant`]: `case | lightlab ms | euc ms | ratio | euc 1-thread ms`.
 //!
@@ -34,8 +34,8 @@ use euc::{DepthStrategy, Interpolate, Pipeline, Target};
 use glam::Vec3;
 use rayon::prelude::*;
 
-use lightlab::bench::{target_cases, Case};
-use lightlab::lighting::{PreparedLight, PreparedMaterial};
+use lightlab::bench::{classic_cases, Case};
+use lightlab::lighting::{LightingModel, PreparedLight, PreparedMaterial};
 use lightlab::render::camera::NEAR;
 use lightlab::render::prepare::Geometry;
 use lightlab::render::{Camera, Image, Renderer};
@@ -114,7 +114,7 @@ impl<T: Clone> Target for Band<'_, T> {
 /// The uniforms of one draw call: camera, band mapping, material, lights.
 struct BlinnPhong<'a> {
     camera: &'a Camera,
-    /// Clip-space scale of camera x and y (SPEC §2: 1/(t·aspect), 1/t).
+    /// Clip-space scale of camera x and y (docs/MODELS.md#camera: 1/(t·aspect), 1/t).
     sx: f32,
     sy: f32,
     /// The band's NDC y is `band_a · y + band_b` of the whole image's.
@@ -130,7 +130,7 @@ impl Pipeline for BlinnPhong<'_> {
     type VsOut = Attr;
     type Pixel = u32;
 
-    /// SPEC §2: camera coordinates (x, y, z), NDC (x/(z·t·aspect), y/(z·t)),
+    /// docs/MODELS.md#camera: camera coordinates (x, y, z), NDC (x/(z·t·aspect), y/(z·t)),
     /// with clip w = z. Depth is −1/z: increasing with distance, so euc's
     /// "less passes" test keeps the nearest surface, with no far plane.
     #[inline(always)]
@@ -161,9 +161,9 @@ impl Pipeline for BlinnPhong<'_> {
     }
 }
 
-/// Blinn-Phong (SPEC §6) at world point `p` with interpolated normal `n`
-/// (renormalised, SPEC §4 Phong shading), clamped to [0, 1].
-/// Point lights (SPEC §5 falloff) and ambient lights only.
+/// Blinn-Phong (docs/MODELS.md#lighting-models) at world point `p` with interpolated normal `n`
+/// (renormalised, docs/MODELS.md#normals-and-shading Phong shading), clamped to [0, 1].
+/// Point lights (docs/MODELS.md#lights falloff) and ambient lights only.
 #[inline(always)]
 fn blinn_phong(
     m: &PreparedMaterial,
@@ -184,7 +184,7 @@ fn blinn_phong(
                 let dist2 = d.length_squared();
                 let dist = dist2.sqrt();
                 let l = d / dist;
-                // SPEC §5: i(p) = I / d², I / d or I.
+                // docs/MODELS.md#lights: i(p) = I / d², I / d or I.
                 let atten = match light.falloff {
                     Falloff::InverseSquare => 1.0 / dist2,
                     Falloff::InverseLinear => 1.0 / dist,
@@ -261,7 +261,11 @@ impl EucPeer {
             positions: g.positions.clone(),
             normals: g.normals.clone(),
             surface_triangles,
-            materials: g.surfaces.iter().map(|s| s.material).collect(),
+            materials: g
+                .surfaces
+                .iter()
+                .map(|s| PreparedMaterial::new(&s.material, LightingModel::BlinnPhong))
+                .collect(),
             lights: scene.lights.iter().map(PreparedLight::new).collect(),
             camera: Camera::new(&scene.observer, w, h),
             width: w as usize,
@@ -279,7 +283,7 @@ impl EucPeer {
         let (positions, normals) = (&self.positions[..], &self.normals[..]);
         let surface_triangles = &self.surface_triangles;
 
-        // Clipping pass: drop back faces, clip at the near plane (SPEC §2),
+        // Clipping pass: drop back faces, clip at the near plane (docs/MODELS.md#camera),
         // emit three vertices per triangle.
         self.jobs.par_iter_mut().for_each(|job| {
             job.stream.clear();
@@ -510,7 +514,7 @@ fn criterion_groups(c: &mut Criterion, cases: &[Case]) {
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let benchmarking = args.iter().any(|a| a == "--bench") && !args.iter().any(|a| a == "--test");
-    let cases = target_cases();
+    let cases = classic_cases();
 
     let mut c = Criterion::default().configure_from_args();
     criterion_groups(&mut c, &cases);

@@ -1,5 +1,5 @@
 //! Errors as values: every rejected input becomes one or more [`Problem`]s,
-//! each with a stable [`ErrorCode`] (SPEC §7), the place it was found and the
+//! each with a stable [`ErrorCode`] (docs/SCENE_FORMAT.md#error-codes), the place it was found and the
 //! rule it broke. An [`Error`] carries all problems found in one run.
 
 use serde::Serialize;
@@ -7,7 +7,10 @@ use std::fmt;
 
 macro_rules! error_codes {
     ($($variant:ident => $name:literal),* $(,)?) => {
-        /// The stable error codes of SPEC §7 (named after the seed's exceptions).
+        /// The stable error codes: those of the scene format
+        /// (docs/SCENE_FORMAT.md#error-codes, named after the seed's
+        /// exceptions), with INVALID_FALLOFF and INVALID_OPTION added, then
+        /// those of the lab's HTTP answers.
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
         pub enum ErrorCode {
             $(
@@ -18,7 +21,7 @@ macro_rules! error_codes {
         }
 
         impl ErrorCode {
-            /// Every code, in SPEC order.
+            /// Every code, in the order the docs list them (the added ones beside their kin).
             pub const ALL: &'static [ErrorCode] = &[$(ErrorCode::$variant),*];
 
             /// The code as written in messages, e.g. `PARSE_ERROR`.
@@ -56,6 +59,7 @@ error_codes! {
     OverlappingPositions => "OVERLAPPING_POSITIONS",
     InvalidShape => "INVALID_SHAPE",
     InvalidLightType => "INVALID_LIGHT_TYPE",
+    InvalidFalloff => "INVALID_FALLOFF",
     InvalidShadingModel => "INVALID_SHADING_MODEL",
     InvalidLightingModel => "INVALID_LIGHTING_MODEL",
     InvalidDirection => "INVALID_DIRECTION",
@@ -67,6 +71,13 @@ error_codes! {
     TooManyEntries => "TOO_MANY_ENTRIES",
     ImageTooLarge => "IMAGE_TOO_LARGE",
     NoDataToWrite => "NO_DATA_TO_WRITE",
+    InvalidOption => "INVALID_OPTION",
+    NotFound => "NOT_FOUND",
+    MethodNotAllowed => "METHOD_NOT_ALLOWED",
+    BodyTooLarge => "BODY_TOO_LARGE",
+    ForbiddenHost => "FORBIDDEN_HOST",
+    Busy => "BUSY",
+    Internal => "INTERNAL",
 }
 
 impl fmt::Display for ErrorCode {

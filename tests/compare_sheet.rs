@@ -21,15 +21,24 @@ fn crop(img: &Image, x: u32, y: u32, w: u32, h: u32) -> Image {
 }
 
 /// (lighting, shading) of the panel at (column, row), as the layout is
-/// documented: lighting across, shading down.
-fn models(by: CompareBy, col: u32, row: u32, scene: &Scene) -> (LightingModel, ShadingModel) {
+/// documented: the lighting models four a row, the shading models in one
+/// row, and for both a row per lighting model, a column per shading model.
+/// `None` for a cell past the last panel.
+fn models(
+    by: CompareBy,
+    col: u32,
+    row: u32,
+    scene: &Scene,
+) -> Option<(LightingModel, ShadingModel)> {
     match by {
-        CompareBy::Lighting => (LightingModel::ALL[col as usize], scene.shading),
-        CompareBy::Shading => (scene.lighting, ShadingModel::ALL[col as usize]),
-        CompareBy::Both => (
-            LightingModel::ALL[col as usize],
-            ShadingModel::ALL[row as usize],
-        ),
+        CompareBy::Lighting => LightingModel::ALL
+            .get((row * 4 + col) as usize)
+            .map(|&l| (l, scene.shading)),
+        CompareBy::Shading => Some((scene.lighting, ShadingModel::ALL[col as usize])),
+        CompareBy::Both => Some((
+            LightingModel::ALL[row as usize],
+            ShadingModel::ALL[col as usize],
+        )),
     }
 }
 
@@ -38,10 +47,11 @@ fn sheets_have_the_documented_layout_labels_and_panels() {
     const { assert!(LABEL_HEIGHT >= 16, "room for 2x text") };
     let scene = Scene::default();
     let opts = RenderOptions::sized(W, H);
+    let n = LightingModel::COUNT as u32;
     for (by, cols, rows) in [
-        (CompareBy::Lighting, 4, 1),
+        (CompareBy::Lighting, 4, n.div_ceil(4)),
         (CompareBy::Shading, 3, 1),
-        (CompareBy::Both, 4, 3),
+        (CompareBy::Both, 3, n),
     ] {
         let sheet = compare(&scene, &opts, by).unwrap();
         assert_eq!(sheet.width, cols * W + (cols - 1) * GAP, "{by:?}");
@@ -53,6 +63,9 @@ fn sheets_have_the_documented_layout_labels_and_panels() {
         let mut strips = Vec::new();
         for row in 0..rows {
             for col in 0..cols {
+                let Some((l, s)) = models(by, col, row, &scene) else {
+                    continue;
+                };
                 let x = col * (W + GAP);
                 let label_y = row * (LABEL_HEIGHT + H + GAP);
                 // The label strip carries text: pixels other than its background.
@@ -67,7 +80,6 @@ fn sheets_have_the_documented_layout_labels_and_panels() {
                 assert_eq!(strip.pixel(0, 0), LABEL_BACKGROUND);
                 strips.push(strip);
                 // The panel is the render of its models, pixel for pixel.
-                let (l, s) = models(by, col, row, &scene);
                 let single = render(
                     &scene,
                     &RenderOptions {
@@ -115,7 +127,7 @@ fn tiny_panels_and_huge_sheets_are_handled() {
     let scene = Scene::default();
     // Labels too wide for the panel are cut, not a panic.
     let sheet = compare(&scene, &RenderOptions::sized(20, 10), CompareBy::Both).unwrap();
-    assert_eq!(sheet.width, 4 * 20 + 3 * GAP);
+    assert_eq!(sheet.width, 3 * 20 + 2 * GAP);
     // A sheet beyond the size limit is refused with IMAGE_TOO_LARGE.
     let err = compare(&scene, &RenderOptions::sized(4000, 100), CompareBy::Both).unwrap_err();
     assert_eq!(err.problems[0].code, lightlab::ErrorCode::ImageTooLarge);
@@ -175,5 +187,55 @@ fn the_command_writes_the_sheet_and_never_overwrites() {
     assert!(run(&["--force"]).status.success());
     let bad = run(&["--force", "--overlay", "nope"]);
     assert_eq!(bad.status.code(), Some(2));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_command_names_the_sheet_size_and_the_largest_panel() {
+    // The sheet's size from the documented layout: cells GAP apart, each a
+    // LABEL_HEIGHT strip above its panel, no outer margin.
+    let sheet = |cols: u32, rows: u32, w: u32, h: u32| {
+        (
+            cols * w + (cols - 1) * GAP,
+            rows * (LABEL_HEIGHT + h) + (rows - 1) * GAP,
+        )
+    };
+    let dir = std::env::temp_dir().join(format!("lightlab-sheet-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for (by, flag) in [
+        (CompareBy::Lighting, "lighting"),
+        (CompareBy::Shading, "shading"),
+        (CompareBy::Both, "both"),
+    ] {
+        let (cols, rows) = by.grid();
+        // The largest panel, searched for side by side.
+        let max_w = (1..=8192)
+            .rev()
+            .find(|&w| sheet(cols, rows, w, 1).0 <= 8192)
+            .unwrap();
+        let max_h = (1..=8192)
+            .rev()
+            .find(|&h| sheet(cols, rows, 1, h).1 <= 8192)
+            .unwrap();
+        for (w, h) in [(max_w + 1, 10), (10, max_h + 1), (8192, 8192)] {
+            let size = format!("{w}x{h}");
+            let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+                .args(["compare", "--by", flag, "--size", &size, "-o"])
+                .arg(dir.join("sheet.png"))
+                .output()
+                .unwrap();
+            let err = String::from_utf8_lossy(&out.stderr);
+            assert_eq!(out.status.code(), Some(2), "{flag} {size}: {err}");
+            let (sw, sh) = sheet(cols, rows, w, h);
+            for text in [
+                format!("IMAGE_TOO_LARGE --size = {size}: "),
+                format!("would be {sw}x{sh} pixels"),
+                format!("each panel may be at most {max_w}x{max_h}"),
+            ] {
+                assert!(err.contains(&text), "{flag} {size}: want {text:?} in {err}");
+            }
+        }
+    }
+    assert!(!dir.join("sheet.png").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }

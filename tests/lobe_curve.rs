@@ -1,36 +1,35 @@
-//! Lobe curves against the SPEC §6 formulas written out for the plane of
+//! Lobe curves against the docs/MODELS.md#lighting-models formulas written out for the plane of
 //! incidence, and the plots' geometry.
 
+mod common;
+
+use common::model_colour as oracle_colour;
 use lightlab::lobe::{lobe_curves, lobe_png, lobe_svg, model_colour, LobeParams, PlotGeometry};
 use lightlab::scene::LightingModel;
 use lightlab::ErrorCode;
 
-/// SPEC §6 in the plane of incidence: N = +y, L at −θi, V at θo (degrees),
-/// white material and light, i = 1.
+/// docs/MODELS.md#lighting-models and docs/MODELS.md#the-family in the plane of incidence: N = +y, L at −θi, V at θo
+/// (degrees), white material and light, i = 1 (the shared f64 oracle).
 fn oracle(model: LightingModel, p: &LobeParams, theta_o: f64) -> f64 {
     let ti = (p.incidence as f64).to_radians();
     let to = theta_o.to_radians();
-    let (ka, kd, ks) = (p.ka as f64, p.kd as f64, p.ks as f64);
-    let nl = ti.cos();
-    // R = 2(N·L)N − L is the mirror of L: at +θi, so R·V = cos(θo − θi).
-    let rv = (to - ti).cos();
-    // H = normalize(L + V) bisects −θi and θo: N·H = cos((θo − θi)/2).
-    let nh = ((to - ti) / 2.0).cos();
-    let pow = |x: f64| {
-        if p.alpha == 0 {
-            1.0
-        } else {
-            x.max(0.0).powi(p.alpha as i32)
-        }
-    };
-    match model {
-        LightingModel::Lambert => nl.max(0.0),
-        LightingModel::HalfLambert => (nl * kd + (1.0 - kd)).max(0.0).powi(2),
-        LightingModel::Phong => ka + kd * nl.max(0.0) + if nl > 0.0 { ks * pow(rv) } else { 0.0 },
-        LightingModel::BlinnPhong => {
-            ka + kd * nl.max(0.0) + if nl > 0.0 { ks * pow(nh) } else { 0.0 }
-        }
-    }
+    // cos 90° is 0, not f64's 6e-17 (which would make Minnaert's
+    // (N·V)^(k−1) huge at grazing).
+    let snap = |x: f64| if x.abs() < 1e-12 { 0.0 } else { x };
+    let n = [0.0, 1.0, 0.0];
+    let l = [-ti.sin(), snap(ti.cos()), 0.0];
+    let vv = [to.sin(), snap(to.cos()), 0.0];
+    oracle_colour(model, &p.material(), n, l, vv, [1.0; 3], [1.0; 3])[0]
+}
+
+/// Whether a Toon sample sits on one of its steps (a band edge, N·L·B a
+/// whole number, or the highlight's edge, (N·H)^alpha = 0.5), where f32 and
+/// f64 may fall on either side.
+fn on_toon_edge(p: &LobeParams, theta_o: f64) -> bool {
+    let ti = (p.incidence as f64).to_radians();
+    let nl_b = ti.cos() * p.bands as f64;
+    let nh = ((theta_o.to_radians() - ti) / 2.0).cos();
+    (nl_b - nl_b.round()).abs() < 1e-5 || (nh.max(0.0).powi(p.alpha as i32) - 0.5).abs() < 1e-5
 }
 
 fn params(incidence: f32) -> LobeParams {
@@ -45,23 +44,26 @@ fn params(incidence: f32) -> LobeParams {
 #[test]
 fn curves_follow_the_spec_formulas() {
     for inc in [0.0, 15.0, 45.0, 70.0, 89.0] {
-        for (kd, alpha) in [(1.0, 10), (0.5, 1), (0.7, 0), (0.9, 200)] {
+        for (kd, alpha) in [(None, 10), (Some(0.5), 1), (Some(0.7), 0), (Some(0.9), 200)] {
             let p = LobeParams {
                 kd,
                 alpha,
                 ..params(inc)
             };
             let curves = lobe_curves(&LightingModel::ALL, &p, 181).unwrap();
-            assert_eq!(curves.len(), 4);
+            assert_eq!(curves.len(), LightingModel::COUNT);
             for c in &curves {
                 assert_eq!(c.points.len(), 181);
                 assert_eq!(c.points[0].angle, -90.0);
                 assert_eq!(c.points[180].angle, 90.0);
                 for pt in &c.points {
+                    if c.model == LightingModel::Toon && on_toon_edge(&p, pt.angle as f64) {
+                        continue;
+                    }
                     let want = oracle(c.model, &p, pt.angle as f64);
                     assert!(
-                        (want - pt.intensity as f64).abs() < 1e-4,
-                        "{:?} inc {inc} kd {kd} alpha {alpha} at {}: {} vs {want}",
+                        (want - pt.intensity as f64).abs() < 1e-4 * want.abs().max(1.0),
+                        "{:?} inc {inc} kd {kd:?} alpha {alpha} at {}: {} vs {want}",
                         c.model,
                         pt.angle,
                         pt.intensity
@@ -225,7 +227,7 @@ fn plots_show_every_model_with_a_legend() {
 fn bad_parameters_are_reported_together() {
     let p = LobeParams {
         incidence: 100.0,
-        kd: 0.2,
+        kd: Some(0.2),
         ks: 1.5,
         ..LobeParams::default()
     };
@@ -294,7 +296,7 @@ fn the_command_writes_png_and_svg() {
     let svg = std::fs::read_to_string(dir.join("lobe.svg")).unwrap();
     assert_eq!(svg.matches("<polyline").count(), 3);
     // Bad input: exit 2 with the code.
-    let bad = run(&["--lighting", "toon", "-o", o, "--force"]);
+    let bad = run(&["--lighting", "tooon-shading", "-o", o, "--force"]);
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("INVALID_LIGHTING_MODEL"));
     let bad = run(&["--incidence", "-5", "-o", o, "--force"]);

@@ -1,6 +1,6 @@
-//! The scene format of SPEC §3 as accepted: names and aliases, the forms a
+//! The scene format of docs/SCENE_FORMAT.md as accepted: names and aliases, the forms a
 //! list key takes, and the default of every key left out (values from the
-//! SPEC text).
+//! docs/SCENE_FORMAT.md).
 
 use glam::Vec3;
 use lightlab::io::{parse_scene, Missing};
@@ -157,7 +157,7 @@ fn every_key_is_read() {
     let m = &o.material;
     assert_eq!(m.base_colour, Colour::new(1, 2, 3));
     assert_eq!(m.spec_colour, Colour::new(4, 5, 6));
-    assert_eq!((m.ka, m.kd, m.ks, m.alpha), (0.25, 0.75, 0.125, 7));
+    assert_eq!((m.ka, m.kd, m.ks, m.alpha), (0.25, Some(0.75), 0.125, 7));
     assert_eq!(o.detail, Some(12));
     let l = &s.lights[0];
     assert_eq!(l.kind, LightType::Spotlight);
@@ -174,7 +174,7 @@ fn every_key_is_read() {
 
 #[test]
 fn top_level_defaults() {
-    // Only the asked keys given: everything else takes its SPEC §3 default.
+    // Only the asked keys given: everything else takes its docs/SCENE_FORMAT.md default.
     let s = load(&format!("{{{HEAD}}}"));
     assert!(s.room, "Room defaults to true");
     assert_eq!(s.objects.len(), 1, "one default sphere");
@@ -203,7 +203,8 @@ fn object_defaults() {
     assert_eq!(o.material.base_colour, Colour::new(255, 255, 255));
     assert_eq!(o.material.spec_colour, Colour::new(255, 255, 255));
     assert_eq!(o.material.ka, 0.1);
-    assert_eq!(o.material.kd, 1.0);
+    // kd is left to the lighting model: 1, or 0.5 under Half-Lambert.
+    assert_eq!(o.material.kd, None);
     assert_eq!(o.material.ks, 0.5);
     assert_eq!(o.material.alpha, 10);
     // "shape's own" detail.
@@ -318,4 +319,22 @@ fn byte_order_mark_and_unquoted_keys() {
         "{Height: 1, Width: 2, Depth: 3, LightingModel: 'phong', ShadingModel: 'flat', Object: {type: 'cube', position: [1, 1, 1], size: 0.2}}",
     );
     assert_eq!((s.height, s.width, s.depth), (1.0, 2.0, 3.0));
+}
+
+// JSON becomes a scene only through the validating reader: the scene types
+// serialise but have no second, unvalidated way in through serde.
+static_assertions::assert_not_impl_any!(Scene: serde::de::DeserializeOwned);
+static_assertions::assert_not_impl_any!(lightlab::scene::Object: serde::de::DeserializeOwned);
+static_assertions::assert_not_impl_any!(lightlab::scene::LightSource: serde::de::DeserializeOwned);
+static_assertions::assert_not_impl_any!(lightlab::scene::Observer: serde::de::DeserializeOwned);
+static_assertions::assert_not_impl_any!(lightlab::scene::Material: serde::de::DeserializeOwned);
+
+#[test]
+fn from_json_str_is_the_way_in_and_it_validates() {
+    // What serde would have taken (the scene types' own field names) is not
+    // a scene file, and a value the rules refuse is refused.
+    let e = Scene::from_json_str(r#"{"objects": [], "lights": [], "observer": {}}"#).unwrap_err();
+    assert!(e.has(lightlab::ErrorCode::UnknownField), "{e}");
+    let e = Scene::from_json_str(r#"{"Width": 1000}"#).unwrap_err();
+    assert!(e.has(lightlab::ErrorCode::WidthTooLarge), "{e}");
 }

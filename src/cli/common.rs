@@ -11,8 +11,8 @@ pub struct ModelArgs {
     /// Image size as WIDTHxHEIGHT (each side 1..=8192).
     #[arg(long, default_value = "800x600")]
     pub size: String,
-    /// Override the scene's lighting model (lambert, half-lambert, phong, blinn-phong).
-    #[arg(long)]
+    /// Override the scene's lighting model.
+    #[arg(long, long_help = lighting_help("Override the scene's lighting model"))]
     pub lighting: Option<String>,
     /// Override the scene's shading model (flat, gouraud, phong).
     #[arg(long)]
@@ -23,6 +23,16 @@ pub struct ModelArgs {
     /// Use the defaults for a missing scene size, shading or lighting model.
     #[arg(long)]
     pub defaults: bool,
+}
+
+/// The long help of a `--lighting` flag: `lead`, then every model, from the
+/// model list.
+pub fn lighting_help(lead: &str) -> String {
+    let names: Vec<&str> = LightingModel::ALL.iter().map(|m| m.name()).collect();
+    format!(
+        "{lead}: {} (docs/MODELS.md; case, '-', '_' and spaces do not matter).",
+        names.join(", ")
+    )
 }
 
 impl ModelArgs {
@@ -41,14 +51,6 @@ impl ModelArgs {
         opts.check()?;
         Ok(opts)
     }
-}
-
-/// Normalises a model name: lower case, without '-', '_' and spaces (SPEC §3).
-pub fn normalise(name: &str) -> String {
-    name.chars()
-        .filter(|c| !matches!(c, '-' | '_' | ' '))
-        .flat_map(char::to_lowercase)
-        .collect()
 }
 
 /// Parses `WIDTHxHEIGHT`.
@@ -71,40 +73,15 @@ pub fn parse_size(text: &str) -> Result<(u32, u32), Error> {
             Err(_) => Err(bad()),
         }
     };
-    Ok((parse(w)?, parse(h)?))
+    super::size::checked(text, (parse(w)?, parse(h)?))
 }
 
-/// Parses a lighting model name or alias (SPEC §3).
+/// Parses a lighting model name or alias (`docs/MODELS.md`).
 pub fn parse_lighting(text: &str) -> Result<LightingModel, Error> {
-    match normalise(text).as_str() {
-        "lambert" | "diffuse" | "lambertian" => Ok(LightingModel::Lambert),
-        "halflambert" | "modlambert" | "diffusewrap" => Ok(LightingModel::HalfLambert),
-        "phong" => Ok(LightingModel::Phong),
-        "blinnphong" => Ok(LightingModel::BlinnPhong),
-        _ => Err(Error::one(
-            Problem::new(
-                ErrorCode::InvalidLightingModel,
-                "one of lambert, half-lambert, phong, blinn-phong",
-            )
-            .field("--lighting")
-            .value(text),
-        )),
-    }
+    lightlab::io::names::lighting_model(text, "--lighting")
 }
 
-/// Parses a shading model name (SPEC §3).
+/// Parses a shading model name.
 pub fn parse_shading(text: &str) -> Result<ShadingModel, Error> {
-    match normalise(text).as_str() {
-        "flat" => Ok(ShadingModel::Flat),
-        "gouraud" => Ok(ShadingModel::Gouraud),
-        "phong" => Ok(ShadingModel::Phong),
-        _ => Err(Error::one(
-            Problem::new(
-                ErrorCode::InvalidShadingModel,
-                "one of flat, gouraud, phong",
-            )
-            .field("--shading")
-            .value(text),
-        )),
-    }
+    lightlab::io::names::shading_model(text, "--shading")
 }

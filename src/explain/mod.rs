@@ -6,7 +6,7 @@
 //! again through the very code the renderer uses
 //! ([`crate::lighting::shade_traced`]), recording every light's terms:
 //!
-//! - Flat shading (SPEC §4): once, at the polygon's centroid with its surface
+//! - Flat shading (docs/MODELS.md#normals-and-shading): once, at the polygon's centroid with its surface
 //!   normal;
 //! - Gouraud shading: at each of the triangle's three vertices with its
 //!   vertex normal, then the clamped colours weighted by the barycentrics;
@@ -28,8 +28,13 @@ use serde::Serialize;
 
 use crate::error::{Error, ErrorCode, Problem, Result};
 use crate::lighting::light::LightSample;
-use crate::lighting::models::{half_vector, reflect};
-use crate::lighting::{shade_traced, LightTerms, PreparedLight, PreparedMaterial, Trace};
+pub use crate::lighting::models::Quantity;
+pub(crate) use crate::lighting::models::{num, rgb};
+use crate::lighting::models::{Step, Steps};
+use crate::lighting::{
+    half_vector, reflect, shade_traced, view_vector, worked_steps, LightTerms, PreparedLight,
+    PreparedMaterial, Trace,
+};
 use crate::render::prepare::SurfaceKind;
 use crate::render::shade::{flat_fragment, gouraud_fragment, phong_fragment, to_rgb8};
 use crate::render::{RenderOptions, Renderer};
@@ -38,7 +43,7 @@ use crate::scene::{Falloff, LightType, LightingModel, Scene, ShadingModel};
 /// The version of the JSON document; bumped only on incompatible changes.
 pub const FORMAT_VERSION: u32 = 1;
 
-/// The colour of a pixel where nothing is hit (SPEC §2).
+/// The colour of a pixel where nothing is hit (docs/MODELS.md#camera).
 pub const BACKGROUND: [u8; 3] = [0, 0, 0];
 
 /// Everything about one pixel's colour (see `docs/EXPLAIN_JSON.md`).
@@ -130,7 +135,7 @@ pub struct PolygonInfo {
     pub part: u32,
     /// The triangle's index in the frame's triangle list.
     pub triangle: u32,
-    /// The polygon's unit surface normal (SPEC §4).
+    /// The polygon's unit surface normal (docs/MODELS.md#normals-and-shading).
     pub face_normal: [f32; 3],
     /// The polygon's centroid.
     pub centroid: [f32; 3],
@@ -143,7 +148,7 @@ pub struct VertexInfo {
     pub index: u32,
     /// Its world position.
     pub position: [f32; 3],
-    /// Its vertex normal (SPEC §4).
+    /// Its vertex normal (docs/MODELS.md#normals-and-shading).
     pub normal: [f32; 3],
     /// Its barycentric weight at p.
     pub weight: f32,
@@ -155,7 +160,7 @@ pub struct NormalInfo {
     /// `"face"` (Flat), `"vertex"` (Gouraud: each vertex its own normal) or
     /// `"interpolated"` (Phong).
     pub source: &'static str,
-    /// In words, after SPEC §4.
+    /// In words, after docs/MODELS.md#normals-and-shading.
     pub description: String,
     /// The normal N used at p (Flat: the face normal; Phong: the
     /// interpolated, renormalised vertex normal); `None` for Gouraud, whose
@@ -179,6 +184,16 @@ pub struct MaterialInfo {
     pub ks: f32,
     /// Shininess exponent.
     pub alpha: i32,
+    /// Roughness.
+    pub roughness: f32,
+    /// Minnaert's exponent k.
+    pub minnaert_k: f32,
+    /// Toon's number of bands.
+    pub bands: u32,
+    /// Gooch's cool colour.
+    pub cool: [f32; 3],
+    /// Gooch's warm colour.
+    pub warm: [f32; 3],
 }
 
 /// One evaluation of the lighting model at a point.
@@ -203,7 +218,7 @@ pub struct Evaluation {
     pub lights: Vec<LightContribution>,
     /// The sum over all lights, unclamped.
     pub sum: [f32; 3],
-    /// The sum with each channel clamped to [0, 1] (SPEC §6).
+    /// The sum with each channel clamped to [0, 1] (docs/MODELS.md#lighting-models).
     pub clamped: [f32; 3],
 }
 
@@ -225,7 +240,7 @@ pub struct LightContribution {
     pub intensity: [f32; 3],
     /// Its falloff (point, spotlight).
     pub falloff: Option<Falloff>,
-    /// The SPEC §5 formula for i(p) for this light.
+    /// The docs/MODELS.md#lights formula for i(p) for this light.
     pub i_formula: String,
     /// |p − p0| (point, spotlight).
     pub distance: Option<f32>,
@@ -249,9 +264,12 @@ pub struct LightContribution {
     pub h: Option<[f32; 3]>,
     /// N·H.
     pub n_dot_h: Option<f32>,
-    /// The vector the specular term uses: `"R"` (Phong), `"H"`
-    /// (Blinn-Phong) or `None`.
+    /// The vector the specular term uses: `"R"` (Phong, Gooch), `"H"`
+    /// (Blinn-Phong and the microfacet models) or `None`.
     pub specular_vector: Option<&'static str>,
+    /// The model's intermediate quantities (D, G, F, q, …), in the order
+    /// they are computed.
+    pub quantities: Vec<Quantity>,
     /// The three terms.
     pub terms: Terms,
     /// ambient + diffuse + specular.
@@ -274,7 +292,7 @@ pub struct Terms {
 pub struct Term {
     /// Whether the model (for this light) has this term at all.
     pub used: bool,
-    /// The SPEC §6 formula; `None` when unused.
+    /// The docs/MODELS.md#lighting-models formula; `None` when unused.
     pub formula: Option<String>,
     /// The formula with this point's scalars substituted; `None` when unused.
     pub substituted: Option<String>,
@@ -392,7 +410,7 @@ pub fn explain_rendered(
     };
     let tri = f.triangle;
     let surface = &g.surfaces[tri.surface as usize];
-    let m = &surface.material;
+    let m = &l.materials[tri.surface as usize];
     let polygon = tri.polygon as usize;
     let local_polygon = tri.polygon - surface.first_polygon;
     let p = f.position(g);
@@ -434,12 +452,17 @@ pub fn explain_rendered(
         kd: m.kd,
         ks: m.ks,
         alpha: m.alpha,
+        roughness: m.roughness,
+        minnaert_k: m.minnaert_k,
+        bands: m.bands,
+        cool: m.cool.to_array(),
+        warm: m.warm.to_array(),
     });
 
     let lights = &l.lights[..];
     let colour = match l.shading {
         ShadingModel::Flat => {
-            // SPEC §4: lit once at the centroid with the surface normal.
+            // docs/MODELS.md#normals-and-shading: lit once at the centroid with the surface normal.
             let (c, n) = (g.centroids[polygon], g.polygon_normals[polygon]);
             let mut rec = Recorder::default();
             let clamped = shade_traced(l.model, m, lights, l.eye, c, n, &mut rec);
@@ -465,7 +488,7 @@ pub fn explain_rendered(
             colour
         }
         ShadingModel::Gouraud => {
-            // SPEC §4: lit at each vertex with its vertex normal; the clamped
+            // docs/MODELS.md#normals-and-shading: lit at each vertex with its vertex normal; the clamped
             // colours interpolated perspective-correctly.
             for (k, (&v, &weight)) in tri.v.iter().zip(&weights).enumerate() {
                 let v = v as usize;
@@ -509,7 +532,7 @@ pub fn explain_rendered(
             c
         }
         ShadingModel::Phong => {
-            // SPEC §4: the interpolated position and renormalised normal,
+            // docs/MODELS.md#normals-and-shading: the interpolated position and renormalised normal,
             // evaluated by the renderer's own fragment function.
             let n = f.phong_normal(g);
             let mut rec = Recorder::default();
@@ -535,9 +558,9 @@ pub fn explain_rendered(
     };
     e.colour = Some(colour.to_array());
     e.output = if options.gamma {
-        "final = round(255 · srgb(clamp(colour, 0, 1))) per channel (SPEC §1, --gamma)".into()
+        "final = round(255 · srgb(clamp(colour, 0, 1))) per channel (docs/MODELS.md#output, --gamma)".into()
     } else {
-        "final = round(255 · clamp(colour, 0, 1)) per channel (SPEC §1)".into()
+        "final = round(255 · clamp(colour, 0, 1)) per channel (docs/MODELS.md#output)".into()
     };
     e.final_colour = to_rgb8(colour, options.gamma);
     Ok(e)
@@ -580,14 +603,14 @@ fn evaluation(
     clamped: Vec3,
 ) -> Evaluation {
     // V exactly as shade_traced computes it.
-    let v = crate::lighting::models::view_vector(eye, p);
+    let v = view_vector(eye, p);
     let mut sum = Vec3::ZERO;
     let contributions = rec
         .lights
         .iter()
         .map(|(k, terms, sample)| {
             sum += terms.sum();
-            contribution(*k, &lights[*k], terms, sample.as_ref(), n, v, model, m)
+            contribution(*k, &lights[*k], terms, sample.as_ref(), p, n, v, model, m)
         })
         .collect();
     Evaluation {
@@ -603,7 +626,7 @@ fn evaluation(
     }
 }
 
-/// The SPEC §5 formula for i(p).
+/// The docs/MODELS.md#lights formula for i(p).
 fn i_formula(light: &PreparedLight) -> String {
     let base = match light.falloff {
         Falloff::InverseSquare => "I / |p − p0|²",
@@ -641,36 +664,13 @@ fn term(formula: &str, substituted: String, note: Option<String>, value: Vec3) -
     }
 }
 
-/// Formats a scalar for the substituted formulas.
-pub(crate) fn num(x: f32) -> String {
-    if x == 0.0 {
-        return "0".into();
-    }
-    if !x.is_finite() {
-        return format!("{x}");
-    }
-    if x.abs() < 1e-3 {
-        return format!("{x:.3e}");
-    }
-    let s = format!("{x:.4}");
-    s.trim_end_matches('0').trim_end_matches('.').to_string()
-}
-
-/// Formats a per-channel value compactly: one number if all are equal.
-pub(crate) fn rgb(c: [f32; 3]) -> String {
-    if c[0] == c[1] && c[1] == c[2] {
-        num(c[0])
-    } else {
-        format!("({}, {}, {})", num(c[0]), num(c[1]), num(c[2]))
-    }
-}
-
 #[allow(clippy::too_many_arguments)]
 fn contribution(
     index: usize,
     light: &PreparedLight,
     terms: &LightTerms,
     sample: Option<&LightSample>,
+    p: Vec3,
     n: Vec3,
     v: Vec3,
     model: LightingModel,
@@ -680,11 +680,6 @@ fn contribution(
     let cb_cl = format!(
         "({} ⊙ {})",
         rgb(m.base.to_array()),
-        rgb(light.colour.to_array())
-    );
-    let cs_cl = format!(
-        "({} ⊙ {})",
-        rgb(m.spec.to_array()),
         rgb(light.colour.to_array())
     );
     let mut c = LightContribution {
@@ -706,6 +701,7 @@ fn contribution(
         h: None,
         n_dot_h: None,
         specular_vector: None,
+        quantities: Vec::new(),
         terms: Terms {
             ambient: unused(),
             diffuse: unused(),
@@ -714,7 +710,7 @@ fn contribution(
         sum: terms.sum().to_array(),
     };
     if light.kind == LightType::Ambient {
-        // SPEC §6: an ambient light adds ka · i · Cb ⊙ Cl in every model.
+        // docs/MODELS.md#lighting-models: an ambient light adds ka · i · Cb ⊙ Cl in every model.
         c.i = light.intensity.to_array();
         c.terms.ambient = term(
             "ka · i · Cb ⊙ Cl",
@@ -738,7 +734,7 @@ fn contribution(
     if light.kind == LightType::Spotlight {
         c.cone = Some(s.cone);
     }
-    // The vectors of SPEC §6, through the same functions the models use.
+    // The vectors of docs/MODELS.md#lighting-models, through the same functions the models use.
     let n_dot_l = n.dot(s.l);
     let r = reflect(n, s.l);
     let h = half_vector(s.l, v);
@@ -748,87 +744,28 @@ fn contribution(
     c.r_dot_v = Some(r.dot(v));
     c.h = Some(h.to_array());
     c.n_dot_h = Some(n.dot(h));
-    let i = rgb(c.i);
-    match model {
-        LightingModel::Lambert => {
-            c.terms.diffuse = term(
-                "max(0, N·L) · i · Cb ⊙ Cl",
-                format!("max(0, {}) · {i} · {cb_cl}", num(n_dot_l)),
-                (n_dot_l <= 0.0).then(|| "0 because N·L ≤ 0: the far side".to_string()),
-                terms.diffuse,
-            );
-        }
-        LightingModel::HalfLambert => {
-            let wrap = n_dot_l * m.kd + (1.0 - m.kd);
-            c.terms.diffuse = term(
-                "[(N·L)·kd + (1 − kd)]² · i · Cb ⊙ Cl",
-                format!(
-                    "[({})·{} + (1 − {})]² · {i} · {cb_cl}",
-                    num(n_dot_l),
-                    num(m.kd),
-                    num(m.kd)
-                ),
-                (wrap < 0.0).then(|| {
-                    "the wrapped value (N·L)·kd + (1 − kd) is negative, taken as 0".to_string()
-                }),
-                terms.diffuse,
-            );
-        }
-        LightingModel::Phong | LightingModel::BlinnPhong => {
-            let phong = model == LightingModel::Phong;
-            c.specular_vector = Some(if phong { "R" } else { "H" });
-            c.terms.ambient = term(
-                "ka · i · Cb ⊙ Cl",
-                format!("{} · {i} · {cb_cl}", num(m.ka)),
-                None,
-                terms.ambient,
-            );
-            c.terms.diffuse = term(
-                "kd · max(0, N·L) · i · Cb ⊙ Cl",
-                format!("{} · max(0, {}) · {i} · {cb_cl}", num(m.kd), num(n_dot_l)),
-                (n_dot_l <= 0.0).then(|| "0 because N·L ≤ 0: the far side".to_string()),
-                terms.diffuse,
-            );
-            let (formula, dot) = if phong {
-                ("ks · max(0, R·V)^alpha · i · Cs ⊙ Cl", r.dot(v))
-            } else {
-                ("ks · max(0, N·H)^alpha · i · Cs ⊙ Cl", n.dot(h))
-            };
-            let note = if n_dot_l <= 0.0 {
-                Some("0 because N·L ≤ 0: no highlight on the far side (SPEC §6)".to_string())
-            } else if m.alpha == 0 {
-                Some("alpha = 0: the power counts as 1 (0^0 = 1, SPEC §6)".to_string())
-            } else {
-                None
-            };
-            c.terms.specular = term(
-                formula,
-                format!(
-                    "{} · max(0, {})^{} · {i} · {cs_cl}",
-                    num(m.ks),
-                    num(dot),
-                    m.alpha
-                ),
-                note,
-                terms.specular,
-            );
-        }
-    }
+    let steps = worked_steps(model, m, light, p, n, v).unwrap_or_default();
+    let formulas = model.descriptor().formulas;
+    let Steps {
+        specular_vector,
+        quantities,
+        ambient,
+        diffuse,
+        specular,
+    } = steps;
+    c.specular_vector = specular_vector;
+    c.quantities = quantities;
+    c.terms.ambient = worked(formulas.ambient, ambient, terms.ambient);
+    c.terms.diffuse = worked(formulas.diffuse, diffuse, terms.diffuse);
+    c.terms.specular = worked(formulas.specular, specular, terms.specular);
     c
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn numbers_are_short() {
-        assert_eq!(num(0.5), "0.5");
-        assert_eq!(num(1.0), "1");
-        assert_eq!(num(0.0), "0");
-        assert_eq!(num(0.123456), "0.1235");
-        assert_eq!(num(2e-5), "2.000e-5");
-        assert_eq!(rgb([0.5, 0.5, 0.5]), "0.5");
-        assert_eq!(rgb([1.0, 0.5, 0.0]), "(1, 0.5, 0)");
+/// A term from its formula and the model's worked step; unused where the
+/// model has no such term.
+fn worked(formula: Option<&str>, step: Option<Step>, value: Vec3) -> Term {
+    match (formula, step) {
+        (Some(formula), Some(step)) => term(formula, step.substituted, step.note, value),
+        (Some(_), None) | (None, Some(_)) | (None, None) => unused(),
     }
 }

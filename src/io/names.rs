@@ -1,6 +1,7 @@
 //! Name matching for scene files: case-insensitive keys, forgiving shape,
-//! model and type names (SPEC §3), and "did you mean" hints.
+//! model and type names (docs/SCENE_FORMAT.md), and "did you mean" hints.
 
+use crate::error::{Error, ErrorCode, Problem};
 use crate::scene::{Falloff, LightType, LightingModel, ShadingModel, Shape};
 
 /// A name folded for comparison: lower case, without '-', '_' and spaces.
@@ -11,20 +12,11 @@ pub fn fold(name: &str) -> String {
         .collect()
 }
 
-/// Levenshtein distance between two strings, by characters.
+/// Edit distance between two strings, by characters: insertions,
+/// deletions, substitutions and swaps of two neighbours (`Widht` → `Width`)
+/// each count one (optimal string alignment).
 pub fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut prev: Vec<usize> = (0..=b.len()).collect();
-    let mut cur = vec![0; b.len() + 1];
-    for (i, ca) in a.chars().enumerate() {
-        cur[0] = i + 1;
-        for (j, cb) in b.iter().enumerate() {
-            let cost = usize::from(ca != *cb);
-            cur[j + 1] = (prev[j] + cost).min(prev[j + 1] + 1).min(cur[j] + 1);
-        }
-        std::mem::swap(&mut prev, &mut cur);
-    }
-    prev[b.len()]
+    strsim::osa_distance(a, b)
 }
 
 /// The candidate closest to `name` (compared folded), if it is close enough
@@ -102,27 +94,9 @@ pub fn falloff(name: &str) -> Option<Falloff> {
     .find(|x| fold(x.name()) == f)
 }
 
-/// Lighting model names accepted in files, aliases included.
-pub const LIGHTING_NAMES: &[&str] = &[
-    "Lambert",
-    "Diffuse",
-    "Lambertian",
-    "Half-Lambert",
-    "Mod-Lambert",
-    "Diffuse-Wrap",
-    "Phong",
-    "Blinn-Phong",
-];
-
-/// Parses a lighting model name, aliases included (SPEC §3).
+/// Parses a lighting model name, aliases included (`docs/MODELS.md`).
 pub fn lighting(name: &str) -> Option<LightingModel> {
-    match fold(name).as_str() {
-        "lambert" | "diffuse" | "lambertian" => Some(LightingModel::Lambert),
-        "halflambert" | "modlambert" | "diffusewrap" => Some(LightingModel::HalfLambert),
-        "phong" => Some(LightingModel::Phong),
-        "blinnphong" => Some(LightingModel::BlinnPhong),
-        _ => None,
-    }
+    LightingModel::from_name(name)
 }
 
 /// Shading model names accepted in files.
@@ -134,6 +108,56 @@ pub fn shading(name: &str) -> Option<ShadingModel> {
     ShadingModel::ALL.into_iter().find(|m| m.name() == f)
 }
 
+/// The rule a name must follow: one of `names` (matched ignoring case,
+/// '-', '_' and spaces), with a "did you mean" for `given` among
+/// `candidates` (the names and their aliases).
+pub fn name_rule(given: &str, names: &[&str], candidates: &[&str]) -> String {
+    format!(
+        "one of {} (case, '-', '_' and spaces do not matter){}",
+        names.join(", "),
+        hint(given, candidates)
+    )
+}
+
+/// The lighting model `text` names, or the problem with it, for a flag or
+/// request field `field`.
+pub fn lighting_model(text: &str, field: &str) -> Result<LightingModel, Error> {
+    lighting(text).ok_or_else(|| {
+        let names: Vec<&str> = LightingModel::ALL.iter().map(|m| m.title()).collect();
+        Error::one(
+            Problem::new(
+                ErrorCode::InvalidLightingModel,
+                name_rule(text, &names, &LightingModel::names()),
+            )
+            .field(field)
+            .value(shortened(text)),
+        )
+    })
+}
+
+/// The shading model `text` names, or the problem with it.
+pub fn shading_model(text: &str, field: &str) -> Result<ShadingModel, Error> {
+    shading(text).ok_or_else(|| {
+        Error::one(
+            Problem::new(
+                ErrorCode::InvalidShadingModel,
+                name_rule(text, SHADING_NAMES, SHADING_NAMES),
+            )
+            .field(field)
+            .value(shortened(text)),
+        )
+    })
+}
+
+/// A value shown in a message: at most 64 characters.
+fn shortened(text: &str) -> String {
+    if text.chars().count() <= 64 {
+        text.to_string()
+    } else {
+        format!("{}…", text.chars().take(64).collect::<String>())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -143,6 +167,8 @@ mod tests {
         assert_eq!(edit_distance("", ""), 0);
         assert_eq!(edit_distance("postion", "position"), 1);
         assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(edit_distance("widht", "width"), 1);
+        assert_eq!(edit_distance("ab", "ba"), 1);
     }
 
     #[test]
@@ -157,6 +183,10 @@ mod tests {
         // Two keys contain it: no guess.
         assert_eq!(suggest("colour", &["base_colour", "spec_colour"]), None);
         assert_eq!(suggest("pos", &["position"]), None);
+        assert_eq!(
+            suggest("Widht", &["Height", "Width", "Depth"]),
+            Some("Width")
+        );
     }
 
     #[test]

@@ -9,7 +9,9 @@ use super::Shared;
 use crate::compare::CompareBy;
 use crate::error::{Error, ErrorCode, Problem};
 use crate::explain::explain;
-use crate::io::{asked_default, only_asked_keys_missing, parse_scene, scene_to_json, Missing};
+use crate::io::{
+    asked_default, names, only_asked_keys_missing, parse_scene, scene_to_json, Missing,
+};
 use crate::render::{check_size, RenderOptions};
 use crate::scene::{LightingModel, Scene, ShadingModel};
 
@@ -61,7 +63,7 @@ pub struct RenderRequest<'a> {
     /// `lighting`, `shading` or `both`: a grid of panels, one per model.
     #[serde(default)]
     pub compare: Option<String>,
-    /// Apply the sRGB curve (SPEC §1).
+    /// Apply the sRGB curve (docs/MODELS.md#conventions).
     #[serde(default)]
     pub gamma: bool,
     /// `rgba` (default: raw bytes) or `png`.
@@ -123,7 +125,7 @@ pub struct CheckAnswer {
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub problems: Vec<Problem>,
     /// When the only problems are a missing room size or model (the keys
-    /// SPEC §7 asks about): those keys. The page then asks whether to use
+    /// docs/SCENE_FORMAT.md#error-codes asks about): those keys. The page then asks whether to use
     /// the defaults and, on yes, checks again with `defaults: true`.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub missing: Vec<String>,
@@ -175,18 +177,20 @@ pub(crate) fn handle<'b>(
             Body::Static(assets::FAVICON_SVG.as_bytes()),
         ),
         "/api/scene" if get => Response::json(200, shared.scene_json.clone().into_bytes()),
+        "/api/models" if get => Response::json(200, super::catalogue::catalogue_json()),
         "/api/render" if post => api_render(req.body, shared, bufs),
         "/api/explain" if post => api_explain(req.body),
         "/api/check" if post => api_check(req.body),
-        "/" | "/index.html" | "/app.js" | "/style.css" | "/favicon.ico" | "/api/scene" => {
+        "/" | "/index.html" | "/app.js" | "/style.css" | "/favicon.ico" | "/api/scene"
+        | "/api/models" => {
             wrong_method(req, "GET, HEAD")
         }
         "/api/render" | "/api/explain" | "/api/check" => wrong_method(req, "POST"),
         _ => Response::problem(
             404,
             Problem::new(
-                ErrorCode::InvalidFileName,
-                "no such page; the lab serves /, /app.js, /style.css, /api/scene, /api/render, /api/explain and /api/check",
+                ErrorCode::NotFound,
+                "no such page; the lab serves /, /app.js, /style.css, /api/scene, /api/models, /api/render, /api/explain and /api/check",
             )
             .field("path")
             .value(short(req.path)),
@@ -198,7 +202,7 @@ fn wrong_method(req: &Request<'_>, allow: &'static str) -> Response<'static> {
     Response::problem(
         405,
         Problem::new(
-            ErrorCode::InvalidFileName,
+            ErrorCode::MethodNotAllowed,
             format!("{} accepts {allow}", short(req.path)),
         )
         .field("method")
@@ -269,73 +273,22 @@ fn request_scene(raw: &RawValue, missing: Missing) -> Result<Scene, Error> {
     }
 }
 
-/// Normalises a model name as scene files do (SPEC §3): case-insensitive,
-/// ignoring '-', '_' and spaces.
-fn normalise(name: &str) -> String {
-    name.chars()
-        .filter(|c| !matches!(c, '-' | '_' | ' '))
-        .flat_map(char::to_lowercase)
-        .collect()
-}
-
-/// A lighting model by name or alias.
-pub(crate) fn lighting_by_name(name: &str) -> Option<LightingModel> {
-    match normalise(name).as_str() {
-        "lambert" | "diffuse" | "lambertian" => Some(LightingModel::Lambert),
-        "halflambert" | "modlambert" | "diffusewrap" => Some(LightingModel::HalfLambert),
-        "phong" => Some(LightingModel::Phong),
-        "blinnphong" => Some(LightingModel::BlinnPhong),
-        _ => None,
-    }
-}
-
-/// A shading model by name.
-pub(crate) fn shading_by_name(name: &str) -> Option<ShadingModel> {
-    ShadingModel::ALL
-        .into_iter()
-        .find(|m| normalise(m.name()) == normalise(name))
-}
-
 /// The model overrides of a request, or the problems with them.
 fn overrides(
     lighting: Option<&str>,
     shading: Option<&str>,
 ) -> Result<(Option<LightingModel>, Option<ShadingModel>), Error> {
     let mut problems = Vec::new();
-    let l = match lighting {
-        None => None,
-        Some(name) => match lighting_by_name(name) {
-            Some(m) => Some(m),
-            None => {
-                problems.push(
-                    Problem::new(
-                        ErrorCode::InvalidLightingModel,
-                        "one of Lambert, Half-Lambert, Phong, Blinn-Phong",
-                    )
-                    .field("lighting")
-                    .value(short(name)),
-                );
-                None
-            }
-        },
-    };
-    let s = match shading {
-        None => None,
-        Some(name) => match shading_by_name(name) {
-            Some(m) => Some(m),
-            None => {
-                problems.push(
-                    Problem::new(
-                        ErrorCode::InvalidShadingModel,
-                        "one of Flat, Gouraud, Phong",
-                    )
-                    .field("shading")
-                    .value(short(name)),
-                );
-                None
-            }
-        },
-    };
+    let l = lighting.and_then(|name| {
+        names::lighting_model(name, "lighting")
+            .map_err(|e| problems.extend(e.problems))
+            .ok()
+    });
+    let s = shading.and_then(|name| {
+        names::shading_model(name, "shading")
+            .map_err(|e| problems.extend(e.problems))
+            .ok()
+    });
     if problems.is_empty() {
         Ok((l, s))
     } else {
@@ -359,7 +312,7 @@ struct Layout {
 /// The `compare` of a request: none, or which models the panels vary
 /// (the same choice as `lightlab compare --by`).
 fn compare_by(compare: Option<&str>) -> Result<Option<CompareBy>, Error> {
-    match compare.map(normalise).as_deref() {
+    match compare.map(names::fold).as_deref() {
         None | Some("") | Some("none") | Some("off") => Ok(None),
         Some("lighting") => Ok(Some(CompareBy::Lighting)),
         Some("shading") => Ok(Some(CompareBy::Shading)),
@@ -389,24 +342,18 @@ fn layout(
             rows: 1,
             panels: vec![(l0, s0)],
         },
-        Some(CompareBy::Lighting) => Layout {
-            columns: 2,
-            rows: 2,
-            panels: LightingModel::ALL.iter().map(|&l| (l, s0)).collect(),
-        },
-        Some(CompareBy::Shading) => Layout {
-            columns: 3,
-            rows: 1,
-            panels: ShadingModel::ALL.iter().map(|&s| (l0, s)).collect(),
-        },
-        Some(CompareBy::Both) => Layout {
-            columns: 3,
-            rows: 4,
-            panels: LightingModel::ALL
-                .iter()
-                .flat_map(|&l| ShadingModel::ALL.iter().map(move |&s| (l, s)))
-                .collect(),
-        },
+        Some(by) => {
+            let (columns, rows) = by.grid();
+            Layout {
+                columns,
+                rows,
+                panels: by
+                    .panels(l0, s0)
+                    .into_iter()
+                    .map(|(l, s, _)| (l, s))
+                    .collect(),
+            }
+        }
     })
 }
 
@@ -421,7 +368,7 @@ fn api_render<'b>(body: &[u8], shared: &Shared, bufs: &'b mut Buffers) -> Respon
     }
 }
 
-/// Checks the size of a whole picture: SPEC §2's limit, then the lab's own.
+/// Checks the size of a whole picture: docs/MODELS.md#camera's limit, then the lab's own.
 fn check_lab_size(width: u32, height: u32) -> Result<(), Error> {
     check_size(width, height)?;
     if width > super::MAX_SIDE || height > super::MAX_SIDE {
@@ -442,7 +389,7 @@ fn check_lab_size(width: u32, height: u32) -> Result<(), Error> {
 
 /// Checks the scene's size in triangles against the lab's budget, so one
 /// request cannot make the server tessellate gigabytes (each shape alone is
-/// already bounded by SPEC §3; 64 of them at their finest are not).
+/// already bounded by docs/SCENE_FORMAT.md; 64 of them at their finest are not).
 fn check_triangles(scene: &Scene) -> Result<(), Error> {
     let total: u64 = scene
         .objects
@@ -492,7 +439,7 @@ fn render_request<'b>(
 ) -> Result<Response<'b>, Error> {
     let (pw, ph) = (side(req.width), side(req.height));
     check_lab_size(pw, ph)?;
-    let png = match req.format.as_deref().map(normalise).as_deref() {
+    let png = match req.format.as_deref().map(names::fold).as_deref() {
         None | Some("rgba") | Some("raw") => false,
         Some("png") => true,
         Some(_) => {
@@ -654,7 +601,7 @@ fn api_check(body: &[u8]) -> Response<'static> {
             defaults: Vec::new(),
         },
         Err(err) => {
-            // SPEC §7: when only the size or the models are missing, the
+            // docs/SCENE_FORMAT.md#error-codes: when only the size or the models are missing, the
             // page asks whether to use the defaults.
             let asked = if req.defaults {
                 None
@@ -687,10 +634,7 @@ fn api_check(body: &[u8]) -> Response<'static> {
         Ok(json) => Response::json(status, json),
         Err(e) => Response::problem(
             500,
-            Problem::new(
-                ErrorCode::NoDataToWrite,
-                format!("JSON encoding failed: {e}"),
-            ),
+            Problem::new(ErrorCode::Internal, format!("JSON encoding failed: {e}")),
         ),
     }
 }
@@ -710,17 +654,26 @@ mod tests {
     #[test]
     fn model_names_follow_the_scene_file_rules() {
         assert_eq!(
-            lighting_by_name("Blinn_Phong"),
-            Some(LightingModel::BlinnPhong)
+            names::lighting_model("Blinn_Phong", "lighting"),
+            Ok(LightingModel::BlinnPhong)
         );
         assert_eq!(
-            lighting_by_name("diffuse-wrap"),
-            Some(LightingModel::HalfLambert)
+            names::lighting_model("diffuse-wrap", "lighting"),
+            Ok(LightingModel::HalfLambert)
         );
-        assert_eq!(lighting_by_name("Lambertian"), Some(LightingModel::Lambert));
-        assert_eq!(lighting_by_name("toon"), None);
-        assert_eq!(shading_by_name("GOURAUD"), Some(ShadingModel::Gouraud));
-        assert_eq!(shading_by_name("smooth"), None);
+        assert_eq!(
+            names::lighting_model("toon", "lighting"),
+            Ok(LightingModel::Toon)
+        );
+        let e = names::lighting_model("phongg", "lighting").unwrap_err();
+        let p = &e.problems[0];
+        assert_eq!(p.code, ErrorCode::InvalidLightingModel);
+        assert!(p.rule.contains("did you mean `Phong`"), "{}", p.rule);
+        assert_eq!(
+            names::shading_model("GOURAUD", "shading"),
+            Ok(ShadingModel::Gouraud)
+        );
+        assert!(names::shading_model("smooth", "shading").is_err());
     }
 
     #[test]
@@ -728,12 +681,17 @@ mod tests {
         let scene = Scene::default();
         let one = layout(None, &scene, None, None).unwrap();
         assert_eq!((one.columns, one.rows, one.panels.len()), (1, 1, 1));
+        // Every model once, at most four a row: twelve models in 4 × 3.
+        let n = LightingModel::COUNT;
         let l = layout(Some("lighting"), &scene, None, None).unwrap();
-        assert_eq!((l.columns, l.rows, l.panels.len()), (2, 2, 4));
+        assert_eq!((l.columns, l.rows, l.panels.len()), (4, 3, n));
+        assert!(l.panels.len() <= (l.columns * l.rows) as usize);
         let s = layout(Some("Shading"), &scene, None, None).unwrap();
         assert_eq!((s.columns, s.rows, s.panels.len()), (3, 1, 3));
+        // A row per lighting model, a column per shading model.
         let b = layout(Some("both"), &scene, None, None).unwrap();
-        assert_eq!((b.columns, b.rows, b.panels.len()), (3, 4, 12));
+        assert_eq!((b.columns, b.rows as usize, b.panels.len()), (3, n, 3 * n));
+        assert_eq!(b.panels[3], (LightingModel::ALL[1], ShadingModel::Flat));
         assert!(layout(Some("colour"), &scene, None, None).is_err());
     }
 

@@ -140,14 +140,20 @@ mod values;
 mod avx;
 #[cfg(target_arch = "x86_64")]
 mod avx512;
+// The portable backend is the native one elsewhere; on x86-64 only the
+// tests run it.
+#[cfg_attr(target_arch = "x86_64", allow(dead_code))]
 mod portable;
+mod scalar;
 #[cfg(target_arch = "x86_64")]
 mod sse;
 
+#[cfg_attr(target_arch = "x86_64", allow(unused_imports))]
+pub use backend::Portable;
 use backend::{resolve_lanes, store_block_lanes, store_colours_at_lanes};
 #[cfg(target_arch = "x86_64")]
 pub use backend::{Avx, Avx512Wide, Sse};
-pub use backend::{Backend, BlockOut, Portable};
+pub use backend::{Backend, BlockOut, Scalar};
 pub use values::{store_block, F8, M8, V8};
 
 /// The backend every CPU of this architecture has (what the scalar
@@ -325,6 +331,7 @@ mod tests {
     fn clamps_and_selects_match_the_scalar_helpers_on_every_backend() {
         clamp_ops::<Native>();
         clamp_ops::<Portable>();
+        clamp_ops::<Scalar>();
         #[cfg(target_arch = "x86_64")]
         {
             #[target_feature(enable = "avx2")]
@@ -387,6 +394,7 @@ mod tests {
     fn resolve_matches_its_definition_on_every_backend() {
         resolve_op::<Native>();
         resolve_op::<Portable>();
+        resolve_op::<Scalar>();
         #[cfg(target_arch = "x86_64")]
         {
             #[target_feature(enable = "avx2")]

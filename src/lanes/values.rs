@@ -138,6 +138,36 @@ impl<B: Backend> F8<B> {
         y * (F8::splat(1.5) - h * y * y)
     }
 
+    /// The exact (IEEE) square root of each lane.
+    #[inline(always)]
+    pub fn sqrt(self) -> F8<B> {
+        F8(B::sqrt(self.0))
+    }
+
+    /// `f` applied to each lane on its own: for the few functions with no
+    /// lane instruction (exp, powf, floor), the same library call per lane
+    /// as a scalar evaluation makes, so the bits agree.
+    #[inline(always)]
+    pub fn map(self, f: impl Fn(f32) -> f32) -> F8<B> {
+        let mut a = self.to_array();
+        for v in a.as_mut() {
+            *v = f(*v);
+        }
+        F8::from_array(a)
+    }
+
+    /// min(x, o) per lane: x where x < o, else o.
+    #[inline(always)]
+    pub fn min(self, o: F8<B>) -> F8<B> {
+        F8::select(o.gt(self), self, o)
+    }
+
+    /// max(x, o) per lane: x where x > o, else o.
+    #[inline(always)]
+    pub fn max(self, o: F8<B>) -> F8<B> {
+        F8::select(self.gt(o), self, o)
+    }
+
     /// Lane-wise [`super::max0`]: x where x > 0, else 0.
     #[inline(always)]
     pub fn max0(self) -> F8<B> {
@@ -185,13 +215,6 @@ impl<B: Backend> F8<B> {
     #[inline(always)]
     pub fn select(m: M8<B>, a: F8<B>, b: F8<B>) -> F8<B> {
         F8(B::select(m.0, a.0, b.0))
-    }
-
-    /// Truncates three channels (each lane in 0..256) and packs each lane as
-    /// the bytes r, g, b, 0 of a little-endian u32.
-    #[inline(always)]
-    pub fn pack_rgb(r: F8<B>, g: F8<B>, b: F8<B>) -> B::Words {
-        B::pack_rgb(r.0, g.0, b.0)
     }
 
     /// x^n for a non-negative integer n by repeated squaring, the same
@@ -305,12 +328,6 @@ impl<B: Backend> M8<B> {
         B::bits(self.0)
     }
 
-    /// Whether every lane is set.
-    #[inline(always)]
-    pub fn all(self) -> bool {
-        self.bits() == ((1u64 << B::LANES) - 1) as u32
-    }
-
     /// Whether any lane is set.
     #[inline(always)]
     pub fn any(self) -> bool {
@@ -411,6 +428,19 @@ impl<B: Backend> Add for V8<B> {
             x: self.x + o.x,
             y: self.y + o.y,
             z: self.z + o.z,
+        }
+    }
+}
+
+impl<B: Backend> Mul for V8<B> {
+    type Output = V8<B>;
+    /// The per-channel product ⊙.
+    #[inline(always)]
+    fn mul(self, o: V8<B>) -> V8<B> {
+        V8 {
+            x: self.x * o.x,
+            y: self.y * o.y,
+            z: self.z * o.z,
         }
     }
 }

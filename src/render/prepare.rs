@@ -1,5 +1,5 @@
 //! Scene preparation: every surface's mesh in world space, flattened into
-//! one vertex and triangle list, with normals (SPEC §4) and, for Flat and
+//! one vertex and triangle list, with normals (docs/MODELS.md#normals-and-shading) and, for Flat and
 //! Gouraud shading, the colours lit per polygon or per vertex.
 
 use glam::Vec3;
@@ -8,7 +8,7 @@ use rayon::prelude::*;
 use crate::error::Result;
 use crate::geometry::room::{Wall, ROOM_SUBDIVISIONS};
 use crate::geometry::{shapes, Mesh, PolygonKind};
-use crate::lighting::{shade, PreparedLight, PreparedMaterial, TermConstants};
+use crate::lighting::{constants, shade, PreparedLight, PreparedMaterial, TermConstants};
 use crate::scene::{LightingModel, Material, Object, Scene, ShadingModel};
 
 /// Vertices per task when lighting them for Gouraud shading.
@@ -28,8 +28,9 @@ pub enum SurfaceKind {
 pub struct Surface {
     /// What it is.
     pub kind: SurfaceKind,
-    /// Its material.
-    pub material: PreparedMaterial,
+    /// Its material, as the scene gives it ([`Lighting::materials`] holds
+    /// it prepared for the frame's lighting model).
+    pub material: Material,
     /// The mesh in world space.
     pub mesh: Mesh,
     /// Index of its first vertex in [`Geometry::positions`].
@@ -59,7 +60,7 @@ pub struct Geometry {
     pub surfaces: Vec<Surface>,
     /// All vertex positions.
     pub positions: Vec<Vec3>,
-    /// All vertex normals (SPEC §4: normalised sum of the surface normals
+    /// All vertex normals (docs/MODELS.md#normals-and-shading: normalised sum of the surface normals
     /// of the polygons sharing the welded position).
     pub normals: Vec<Vec3>,
     /// All polygons' unit surface normals (zero for degenerate polygons).
@@ -162,7 +163,7 @@ impl Geometry {
         for s in &mut self.surfaces {
             if let SurfaceKind::Object(i) = s.kind {
                 if let Some(o) = scene.objects.get(i) {
-                    s.material = PreparedMaterial::new(&o.material);
+                    s.material = o.material;
                 }
             }
         }
@@ -186,7 +187,7 @@ impl Geometry {
             .extend(std::iter::repeat_n(surface, surface_normals.len()));
         for (p, &normal) in surface_normals.iter().enumerate() {
             let polygon = first_polygon + p as u32;
-            // Degenerate polygons carry no normal and add nothing (SPEC §4).
+            // Degenerate polygons carry no normal and add nothing (docs/MODELS.md#normals-and-shading).
             if normal == Vec3::ZERO {
                 continue;
             }
@@ -208,7 +209,7 @@ impl Geometry {
         }
         self.surfaces.push(Surface {
             kind,
-            material: PreparedMaterial::new(material),
+            material: *material,
             mesh,
             first_vertex,
             first_polygon,
@@ -254,11 +255,13 @@ pub struct Lighting {
     /// The observer's position.
     pub eye: Vec3,
     /// Flat shading: each polygon's clamped colour, lit at its centroid with
-    /// its surface normal (SPEC §4). Empty otherwise.
+    /// its surface normal (docs/MODELS.md#normals-and-shading). Empty otherwise.
     pub polygon_colours: Vec<Vec3>,
     /// Gouraud shading: each vertex's clamped colour, lit with its vertex
-    /// normal (SPEC §4). Empty otherwise.
+    /// normal (docs/MODELS.md#normals-and-shading). Empty otherwise.
     pub vertex_colours: Vec<Vec3>,
+    /// Each surface's material, prepared for the lighting model.
+    pub materials: Vec<PreparedMaterial>,
     /// Each surface's [`TermConstants`] for every light, surface-major.
     pub constants: Vec<TermConstants>,
 }
@@ -281,14 +284,14 @@ impl Lighting {
         self.polygon_colours.clear();
         self.vertex_colours.clear();
         self.constants.clear();
+        self.materials.clear();
         for s in &geometry.surfaces {
-            self.constants.extend(
-                self.lights
-                    .iter()
-                    .map(|l| TermConstants::new(model, &s.material, l)),
-            );
+            let m = PreparedMaterial::new(&s.material, model);
+            self.materials.push(m);
+            self.constants
+                .extend(self.lights.iter().map(|l| constants(model, &m, l)));
         }
-        let (lights, eye) = (&self.lights[..], self.eye);
+        let (lights, eye, materials) = (&self.lights[..], self.eye, &self.materials[..]);
         match shading {
             ShadingModel::Flat => {
                 let n = geometry.polygon_normals.len();
@@ -298,7 +301,7 @@ impl Lighting {
                     .enumerate()
                     .with_min_len(256)
                     .for_each(|(i, c)| {
-                        let m = &geometry.surfaces[geometry.polygon_surface[i] as usize].material;
+                        let m = &materials[geometry.polygon_surface[i] as usize];
                         *c = shade(
                             model,
                             m,
@@ -335,7 +338,7 @@ impl Lighting {
                             }
                             *colour = shade(
                                 model,
-                                &surfaces[s].material,
+                                &materials[s],
                                 lights,
                                 eye,
                                 geometry.positions[v],
@@ -359,7 +362,8 @@ impl Lighting {
     }
 }
 
-/// The material of an object, prepared (for callers outside the pipeline).
-pub fn object_material(object: &Object) -> PreparedMaterial {
-    PreparedMaterial::new(&object.material)
+/// The material of an object, prepared for `model` (for callers outside
+/// the pipeline).
+pub fn object_material(object: &Object, model: LightingModel) -> PreparedMaterial {
+    PreparedMaterial::new(&object.material, model)
 }

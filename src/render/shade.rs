@@ -1,4 +1,4 @@
-//! The fragment stage: one shader per shading model (SPEC §4), from a
+//! The fragment stage: one shader per shading model (docs/MODELS.md#normals-and-shading), from a
 //! pixel's perspective-correct barycentrics to its colour.
 //!
 //! Each model has two forms that compute the same bits:
@@ -12,8 +12,9 @@ use glam::Vec3;
 
 use super::prepare::{Geometry, Lighting, Triangle};
 use crate::lanes::{clamp01, normalize_or_zero, Backend, F8, V8};
-use crate::lighting::lanes::shade8;
-use crate::lighting::{shade_traced, PreparedLight, PreparedMaterial, TermConstants, Trace};
+use crate::lighting::{
+    shade8, shade_traced, Model, PreparedLight, PreparedMaterial, TermConstants, Trace,
+};
 
 /// What the shading stage knows about one pixel.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -39,7 +40,7 @@ fn interpolate8<B: Backend>(v: &[Vec3; 3], b: &[F8<B>; 3]) -> V8<B> {
     V8::splat(v[0]).scale(b[0]) + V8::splat(v[1]).scale(b[1]) + V8::splat(v[2]).scale(b[2])
 }
 
-/// The Phong-shading normal from three vertex normals (SPEC §4): their
+/// The Phong-shading normal from three vertex normals (docs/MODELS.md#normals-and-shading): their
 /// interpolation, renormalised (zero if it vanishes). Where the three are
 /// one and the same unit normal (a flat wall) that is the normal itself.
 #[inline(always)]
@@ -72,32 +73,32 @@ impl Fragment {
     }
 }
 
-/// Flat shading (SPEC §4): the polygon's colour, lit once at its centroid
+/// Flat shading (docs/MODELS.md#normals-and-shading): the polygon's colour, lit once at its centroid
 /// with its surface normal.
 #[inline]
 pub fn flat_fragment(f: &Fragment, l: &Lighting) -> Vec3 {
     l.polygon_colours[f.triangle.polygon as usize]
 }
 
-/// Gouraud shading (SPEC §4): the clamped vertex colours interpolated
+/// Gouraud shading (docs/MODELS.md#normals-and-shading): the clamped vertex colours interpolated
 /// perspective-correctly.
 #[inline]
 pub fn gouraud_fragment(f: &Fragment, l: &Lighting) -> Vec3 {
     interpolate(f.triangle.v.map(|i| l.vertex_colours[i as usize]), f.bary)
 }
 
-/// Phong shading (SPEC §4): position and vertex normal interpolated
+/// Phong shading (docs/MODELS.md#normals-and-shading): position and vertex normal interpolated
 /// perspective-correctly, the normal renormalised, the lighting model
 /// evaluated at the pixel.
 #[inline]
 pub fn phong_fragment<T: Trace>(f: &Fragment, g: &Geometry, l: &Lighting, trace: &mut T) -> Vec3 {
     let p = f.position(g);
     let n = f.phong_normal(g);
-    let m = &g.surfaces[f.triangle.surface as usize].material;
+    let m = &l.materials[f.triangle.surface as usize];
     shade_traced(l.model, m, &l.lights, l.eye, p, n, trace)
 }
 
-/// A colour in 0..1 to 8-bit output (SPEC §1): clamped, optionally sRGB
+/// A colour in 0..1 to 8-bit output (docs/MODELS.md#conventions): clamped, optionally sRGB
 /// encoded, times 255, rounded half up.
 #[inline]
 pub fn to_rgb8(c: Vec3, gamma: bool) -> [u8; 3] {
@@ -121,7 +122,7 @@ pub fn srgb(x: f32) -> f32 {
 /// The lanes' colours to 8-bit output: [`to_rgb8`] lane by lane up to the last
 /// step, c·255 + 0.5 per channel, which the block store truncates to bytes.
 #[inline(always)]
-pub fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [F8<B>; 3] {
+pub(crate) fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [F8<B>; 3] {
     let mut c = c.clamp01();
     if gamma {
         for ch in [&mut c.x, &mut c.y, &mut c.z] {
@@ -139,7 +140,7 @@ pub fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [F8<B>; 3] {
 }
 
 /// A fragment shader on the lanes' pixels of one triangle.
-pub trait LaneShader {
+pub(crate) trait LaneShader {
     /// Whether [`LaneShader::shade`] reads the barycentrics.
     const NEEDS_BARY: bool;
     /// Whether the scan converter should gather the pixels of partial
@@ -180,11 +181,11 @@ impl LaneShader for GouraudShader {
     }
 }
 
-/// Phong shading on the lanes: the lighting model `MODEL` (see
-/// [`shade8`]) per pixel; `FLAT` when the triangle's three normals are one
+/// Phong shading on the lanes: the lighting model `M` (see [`shade8`]) per
+/// pixel; `FLAT` when the triangle's three normals are one
 /// ([`same_unit_normal`]), so the normal needs no interpolation.
 #[derive(Debug, Clone, Copy)]
-pub struct PhongShader<'a, const MODEL: u8, const FLAT: bool> {
+pub(crate) struct PhongShader<'a, M: Model, const FLAT: bool> {
     /// The three vertices' positions.
     pub positions: [Vec3; 3],
     /// The three vertices' normals.
@@ -197,9 +198,11 @@ pub struct PhongShader<'a, const MODEL: u8, const FLAT: bool> {
     pub constants: &'a [TermConstants],
     /// The observer's position.
     pub eye: Vec3,
+    /// The lighting model.
+    pub model: std::marker::PhantomData<M>,
 }
 
-impl<const MODEL: u8, const FLAT: bool> LaneShader for PhongShader<'_, MODEL, FLAT> {
+impl<M: Model, const FLAT: bool> LaneShader for PhongShader<'_, M, FLAT> {
     const NEEDS_BARY: bool = true;
     const GATHER: bool = true;
     #[inline(always)]
@@ -210,6 +213,6 @@ impl<const MODEL: u8, const FLAT: bool> LaneShader for PhongShader<'_, MODEL, FL
         } else {
             interpolate8(&self.normals, b).normalize_or_zero()
         };
-        shade8::<MODEL, B>(self.material, self.lights, self.constants, self.eye, p, n)
+        shade8::<M, B>(self.material, self.lights, self.constants, self.eye, p, n)
     }
 }

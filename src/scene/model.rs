@@ -1,14 +1,20 @@
 //! The scene model: plain data types mirroring the seed's modules
 //! (Colour, Material, Object, LightSource, Observer, Scene).
 //!
-//! Every value here has already been validated (SPEC §3); constructing one
+//! Every value here has already been validated (docs/SCENE_FORMAT.md); constructing one
 //! by hand from Rust is allowed, and [`crate::scene::validate`] re-checks a
-//! scene built that way.
+//! scene built that way. A scene is read from JSON only through
+//! [`crate::io`], which validates it: the scene types serialise but do not
+//! deserialise.
 
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
-/// An 8-bit-per-channel colour as written in scene files (SPEC §1).
+use crate::lighting::params::ParamValue;
+pub use crate::lighting::LightingModel;
+use crate::lighting::Param;
+
+/// An 8-bit-per-channel colour as written in scene files (docs/MODELS.md#conventions).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct Colour {
     /// Red, 0..=255.
@@ -30,7 +36,7 @@ impl Colour {
         Colour { r, g, b }
     }
 
-    /// The colour as used inside the computation: c / 255 per channel (SPEC §1).
+    /// The colour as used inside the computation: c / 255 per channel (docs/MODELS.md#output).
     pub fn to_unit(self) -> Vec3 {
         Vec3::new(self.r as f32, self.g as f32, self.b as f32) / 255.0
     }
@@ -41,8 +47,10 @@ impl Colour {
     }
 }
 
-/// A surface material (SPEC §3 object keys, §6 coefficients).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// A surface material: the object keys the lighting models read
+/// (`docs/MODELS.md#parameters`; each key's range and default are
+/// defined once, in [`crate::lighting::Param`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Material {
     /// Base (diffuse) colour Cb.
     pub base_colour: Colour,
@@ -50,44 +58,113 @@ pub struct Material {
     pub spec_colour: Colour,
     /// Ambient coefficient, 0..=1.
     pub ka: f32,
-    /// Diffuse coefficient, 0.5..=1.
-    pub kd: f32,
+    /// Diffuse coefficient, 0.5..=1; `None` where the scene leaves it out:
+    /// the lighting model's default then (1, or 0.5 under Half-Lambert).
+    pub kd: Option<f32>,
     /// Specular coefficient, 0..=1.
     pub ks: f32,
     /// Shininess exponent, 0..=1000.
     pub alpha: u32,
+    /// Roughness, 0..=1 (Oren-Nayar, Cook-Torrance, GGX, Ward).
+    pub roughness: f32,
+    /// Minnaert's exponent, 0..=2.
+    pub minnaert_k: f32,
+    /// Toon's number of bands, 2..=16.
+    pub bands: u32,
+    /// Gooch's cool colour.
+    pub cool_colour: Colour,
+    /// Gooch's warm colour.
+    pub warm_colour: Colour,
 }
 
 impl Default for Material {
-    /// The SPEC §3 defaults: white, ka 0.1, kd 1, ks 0.5, alpha 10.
+    /// Every parameter at its default ([`Param::spec`]), `kd` left to the model.
     fn default() -> Self {
+        let colour = |p: Param| Colour::from(p.default_colour());
         Material {
-            base_colour: Colour::WHITE,
-            spec_colour: Colour::WHITE,
-            ka: 0.1,
-            kd: 1.0,
-            ks: 0.5,
-            alpha: 10,
+            base_colour: colour(Param::BaseColour),
+            spec_colour: colour(Param::SpecColour),
+            ka: Param::Ka.default_number(),
+            kd: None,
+            ks: Param::Ks.default_number(),
+            alpha: Param::Alpha.default_integer(),
+            roughness: Param::Roughness.default_number(),
+            minnaert_k: Param::MinnaertK.default_number(),
+            bands: Param::Bands.default_integer(),
+            cool_colour: colour(Param::CoolColour),
+            warm_colour: colour(Param::WarmColour),
         }
     }
 }
 
 impl Material {
-    /// The material of the room's floor, ceiling and walls (SPEC §6):
-    /// base (200,200,200), ka 0.1, kd 1, ks 0.
+    /// The material of the room's floor, ceiling and walls
+    /// (`docs/MODELS.md#the-room`): base (200,200,200), ka 0.1, kd 1, ks 0.
     pub fn room() -> Self {
         Material {
             base_colour: Colour::new(200, 200, 200),
-            spec_colour: Colour::WHITE,
             ka: 0.1,
-            kd: 1.0,
+            kd: Some(1.0),
             ks: 0.0,
-            alpha: 10,
+            ..Material::default()
+        }
+    }
+
+    /// The value of parameter `p`; `None` for a `kd` left to the model.
+    pub fn get(&self, p: Param) -> Option<ParamValue> {
+        let colour = |c: Colour| Some(ParamValue::Colour(c.to_array()));
+        let number = |x: f32| Some(ParamValue::Number(x));
+        match p {
+            Param::BaseColour => colour(self.base_colour),
+            Param::SpecColour => colour(self.spec_colour),
+            Param::CoolColour => colour(self.cool_colour),
+            Param::WarmColour => colour(self.warm_colour),
+            Param::Ka => number(self.ka),
+            Param::Kd => self.kd.map(ParamValue::Number),
+            Param::Ks => number(self.ks),
+            Param::Alpha => Some(ParamValue::Integer(self.alpha)),
+            Param::Roughness => number(self.roughness),
+            Param::MinnaertK => number(self.minnaert_k),
+            Param::Bands => Some(ParamValue::Integer(self.bands)),
+        }
+    }
+
+    /// Sets parameter `p` to `v` (a colour parameter takes a colour, an
+    /// integer one an integer, the others a number; a value of another
+    /// kind is ignored).
+    pub fn set(&mut self, p: Param, v: ParamValue) {
+        match (p, v) {
+            (Param::BaseColour, ParamValue::Colour(c)) => self.base_colour = Colour::from(c),
+            (Param::SpecColour, ParamValue::Colour(c)) => self.spec_colour = Colour::from(c),
+            (Param::CoolColour, ParamValue::Colour(c)) => self.cool_colour = Colour::from(c),
+            (Param::WarmColour, ParamValue::Colour(c)) => self.warm_colour = Colour::from(c),
+            (Param::Ka, ParamValue::Number(x)) => self.ka = x,
+            (Param::Kd, ParamValue::Number(x)) => self.kd = Some(x),
+            (Param::Ks, ParamValue::Number(x)) => self.ks = x,
+            (Param::Alpha, ParamValue::Integer(n)) => self.alpha = n,
+            (Param::Roughness, ParamValue::Number(x)) => self.roughness = x,
+            (Param::MinnaertK, ParamValue::Number(x)) => self.minnaert_k = x,
+            (Param::Bands, ParamValue::Integer(n)) => self.bands = n,
+            (
+                Param::BaseColour | Param::SpecColour | Param::CoolColour | Param::WarmColour,
+                ParamValue::Number(_) | ParamValue::Integer(_),
+            )
+            | (
+                Param::Ka | Param::Kd | Param::Ks | Param::Roughness | Param::MinnaertK,
+                ParamValue::Colour(_) | ParamValue::Integer(_),
+            )
+            | (Param::Alpha | Param::Bands, ParamValue::Colour(_) | ParamValue::Number(_)) => {}
         }
     }
 }
 
-/// The shapes an object can have (SPEC §3).
+impl From<[u8; 3]> for Colour {
+    fn from(c: [u8; 3]) -> Self {
+        Colour::new(c[0], c[1], c[2])
+    }
+}
+
+/// The shapes an object can have (docs/SCENE_FORMAT.md).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Shape {
@@ -102,7 +179,7 @@ pub enum Shape {
 }
 
 impl Shape {
-    /// All shapes, in SPEC order.
+    /// All shapes, in the order the docs list them.
     pub const ALL: [Shape; 4] = [Shape::Sphere, Shape::Cube, Shape::Torus, Shape::Teapot];
 
     /// The canonical lower-case name used in scene files.
@@ -123,7 +200,7 @@ impl Shape {
         }
     }
 
-    /// The largest `detail` accepted: no shape exceeds 2 million triangles (SPEC §3).
+    /// The largest `detail` accepted: no shape exceeds 2 million triangles (docs/SCENE_FORMAT.md).
     pub fn max_detail(self) -> u32 {
         match self {
             Shape::Sphere | Shape::Torus => 1400,
@@ -161,8 +238,8 @@ impl Shape {
     }
 }
 
-/// One object in the scene (SPEC §3).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// One object in the scene (docs/SCENE_FORMAT.md).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Object {
     /// Its shape.
     pub shape: Shape,
@@ -183,7 +260,7 @@ impl Object {
     }
 }
 
-/// The kinds of light (SPEC §5).
+/// The kinds of light (docs/MODELS.md#lights).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum LightType {
@@ -198,7 +275,7 @@ pub enum LightType {
 }
 
 impl LightType {
-    /// All light types, in SPEC order.
+    /// All light types, in the order the docs list them.
     pub const ALL: [LightType; 4] = [
         LightType::Point,
         LightType::Spotlight,
@@ -227,7 +304,7 @@ impl LightType {
     }
 }
 
-/// How a point or spot light's intensity falls off with distance (SPEC §5).
+/// How a point or spot light's intensity falls off with distance (docs/MODELS.md#lights).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 pub enum Falloff {
     /// i = I / d².
@@ -253,9 +330,9 @@ impl Falloff {
     }
 }
 
-/// One light source (SPEC §3, §5). All fields are resolved: defaults have
+/// One light source (docs/MODELS.md#lights). All fields are resolved: defaults have
 /// been applied, so the renderer never guesses.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct LightSource {
     /// The kind of light.
     pub kind: LightType,
@@ -273,8 +350,8 @@ pub struct LightSource {
     pub falloff: Falloff,
 }
 
-/// The one observer: a pinhole camera (SPEC §2).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// The one observer: a pinhole camera (docs/MODELS.md#camera).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Observer {
     /// The eye position, inside the room.
     pub position: Vec3,
@@ -284,55 +361,7 @@ pub struct Observer {
     pub fov: f32,
 }
 
-/// The lighting models (SPEC §6).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-pub enum LightingModel {
-    /// max(0, N·L) diffuse.
-    #[default]
-    #[serde(rename = "lambert")]
-    Lambert,
-    /// Diffuse wrap [(N·L)·kd + (1 − kd)]².
-    #[serde(rename = "half-lambert")]
-    HalfLambert,
-    /// Ambient + diffuse + mirror-reflection specular.
-    #[serde(rename = "phong")]
-    Phong,
-    /// Ambient + diffuse + half-vector specular.
-    #[serde(rename = "blinn-phong")]
-    BlinnPhong,
-}
-
-impl LightingModel {
-    /// All lighting models, in SPEC order.
-    pub const ALL: [LightingModel; 4] = [
-        LightingModel::Lambert,
-        LightingModel::HalfLambert,
-        LightingModel::Phong,
-        LightingModel::BlinnPhong,
-    ];
-
-    /// The canonical lower-case, hyphenated name.
-    pub fn name(self) -> &'static str {
-        match self {
-            LightingModel::Lambert => "lambert",
-            LightingModel::HalfLambert => "half-lambert",
-            LightingModel::Phong => "phong",
-            LightingModel::BlinnPhong => "blinn-phong",
-        }
-    }
-
-    /// The display name, e.g. `Blinn-Phong`.
-    pub fn title(self) -> &'static str {
-        match self {
-            LightingModel::Lambert => "Lambert",
-            LightingModel::HalfLambert => "Half-Lambert",
-            LightingModel::Phong => "Phong",
-            LightingModel::BlinnPhong => "Blinn-Phong",
-        }
-    }
-}
-
-/// The shading models (SPEC §4).
+/// The shading models (docs/MODELS.md#normals-and-shading).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum ShadingModel {
@@ -346,7 +375,7 @@ pub enum ShadingModel {
 }
 
 impl ShadingModel {
-    /// All shading models, in SPEC order.
+    /// All shading models, in the order the docs list them.
     pub const ALL: [ShadingModel; 3] = [
         ShadingModel::Flat,
         ShadingModel::Gouraud,
@@ -372,8 +401,8 @@ impl ShadingModel {
     }
 }
 
-/// A whole scene: one room, objects, lights and one observer (SPEC §3).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// A whole scene: one room, objects, lights and one observer (docs/SCENE_FORMAT.md).
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Scene {
     /// Room extent along x.
     pub width: f32,

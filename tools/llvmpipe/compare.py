@@ -288,7 +288,7 @@ def main():
     ap.add_argument("--exporter", default=os.path.join(ROOT, "target/release/examples/export_frame"))
     ap.add_argument("--frames", type=int, default=60)
     ap.add_argument("--rounds", type=int, default=3, help="interleaved rounds; the median of their medians")
-    ap.add_argument("cases", nargs="*", default=["default phong 1280x720", "default phong 640x480"])
+    ap.add_argument("cases", nargs="*", default=["default phong blinn-phong 1280x720", "default phong blinn-phong 640x480"])
     args = ap.parse_args()
 
     ctx = moderngl.create_standalone_context(backend="egl")

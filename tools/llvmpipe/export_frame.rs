@@ -3,11 +3,12 @@
 //! `tools/llvmpipe/compare.py` can draw the same frame with OpenGL.
 //!
 //! ```sh
-//! cargo run --release --example export_frame -- "default phong 1280x720" frame.json
+//! cargo run --release --example export_frame -- "default phong blinn-phong 1280x720" frame.json
 //! ```
 //!
-//! The case is one of `lightlab bench`'s (its "scene shading WIDTHxHEIGHT"
-//! label); the lighting is the case's (Blinn-Phong).
+//! The case is one of `lightlab bench`'s (its "scene shading lighting
+//! WIDTHxHEIGHT" label) whose lighting is Blinn-Phong, the model the OpenGL
+//! side draws.
 
 use std::process::ExitCode;
 
@@ -17,7 +18,7 @@ use lightlab::bench::target_cases;
 use lightlab::lighting::{PreparedLight, PreparedMaterial};
 use lightlab::render::camera::{Camera, NEAR};
 use lightlab::render::prepare::Geometry;
-use lightlab::scene::{Falloff, LightType};
+use lightlab::scene::{Falloff, LightType, LightingModel};
 
 fn v3(v: glam::Vec3) -> Value {
     json!([v.x, v.y, v.z])
@@ -52,7 +53,7 @@ fn light(l: &PreparedLight) -> Value {
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let [label, out] = &args[..] else {
-        eprintln!("usage: export_frame \"default phong 1280x720\" frame.json");
+        eprintln!("usage: export_frame \"default phong blinn-phong 1280x720\" frame.json");
         return ExitCode::from(2);
     };
     let Some(case) = target_cases().into_iter().find(|c| c.label() == *label) else {
@@ -60,6 +61,14 @@ fn main() -> ExitCode {
         eprintln!("no case {label:?}; the cases are {labels:?}");
         return ExitCode::from(2);
     };
+    let model = case.options.lighting.unwrap_or(case.scene.lighting);
+    if model != LightingModel::BlinnPhong {
+        eprintln!(
+            "{label:?} is lit by {}; the OpenGL side draws Blinn-Phong",
+            model.name()
+        );
+        return ExitCode::from(2);
+    }
     let geometry = match Geometry::build(&case.scene) {
         Ok(g) => g,
         Err(e) => {
@@ -85,7 +94,7 @@ fn main() -> ExitCode {
             "aspect": camera.aspect, "near": NEAR,
         },
         "lights": case.scene.lights.iter().map(|l| light(&PreparedLight::new(l))).collect::<Vec<_>>(),
-        "materials": geometry.surfaces.iter().map(|s| material(&s.material)).collect::<Vec<_>>(),
+        "materials": geometry.surfaces.iter().map(|s| material(&PreparedMaterial::new(&s.material, model))).collect::<Vec<_>>(),
         "positions": flat(&geometry.positions),
         "normals": flat(&geometry.normals),
         "surface": surface_of_vertex,
