@@ -16,6 +16,7 @@ pub mod bench;
 pub mod compare;
 pub mod error;
 pub mod explain;
+pub mod export;
 pub mod geometry;
 pub mod io;
 pub mod lab;

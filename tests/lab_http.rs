@@ -1255,3 +1255,64 @@ fn random_bytes_do_not_stop_the_server() {
     assert!(statuses.keys().any(|k| k.starts_with('4')), "{statuses:?}");
     served_despite(addr, &scene);
 }
+
+#[test]
+fn export_gives_the_code_and_the_page_of_the_scene_shown() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+    let a = post(
+        addr,
+        "/api/export",
+        &json!({"scene": scene, "width": 320, "height": 240, "lighting": "ggx", "shading": "phong"}),
+    );
+    assert_eq!(a.status, 200);
+    let code = a.json();
+    // The same code `lightlab export` writes for that scene and those models.
+    let opts = lightlab::RenderOptions {
+        lighting: Some(lightlab::scene::LightingModel::Ggx),
+        shading: Some(lightlab::scene::ShadingModel::Phong),
+        ..lightlab::RenderOptions::sized(320, 240)
+    };
+    let e = lightlab::export::Export::new(&Scene::default(), &opts, "the lab's scene").unwrap();
+    let (vertex, fragment) = e.glsl();
+    assert_eq!(code["vertex"].as_str().unwrap(), vertex);
+    assert_eq!(code["fragment"].as_str().unwrap(), fragment);
+    assert_eq!(code["wgsl"].as_str().unwrap(), e.wgsl());
+    assert_eq!(code["lighting"], "GGX");
+    let page = post(
+        addr,
+        "/api/export",
+        &json!({"scene": scene, "width": 320, "height": 240, "format": "html"}),
+    );
+    assert_eq!(page.status, 200);
+    assert!(page.header("content-type").starts_with("text/html"));
+    assert!(page
+        .header("content-disposition")
+        .contains("attachment; filename=\"lightlab-"));
+    assert!(String::from_utf8(page.body)
+        .unwrap()
+        .contains(r#"width="320" height="240""#));
+    // Refusals name the field.
+    let bad = post(
+        addr,
+        "/api/export",
+        &json!({"scene": scene, "format": "png"}),
+    );
+    assert_eq!(bad.status, 400);
+    assert_eq!(
+        bad.problems(),
+        vec![("TYPE_MISMATCH".into(), "format".into())]
+    );
+    let bad = post(
+        addr,
+        "/api/export",
+        &json!({"scene": scene, "lighting": "phongg"}),
+    );
+    assert_eq!(bad.status, 422);
+    assert_eq!(bad.codes(), vec!["INVALID_LIGHTING_MODEL".to_string()]);
+    assert_eq!(get(addr, "/api/export").status, 405);
+    let js = get(addr, "/code.js");
+    assert_eq!(js.status, 200);
+    assert!(String::from_utf8(js.body).unwrap().contains("/api/export"));
+}

@@ -10,6 +10,7 @@ mod check;
 mod common;
 mod compare;
 mod explain;
+mod export;
 mod init;
 mod lobe;
 mod output;
@@ -43,6 +44,8 @@ pub enum Command {
     Explain(explain::ExplainArgs),
     /// Render the scene under every lighting and/or shading model into one labelled sheet.
     Compare(compare::CompareArgs),
+    /// Write the scene as code: a WebGL2 page, GLSL or WGSL shaders, or OBJ meshes.
+    Export(export::ExportArgs),
     /// Plot each lighting model's reflected intensity in the plane of incidence (polar lobe plot).
     Lobe(lobe::LobeArgs),
 }
@@ -66,6 +69,7 @@ pub fn main() -> i32 {
         Command::Explain(args) => explain::run(args),
         Command::Compare(args) => compare::run(args),
         Command::Lobe(args) => lobe::run(args),
+        Command::Export(args) => export::run(args),
     }
 }
 

@@ -168,6 +168,10 @@ pub(crate) fn handle<'b>(
             "text/javascript; charset=utf-8",
             Body::Static(assets::APP_JS.as_bytes()),
         ),
+        "/code.js" if get => Response::ok(
+            "text/javascript; charset=utf-8",
+            Body::Static(assets::CODE_JS.as_bytes()),
+        ),
         "/style.css" if get => Response::ok(
             "text/css; charset=utf-8",
             Body::Static(assets::STYLE_CSS.as_bytes()),
@@ -181,16 +185,19 @@ pub(crate) fn handle<'b>(
         "/api/render" if post => api_render(req.body, shared, bufs),
         "/api/explain" if post => api_explain(req.body),
         "/api/check" if post => api_check(req.body),
-        "/" | "/index.html" | "/app.js" | "/style.css" | "/favicon.ico" | "/api/scene"
+        "/api/export" if post => super::export::api_export(req.body),
+        "/" | "/index.html" | "/app.js" | "/code.js" | "/style.css" | "/favicon.ico" | "/api/scene"
         | "/api/models" => {
             wrong_method(req, "GET, HEAD")
         }
-        "/api/render" | "/api/explain" | "/api/check" => wrong_method(req, "POST"),
+        "/api/render" | "/api/explain" | "/api/check" | "/api/export" => {
+            wrong_method(req, "POST")
+        }
         _ => Response::problem(
             404,
             Problem::new(
                 ErrorCode::NotFound,
-                "no such page; the lab serves /, /app.js, /style.css, /api/scene, /api/models, /api/render, /api/explain and /api/check",
+                "no such page; the lab serves /, /app.js, /code.js, /style.css, /api/scene, /api/models, /api/render, /api/explain, /api/check and /api/export",
             )
             .field("path")
             .value(short(req.path)),
@@ -223,7 +230,7 @@ fn short(s: &str) -> String {
 }
 
 /// Parses a JSON request body; a failure is a 400 answer.
-fn parse_body<'a, T: Deserialize<'a>>(body: &'a [u8]) -> Result<T, Response<'static>> {
+pub(super) fn parse_body<'a, T: Deserialize<'a>>(body: &'a [u8]) -> Result<T, Response<'static>> {
     if body.iter().all(|b| b.is_ascii_whitespace()) {
         return Err(Response::problem(
             400,
@@ -263,7 +270,7 @@ fn body_problem(e: &serde_json::Error) -> Problem {
 
 /// The scene sent with a request: an object goes to `parse_scene` as it was
 /// written; a string is taken as a scene file's text.
-fn request_scene(raw: &RawValue, missing: Missing) -> Result<Scene, Error> {
+pub(super) fn request_scene(raw: &RawValue, missing: Missing) -> Result<Scene, Error> {
     let text = raw.get();
     if text.starts_with('"') {
         let file: String = serde_json::from_str(text).map_err(|e| Error::one(body_problem(&e)))?;
@@ -274,7 +281,7 @@ fn request_scene(raw: &RawValue, missing: Missing) -> Result<Scene, Error> {
 }
 
 /// The model overrides of a request, or the problems with them.
-fn overrides(
+pub(super) fn overrides(
     lighting: Option<&str>,
     shading: Option<&str>,
 ) -> Result<(Option<LightingModel>, Option<ShadingModel>), Error> {
@@ -298,7 +305,7 @@ fn overrides(
 
 /// A size from a request as a `u32` (anything larger is refused by
 /// `check_size` just the same).
-fn side(v: u64) -> u32 {
+pub(super) fn side(v: u64) -> u32 {
     u32::try_from(v).unwrap_or(u32::MAX)
 }
 
@@ -369,7 +376,7 @@ fn api_render<'b>(body: &[u8], shared: &Shared, bufs: &'b mut Buffers) -> Respon
 }
 
 /// Checks the size of a whole picture: docs/MODELS.md#camera's limit, then the lab's own.
-fn check_lab_size(width: u32, height: u32) -> Result<(), Error> {
+pub(super) fn check_lab_size(width: u32, height: u32) -> Result<(), Error> {
     check_size(width, height)?;
     if width > super::MAX_SIDE || height > super::MAX_SIDE {
         return Err(Error::one(
@@ -390,7 +397,7 @@ fn check_lab_size(width: u32, height: u32) -> Result<(), Error> {
 /// Checks the scene's size in triangles against the lab's budget, so one
 /// request cannot make the server tessellate gigabytes (each shape alone is
 /// already bounded by docs/SCENE_FORMAT.md; 64 of them at their finest are not).
-fn check_triangles(scene: &Scene) -> Result<(), Error> {
+pub(super) fn check_triangles(scene: &Scene) -> Result<(), Error> {
     let total: u64 = scene
         .objects
         .iter()

@@ -4,6 +4,8 @@
 pub(crate) const INDEX_HTML: &str = include_str!("assets/index.html");
 /// The page's script.
 pub(crate) const APP_JS: &str = include_str!("assets/app.js");
+/// The page's Code view (an ES module).
+pub(crate) const CODE_JS: &str = include_str!("assets/code.js");
 /// The page's style.
 pub(crate) const STYLE_CSS: &str = include_str!("assets/style.css");
 /// A small icon, so the browser's request for one is answered.

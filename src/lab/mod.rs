@@ -99,6 +99,7 @@ mod api;
 mod assets;
 mod body;
 pub mod catalogue;
+mod export;
 mod hosts;
 mod http;
 mod pool;

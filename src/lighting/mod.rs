@@ -11,6 +11,7 @@ mod material;
 pub mod models;
 pub mod params;
 mod shade;
+pub mod shader;
 pub mod tables;
 pub mod terms;
 

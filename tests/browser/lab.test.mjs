@@ -246,6 +246,25 @@ async function main() {
       assert.equal(Number(await page.inputValue('#lz')), z0);
     });
 
+    await step('after a menu is used the page keys still move the light; the picture is shown 1:1', async () => {
+      await page.focus('#lighting');
+      await andDrawn(page, () => page.keyboard.press('ArrowDown'));
+      const model = await page.inputValue('#lighting');
+      assert.equal(model, 'Lambert', 'the focused menu did not change');
+      const x0 = Number(await page.inputValue('#lx'));
+      await press(page, 'ArrowLeft', 2);
+      assert.ok(Number(await page.inputValue('#lx')) < x0, 'the light moved');
+      assert.equal(await page.inputValue('#lighting'), 'Lambert');
+      await press(page, 'ArrowRight', 2);
+      const box = await page.evaluate(() => {
+        const c = document.getElementById('view');
+        const r = c.getBoundingClientRect();
+        return { w: c.width, h: c.height, cssW: r.width, cssH: r.height };
+      });
+      assert.equal(`${box.cssW}x${box.cssH}`, `${box.w}x${box.h}`, 'one canvas pixel per CSS pixel');
+      assert.equal(await page.isChecked('#aim'), false, 'the scene\'s own light directions are kept unless asked');
+    });
+
     await step('a move out of the room stops at the wall and the page says so', async () => {
       await press(page, 'ArrowRight', 30);
       assert.equal(Number(await page.inputValue('#lx')), 10, 'the light stops at x = width');
@@ -461,6 +480,28 @@ async function main() {
       const saved = JSON.parse(text);
       const shown = JSON.parse(await page.evaluate(() => window.__lab.shown.scene));
       assert.deepEqual(saved, shown);
+    });
+
+    await step('the Code view shows the shaders of the models shown and downloads the page', async () => {
+      await andDrawn(page, () => page.selectOption('#lighting', 'Blinn-Phong'));
+      await page.click('#code summary');
+      await page.waitForFunction(() => document.getElementById('code').dataset.shown === 'true', null, { timeout: 30000 });
+      const frag = await page.textContent('#code-fragment');
+      assert.match(frag, /^#version 330 core/);
+      assert.match(frag, /Blinn-Phong lighting \(docs\/MODELS\.md#blinn-phong\)/);
+      assert.match(frag, /vec3 specular_term\(Local x\)/);
+      assert.match(await page.textContent('#code-wgsl'), /@fragment/);
+      // Another model: the code follows the picture.
+      await andDrawn(page, () => page.selectOption('#lighting', 'Toon'));
+      await page.waitForFunction(() => /Toon lighting/.test(document.getElementById('code-fragment').textContent), null, { timeout: 30000 });
+      const [download] = await Promise.all([page.waitForEvent('download'), page.click('#download-page')]);
+      assert.match(download.suggestedFilename(), /^lightlab-toon-.*\.html$/);
+      const stream = await download.createReadStream();
+      let html = '';
+      for await (const chunk of stream) html += chunk;
+      assert.match(html, /<canvas id="picture" width="\d+" height="\d+"/);
+      await page.click('#code summary');
+      await andDrawn(page, () => page.selectOption('#lighting', 'Phong'));
     });
 
     await step('two tabs keep their own scenes', async () => {

@@ -423,10 +423,17 @@
     changed();
   }
 
+  // The page's keys work wherever focus is (menus and sliders included:
+  // the capture phase takes them first), except in fields that take text.
+  function takesText(t) {
+    if (!t || !t.closest) return false;
+    if (t.closest('textarea, [contenteditable="true"]')) return true;
+    const input = t.closest('input');
+    return Boolean(input) && !['range', 'checkbox', 'radio', 'button', 'color', 'file'].includes(input.type);
+  }
   document.addEventListener('keydown', (e) => {
     if (e.ctrlKey || e.metaKey || e.altKey) return;
-    const t = e.target;
-    if (t && t.closest && t.closest('input, select, textarea')) return;
+    if (takesText(e.target)) return;
     const axes = cameraAxes();
     let handled = true;
     switch (e.key) {
@@ -445,8 +452,11 @@
       case 'r': case 'R': reset(); break;
       default: handled = false;
     }
-    if (handled) e.preventDefault();
-  });
+    if (handled) {
+      e.preventDefault();
+      e.stopPropagation();
+    }
+  }, true);
 
   function brighter(f) {
     const before = intensityOf();
@@ -598,6 +608,7 @@
           if (!$('explain').hidden) $('explain').classList.add('stale');
         }
         lab.renders++;
+        window.dispatchEvent(new Event('lightlab:drawn'));
         if (since !== null) {
           lab.latencies.push(performance.now() - since);
           if (lab.latencies.length > 1000) lab.latencies.shift();
@@ -626,8 +637,9 @@
     const box = $('labels');
     box.innerHTML = '';
     const s = lab.shown;
-    canvas.style.maxWidth = s.width + 'px';
-    $('frame').style.maxWidth = s.width + 'px';
+    // Shown 1:1: one canvas pixel per CSS pixel, never resampled.
+    canvas.style.width = s.width + 'px';
+    canvas.style.height = s.height + 'px';
     if (s.compare === 'off') return;
     s.panels.forEach(([l, sh], i) => {
       const col = i % s.columns;
@@ -898,8 +910,8 @@
     const where = at === 'vertex' ? `vertex ${get(ev, 'vertex', j)}` : at === 'centroid' ? 'the polygon\'s centroid' : 'p';
     const w = get(ev, 'weight', null);
     box.appendChild(el('summary', null,
-      `Lighting model at ${where}${count > 1 && w !== null ? ` (weight ${fmt(Number(w))})` : ''}`
-      + (isNumArray(get(ev, 'clamped', null)) ? ` = ${vecText(get(ev, 'clamped', null))}` : '')));
+      `The lighting model evaluated at ${where}${count > 1 && w !== null ? ` (weight ${fmt(Number(w))})` : ''}`
+      + (isNumArray(get(ev, 'clamped', null)) ? `: colour ${vecText(get(ev, 'clamped', null))}` : '')));
     const vectors = el('table', 'vectors');
     const hr = el('tr');
     ['', 'x', 'y', 'z'].forEach((h) => hr.appendChild(el('th', null, h)));
@@ -1169,8 +1181,29 @@
     pendingFile = null;
   });
 
+  // A scene as a scene file: two-space indents, arrays of numbers on one
+  // line ([5, 1.5, 5]), as `lightlab init` writes them.
+  function sceneText(scene) {
+    const flat = (v) => Array.isArray(v) && v.every((x) => typeof x === 'number');
+    const write = (v, indent) => {
+      if (flat(v)) return `[${v.join(', ')}]`;
+      const inner = indent + '  ';
+      if (Array.isArray(v)) {
+        if (v.length === 0) return '[]';
+        return `[\n${v.map((x) => inner + write(x, inner)).join(',\n')}\n${indent}]`;
+      }
+      if (v && typeof v === 'object') {
+        const keys = Object.keys(v);
+        if (keys.length === 0) return '{}';
+        return `{\n${keys.map((k) => `${inner}${JSON.stringify(k)}: ${write(v[k], inner)}`).join(',\n')}\n${indent}}`;
+      }
+      return JSON.stringify(v);
+    };
+    return write(scene, '') + '\n';
+  }
+
   $('save').addEventListener('click', () => {
-    const blob = new Blob([JSON.stringify(lab.scene, null, 2) + '\n'], { type: 'application/json' });
+    const blob = new Blob([sceneText(lab.scene)], { type: 'application/json' });
     const a = document.createElement('a');
     a.href = URL.createObjectURL(blob);
     a.download = 'scene.json';

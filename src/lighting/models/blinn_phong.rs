@@ -10,6 +10,7 @@ use super::phong::{
 use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::Backend;
 use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
 use crate::lighting::PreparedMaterial;
 
 /// Blinn's half-vector highlight on Phong's ambient and diffuse base.
@@ -31,6 +32,17 @@ impl Model for BlinnPhong {
             specular: Some("ks · max(0, N·H)^alpha · i · Cs ⊙ Cl"),
         },
         colour: [230, 120, 255],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "",
+        ambient: Some(CLASSIC_AMBIENT),
+        diffuse: Some(CLASSIC_DIFFUSE),
+        specular: Some(
+            "\
+    if (x.nl <= 0.0) { return vec3(0.0); } // no highlight on the far side
+    return material.ks * power(dot(x.n, half_vector(x)), material.alpha) * material.spec_colour * x.light;",
+        ),
     };
 
     fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {

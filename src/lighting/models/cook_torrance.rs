@@ -14,6 +14,7 @@ use super::{num, rgb, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::{Backend, Scalar, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
 use crate::lighting::PreparedMaterial;
 
 /// Beckmann microfacets with V-cavity shadowing and Schlick's Fresnel.
@@ -112,6 +113,36 @@ impl Model for CookTorrance {
             specular: Some("ks · π · D · G · F / (4 · N·V) · i ⊙ Cl"),
         },
         colour: [60, 200, 200],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "\
+// The Beckmann distribution D of width m at N·H = nh.
+float beckmann(float nh, float m) {
+    float m2 = m * m;
+    float nh2 = nh * nh;
+    return exp((nh2 - 1.0) / (m2 * nh2)) / (PI * m2 * nh2 * nh2);
+}
+
+// The V-cavity geometry term G = min(1, 2·NH·NV/VH, 2·NH·NL/VH).
+float v_cavity(float nh, float nv, float nl, float vh) {
+    return min(1.0, min(2.0 * nh * nv / vh, 2.0 * nh * nl / vh));
+}
+",
+        ambient: Some(CLASSIC_AMBIENT),
+        diffuse: Some(CLASSIC_DIFFUSE),
+        specular: Some(
+            "\
+    if (x.nl <= 0.0 || x.nv <= 0.0) { return vec3(0.0); } // unlit or unseen: no highlight
+    vec3 h = half_vector(x);
+    float nh = dot(x.n, h);
+    float vh = dot(x.v, h);
+    float m = max(material.roughness, 0.02);
+    float d = beckmann(nh, m);
+    float g = v_cavity(nh, x.nv, x.nl, vh);
+    vec3 f = schlick(material.spec_colour, vh);
+    return material.ks * PI * d * g / (4.0 * x.nv) * f * x.light;",
+        ),
     };
 
     fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {

@@ -12,6 +12,7 @@ use super::phong::{ambient_diffuse, explain_ambient_diffuse, AMBIENT, DIFFUSE};
 use super::{Descriptor, Formulas, Group, Model, Steps, Worked};
 use crate::lanes::{Backend, Scalar, F8};
 use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
 use crate::lighting::PreparedMaterial;
 
 /// Trowbridge-Reitz microfacets: a long-tailed highlight.
@@ -47,6 +48,37 @@ impl Model for Ggx {
             specular: Some("ks · π · D · G · F / (4 · N·V) · i ⊙ Cl"),
         },
         colour: [120, 230, 60],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "\
+// The Trowbridge-Reitz (GGX) distribution D at N·H = nh, a² = a2.
+float trowbridge_reitz(float nh, float a2) {
+    float t = nh * nh * (a2 - 1.0) + 1.0;
+    return a2 / (PI * t * t);
+}
+
+// Smith's masking term G1(c) = 2c / (c + √(a² + (1 − a²)c²)).
+float smith_g1(float c, float a2) {
+    return 2.0 * c / (c + sqrt(a2 + (1.0 - a2) * c * c));
+}
+",
+        ambient: Some(CLASSIC_AMBIENT),
+        diffuse: Some(CLASSIC_DIFFUSE),
+        specular: Some(
+            "\
+    if (x.nl <= 0.0 || x.nv <= 0.0) { return vec3(0.0); } // unlit or unseen: no highlight
+    vec3 h = half_vector(x);
+    float nh = dot(x.n, h);
+    float vh = dot(x.v, h);
+    // a = r², r = max(roughness, 0.02).
+    float r = max(material.roughness, 0.02);
+    float a2 = r * r * r * r;
+    float d = trowbridge_reitz(nh, a2);
+    float g = smith_g1(x.nl, a2) * smith_g1(x.nv, a2);
+    vec3 f = schlick(material.spec_colour, vh);
+    return material.ks * PI * d * g / (4.0 * x.nv) * f * x.light;",
+        ),
     };
 
     fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {

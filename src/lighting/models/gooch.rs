@@ -9,6 +9,7 @@ use super::{num, rgb, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::{Backend, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{power, Local, TermConstants, Terms};
+use crate::lighting::shader::ShaderTerms;
 use crate::lighting::PreparedMaterial;
 
 /// Technical illustration: shape shown by hue, cool away from the light.
@@ -42,6 +43,23 @@ impl Model for Gooch {
             specular: Some("ks · max(0, R·V)^alpha · i · Cs ⊙ Cl"),
         },
         colour: [110, 140, 255],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "",
+        ambient: None,
+        diffuse: Some(
+            "\
+    vec3 k_cool = material.cool_colour + 0.2 * material.base_colour;
+    vec3 k_warm = material.warm_colour + 0.6 * material.base_colour;
+    float t = (1.0 + x.nl) * 0.5;
+    return ((1.0 - t) * k_cool + t * k_warm) * x.light;",
+        ),
+        specular: Some(
+            "\
+    if (x.nl <= 0.0 || x.nv <= 0.0) { return vec3(0.0); } // unlit or unseen: no highlight
+    return material.ks * power(dot(mirror(x), x.v), material.alpha) * material.spec_colour * x.light;",
+        ),
     };
 
     /// k_cool, k_warm and ks·Cs, each ⊙ I ⊙ Cl.

@@ -7,6 +7,7 @@ use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::{Backend, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::shader::ShaderTerms;
 use crate::lighting::PreparedMaterial;
 
 /// Valve's wrapped diffuse: light reaches past the terminator.
@@ -29,6 +30,18 @@ impl Model for HalfLambert {
             specular: None,
         },
         colour: [90, 220, 120],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "",
+        ambient: None,
+        diffuse: Some(
+            "\
+    // The wrap is clamped at 0 before squaring: with kd > 0.5 the far side is not lit twice.
+    float wrap = max(0.0, x.nl * material.kd + (1.0 - material.kd));
+    return wrap * wrap * material.base_colour * x.light;",
+        ),
+        specular: None,
     };
 
     /// Cb ⊙ I ⊙ Cl.

@@ -6,6 +6,7 @@ use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::{Backend, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::shader::ShaderTerms;
 use crate::lighting::PreparedMaterial;
 
 /// Lambert's ideal diffuse reflector.
@@ -27,6 +28,16 @@ impl Model for Lambert {
             specular: None,
         },
         colour: [80, 160, 255],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "",
+        ambient: None,
+        diffuse: Some(
+            "\
+    return max(0.0, x.nl) * material.base_colour * x.light;",
+        ),
+        specular: None,
     };
 
     /// Cb ⊙ I ⊙ Cl.

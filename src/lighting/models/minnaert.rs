@@ -9,6 +9,7 @@ use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::{Backend, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::shader::ShaderTerms;
 use crate::lighting::PreparedMaterial;
 
 /// Lambert's cosine raised to a power, with a view-dependent rim.
@@ -30,6 +31,20 @@ impl Model for Minnaert {
             specular: None,
         },
         colour: [160, 110, 210],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "",
+        ambient: None,
+        diffuse: Some(
+            "\
+    if (x.nl <= 0.0) { return vec3(0.0); } // no light on the far side
+    float k = material.minnaert_k;
+    // Where N·V ≤ 0 and k < 1, max(0, N·V)^(k − 1) is infinite: no light there.
+    if (x.nv <= 0.0 && k < 1.0) { return vec3(0.0); }
+    return power_f(x.nl, k) * power_f(max(0.0, x.nv), k - 1.0) * material.base_colour * x.light;",
+        ),
+        specular: None,
     };
 
     /// Cb ⊙ I ⊙ Cl.

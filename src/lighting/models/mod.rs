@@ -22,6 +22,7 @@ use glam::Vec3;
 use serde::Serialize;
 
 use super::params::Param;
+use super::shader::ShaderTerms;
 use super::terms::{Local, TermConstants, Terms};
 use super::PreparedMaterial;
 use crate::io::names::fold;
@@ -125,6 +126,9 @@ pub(crate) trait Model: 'static {
 
     /// The worked numbers of [`Model::terms`] at one point, for `explain`.
     fn explain(w: &Worked<'_>) -> Steps;
+
+    /// [`Model::terms`] as shader code, for `lightlab export`.
+    const SHADER: ShaderTerms;
 }
 
 /// Something to do with a model known only at run time: [`LightingModel::visit`]
@@ -159,6 +163,13 @@ macro_rules! lighting_models {
             pub fn descriptor(self) -> &'static Descriptor {
                 match self {
                     $(LightingModel::$variant => &<$ty as Model>::DESCRIPTOR,)*
+                }
+            }
+
+            /// Its terms as shader code (`lightlab export`).
+            pub fn shader(self) -> &'static ShaderTerms {
+                match self {
+                    $(LightingModel::$variant => &<$ty as Model>::SHADER,)*
                 }
             }
 

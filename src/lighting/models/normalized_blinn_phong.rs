@@ -11,6 +11,7 @@ use super::phong::{
 use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::{Backend, F8, V8};
 use crate::lighting::terms::{power, Local, TermConstants, Terms};
+use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
 use crate::lighting::PreparedMaterial;
 
 /// Blinn-Phong whose highlight keeps its energy as it narrows.
@@ -37,6 +38,19 @@ impl Model for NormalizedBlinnPhong {
             specular: Some("ks · (alpha + 8)/8 · max(0, N·H)^alpha · max(0, N·L) · i · Cs ⊙ Cl"),
         },
         colour: [250, 170, 60],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "",
+        ambient: Some(CLASSIC_AMBIENT),
+        diffuse: Some(CLASSIC_DIFFUSE),
+        specular: Some(
+            "\
+    if (x.nl <= 0.0 || x.nv <= 0.0) { return vec3(0.0); } // unlit or unseen: no highlight
+    float normalisation = (float(material.alpha) + 8.0) / 8.0;
+    float lobe = normalisation * power(dot(x.n, half_vector(x)), material.alpha) * max(0.0, x.nl);
+    return material.ks * lobe * material.spec_colour * x.light;",
+        ),
     };
 
     fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {

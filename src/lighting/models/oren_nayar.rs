@@ -12,6 +12,7 @@ use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::{Backend, Scalar, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::shader::ShaderTerms;
 use crate::lighting::PreparedMaterial;
 
 /// Lambert's cosine brightened towards the light by rough facets.
@@ -60,6 +61,37 @@ impl Model for OrenNayar {
             specular: None,
         },
         colour: [200, 150, 90],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "\
+// The cosine of the angle between a and b; 0 where either is 0.
+float cos_between(vec3 a, vec3 b) {
+    float d = dot(a, a) * dot(b, b);
+    if (d <= 0.0) { return 0.0; }
+    return dot(a, b) / sqrt(d);
+}
+",
+        ambient: None,
+        diffuse: Some(
+            "\
+    if (x.nl <= 0.0) { return vec3(0.0); } // no light on the far side
+    // A and B from the roughness σ.
+    float s2 = material.roughness * material.roughness;
+    float a = 1.0 - 0.5 * s2 / (s2 + 0.33);
+    float b = 0.45 * s2 / (s2 + 0.09);
+    // α is the larger of the angles of L and V to N, β the smaller.
+    float cos_i = max(0.0, x.nl);
+    float cos_r = max(0.0, x.nv);
+    float cos_a = min(cos_i, cos_r);
+    float cos_b = max(cos_i, cos_r);
+    float sin_a = sqrt(max(0.0, 1.0 - cos_a * cos_a));
+    float tan_b = sqrt(max(0.0, 1.0 - cos_b * cos_b)) / cos_b;
+    // φ, the angle between L and V projected on the tangent plane.
+    float cos_phi = max(0.0, cos_between(x.l - x.nl * x.n, x.v - x.nv * x.n));
+    return max(0.0, x.nl) * (a + b * cos_phi * sin_a * tan_b) * material.base_colour * x.light;",
+        ),
+        specular: None,
     };
 
     /// Cb ⊙ I ⊙ Cl.

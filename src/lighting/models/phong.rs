@@ -11,6 +11,7 @@ use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::{Backend, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{power, Local, TermConstants, Terms};
+use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
 use crate::lighting::PreparedMaterial;
 
 /// Phong's mirror-reflection highlight on an ambient and diffuse base.
@@ -113,6 +114,17 @@ impl Model for Phong {
             specular: Some("ks · max(0, R·V)^alpha · i · Cs ⊙ Cl"),
         },
         colour: [255, 90, 90],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "",
+        ambient: Some(CLASSIC_AMBIENT),
+        diffuse: Some(CLASSIC_DIFFUSE),
+        specular: Some(
+            "\
+    if (x.nl <= 0.0) { return vec3(0.0); } // no highlight on the far side
+    return material.ks * power(dot(mirror(x), x.v), material.alpha) * material.spec_colour * x.light;",
+        ),
     };
 
     fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {

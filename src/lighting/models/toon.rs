@@ -10,6 +10,7 @@ use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::{Backend, Scalar, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{power, Local, TermConstants, Terms};
+use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT};
 use crate::lighting::PreparedMaterial;
 
 /// Flat bands of diffuse light and a hard-edged highlight.
@@ -47,6 +48,24 @@ impl Model for Toon {
             specular: Some("ks · [max(0, N·H)^alpha ≥ 0.5 and N·L > 0] · i · Cs ⊙ Cl"),
         },
         colour: [255, 200, 40],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "",
+        ambient: Some(CLASSIC_AMBIENT),
+        diffuse: Some(
+            "\
+    // The band q = min(B − 1, ⌊max(0, N·L)·B⌋) / (B − 1), B = bands.
+    float b = float(max(material.bands, 2));
+    float q = min(b - 1.0, floor(max(0.0, x.nl) * b)) / (b - 1.0);
+    return material.kd * q * material.base_colour * x.light;",
+        ),
+        specular: Some(
+            "\
+    if (x.nl <= 0.0 || x.nv <= 0.0) { return vec3(0.0); } // unlit or unseen: no highlight
+    if (power(dot(x.n, half_vector(x)), material.alpha) < 0.5) { return vec3(0.0); } // outside the hard highlight
+    return material.ks * material.spec_colour * x.light;",
+        ),
     };
 
     fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {

@@ -12,6 +12,7 @@ use super::phong::{
 use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::{Backend, Scalar, F8, V8};
 use crate::lighting::terms::{Local, TermConstants, Terms};
+use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
 use crate::lighting::PreparedMaterial;
 
 /// Ward's Gaussian-like lobe around H, measured from real surfaces.
@@ -43,6 +44,23 @@ impl Model for Ward {
             specular: Some("ks · N·L · exp(−tan²θh / a²) / (4a² · √(N·L · N·V)) · i · Cs ⊙ Cl"),
         },
         colour: [240, 100, 170],
+    };
+
+    const SHADER: ShaderTerms = ShaderTerms {
+        helpers: "",
+        ambient: Some(CLASSIC_AMBIENT),
+        diffuse: Some(CLASSIC_DIFFUSE),
+        specular: Some(
+            "\
+    if (x.nl <= 0.0 || x.nv <= 0.0) { return vec3(0.0); } // unlit or unseen: no highlight
+    float a = max(material.roughness, 0.02);
+    float a2 = a * a;
+    float nh = dot(x.n, half_vector(x));
+    // tan²θh, θh the angle between N and H.
+    float tan2 = (1.0 - nh * nh) / (nh * nh);
+    float lobe = x.nl * exp(-tan2 / a2) / (4.0 * a2 * sqrt(x.nl * x.nv));
+    return material.ks * lobe * material.spec_colour * x.light;",
+        ),
     };
 
     fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
