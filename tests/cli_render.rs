@@ -401,7 +401,7 @@ fn unknown_model_names_list_the_allowed_values() {
 }
 
 /// Starts `lightlab args` in `dir` with the test hook that pauses a write
-/// once its data is written, waits (on its standard error, not
+/// once its data is written and synced, waits (on its standard error, not
 /// on a clock) until it has paused, and kills it with SIGKILL.
 fn kill_mid_write(dir: &Path, args: &[&str], portable: bool) {
     use std::io::{BufRead, BufReader};

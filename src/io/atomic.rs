@@ -13,14 +13,8 @@
 //! left by a process that no longer exists (killed between writing and
 //! renaming) is removed by the next write of the same destination.
 //!
-//! A finished file survives its process being killed at once, but it is not
-//! forced to the disk (no fsync): that is left to the operating system's
-//! write-back, as for most programs' output, so after a power cut right
-//! after a write the new file may be missing. Waiting for the disk took
-//! longer than drawing a frame.
-//!
 //! For tests, the environment variable `LIGHTLAB_TEST_PAUSE_WRITE` makes a
-//! write stop for good once its data is written, before it is
+//! write stop for good once its data is written and synced, before it is
 //! given the destination's name, after printing `lightlab: write paused` on
 //! standard error; `LIGHTLAB_TEST_PORTABLE_WRITE` makes a write take the
 //! portable path (a named temporary file) on every system.
@@ -37,8 +31,7 @@ pub const PAUSE_VAR: &str = "LIGHTLAB_TEST_PAUSE_WRITE";
 pub const PORTABLE_VAR: &str = "LIGHTLAB_TEST_PORTABLE_WRITE";
 
 /// Writes `bytes` to `path` through a temporary file in the same directory,
-/// so readers see the old file or the whole new one. The file is not forced
-/// to the disk (see the module's documentation).
+/// so readers see the old file or the whole new one.
 ///
 /// A directory at `path` is always refused (INVALID_FILE_NAME); an existing
 /// `path` is refused with INVALID_FILE_NAME unless `overwrite`. On any
@@ -171,12 +164,21 @@ fn pause_if_asked() {
     }
 }
 
+/// Makes the directory's new entry durable (best effort).
+fn sync_dir(dir: &Path) {
+    if let Ok(d) = fs::File::open(dir) {
+        let _ = d.sync_all();
+    }
+}
+
 /// The portable path: a named temporary file, then a rename.
 fn write_named(target: &Target, bytes: &[u8], overwrite: bool) -> Result<()> {
     let tmp = &target.tmp;
     let result = (|| {
         let mut f = fs::File::create(tmp).map_err(|e| target.io("cannot create the file", e))?;
         f.write_all(bytes)
+            .map_err(|e| target.io("cannot write the file", e))?;
+        f.sync_all()
             .map_err(|e| target.io("cannot write the file", e))?;
         drop(f);
         pause_if_asked();
@@ -187,6 +189,8 @@ fn write_named(target: &Target, bytes: &[u8], overwrite: bool) -> Result<()> {
     })();
     if result.is_err() {
         let _ = fs::remove_file(tmp);
+    } else {
+        sync_dir(&target.dir);
     }
     result
 }
@@ -201,7 +205,7 @@ mod unnamed {
     use rustix::fs::{linkat, openat, AtFlags, Mode, OFlags, CWD};
     use rustix::io::Errno;
 
-    use super::{pause_if_asked, Target};
+    use super::{pause_if_asked, sync_dir, Target};
     use crate::error::Result;
 
     /// Writes through an unnamed file; `None` when this system or file
@@ -225,13 +229,18 @@ mod unnamed {
     fn name(target: &Target, f: &mut fs::File, bytes: &[u8], overwrite: bool) -> Result<()> {
         f.write_all(bytes)
             .map_err(|e| target.io("cannot write the file", e))?;
+        f.sync_all()
+            .map_err(|e| target.io("cannot write the file", e))?;
         pause_if_asked();
         let fd_path = format!("/proc/self/fd/{}", f.as_raw_fd());
         let link = |to: &std::path::Path| linkat(CWD, &fd_path, CWD, to, AtFlags::SYMLINK_FOLLOW);
         if !overwrite {
             // Linking fails if the name exists: no file is ever replaced.
             return match link(target.path) {
-                Ok(()) => Ok(()),
+                Ok(()) => {
+                    sync_dir(&target.dir);
+                    Ok(())
+                }
                 Err(Errno::EXIST) => Err(target.exists()),
                 Err(e) => Err(target.io("cannot write the file", e.into())),
             };
@@ -248,7 +257,10 @@ mod unnamed {
             .map_err(std::io::Error::from)
             .and_then(|()| fs::rename(tmp, target.path));
         match result {
-            Ok(()) => Ok(()),
+            Ok(()) => {
+                sync_dir(&target.dir);
+                Ok(())
+            }
             Err(e) => {
                 let _ = fs::remove_file(tmp);
                 Err(target.io("cannot write the file", e))
