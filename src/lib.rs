@@ -12,6 +12,7 @@
 //! image.save_png("lightlab.png", false).unwrap();
 //! ```
 
+pub mod albedo;
 pub mod bench;
 pub mod compare;
 pub mod error;

@@ -7,14 +7,18 @@ use crate::render::Image;
 pub const GLYPH: u32 = 8;
 
 /// The 8×8 bitmap of `c` (rows from the top, bit 0 the leftmost pixel);
-/// characters outside ASCII are drawn as `?`.
+/// ASCII, Latin-1 (°, ±, ·) and Greek (θ, ρ) are drawn, anything else as `?`.
 pub fn glyph(c: char) -> [u8; 8] {
-    let code = if c.is_ascii() {
-        c as usize
-    } else {
-        '?' as usize
-    };
-    font8x8::legacy::BASIC_LEGACY[code]
+    use font8x8::legacy::{BASIC_LEGACY, GREEK_LEGACY, LATIN_LEGACY};
+    let code = c as usize;
+    match code {
+        0..=0x7f => BASIC_LEGACY[code],
+        // Latin-1: the degree sign, ±, ·, ….
+        0xa0..=0xff => LATIN_LEGACY[code - 0xa0],
+        // Greek: θ, ρ, α, σ, ….
+        0x390..=0x3c9 => GREEK_LEGACY[code - 0x390],
+        _ => BASIC_LEGACY['?' as usize],
+    }
 }
 
 /// The width in pixels of `text` at `scale`.

@@ -4,12 +4,10 @@ use std::path::PathBuf;
 
 use clap::Args;
 use lightlab::lighting::Param;
-use lightlab::lobe::{check_plot_size, lobe_curves, lobe_png, lobe_svg, LobeParams, SAMPLES};
-use lightlab::scene::LightingModel;
+use lightlab::lobe::{lobe_curves, lobe_png, lobe_svg, SAMPLES};
 
-use super::common::{parse_lighting, parse_size};
+use super::material::{models, plot_size, MaterialFlags};
 use super::output::{self, Format};
-use super::size;
 
 /// Arguments of `lightlab lobe`.
 #[derive(Args, Debug)]
@@ -25,24 +23,8 @@ pub struct LobeArgs {
     /// Ambient coefficient (0..=1).
     #[arg(long, default_value_t = Param::Ka.default_number(), allow_negative_numbers = true)]
     pub ka: f32,
-    /// Diffuse coefficient (0.5..=1); each model's own default when left out.
-    #[arg(long, allow_negative_numbers = true)]
-    pub kd: Option<f32>,
-    /// Specular coefficient (0..=1).
-    #[arg(long, default_value_t = Param::Ks.default_number(), allow_negative_numbers = true)]
-    pub ks: f32,
-    /// Shininess exponent (0..=1000).
-    #[arg(long, default_value_t = Param::Alpha.default_integer())]
-    pub alpha: u32,
-    /// Roughness (0..=1): Oren-Nayar, Cook-Torrance, GGX, Ward.
-    #[arg(long, default_value_t = Param::Roughness.default_number(), allow_negative_numbers = true)]
-    pub roughness: f32,
-    /// Minnaert's exponent k (0..=2).
-    #[arg(long, default_value_t = Param::MinnaertK.default_number(), allow_negative_numbers = true)]
-    pub minnaert_k: f32,
-    /// Toon's number of bands (2..=16).
-    #[arg(long, default_value_t = Param::Bands.default_integer())]
-    pub bands: u32,
+    #[command(flatten)]
+    pub material: MaterialFlags,
     /// The file to write: an SVG when the name ends in .svg, otherwise a PNG
     /// (named .png, or without an extension).
     #[arg(short, long, default_value = "lobe.png")]
@@ -56,27 +38,6 @@ pub struct LobeArgs {
     /// Overwrite existing output files.
     #[arg(long)]
     pub force: bool,
-}
-
-fn models(args: &LobeArgs) -> Result<Vec<LightingModel>, lightlab::Error> {
-    if args.lighting.is_empty() {
-        return Ok(LightingModel::ALL.to_vec());
-    }
-    let mut out = Vec::new();
-    for name in &args.lighting {
-        let m = parse_lighting(name)?;
-        if !out.contains(&m) {
-            out.push(m);
-        }
-    }
-    Ok(out)
-}
-
-/// The plot size: `--size` checked for a lobe plot.
-fn plot_size(text: &str) -> Result<(u32, u32), lightlab::Error> {
-    let (w, h) = parse_size(text)?;
-    check_plot_size(w, h).map_err(|e| size::on_flag(e, text))?;
-    Ok((w, h))
 }
 
 /// The files to write, each with whether it is the SVG drawing.
@@ -94,23 +55,14 @@ fn outputs(args: &LobeArgs) -> Result<Vec<(PathBuf, bool)>, lightlab::Error> {
 /// Runs `lightlab lobe`.
 pub fn run(args: LobeArgs) -> i32 {
     let checked = super::both(
-        super::both(models(&args), plot_size(&args.size)),
+        super::both(models(&args.lighting), plot_size(&args.size)),
         outputs(&args),
     );
     let ((models, (width, height)), writes) = match checked {
         Ok(c) => c,
         Err(e) => return super::report(&e),
     };
-    let params = LobeParams {
-        incidence: args.incidence,
-        ka: args.ka,
-        kd: args.kd,
-        ks: args.ks,
-        alpha: args.alpha,
-        roughness: args.roughness,
-        minnaert_k: args.minnaert_k,
-        bands: args.bands,
-    };
+    let params = args.material.params(args.incidence, args.ka);
     let curves = match lobe_curves(&models, &params, SAMPLES) {
         Ok(c) => c,
         Err(e) => return super::report(&e),

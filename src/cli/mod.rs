@@ -5,6 +5,7 @@
 
 use clap::{Parser, Subcommand};
 
+mod albedo;
 mod bench;
 mod check;
 mod common;
@@ -13,6 +14,7 @@ mod explain;
 mod export;
 mod init;
 mod lobe;
+mod material;
 mod output;
 mod render;
 pub mod scene_arg;
@@ -44,6 +46,8 @@ pub enum Command {
     Explain(explain::ExplainArgs),
     /// Render the scene under every lighting and/or shading model into one labelled sheet.
     Compare(compare::CompareArgs),
+    /// Directional albedo of each lighting model: which create or lose energy.
+    Albedo(albedo::AlbedoArgs),
     /// Write the scene as code: a WebGL2 page, GLSL or WGSL shaders, or OBJ meshes.
     Export(export::ExportArgs),
     /// Plot each lighting model's reflected intensity in the plane of incidence (polar lobe plot).
@@ -70,6 +74,7 @@ pub fn main() -> i32 {
         Command::Compare(args) => compare::run(args),
         Command::Lobe(args) => lobe::run(args),
         Command::Export(args) => export::run(args),
+        Command::Albedo(args) => albedo::run(args),
     }
 }
 

@@ -15,6 +15,8 @@
 
 mod plot;
 
+pub(crate) use plot::nice_scale;
+
 pub use plot::{check_plot_size, lobe_png, lobe_svg, model_colour, PlotGeometry};
 
 use glam::Vec3;

@@ -89,7 +89,7 @@ impl PlotGeometry {
 
 /// A grid step of 1, 2, 2.5 or 5 times a power of ten giving about four
 /// circles, and the full scale (a whole number of steps ≥ `max`).
-fn nice_scale(max: f32) -> (f32, f32) {
+pub(crate) fn nice_scale(max: f32) -> (f32, f32) {
     if !(max > 0.0 && max.is_finite()) {
         return (0.25, 1.0);
     }
@@ -180,7 +180,7 @@ pub fn lobe_png(
         );
     }
     for a in [-60.0f32, -30.0, 0.0, 30.0, 60.0] {
-        let label = format!("{}", a as i32);
+        let label = format!("{}°", a as i32);
         let [x, y] = g.at(a, g.radius + 12.0);
         let tw = text_width(&label, 1) as f32;
         draw_text(
@@ -256,7 +256,7 @@ pub fn lobe_png(
             colour,
         );
     }
-    let t = title(params, curves, " deg");
+    let t = title(params, curves, "°");
     let tw = text_width(&t, 1) as i64;
     draw_text(
         &mut img,

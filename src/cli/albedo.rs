@@ -1,0 +1,96 @@
+//! `lightlab albedo`.
+
+use std::path::PathBuf;
+
+use clap::Args;
+use lightlab::albedo::{albedo_curves, albedo_png, albedo_svg, AlbedoPoint};
+
+use super::material::{models, plot_size, MaterialFlags};
+use super::output::{self, Format};
+
+/// Arguments of `lightlab albedo`.
+#[derive(Args, Debug)]
+pub struct AlbedoArgs {
+    /// The lighting models (repeat or comma-separate); every model when left out.
+    #[arg(long, value_delimiter = ',', long_help = super::common::lighting_help(
+        "The lighting models (repeat or comma-separate; every model when left out)"
+    ))]
+    pub lighting: Vec<String>,
+    #[command(flatten)]
+    pub material: MaterialFlags,
+    /// Print the curves as JSON: one {"lighting", "incidence", "albedo"} per model and degree.
+    #[arg(long)]
+    pub json: bool,
+    /// Also draw the curves into this file (.png or .svg).
+    #[arg(short, long)]
+    pub output: Option<PathBuf>,
+    /// Plot size as WIDTHxHEIGHT.
+    #[arg(long, default_value = "640x400")]
+    pub size: String,
+    /// Overwrite an existing output file.
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// Runs `lightlab albedo`.
+pub fn run(args: AlbedoArgs) -> i32 {
+    let out = args
+        .output
+        .as_ref()
+        .map(|p| output::check(p, args.force, &[Format::Png, Format::Svg]))
+        .transpose();
+    let checked = super::both(super::both(models(&args.lighting), plot_size(&args.size)), out);
+    let ((models, (width, height)), format) = match checked {
+        Ok(c) => c,
+        Err(e) => return super::report(&e),
+    };
+    let params = args.material.params(0.0, 0.0);
+    let curves = match albedo_curves(&models, &params) {
+        Ok(c) => c,
+        Err(e) => return super::report(&e),
+    };
+    if let (Some(path), Some(format)) = (&args.output, format) {
+        let result = match format {
+            Format::Svg => albedo_svg(&curves, width, height)
+                .and_then(|text| lightlab::io::write_atomic(path, text.as_bytes(), args.force)),
+            Format::Png => albedo_png(&curves, width, height).and_then(|img| img.save_png(path, args.force)),
+        };
+        if let Err(e) = result {
+            return super::report(&e);
+        }
+        eprintln!("wrote {}", path.display());
+    }
+    if args.json {
+        let points: Vec<&AlbedoPoint> = curves.iter().flat_map(|c| &c.points).collect();
+        match serde_json::to_string_pretty(&points) {
+            Ok(text) => println!("{text}"),
+            Err(e) => {
+                eprintln!("JSON encoding failed: {e}");
+                return 1;
+            }
+        }
+    } else {
+        println!("directional albedo ρ(θi) (docs/MODELS.md#albedo): white material, ka = 0");
+        print!("{:>6}", "θi");
+        for c in &curves {
+            print!(" {:>12}", shorten(c.model.title()));
+        }
+        println!();
+        for deg in (0..=85).step_by(5).chain([89]) {
+            print!("{:>5}°", deg);
+            for c in &curves {
+                print!(" {:>12.4}", c.points[deg as usize].albedo);
+            }
+            println!();
+        }
+        for c in &curves {
+            println!("{}", c.summary());
+        }
+    }
+    0
+}
+
+/// A model's title cut to a column's width.
+fn shorten(title: &str) -> String {
+    title.chars().take(12).collect()
+}
