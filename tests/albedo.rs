@@ -1,4 +1,4 @@
-//! Directional albedo (docs/MODELS.md#albedo): Lambert keeps exactly the
+//! Directional albedo (docs/MODELS.md#directional-albedo): Lambert keeps exactly the
 //! light it receives, Oren-Nayar at roughness 0 is Lambert, and every
 //! model's ρ(θi) matches an independent quadrature of the test's own
 //! formulas (tests/common), integrated over θv and φ instead of μ and φ.

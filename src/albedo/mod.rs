@@ -1,6 +1,6 @@
 //! Directional albedo: how much of the light arriving from one direction a
 //! lighting model sends back out over the whole hemisphere
-//! (`docs/MODELS.md#albedo`),
+//! (`docs/MODELS.md#directional-albedo`),
 //!
 //! ρ(θi) = ∫ c(L, V) · (N·V)⁺ dω_V / (π · cos θi),
 //!

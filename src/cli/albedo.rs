@@ -70,7 +70,7 @@ pub fn run(args: AlbedoArgs) -> i32 {
             }
         }
     } else {
-        println!("directional albedo ρ(θi) (docs/MODELS.md#albedo): white material, ka = 0");
+        println!("directional albedo ρ(θi) (docs/MODELS.md#directional-albedo): white material, ka = 0");
         print!("{:>6}", "θi");
         for c in &curves {
             print!(" {:>12}", shorten(c.model.title()));
