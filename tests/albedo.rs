@@ -44,7 +44,12 @@ fn lambert_keeps_all_the_light_at_every_angle() {
     let curves = albedo_curves(&[LightingModel::Lambert], &LobeParams::default()).unwrap();
     assert_eq!(curves[0].points.len(), INCIDENCES.count());
     for p in &curves[0].points {
-        assert!((p.albedo - 1.0).abs() < 0.005, "Lambert at {}°: {}", p.incidence, p.albedo);
+        assert!(
+            (p.albedo - 1.0).abs() < 0.005,
+            "Lambert at {}°: {}",
+            p.incidence,
+            p.albedo
+        );
     }
     assert!(curves[0].summary().contains("conserves energy"));
 }
@@ -76,7 +81,11 @@ fn every_model_matches_an_independent_quadrature() {
             let got = albedo(model, &params, deg) as f64;
             let want = quadrature(model, &params, deg as f64);
             // Toon's steps and band edges converge slowly under either rule.
-            let tol = if model == LightingModel::Toon { 0.03 } else { 0.01 };
+            let tol = if model == LightingModel::Toon {
+                0.03
+            } else {
+                0.01
+            };
             assert!(
                 (got - want).abs() <= tol * want.abs().max(1.0),
                 "{} at {deg}°: {got} vs the quadrature's {want}",
@@ -89,10 +98,21 @@ fn every_model_matches_an_independent_quadrature() {
 #[test]
 fn json_has_one_entry_per_model_and_degree() {
     let out = Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .args(["albedo", "--lighting", "lambert,ggx", "--roughness", "0.3", "--json"])
+        .args([
+            "albedo",
+            "--lighting",
+            "lambert,ggx",
+            "--roughness",
+            "0.3",
+            "--json",
+        ])
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let list = v.as_array().unwrap();
     assert_eq!(list.len(), 2 * 90);

@@ -303,3 +303,63 @@ fn the_command_writes_png_and_svg() {
     assert_eq!(bad.status.code(), Some(2));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn one_term_alone_and_several_alphas_in_one_plot() {
+    use common::model_terms;
+    use lightlab::lobe::{lobe_curves_alphas, LobeTerms};
+    let p = LobeParams {
+        terms: LobeTerms::Specular,
+        ..params(30.0)
+    };
+    let curves = lobe_curves_alphas(
+        &[LightingModel::Phong, LightingModel::Lambert],
+        &p,
+        &[10, 100],
+        91,
+    )
+    .unwrap();
+    // Lambert reads no alpha: one curve; Phong one per alpha, labelled.
+    let labels: Vec<String> = curves.iter().map(|c| c.label()).collect();
+    assert_eq!(labels, ["Phong α 10", "Phong α 100", "Lambert"]);
+    assert_ne!(
+        curves[0].colour(),
+        curves[1].colour(),
+        "the alphas are told apart"
+    );
+    for c in &curves {
+        let alpha = c.alpha.map_or(p.alpha, |(a, _)| a);
+        let q = LobeParams { alpha, ..p };
+        let ti = 30f64.to_radians();
+        for pt in &c.points {
+            let to = (pt.angle as f64).to_radians();
+            let snap = |x: f64| if x.abs() < 1e-12 { 0.0 } else { x };
+            let [_, _, s] = model_terms(
+                c.model,
+                &q.material(),
+                [0.0, 1.0, 0.0],
+                [-ti.sin(), snap(ti.cos()), 0.0],
+                [to.sin(), snap(to.cos()), 0.0],
+                [1.0; 3],
+                [1.0; 3],
+            );
+            assert!(
+                (pt.intensity as f64 - s[0]).abs() < 1e-4,
+                "{} at {}: {} vs {}",
+                c.label(),
+                pt.angle,
+                pt.intensity,
+                s[0]
+            );
+        }
+    }
+    // Lambert has no specular term; Phong's sharper lobe is narrower.
+    assert!(curves[2].points.iter().all(|pt| pt.intensity == 0.0));
+    let width = |c: &lightlab::lobe::LobeCurve| {
+        c.points
+            .iter()
+            .filter(|pt| pt.intensity > 0.5 * c.max())
+            .count()
+    };
+    assert!(width(&curves[1]) < width(&curves[0]));
+}

@@ -64,8 +64,16 @@ impl AlbedoCurve {
     pub fn summary(&self) -> String {
         const BAND: f32 = 0.02;
         let name = self.model.title();
-        let over: Vec<&AlbedoPoint> = self.points.iter().filter(|p| p.albedo > 1.0 + BAND).collect();
-        let under: Vec<&AlbedoPoint> = self.points.iter().filter(|p| p.albedo < 1.0 - BAND).collect();
+        let over: Vec<&AlbedoPoint> = self
+            .points
+            .iter()
+            .filter(|p| p.albedo > 1.0 + BAND)
+            .collect();
+        let under: Vec<&AlbedoPoint> = self
+            .points
+            .iter()
+            .filter(|p| p.albedo < 1.0 - BAND)
+            .collect();
         let range = |ps: &[&AlbedoPoint]| -> String {
             // The runs of consecutive degrees.
             let mut runs: Vec<(u32, u32)> = Vec::new();
@@ -77,13 +85,22 @@ impl AlbedoCurve {
             }
             let runs: Vec<String> = runs
                 .iter()
-                .map(|&(lo, hi)| if lo == hi { format!("at {lo}°") } else { format!("from {lo}° to {hi}°") })
+                .map(|&(lo, hi)| {
+                    if lo == hi {
+                        format!("at {lo}°")
+                    } else {
+                        format!("from {lo}° to {hi}°")
+                    }
+                })
                 .collect();
             runs.join(" and ")
         };
         let (max, min) = (
             self.max(),
-            self.points.iter().map(|p| p.albedo).fold(f32::INFINITY, f32::min),
+            self.points
+                .iter()
+                .map(|p| p.albedo)
+                .fold(f32::INFINITY, f32::min),
         );
         let mut parts = Vec::new();
         if !over.is_empty() {
@@ -124,7 +141,10 @@ pub fn albedo(model: LightingModel, params: &LobeParams, degrees: f32) -> f32 {
     });
     let white = LobeParams { ka: 0.0, ..*params };
     let material = PreparedMaterial::new(&white.material(), model);
-    let (dmu, dphi) = (1.0 / MU_STEPS as f64, std::f64::consts::PI / PHI_STEPS as f64);
+    let (dmu, dphi) = (
+        1.0 / MU_STEPS as f64,
+        std::f64::consts::PI / PHI_STEPS as f64,
+    );
     let mut sum = 0.0f64;
     for i in 0..MU_STEPS {
         let mu = (i as f64 + 0.5) * dmu;

@@ -57,7 +57,11 @@ impl Frame {
     fn new(width: u32, height: u32, curves: &[AlbedoCurve]) -> Frame {
         let text = if width >= 480 { 2 } else { 1 };
         let glyph = 8.0 * text as f32;
-        let max = curves.iter().map(AlbedoCurve::max).fold(1.0f32, f32::max).min(CEILING);
+        let max = curves
+            .iter()
+            .map(AlbedoCurve::max)
+            .fold(1.0f32, f32::max)
+            .min(CEILING);
         let (step, full_scale) = nice_scale(max * 1.05);
         let (left, right) = (12.0 + 5.0 * glyph, width as f32 - 12.0);
         let (legend, legend_bottom) = legend(curves, left, right, text);
@@ -99,14 +103,28 @@ pub fn albedo_png(curves: &[AlbedoCurve], width: u32, height: u32) -> Result<Ima
         line(&mut img, [f.left, y], [f.right, y], Pen::dashed(GRID, 1, 3));
         let label = num(v);
         let tw = text_width(&label, f.text) as i64;
-        draw_text(&mut img, f.left as i64 - 6 - tw, y as i64 - glyph / 2, &label, f.text, AXIS);
+        draw_text(
+            &mut img,
+            f.left as i64 - 6 - tw,
+            y as i64 - glyph / 2,
+            &label,
+            f.text,
+            AXIS,
+        );
     }
     for d in (0..=90).step_by(15) {
         let x = f.x(d as f32);
         line(&mut img, [x, f.top], [x, f.bottom], Pen::dashed(GRID, 1, 3));
         let label = format!("{d}°");
         let tw = text_width(&label, f.text) as i64;
-        draw_text(&mut img, x as i64 - tw / 2, f.bottom as i64 + 6, &label, f.text, AXIS);
+        draw_text(
+            &mut img,
+            x as i64 - tw / 2,
+            f.bottom as i64 + 6,
+            &label,
+            f.text,
+            AXIS,
+        );
     }
     let caption = "incidence θi";
     let tw = text_width(caption, f.text) as i64;
@@ -118,8 +136,20 @@ pub fn albedo_png(curves: &[AlbedoCurve], width: u32, height: u32) -> Result<Ima
         f.text,
         AXIS,
     );
-    line(&mut img, [f.left, f.y(1.0)], [f.right, f.y(1.0)], Pen::dashed(ONE, 2, 6));
-    draw_text(&mut img, f.right as i64 - 8 * glyph, f.y(1.0) as i64 - glyph - 4, "ρ = 1", f.text, ONE);
+    line(
+        &mut img,
+        [f.left, f.y(1.0)],
+        [f.right, f.y(1.0)],
+        Pen::dashed(ONE, 2, 6),
+    );
+    draw_text(
+        &mut img,
+        f.right as i64 - 8 * glyph,
+        f.y(1.0) as i64 - glyph - 4,
+        "ρ = 1",
+        f.text,
+        ONE,
+    );
     for c in curves {
         let pen = Pen::solid(model_colour(c.model), 2);
         for w in c.points.windows(2) {
@@ -135,7 +165,14 @@ pub fn albedo_png(curves: &[AlbedoCurve], width: u32, height: u32) -> Result<Ima
         let colour = model_colour(c.model);
         let mid = y + glyph as f32 / 2.0;
         line(&mut img, [x, mid], [x + 22.0, mid], Pen::solid(colour, 3));
-        draw_text(&mut img, x as i64 + 30, y as i64, c.model.title(), f.text, colour);
+        draw_text(
+            &mut img,
+            x as i64 + 30,
+            y as i64,
+            c.model.title(),
+            f.text,
+            colour,
+        );
     }
     Ok(img)
 }
@@ -156,15 +193,31 @@ pub fn albedo_svg(curves: &[AlbedoCurve], width: u32, height: u32) -> Result<Str
     );
     let names: Vec<&str> = curves.iter().map(|c| c.model.title()).collect();
     let _ = writeln!(s, "<title>Directional albedo: {}</title>", names.join(", "));
-    let _ = writeln!(s, r#"<rect width="{width}" height="{height}" fill="{}"/>"#, hex(BACKGROUND));
-    let _ = writeln!(s, r#"<g class="grid" stroke="{}" stroke-dasharray="3 3">"#, hex(GRID));
+    let _ = writeln!(
+        s,
+        r#"<rect width="{width}" height="{height}" fill="{}"/>"#,
+        hex(BACKGROUND)
+    );
+    let _ = writeln!(
+        s,
+        r#"<g class="grid" stroke="{}" stroke-dasharray="3 3">"#,
+        hex(GRID)
+    );
     for k in 0..=f.steps() {
         let y = f.y(f.step * k as f32);
-        let _ = writeln!(s, r#"<line x1="{:.1}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}"/>"#, f.left, f.right);
+        let _ = writeln!(
+            s,
+            r#"<line x1="{:.1}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}"/>"#,
+            f.left, f.right
+        );
     }
     for d in (0..=90).step_by(15) {
         let x = f.x(d as f32);
-        let _ = writeln!(s, r#"<line x1="{x:.1}" y1="{:.1}" x2="{x:.1}" y2="{:.1}"/>"#, f.top, f.bottom);
+        let _ = writeln!(
+            s,
+            r#"<line x1="{x:.1}" y1="{:.1}" x2="{x:.1}" y2="{:.1}"/>"#,
+            f.top, f.bottom
+        );
     }
     let _ = writeln!(s, "</g>\n<g fill=\"{}\">", hex(AXIS));
     for k in 0..=f.steps() {

@@ -39,8 +39,11 @@ pub fn run(args: AlbedoArgs) -> i32 {
         .as_ref()
         .map(|p| output::check(p, args.force, &[Format::Png, Format::Svg]))
         .transpose();
-    let checked = super::both(super::both(models(&args.lighting), plot_size(&args.size)), out);
-    let ((models, (width, height)), format) = match checked {
+    let checked = super::both(
+        super::both(models(&args.lighting), plot_size(&args.size)),
+        super::both(out, args.material.single_alpha()),
+    );
+    let ((models, (width, height)), (format, ())) = match checked {
         Ok(c) => c,
         Err(e) => return super::report(&e),
     };
@@ -53,7 +56,9 @@ pub fn run(args: AlbedoArgs) -> i32 {
         let result = match format {
             Format::Svg => albedo_svg(&curves, width, height)
                 .and_then(|text| lightlab::io::write_atomic(path, text.as_bytes(), args.force)),
-            Format::Png => albedo_png(&curves, width, height).and_then(|img| img.save_png(path, args.force)),
+            Format::Png => {
+                albedo_png(&curves, width, height).and_then(|img| img.save_png(path, args.force))
+            }
         };
         if let Err(e) = result {
             return super::report(&e);
@@ -70,7 +75,9 @@ pub fn run(args: AlbedoArgs) -> i32 {
             }
         }
     } else {
-        println!("directional albedo ρ(θi) (docs/MODELS.md#directional-albedo): white material, ka = 0");
+        println!(
+            "directional albedo ρ(θi) (docs/MODELS.md#directional-albedo): white material, ka = 0"
+        );
         print!("{:>6}", "θi");
         for c in &curves {
             print!(" {:>12}", shorten(c.model.title()));

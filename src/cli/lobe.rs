@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use clap::Args;
 use lightlab::lighting::Param;
-use lightlab::lobe::{lobe_curves, lobe_png, lobe_svg, SAMPLES};
+use lightlab::lobe::{lobe_curves_alphas, lobe_png, lobe_svg, LobeParams, LobeTerms, SAMPLES};
 
 use super::material::{models, plot_size, MaterialFlags};
 use super::output::{self, Format};
@@ -25,6 +25,9 @@ pub struct LobeArgs {
     pub ka: f32,
     #[command(flatten)]
     pub material: MaterialFlags,
+    /// Which terms to plot: all (their sum), ambient, diffuse or specular.
+    #[arg(long, default_value = "all")]
+    pub terms: String,
     /// The file to write: an SVG when the name ends in .svg, otherwise a PNG
     /// (named .png, or without an extension).
     #[arg(short, long, default_value = "lobe.png")]
@@ -62,8 +65,25 @@ pub fn run(args: LobeArgs) -> i32 {
         Ok(c) => c,
         Err(e) => return super::report(&e),
     };
-    let params = args.material.params(args.incidence, args.ka);
-    let curves = match lobe_curves(&models, &params, SAMPLES) {
+    let terms = match LobeTerms::from_name(&args.terms) {
+        Some(t) => t,
+        None => {
+            let names: Vec<&str> = LobeTerms::ALL.iter().map(|t| t.name()).collect();
+            return super::report(&lightlab::Error::one(
+                lightlab::Problem::new(
+                    lightlab::ErrorCode::InvalidOption,
+                    format!("one of {}", names.join(", ")),
+                )
+                .field("--terms")
+                .value(args.terms.as_str()),
+            ));
+        }
+    };
+    let params = LobeParams {
+        terms,
+        ..args.material.params(args.incidence, args.ka)
+    };
+    let curves = match lobe_curves_alphas(&models, &params, &args.material.alpha, SAMPLES) {
         Ok(c) => c,
         Err(e) => return super::report(&e),
     };

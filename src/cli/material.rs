@@ -19,9 +19,9 @@ pub struct MaterialFlags {
     /// Specular coefficient (0..=1).
     #[arg(long, default_value_t = Param::Ks.default_number(), allow_negative_numbers = true)]
     pub ks: f32,
-    /// Shininess exponent (0..=1000).
-    #[arg(long, default_value_t = Param::Alpha.default_integer())]
-    pub alpha: u32,
+    /// Shininess exponent (0..=1000); lobe plots take several, comma-separated (10,100).
+    #[arg(long, value_delimiter = ',', default_values_t = [Param::Alpha.default_integer()])]
+    pub alpha: Vec<u32>,
     /// Roughness (0..=1): Oren-Nayar, Cook-Torrance, GGX, Ward.
     #[arg(long, default_value_t = Param::Roughness.default_number(), allow_negative_numbers = true)]
     pub roughness: f32,
@@ -34,18 +34,45 @@ pub struct MaterialFlags {
 }
 
 impl MaterialFlags {
-    /// The plot parameters with these coefficients.
+    /// The plot parameters with these coefficients (and the first alpha).
     pub fn params(&self, incidence: f32, ka: f32) -> LobeParams {
         LobeParams {
             incidence,
             ka,
             kd: self.kd,
             ks: self.ks,
-            alpha: self.alpha,
+            alpha: self
+                .alpha
+                .first()
+                .copied()
+                .unwrap_or(Param::Alpha.default_integer()),
             roughness: self.roughness,
             minnaert_k: self.minnaert_k,
             bands: self.bands,
+            terms: lightlab::lobe::LobeTerms::All,
         }
+    }
+
+    /// The one alpha of a command that plots one per model; more than one
+    /// is refused (INVALID_OPTION).
+    pub fn single_alpha(&self) -> Result<(), lightlab::Error> {
+        if self.alpha.len() > 1 {
+            return Err(lightlab::Error::one(
+                lightlab::Problem::new(
+                    lightlab::ErrorCode::InvalidOption,
+                    "this command takes one alpha; lobe plots compare several",
+                )
+                .field("--alpha")
+                .value(
+                    self.alpha
+                        .iter()
+                        .map(u32::to_string)
+                        .collect::<Vec<_>>()
+                        .join(","),
+                ),
+            ));
+        }
+        Ok(())
     }
 }
 

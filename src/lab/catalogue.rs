@@ -93,6 +93,8 @@ pub struct SceneDefaults {
     pub shading: &'static str,
     /// A spotlight's cone half-angle, degrees.
     pub spot_angle: f32,
+    /// The observer's vertical field of view, degrees.
+    pub fov: f32,
     /// Where a light sits by default, as a share of the room's extents.
     pub light_at: [f32; 3],
     /// Where the observer stands by default, as a share of the room's extents.
@@ -169,6 +171,7 @@ pub fn catalogue() -> Catalogue {
             lighting: LightingModel::default().title(),
             shading: ShadingModel::default().title(),
             spot_angle: defaults::SPOT_ANGLE,
+            fov: defaults::FOV,
             light_at: defaults::LIGHT_AT,
             observer_at: defaults::OBSERVER_AT,
             observer_looks_at: defaults::OBSERVER_LOOKS_AT,

@@ -17,7 +17,7 @@ mod plot;
 
 pub(crate) use plot::nice_scale;
 
-pub use plot::{check_plot_size, lobe_png, lobe_svg, model_colour, PlotGeometry};
+pub use plot::{check_plot_size, label_scale, lobe_png, lobe_svg, model_colour, PlotGeometry};
 
 use glam::Vec3;
 
@@ -45,6 +45,59 @@ pub struct LobeParams {
     pub minnaert_k: f32,
     /// Toon's bands.
     pub bands: u32,
+    /// Which terms are plotted.
+    pub terms: LobeTerms,
+}
+
+/// Which of a model's terms a lobe shows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LobeTerms {
+    /// Their sum: the model's colour before clamping.
+    #[default]
+    All,
+    /// The ambient term alone.
+    Ambient,
+    /// The diffuse term alone.
+    Diffuse,
+    /// The specular term alone.
+    Specular,
+}
+
+impl LobeTerms {
+    /// Every choice, in the order the help lists them.
+    pub const ALL: [LobeTerms; 4] = [
+        LobeTerms::All,
+        LobeTerms::Ambient,
+        LobeTerms::Diffuse,
+        LobeTerms::Specular,
+    ];
+
+    /// Its name, as `--terms` takes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            LobeTerms::All => "all",
+            LobeTerms::Ambient => "ambient",
+            LobeTerms::Diffuse => "diffuse",
+            LobeTerms::Specular => "specular",
+        }
+    }
+
+    /// The choice named `name` (any case).
+    pub fn from_name(name: &str) -> Option<LobeTerms> {
+        LobeTerms::ALL
+            .into_iter()
+            .find(|t| t.name().eq_ignore_ascii_case(name.trim()))
+    }
+
+    /// Its part of one light's terms.
+    pub fn of(self, terms: &crate::lighting::LightTerms) -> Vec3 {
+        match self {
+            LobeTerms::All => terms.sum(),
+            LobeTerms::Ambient => terms.ambient,
+            LobeTerms::Diffuse => terms.diffuse,
+            LobeTerms::Specular => terms.specular,
+        }
+    }
 }
 
 impl Default for LobeParams {
@@ -60,6 +113,7 @@ impl Default for LobeParams {
             roughness: m.roughness,
             minnaert_k: m.minnaert_k,
             bands: m.bands,
+            terms: LobeTerms::All,
         }
     }
 }
@@ -136,9 +190,33 @@ pub struct LobeCurve {
     pub model: LightingModel,
     /// Samples by increasing angle, from −90° to 90°.
     pub points: Vec<LobePoint>,
+    /// The shininess of this curve and its place among the ones plotted,
+    /// when the plot compares several (`--alpha 10,100`).
+    pub alpha: Option<(u32, usize)>,
 }
 
 impl LobeCurve {
+    /// Its name in the legend: the model, and its alpha when several are
+    /// plotted.
+    pub fn label(&self) -> String {
+        match self.alpha {
+            Some((a, _)) => format!("{} α {a}", self.model.title()),
+            None => self.model.title().to_string(),
+        }
+    }
+
+    /// Its colour: the model's, lighter for each further alpha.
+    pub fn colour(&self) -> [u8; 3] {
+        let c = self.model.descriptor().colour;
+        match self.alpha {
+            Some((_, k)) if k > 0 => {
+                let t = (0.45 * k as f32 / (k as f32 + 1.0)).min(0.6);
+                c.map(|v| (v as f32 + (255.0 - v as f32) * t).round() as u8)
+            }
+            _ => c,
+        }
+    }
+
     /// The sample of largest intensity (the first of equal ones).
     pub fn peak(&self) -> LobePoint {
         self.points
@@ -177,7 +255,7 @@ pub fn intensity(model: LightingModel, params: &LobeParams, angle: f32) -> f32 {
     let t = angle.to_radians();
     let v = Vec3::new(t.sin(), t.cos(), 0.0);
     let (terms, _) = evaluate(model, &material, &light, Vec3::ZERO, Vec3::Y, v);
-    terms.sum().x
+    params.terms.of(&terms).x
 }
 
 /// The lobes of `models` under `params`, each sampled at `samples` evenly
@@ -187,23 +265,57 @@ pub fn lobe_curves(
     params: &LobeParams,
     samples: usize,
 ) -> Result<Vec<LobeCurve>> {
-    params.check()?;
+    lobe_curves_alphas(models, params, &[params.alpha], samples)
+}
+
+/// [`lobe_curves`] for each shininess of `alphas` (the models that read
+/// no alpha once): a curve per model and alpha, labelled with its alpha
+/// when there are several.
+pub fn lobe_curves_alphas(
+    models: &[LightingModel],
+    params: &LobeParams,
+    alphas: &[u32],
+    samples: usize,
+) -> Result<Vec<LobeCurve>> {
+    let mut problems = Vec::new();
+    for &alpha in alphas {
+        if let Err(e) = (LobeParams { alpha, ..*params }).check() {
+            for p in e.problems {
+                if !problems.contains(&p) {
+                    problems.push(p);
+                }
+            }
+        }
+    }
+    if !problems.is_empty() {
+        return Err(Error { problems });
+    }
     let n = samples.max(2);
-    Ok(models
-        .iter()
-        .map(|&model| LobeCurve {
-            model,
-            points: (0..n)
-                .map(|k| {
-                    let angle = -90.0 + 180.0 * k as f32 / (n - 1) as f32;
-                    LobePoint {
-                        angle,
-                        intensity: intensity(model, params, angle),
-                    }
-                })
-                .collect(),
-        })
-        .collect())
+    let several = alphas.len() > 1;
+    let mut out = Vec::new();
+    for &model in models {
+        let reads = model.descriptor().reads(crate::lighting::Param::Alpha);
+        for (k, &alpha) in alphas.iter().enumerate() {
+            if k > 0 && !reads {
+                continue;
+            }
+            let p = LobeParams { alpha, ..*params };
+            out.push(LobeCurve {
+                model,
+                points: (0..n)
+                    .map(|s| {
+                        let angle = -90.0 + 180.0 * s as f32 / (n - 1) as f32;
+                        LobePoint {
+                            angle,
+                            intensity: intensity(model, &p, angle),
+                        }
+                    })
+                    .collect(),
+                alpha: (several && reads).then_some((alpha, k)),
+            });
+        }
+    }
+    Ok(out)
 }
 
 /// The default number of samples of a plotted lobe (every half degree).

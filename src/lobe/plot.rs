@@ -104,17 +104,37 @@ pub(crate) fn nice_scale(max: f32) -> (f32, f32) {
     (step, n * step)
 }
 
+/// How large a plot's text is drawn: 1 up to 400 pixels wide (or 250
+/// high), one step more for each 400 × 250 beyond, at most 4.
+pub fn label_scale(width: u32, height: u32) -> u32 {
+    (width / 400).min(height / 250).clamp(1, 4)
+}
+
 /// The plot's caption: the incidence, then each number parameter that a
-/// plotted model reads; `degrees` is how the angle's unit is written.
+/// plotted model reads (alpha as the list plotted), and the terms shown
+/// unless all; `degrees` is how the angle's unit is written.
 fn title(params: &LobeParams, curves: &[LobeCurve], degrees: &str) -> String {
     let m = params.material();
     let mut t = format!("incidence {}{degrees}", num(params.incidence));
+    if params.terms != super::LobeTerms::All {
+        t.push_str(&format!("  {} term", params.terms.name()));
+    }
+    let alphas: Vec<String> = curves
+        .iter()
+        .filter_map(|c| c.alpha.map(|(a, _)| a.to_string()))
+        .fold(Vec::new(), |mut v, a| {
+            if !v.contains(&a) {
+                v.push(a);
+            }
+            v
+        });
     for p in Param::ALL {
         if !curves.iter().any(|c| c.model.descriptor().reads(p)) {
             continue;
         }
         let value = match (m.get(p), p) {
             (Some(ParamValue::Number(x)), _) => num(x),
+            (Some(ParamValue::Integer(_)), Param::Alpha) if !alphas.is_empty() => alphas.join(","),
             (Some(ParamValue::Integer(n)), _) => n.to_string(),
             (None, Param::Kd) => match curves {
                 [c] => num(c.model.descriptor().default_of(Param::Kd)),
@@ -150,6 +170,8 @@ pub fn lobe_png(
 ) -> Result<Image> {
     check_plot_size(width, height)?;
     let g = PlotGeometry::new(width, height, curves);
+    let ts = label_scale(width, height);
+    let glyph = 8 * ts as i64;
     let mut img = Image::new(width, height);
     fill_rect(&mut img, 0, 0, width as i64, height as i64, BACKGROUND);
     // Grid: half-circles at each step, radial lines every 30°.
@@ -168,8 +190,9 @@ pub fn lobe_png(
         }
         let label = num(g.step * k as f32);
         let [x, y] = g.at(90.0, r);
-        let tw = text_width(&label, 1) as i64;
-        draw_text(&mut img, x as i64 - tw / 2, y as i64 + 6, &label, 1, AXIS);
+        let tw = text_width(&label, ts) as i64;
+        let left = (x as i64 - tw / 2).min(width as i64 - tw - 2);
+        draw_text(&mut img, left, y as i64 + 6, &label, ts, AXIS);
     }
     for a in [-60.0, -30.0, 30.0, 60.0] {
         line(
@@ -181,14 +204,14 @@ pub fn lobe_png(
     }
     for a in [-60.0f32, -30.0, 0.0, 30.0, 60.0] {
         let label = format!("{}°", a as i32);
-        let [x, y] = g.at(a, g.radius + 12.0);
-        let tw = text_width(&label, 1) as f32;
+        let [x, y] = g.at(a, g.radius + 6.0 + glyph as f32);
+        let tw = text_width(&label, ts) as f32;
         draw_text(
             &mut img,
             (x - tw / 2.0) as i64,
-            (y - 4.0) as i64,
+            y as i64 - glyph / 2,
             &label,
-            1,
+            ts,
             AXIS,
         );
     }
@@ -207,7 +230,14 @@ pub fn lobe_png(
         Pen::solid(AXIS, 1),
     );
     let [nx, ny] = g.at(0.0, g.radius * 0.25);
-    draw_text(&mut img, nx as i64 + 5, ny as i64 - 4, "N", 1, AXIS);
+    draw_text(
+        &mut img,
+        nx as i64 + 5,
+        ny as i64 - glyph / 2,
+        "N",
+        ts,
+        AXIS,
+    );
     // The light arriving along −L, and the mirror direction.
     let inc = params.incidence;
     arrow(
@@ -218,7 +248,14 @@ pub fn lobe_png(
         Pen::solid(LIGHT, 2),
     );
     let [lx, ly] = g.at(-inc, g.radius + 10.0);
-    draw_text(&mut img, lx as i64 - 4, ly as i64 - 4, "L", 1, LIGHT);
+    draw_text(
+        &mut img,
+        lx as i64 - glyph / 2,
+        ly as i64 - glyph / 2,
+        "L",
+        ts,
+        LIGHT,
+    );
     line(
         &mut img,
         [g.cx, g.cy],
@@ -226,20 +263,41 @@ pub fn lobe_png(
         Pen::dashed(LIGHT, 1, 5),
     );
     let [rx, ry] = g.at(inc, g.radius + 10.0);
-    draw_text(&mut img, rx as i64 - 4, ry as i64 - 4, "R", 1, LIGHT);
+    draw_text(
+        &mut img,
+        rx as i64 - glyph / 2,
+        ry as i64 - glyph / 2,
+        "R",
+        ts,
+        LIGHT,
+    );
     // The curves.
     for c in curves {
-        let pen = Pen::solid(model_colour(c.model), 2);
+        let pen = Pen::solid(c.colour(), 2);
         for w in c.points.windows(2) {
             line(&mut img, g.to_pixel(&w[0]), g.to_pixel(&w[1]), pen);
         }
     }
     // Legend (top left) and title (top right).
-    let scale = if width >= 480 { 2 } else { 1 };
+    // The title on the first line, the legend below it.
+    let t = title(params, curves, "°");
+    let title_scale =
+        crate::text::fitting_scale(&t, width.saturating_sub(2 * MARGIN as u32), ts).unwrap_or(1);
+    let tw = text_width(&t, title_scale) as i64;
+    draw_text(
+        &mut img,
+        (width as i64 - MARGIN as i64 - tw).max(2),
+        MARGIN as i64,
+        &t,
+        title_scale,
+        TEXT,
+    );
+    let scale = if width >= 480 { ts.max(2) } else { ts };
     let row = 8 * scale as i64 + 6;
+    let top = MARGIN as i64 + 8 * title_scale as i64 + 8;
     for (k, c) in curves.iter().enumerate() {
-        let y = MARGIN as i64 + k as i64 * row;
-        let colour = model_colour(c.model);
+        let y = top + k as i64 * row;
+        let colour = c.colour();
         let mid = (y + 4 * scale as i64) as f32;
         line(
             &mut img,
@@ -247,25 +305,8 @@ pub fn lobe_png(
             [MARGIN + 22.0, mid],
             Pen::solid(colour, 3),
         );
-        draw_text(
-            &mut img,
-            MARGIN as i64 + 30,
-            y,
-            c.model.title(),
-            scale,
-            colour,
-        );
+        draw_text(&mut img, MARGIN as i64 + 30, y, &c.label(), scale, colour);
     }
-    let t = title(params, curves, "°");
-    let tw = text_width(&t, 1) as i64;
-    draw_text(
-        &mut img,
-        width as i64 - MARGIN as i64 - tw,
-        MARGIN as i64,
-        &t,
-        1,
-        TEXT,
-    );
     Ok(img)
 }
 
@@ -290,7 +331,8 @@ pub fn lobe_svg(
     let mut s = String::new();
     let _ = writeln!(
         s,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="monospace" font-size="12">"#
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{height}" viewBox="0 0 {width} {height}" font-family="monospace" font-size="{}">"#,
+        12 * label_scale(width, height)
     );
     let _ = writeln!(
         s,
@@ -415,20 +457,21 @@ pub fn lobe_svg(
             r#"<polyline class="lobe" data-model="{}" points="{}" fill="none" stroke="{}" stroke-width="2"/>"#,
             c.model.name(),
             points.join(" "),
-            hex(model_colour(c.model))
+            hex(c.colour())
         );
     }
     // Legend and title.
+    let font = 16 * label_scale(width, height);
     for (k, c) in curves.iter().enumerate() {
-        let y = MARGIN + 8.0 + k as f32 * 20.0;
-        let col = hex(model_colour(c.model));
+        let y = MARGIN + 8.0 + k as f32 * (font as f32 + 4.0);
+        let col = hex(c.colour());
         let _ = writeln!(
             s,
-            r#"<line x1="{MARGIN}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="{col}" stroke-width="3"/><text x="{:.2}" y="{:.2}" fill="{col}" font-size="16">{}</text>"#,
+            r#"<line x1="{MARGIN}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="{col}" stroke-width="3"/><text x="{:.2}" y="{:.2}" fill="{col}" font-size="{font}">{}</text>"#,
             MARGIN + 22.0,
             MARGIN + 30.0,
             y + 5.0,
-            c.model.title()
+            c.label()
         );
     }
     let _ = writeln!(

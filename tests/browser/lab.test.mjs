@@ -489,7 +489,8 @@ async function main() {
       const frag = await page.textContent('#code-fragment');
       assert.match(frag, /^#version 330 core/);
       assert.match(frag, /Blinn-Phong lighting \(docs\/MODELS\.md#blinn-phong\)/);
-      assert.match(frag, /vec3 specular_term\(Local x\)/);
+      // Under the lab's Gouraud shading the lighting is in the vertex shader.
+      assert.match(await page.textContent('#code-vertex'), /vec3 specular_term\(Local x\)/);
       assert.match(await page.textContent('#code-wgsl'), /@fragment/);
       // Another model: the code follows the picture.
       await andDrawn(page, () => page.selectOption('#lighting', 'Toon'));
@@ -502,6 +503,56 @@ async function main() {
       assert.match(html, /<canvas id="picture" width="\d+" height="\d+"/);
       await page.click('#code summary');
       await andDrawn(page, () => page.selectOption('#lighting', 'Phong'));
+    });
+
+    await step('the Object and Light menus choose which object and light the controls edit', async () => {
+      await andDrawn(page, () => page.evaluate(() => {
+        const lab = window.__lab;
+        lab.scene.Object = [lab.scene.Object[0], { type: 'cube', position: [2.5, 1, 4], size: 0.8 }];
+        lab.scene.LightSource = [lab.scene.LightSource[0], { type: 'point', position: [2, 8, 8], intensity: 10 }];
+        document.getElementById('lighting').dispatchEvent(new Event('input'));
+      }));
+      await page.waitForFunction(() => document.querySelectorAll('#object-pick option').length === 2);
+      const firstShape = await page.evaluate(() => window.__lab.scene.Object[0].type);
+      await page.selectOption('#object-pick', '1');
+      assert.equal(await page.inputValue('#shape'), 'cube', 'the menu shows object 1');
+      await andDrawn(page, () => page.selectOption('#shape', 'torus'));
+      let scene = JSON.parse(await page.evaluate(() => window.__lab.shown.scene));
+      assert.equal(scene.Object[1].type, 'torus');
+      assert.equal(scene.Object[0].type, firstShape, 'object 0 is untouched');
+      await page.selectOption('#light-pick', '1');
+      const x0 = Number(await page.inputValue('#lx'));
+      assert.equal(x0, 2, 'the sliders show light 1');
+      await page.focus('#frame');
+      await press(page, 'ArrowRight', 1);
+      scene = JSON.parse(await page.evaluate(() => window.__lab.shown.scene));
+      assert.ok(scene.LightSource[1].position[0] > 2, 'light 1 moved');
+      const start = JSON.parse(await page.evaluate(() => JSON.stringify(window.__lab.start)));
+      assert.deepEqual(scene.LightSource[0].position, start.LightSource[0].position, 'light 0 stayed');
+      await andDrawn(page, () => page.keyboard.press('r'));
+      assert.equal(await page.inputValue('#object-pick'), '0');
+    });
+
+    await step('the lights are drawn over the picture and can be hidden', async () => {
+      assert.equal(await page.isChecked('#show-lights'), true);
+      // A light in view: in the middle of the room, at the eye's height.
+      await setSlider(page, 'lz', 5);
+      await setSlider(page, 'ly', 3.5);
+      await page.focus('#frame');
+      await andDrawn(page, () => page.keyboard.press('s'));
+      const spot = await page.evaluate(() => ({
+        circles: document.querySelectorAll('#gizmos circle.spotlight').length,
+        cone: document.querySelectorAll('#gizmos line.cone').length,
+        label: document.querySelector('#gizmos text') && document.querySelector('#gizmos text').textContent,
+      }));
+      assert.deepEqual(spot, { circles: 1, cone: 4, label: '#0 spotlight' });
+      await andDrawn(page, () => page.keyboard.press('d'));
+      assert.equal(await page.evaluate(() => document.querySelectorAll('#gizmos line.directional').length), 1);
+      await page.click('#show-lights');
+      assert.equal(await page.evaluate(() => document.getElementById('gizmos').childElementCount), 0);
+      await page.click('#show-lights');
+      await andDrawn(page, () => page.keyboard.press('p'));
+      assert.equal(await page.evaluate(() => document.querySelectorAll('#gizmos circle.point').length), 1);
     });
 
     await step('two tabs keep their own scenes', async () => {

@@ -10,6 +10,8 @@
     start: {},          // the starting scene, for reset
     size: [800, 600],   // the picture size (of the whole picture)
     compare: 'off',
+    objectIndex: 0,     // which object the controls edit
+    lightIndex: 0,      // which light the controls edit
     inflight: false,    // a render request is on its way
     dirty: false,       // the scene changed since the last request was sent
     since: null,        // when the oldest change not yet shown was made
@@ -60,31 +62,34 @@
 
   // The first entry of a list key (a single entry is also accepted in files);
   // made into a one-element list so it can be edited in place.
-  function firstOf(name, make) {
+  // The list `name` of the scene (made a list if the file gave one entry).
+  function listOf(name, make) {
     let v = get(lab.scene, name, undefined);
-    if (Array.isArray(v)) {
-      if (v.length === 0) v.push(make());
-      return v[0];
-    }
-    if (v && typeof v === 'object') {
-      put(lab.scene, name, [v]);
-      return v;
-    }
-    const entry = make();
-    put(lab.scene, name, [entry]);
-    return entry;
+    if (v && typeof v === 'object' && !Array.isArray(v)) v = [v];
+    if (!Array.isArray(v)) v = [];
+    if (v.length === 0) v.push(make());
+    put(lab.scene, name, v);
+    return v;
+  }
+  // Entry `index` of the list `name` (the last one if there are fewer).
+  function entryOf(name, index, make) {
+    const v = listOf(name, make);
+    return v[Math.min(index, v.length - 1)];
   }
   const share = (s) => room().map((v, i) => v * s[i]);
-  const object = () => firstOf('Object', () => ({ type: CAT.shapes[0].name }));
-  const light = () => firstOf('LightSource', () => ({ type: CAT.lights[0].name,
-    position: share(CAT.scene.light_at) }));
+  const newObject = () => ({ type: CAT.shapes[0].name });
+  const newLight = () => ({ type: CAT.lights[0].name, position: share(CAT.scene.light_at) });
+  // The object and the light the controls edit (chosen in the Object and
+  // Light menus; the first of each to begin with).
+  const object = () => entryOf('Object', lab.objectIndex, newObject);
+  const light = () => entryOf('LightSource', lab.lightIndex, newLight);
   function observer() {
     let v = get(lab.scene, 'Observer', undefined);
     if (Array.isArray(v)) v = v[0];
     const pos = get(v, 'position', share(CAT.scene.observer_at));
     const target = share(CAT.scene.observer_looks_at);
     const dir = get(v, 'direction', [0, 1, 2].map((i) => target[i] - pos[i]));
-    return { position: pos.map(Number), direction: dir.map(Number) };
+    return { position: pos.map(Number), direction: dir.map(Number), fov: Number(get(v, 'fov', CAT.scene.fov)) };
   }
 
   // What the server knows about models, parameters, lights and shapes
@@ -165,7 +170,21 @@
   };
 
   // --------------------------------------------------- scene → controls
+  // A menu of the scene's objects or lights, `#k type`, on entry `index`.
+  function fillPick(id, list, index) {
+    const sel = $(id);
+    const items = list.map((e, k) => `#${k} ${get(e, 'type', '?')}`);
+    if (sel.options.length !== items.length || items.some((t, k) => sel.options[k].textContent !== t)) {
+      sel.innerHTML = '';
+      items.forEach((t, k) => sel.appendChild(new Option(t, String(k))));
+    }
+    sel.value = String(Math.min(index, list.length - 1));
+    sel.disabled = list.length < 2;
+  }
+
   function syncControls() {
+    fillPick('object-pick', listOf('Object', newObject), lab.objectIndex);
+    fillPick('light-pick', listOf('LightSource', newLight), lab.lightIndex);
     $('lighting').value = lightingOf();
     $('shading').value = shadingOf();
     $('compare').value = lab.compare;
@@ -466,8 +485,13 @@
     changed();
   }
 
+  $('object-pick').addEventListener('change', () => { lab.objectIndex = Number($('object-pick').value); syncControls(); });
+  $('light-pick').addEventListener('change', () => { lab.lightIndex = Number($('light-pick').value); syncControls(); });
+
   function reset() {
     lab.scene = clone(lab.start);
+    lab.objectIndex = 0;
+    lab.lightIndex = 0;
     syncControls();
     clearProblems();
     say('Back to the starting scene.');
@@ -601,6 +625,7 @@
           compare: req.compare || 'off',
         };
         drawLabels();
+        drawGizmos();
         if (lab.explainedScene !== sceneText || lab.shown.compare !== lab.explainedCompare) {
           // The explanation belongs to an earlier picture.
           $('marker').hidden = true;
@@ -1038,11 +1063,15 @@
   // ------------------------------------------------------------ overlay
   // The explained point's vectors drawn over the picture, projected with
   // the camera of docs/MODELS.md#camera (N white, L amber, V cyan, R magenta, H green).
-  function project(eye, dir, fov, w, h, p) {
+  // The camera's forward, right and up vectors (docs/MODELS.md#camera).
+  function cameraBasis(dir) {
     const f = normalize(dir);
     const up = Math.abs(f[1]) > 1 - 1e-6 ? (f[1] > 0 ? [0, 0, -1] : [0, 0, 1]) : [0, 1, 0];
     const r = normalize(cross(f, up));
-    const u = cross(r, f);
+    return { f, r, u: cross(r, f) };
+  }
+  function project(eye, dir, fov, w, h, p) {
+    const { f, r, u } = cameraBasis(dir);
     const d = [p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]];
     const x = dotv(d, r); const y = dotv(d, u); const z = dotv(d, f);
     if (z <= 1e-4) return null;
@@ -1054,6 +1083,89 @@
   const dotv = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
   const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
   const normalize = (a) => { const l = Math.hypot(...a) || 1; return a.map((c) => c / l); };
+
+  // The lights of the picture on the page, drawn over it: a point or
+  // spotlight's position, a spotlight's cone, a directional light's
+  // direction (an arrow into the room's centre), each labelled with its
+  // number. Not drawn over a compare sheet.
+  function drawGizmos() {
+    const svg = $('gizmos');
+    svg.innerHTML = '';
+    const s = lab.shown;
+    if (!s || !$('show-lights').checked || s.compare !== 'off') return;
+    const scene = JSON.parse(s.scene);
+    const obs = observer();
+    const { position: eye, direction: dir } = obs;
+    const fov = obs.fov;
+    const [w, h] = [s.width, s.height];
+    svg.setAttribute('viewBox', `0 0 ${w} ${h}`);
+    const ns = 'http://www.w3.org/2000/svg';
+    const add = (tag, attrs, text) => {
+      const e = document.createElementNS(ns, tag);
+      for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+      if (text) e.textContent = text;
+      svg.appendChild(e);
+      return e;
+    };
+    const at = (p) => project(eye, dir, fov, w, h, p);
+    // A segment cut where it passes behind the camera; its visible start.
+    const { f } = cameraBasis(dir);
+    const depth = (p) => dotv([p[0] - eye[0], p[1] - eye[1], p[2] - eye[2]], f);
+    const NEAR = 0.05;
+    const segment = (a, b, attrs) => {
+      let [da, db] = [depth(a), depth(b)];
+      if (da < NEAR && db < NEAR) return null;
+      const cut = (x, y, dx, dy) => { const t = (NEAR - dx) / (dy - dx); return x.map((c, i) => c + (y[i] - c) * t); };
+      if (da < NEAR) { a = cut(a, b, da, db); da = NEAR; }
+      if (db < NEAR) { b = cut(b, a, db, da); }
+      const [p, q] = [at(a), at(b)];
+      if (p && q) add('line', { x1: p[0], y1: p[1], x2: q[0], y2: q[1], ...attrs });
+      return p;
+    };
+    const lights = get(scene, 'LightSource', []);
+    const r = room();
+    const centre = r.map((v) => v / 2);
+    const reach = Math.hypot(...r) * 0.18;
+    (Array.isArray(lights) ? lights : [lights]).forEach((l, k) => {
+      const type = get(l, 'type', 'point');
+      const colour = k === lab.lightIndex ? '#ffd23c' : '#bfc6d0';
+      const d = normalize(get(l, 'direction', [0, -1, 0]).map(Number));
+      if (type === 'directional') {
+        const from = centre.map((c, i) => c - d[i] * reach * 1.5);
+        segment(from, centre, { class: 'gizmo directional', stroke: colour, 'stroke-width': 2, 'marker-end': 'url(#gizmo-arrow)' });
+        const q = at(from);
+        if (q) add('text', { x: q[0] + 6, y: q[1] - 6, fill: colour, class: 'gizmo-label' }, `#${k} directional`);
+        return;
+      }
+      if (type !== 'point' && type !== 'spotlight') return;
+      const p = get(l, 'position', centre).map(Number);
+      // The position, when it is in front of the camera.
+      let q = depth(p) >= NEAR ? at(p) : null;
+      if (q) add('circle', { class: `gizmo ${type}`, cx: q[0], cy: q[1], r: 6, fill: 'none', stroke: colour, 'stroke-width': 2 });
+      if (type === 'spotlight') {
+        // Four rays on the cone's edge and its axis, each `reach` long.
+        const angle = Number(get(l, 'angle', CAT.scene.spot_angle)) * Math.PI / 180;
+        const a = normalize(cross(d, Math.abs(d[1]) < 0.9 ? [0, 1, 0] : [1, 0, 0]));
+        const b = cross(d, a);
+        const start = segment(p, p.map((c, i) => c + d[i] * reach), { class: 'gizmo cone-axis', stroke: colour, 'stroke-dasharray': '4 4' });
+        q = q || start;
+        for (const [sa, sb] of [[1, 0], [-1, 0], [0, 1], [0, -1]]) {
+          const e = d.map((c, i) => Math.cos(angle) * c + Math.sin(angle) * (sa * a[i] + sb * b[i]));
+          segment(p, p.map((c, i) => c + e[i] * reach), { class: 'gizmo cone', stroke: colour, 'stroke-width': 1.5 });
+        }
+      }
+      if (q) add('text', { x: q[0] + 9, y: q[1] - 9, fill: colour, class: 'gizmo-label' }, `#${k} ${type}`);
+    });
+    const defs = add('defs', {});
+    const m = document.createElementNS(ns, 'marker');
+    for (const [k, v] of Object.entries({ id: 'gizmo-arrow', viewBox: '0 0 10 10', refX: 9, refY: 5, markerWidth: 7, markerHeight: 7, orient: 'auto' })) m.setAttribute(k, v);
+    const path = document.createElementNS(ns, 'path');
+    path.setAttribute('d', 'M0,0 L10,5 L0,10 z');
+    path.setAttribute('fill', '#ffd23c');
+    m.appendChild(path);
+    defs.appendChild(m);
+  }
+  $('show-lights').addEventListener('change', drawGizmos);
 
   function drawOverlay(ex) {
     const svg = $('overlay');
@@ -1069,7 +1181,7 @@
     const obs = Array.isArray(get(scene, 'Observer', null)) ? get(scene, 'Observer')[0] : get(scene, 'Observer', {});
     const eye = get(ex, 'eye', observer().position);
     const dir = get(obs, 'direction', observer().direction);
-    const fov = Number(get(obs, 'fov', 60));
+    const fov = Number(get(obs, 'fov', CAT.scene.fov));
     const size = get(ex, 'size', [s.pw, s.ph]);
     const [pw, ph] = size;
     const { col, row } = lab.explainAt || { col: 0, row: 0 };
@@ -1152,6 +1264,8 @@
       clearProblems();
       lab.start = clone(answer.scene || {});
       lab.scene = clone(lab.start);
+      lab.objectIndex = 0;
+      lab.lightIndex = 0;
       syncControls();
       say(`Loaded ${name}${defaults ? ' (with the defaults for the missing values)' : ''}.`);
       changed();
