@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use lightlab::render::Renderer;
+use lightlab::render::{Channel, Renderer, View};
 use lightlab::Scene;
 
 use super::common::ModelArgs;
@@ -19,6 +19,13 @@ pub struct RenderArgs {
     pub output: PathBuf,
     #[command(flatten)]
     pub models: ModelArgs,
+    /// Draw one channel of the lighting model: final (the picture),
+    /// ambient, diffuse or specular (docs/MODELS.md#channels).
+    #[arg(long, default_value = "final")]
+    pub channel: String,
+    /// Draw only this light's contribution (its index in the scene, from 0).
+    #[arg(long)]
+    pub light: Option<usize>,
     /// Overwrite an existing output file.
     #[arg(long)]
     pub force: bool,
@@ -31,19 +38,30 @@ pub struct RenderArgs {
 pub fn run(args: RenderArgs) -> i32 {
     // The options first: they are cheap to check, and all reported together.
     let checked = super::both(
-        args.models.options(),
+        super::both(
+            args.models.options(),
+            Channel::parse(&args.channel, "--channel"),
+        ),
         output::check(&args.output, args.force, &[Format::Png]),
     );
-    let opts = match checked {
-        Ok((opts, _)) => opts,
+    let (opts, channel) = match checked {
+        Ok(((opts, channel), _)) => (opts, channel),
         Err(e) => return super::report(&e),
     };
     let scene = match load(&args) {
         Ok(s) => s,
         Err(code) => return code,
     };
+    let view = View {
+        channel,
+        light: args.light,
+    };
+    if let Err(e) = view.check(scene.lights.len(), "--light") {
+        return super::report(&e);
+    }
     let start = std::time::Instant::now();
     let mut renderer = Renderer::new();
+    renderer.set_view(view);
     let result = renderer.render(&scene, &opts).map(|_| ());
     if let Err(e) = result {
         return super::report(&e);

@@ -12,7 +12,7 @@ use crate::explain::explain;
 use crate::io::{
     asked_default, names, only_asked_keys_missing, parse_scene, scene_to_json, Missing,
 };
-use crate::render::{check_size, RenderOptions};
+use crate::render::{check_size, Channel, RenderOptions, View};
 use crate::scene::{LightingModel, Scene, ShadingModel};
 
 /// Buffers a connection keeps from request to request.
@@ -69,6 +69,13 @@ pub struct RenderRequest<'a> {
     /// `rgba` (default: raw bytes) or `png`.
     #[serde(default)]
     pub format: Option<String>,
+    /// The channel drawn: `final` (default), `ambient`, `diffuse` or
+    /// `specular` (docs/MODELS.md#channels).
+    #[serde(default)]
+    pub channel: Option<String>,
+    /// Only this light's contribution.
+    #[serde(default)]
+    pub light: Option<usize>,
 }
 
 /// `POST /api/explain`: which pixel of which picture.
@@ -458,8 +465,17 @@ fn render_request<'b>(
         }
     };
     let (lighting, shading) = overrides(req.lighting.as_deref(), req.shading.as_deref())?;
+    let channel = req
+        .channel
+        .as_deref()
+        .map_or(Ok(Channel::Final), |c| Channel::parse(c, "channel"))?;
     let scene = request_scene(req.scene, Missing::UseDefaults)?;
     check_triangles(&scene)?;
+    let view = View {
+        channel,
+        light: req.light,
+    };
+    view.check(scene.lights.len(), "light")?;
     let layout = layout(req.compare.as_deref(), &scene, lighting, shading)?;
     let (w, h) = (
         pw.saturating_mul(layout.columns),
@@ -469,6 +485,7 @@ fn render_request<'b>(
 
     let started = std::time::Instant::now();
     let mut renderer = shared.renderers.take();
+    renderer.set_view(view);
     let (w_us, pw_us, ph_us) = (w as usize, pw as usize, ph as usize);
     let channels = if png { 3 } else { 4 };
     let direct_png = png && layout.panels.len() == 1;

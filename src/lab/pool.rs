@@ -109,6 +109,13 @@ impl PooledRenderer<'_> {
         let slot = self.slot.as_mut().expect("present until dropped");
         slot.renderer.render(scene, options)
     }
+
+    /// What the loaned renderer draws: a channel, one light (every loan
+    /// sets it, so no request sees another's).
+    pub(crate) fn set_view(&mut self, view: crate::render::View) {
+        let slot = self.slot.as_mut().expect("present until dropped");
+        slot.renderer.set_view(view);
+    }
 }
 
 impl Drop for PooledRenderer<'_> {

@@ -20,6 +20,6 @@ pub use material::PreparedMaterial;
 pub use models::{Descriptor, LightingModel};
 pub(crate) use models::{Model, Visit};
 pub use params::{Param, ParamKind, ParamSpec};
-pub(crate) use shade::{constants, shade8};
+pub(crate) use shade::{constants, shade8, shade_with};
 pub use shade::{evaluate, shade, shade_traced, worked_steps, Trace};
 pub use terms::{half_vector, reflect, specular_power, view_vector, LightTerms, TermConstants};

@@ -149,6 +149,50 @@ fn one_light(
     })
 }
 
+/// [`shade`] with each light's term constants given (`constants[k]`
+/// belongs to `lights[k]`): the Flat and Gouraud lighting of a channel,
+/// whose constants are masked (`docs/MODELS.md#channels`).
+pub(crate) fn shade_with(
+    model: LightingModel,
+    m: &PreparedMaterial,
+    lights: &[PreparedLight],
+    constants: &[TermConstants],
+    eye: Vec3,
+    p: Vec3,
+    n: Vec3,
+) -> Vec3 {
+    struct With<'a> {
+        m: &'a PreparedMaterial,
+        lights: &'a [PreparedLight],
+        constants: &'a [TermConstants],
+        eye: Vec3,
+        p: Vec3,
+        n: Vec3,
+    }
+    impl Visit for With<'_> {
+        type Output = Vec3;
+        fn visit<M: Model>(self) -> Vec3 {
+            shade8::<M, Scalar>(
+                self.m,
+                self.lights,
+                self.constants,
+                self.eye,
+                V8::splat(self.p),
+                V8::splat(self.n),
+            )
+            .lane(0)
+        }
+    }
+    model.visit(With {
+        m,
+        lights,
+        constants,
+        eye,
+        p,
+        n,
+    })
+}
+
 /// Receives every light's terms as [`shade_traced`] computes them.
 pub trait Trace {
     /// Called once per light, in scene order.

@@ -1,6 +1,7 @@
 //! Rendering: camera, clipping, rasterisation and the shading pipelines.
 
 pub mod camera;
+pub mod channel;
 pub mod clip;
 pub mod image;
 pub mod prepare;
@@ -11,6 +12,7 @@ pub mod shade;
 pub use crate::geometry::Ray;
 pub use crate::lanes::InstructionSet;
 pub use camera::Camera;
+pub use channel::{Channel, View};
 pub use image::Image;
 pub use renderer::{FrameStats, Renderer};
 

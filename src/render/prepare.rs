@@ -5,10 +5,13 @@
 use glam::Vec3;
 use rayon::prelude::*;
 
+use super::channel::View;
 use crate::error::Result;
 use crate::geometry::room::{Wall, ROOM_SUBDIVISIONS};
 use crate::geometry::{shapes, Mesh, PolygonKind};
-use crate::lighting::{constants, shade, PreparedLight, PreparedMaterial, TermConstants};
+use crate::lighting::{
+    constants, shade, shade_with, PreparedLight, PreparedMaterial, TermConstants,
+};
 use crate::scene::{LightingModel, Material, Object, Scene, ShadingModel};
 
 /// What a surface of the prepared scene is.
@@ -217,13 +220,15 @@ pub struct Lighting {
 }
 
 impl Lighting {
-    /// Lights the geometry for the given models.
+    /// Lights the geometry for the given models, keeping the terms `view`
+    /// shows (`docs/MODELS.md#channels`).
     pub fn compute(
         &mut self,
         geometry: &Geometry,
         scene: &Scene,
         model: LightingModel,
         shading: ShadingModel,
+        view: View,
     ) {
         self.model = model;
         self.shading = shading;
@@ -238,10 +243,25 @@ impl Lighting {
         for s in &geometry.surfaces {
             let m = PreparedMaterial::new(&s.material, model);
             self.materials.push(m);
-            self.constants
-                .extend(self.lights.iter().map(|l| constants(model, &m, l)));
+            self.constants.extend(
+                self.lights
+                    .iter()
+                    .enumerate()
+                    .map(|(k, l)| view.keep(k, constants(model, &m, l))),
+            );
         }
         let (lights, eye, materials) = (&self.lights[..], self.eye, &self.materials[..]);
+        let all = &self.constants[..];
+        // The colour at p of surface s: the model as `explain` evaluates it,
+        // or, for a channel, with the masked constants.
+        let colour = |s: usize, m: &PreparedMaterial, p: Vec3, n: Vec3| {
+            if view.is_picture() {
+                shade(model, m, lights, eye, p, n)
+            } else {
+                let k = &all[s * lights.len()..(s + 1) * lights.len()];
+                shade_with(model, m, lights, k, eye, p, n)
+            }
+        };
         match shading {
             ShadingModel::Flat => {
                 let n = geometry.polygon_normals.len();
@@ -251,12 +271,10 @@ impl Lighting {
                     .enumerate()
                     .with_min_len(256)
                     .for_each(|(i, c)| {
-                        let m = &materials[geometry.polygon_surface[i] as usize];
-                        *c = shade(
-                            model,
-                            m,
-                            lights,
-                            eye,
+                        let s = geometry.polygon_surface[i] as usize;
+                        *c = colour(
+                            s,
+                            &materials[s],
                             geometry.centroids[i],
                             geometry.polygon_normals[i],
                         );
@@ -265,7 +283,7 @@ impl Lighting {
             ShadingModel::Gouraud => {
                 self.vertex_colours
                     .resize(geometry.positions.len(), Vec3::ZERO);
-                for (s, m) in geometry.surfaces.iter().zip(materials) {
+                for (si, (s, m)) in geometry.surfaces.iter().zip(materials).enumerate() {
                     let start = s.first_vertex as usize;
                     let end = start + s.mesh.positions.len();
                     self.vertex_colours[start..end]
@@ -274,14 +292,7 @@ impl Lighting {
                         .with_min_len(256)
                         .for_each(|(k, c)| {
                             let v = start + k;
-                            *c = shade(
-                                model,
-                                m,
-                                lights,
-                                eye,
-                                geometry.positions[v],
-                                geometry.normals[v],
-                            );
+                            *c = colour(si, m, geometry.positions[v], geometry.normals[v]);
                         });
                 }
             }

@@ -49,6 +49,7 @@ pub struct Renderer {
     gamma: bool,
     stats: FrameStats,
     isa: Option<InstructionSet>,
+    view: super::channel::View,
 }
 
 impl Default for Image {
@@ -78,7 +79,7 @@ impl Renderer {
             self.geometry.update_materials(scene);
         }
         self.lighting
-            .compute(&self.geometry, scene, lighting_model, shading);
+            .compute(&self.geometry, scene, lighting_model, shading, self.view);
         let camera = Camera::new(&scene.observer, width, height);
         self.camera = Some(camera);
         self.gamma = options.gamma;
@@ -207,6 +208,14 @@ impl Renderer {
     pub fn set_instruction_set(&mut self, isa: InstructionSet) -> InstructionSet {
         self.isa = Some(isa);
         self.instruction_set()
+    }
+
+    /// Draws only what `view` shows: one channel of the lighting model
+    /// and/or one light's contribution (`docs/MODELS.md#channels`); the
+    /// whole picture by default. Check the light's index against the scene
+    /// with [`super::channel::View::check`].
+    pub fn set_view(&mut self, view: super::channel::View) {
+        self.view = view;
     }
 
     /// The last frame's image.

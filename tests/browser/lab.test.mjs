@@ -555,6 +555,39 @@ async function main() {
       assert.equal(await page.evaluate(() => document.querySelectorAll('#gizmos circle.point').length), 1);
     });
 
+    await step('the Channel menu draws one term on its own; the parts add up to the picture', async () => {
+      // Phong shading: clamping happens at the pixel (under Gouraud it
+      // happens at the vertices, so a pixel below 255 may still be clamped).
+      await andDrawn(page, () => page.selectOption('#lighting', 'Phong'));
+      await andDrawn(page, () => page.selectOption('#shading', 'Phong'));
+      const whole = await page.evaluate(() => window.__t.pixels().d.slice());
+      const parts = [];
+      for (const c of ['ambient', 'diffuse', 'specular']) {
+        await andDrawn(page, () => page.selectOption('#channel', c));
+        parts.push(await page.evaluate(() => window.__t.pixels().d.slice()));
+      }
+      const diffuse = parts[1];
+      let changedPx = 0;
+      let fits = 0;
+      let unclamped = 0;
+      for (let i = 0; i < whole.length; i += 4) {
+        if (whole[i] !== diffuse[i]) changedPx++;
+        if (whole[i] < 255 && whole[i + 1] < 255 && whole[i + 2] < 255) {
+          unclamped++;
+          if ([0, 1, 2].every((c) => Math.abs(parts[0][i + c] + parts[1][i + c] + parts[2][i + c] - whole[i + c]) <= 3)) fits++;
+        }
+      }
+      assert.ok(changedPx > 1000, `the diffuse channel differs from the picture (${changedPx} pixels)`);
+      assert.ok(fits / unclamped >= 0.99, `${(100 * fits / unclamped).toFixed(2)} % of unclamped pixels add up`);
+      // A click still explains the pixel.
+      await page.click('#view', { position: { x: 400, y: 300 } });
+      await page.waitForFunction(() => !document.getElementById('explain').hidden, null, { timeout: 30000 });
+      await andDrawn(page, () => page.selectOption('#channel', 'final'));
+      const back = await page.evaluate(() => window.__t.pixels().d.slice());
+      assert.deepEqual(back, whole, 'the final channel is the picture again');
+      await andDrawn(page, () => page.selectOption('#shading', 'Gouraud'));
+    });
+
     await step('two tabs keep their own scenes', async () => {
       const other = await openLab(browser.context, server.url);
       await andDrawn(other, () => other.selectOption('#shape', 'torus'));

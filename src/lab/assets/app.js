@@ -10,6 +10,8 @@
     start: {},          // the starting scene, for reset
     size: [800, 600],   // the picture size (of the whole picture)
     compare: 'off',
+    channel: 'final',   // the channel drawn (docs/MODELS.md#channels)
+    oneLight: false,    // only the light the controls edit
     objectIndex: 0,     // which object the controls edit
     lightIndex: 0,      // which light the controls edit
     inflight: false,    // a render request is on its way
@@ -270,6 +272,8 @@
   onInput('lighting', (v) => { put(lab.scene, 'LightingModel', v); syncControls(); });
   onInput('shading', (v) => put(lab.scene, 'ShadingModel', v));
   onInput('compare', (v) => { lab.compare = v; });
+  onInput('channel', (v) => { lab.channel = v; });
+  $('one-light').addEventListener('change', () => { lab.oneLight = $('one-light').checked; changed(); });
   onInput('size', (v) => { lab.size = v.split('x').map(Number); });
   onInput('shape', (v) => {
     put(object(), 'type', v);
@@ -486,7 +490,11 @@
   }
 
   $('object-pick').addEventListener('change', () => { lab.objectIndex = Number($('object-pick').value); syncControls(); });
-  $('light-pick').addEventListener('change', () => { lab.lightIndex = Number($('light-pick').value); syncControls(); });
+  $('light-pick').addEventListener('change', () => {
+    lab.lightIndex = Number($('light-pick').value);
+    syncControls();
+    if (lab.oneLight) changed();
+  });
 
   function reset() {
     lab.scene = clone(lab.start);
@@ -579,6 +587,8 @@
     const req = { scene: lab.scene, width: pw, height: ph };
     let drawn = false;
     if (lab.compare !== 'off') req.compare = lab.compare;
+    if (lab.channel !== 'final') req.channel = lab.channel;
+    if (lab.oneLight) req.light = lab.lightIndex;
     if (lab.format === 'png') req.format = 'png';
     try {
       const res = await fetch('/api/render', {
