@@ -40,7 +40,7 @@ fn picture(scene: &Scene, opts: &RenderOptions, view: View) -> Vec<u8> {
 fn sums_to_picture(whole: &[u8], parts: &[Vec<u8>]) -> (f64, usize) {
     let (mut ok, mut n) = (0usize, 0usize);
     for (i, px) in whole.chunks(3).enumerate() {
-        if px.iter().any(|&c| c == 255) {
+        if px.contains(&255) {
             continue;
         }
         n += 1;
