@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 
 use clap::Args;
-use lightlab::render::Renderer;
+use lightlab::render::{Channel, Renderer, View};
 use lightlab::Scene;
 
 use super::common::ModelArgs;
@@ -19,6 +19,13 @@ pub struct RenderArgs {
     pub output: PathBuf,
     #[command(flatten)]
     pub models: ModelArgs,
+    /// Draw one channel of the lighting model: final (the picture),
+    /// ambient, diffuse or specular (docs/MODELS.md#channels).
+    #[arg(long, default_value = "final")]
+    pub channel: String,
+    /// Draw only this light's contribution (its index in the scene, from 0).
+    #[arg(long)]
+    pub light: Option<usize>,
     /// Overwrite an existing output file.
     #[arg(long)]
     pub force: bool,
@@ -38,19 +45,30 @@ pub fn run(args: RenderArgs) -> i32 {
     let threads = begun.elapsed();
     // The options first: they are cheap to check, and all reported together.
     let checked = super::both(
-        args.models.options(),
+        super::both(
+            args.models.options(),
+            Channel::parse(&args.channel, "--channel"),
+        ),
         output::check(&args.output, args.force, &[Format::Png]),
     );
-    let opts = match checked {
-        Ok((opts, _)) => opts,
+    let (opts, channel) = match checked {
+        Ok(((opts, channel), _)) => (opts, channel),
         Err(e) => return super::report(&e),
     };
     let scene = match load(&args) {
         Ok(s) => s,
         Err(code) => return code,
     };
+    let view = View {
+        channel,
+        light: args.light,
+    };
+    if let Err(e) = view.check(scene.lights.len(), "--light") {
+        return super::report(&e);
+    }
     let loaded = begun.elapsed();
     let mut renderer = Renderer::new();
+    renderer.set_view(view);
     // The picture goes straight to PNG: each band is compressed as soon as
     // it is drawn, and no full-size buffer is ever touched.
     let png = match renderer.render_png(&scene, &opts) {

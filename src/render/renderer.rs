@@ -52,6 +52,7 @@ pub struct Renderer {
     stats: FrameStats,
     isa: Option<InstructionSet>,
     segments: Vec<Segment>,
+    view: super::channel::View,
 }
 
 impl Default for Image {
@@ -102,7 +103,7 @@ impl Renderer {
             self.geometry.update_materials(scene);
         }
         self.lighting
-            .compute(&self.geometry, scene, lighting_model, shading);
+            .compute(&self.geometry, scene, lighting_model, shading, self.view);
         let camera = Camera::new(&scene.observer, width, height);
         self.camera = Some(camera);
         self.gamma = options.gamma;
@@ -251,6 +252,14 @@ impl Renderer {
     pub fn set_instruction_set(&mut self, isa: InstructionSet) -> InstructionSet {
         self.isa = Some(isa);
         self.instruction_set()
+    }
+
+    /// Draws only what `view` shows: one channel of the lighting model
+    /// and/or one light's contribution (`docs/MODELS.md#channels`); the
+    /// whole picture by default. Check the light's index against the scene
+    /// with [`super::channel::View::check`].
+    pub fn set_view(&mut self, view: super::channel::View) {
+        self.view = view;
     }
 
     /// The last frame's image.
