@@ -179,12 +179,15 @@ fn the_command_draws_a_channel_and_refuses_unknown_ones() {
         lighting: Some(LightingModel::Phong),
         ..RenderOptions::sized(64, 48)
     };
-    let want = r
-        .render(&Scene::default(), &opts)
-        .unwrap()
-        .encode_png()
-        .unwrap();
-    assert_eq!(std::fs::read(&out).unwrap(), want);
+    let want = r.render(&Scene::default(), &opts).unwrap().data.clone();
+    // The file's pixels are the renderer's.
+    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&out).unwrap()));
+    let mut reader = decoder.read_info().unwrap();
+    let mut got = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut got).unwrap();
+    got.truncate(info.buffer_size());
+    assert_eq!((info.width, info.height), (64, 48));
+    assert_eq!(got, want);
     let o = run(&[
         "render",
         "--channel",
