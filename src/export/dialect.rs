@@ -53,7 +53,7 @@ fn to_wgsl(code: &str) -> String {
     let mut in_struct = false;
     for line in code.lines() {
         let (text, comment) = split_comment(line);
-        let indent = &text[..text.len() - text.trim_start().len()];
+        let indent = &line[..line.len() - line.trim_start().len()];
         let body = text.trim();
         let rewritten = if body.starts_with("struct ") {
             in_struct = true;
@@ -200,6 +200,7 @@ struct Local {
 float power(float x, int alpha) {
     if (alpha <= 0) { return 1.0; }
     vec3 h = normalize(vec3(1.0)); // H
+    // An indented comment keeps its place.
     return pow(max(x, 0.0), float(alpha)) * inversesqrt(2.0);
 }";
         let wgsl = "\
@@ -212,6 +213,7 @@ struct Local {
 fn power(x: f32, alpha: i32) -> f32 {
     if (alpha <= 0) { return 1.0; }
     let h = normalize(vec3f(1.0)); // H
+    // An indented comment keeps its place.
     return pow(max(x, 0.0), f32(alpha)) * inverseSqrt(2.0);
 }";
         assert_eq!(translate(glsl, Language::Wgsl), wgsl);
