@@ -150,11 +150,11 @@ pub struct AskedDefault {
     pub default: String,
 }
 
-fn default_width() -> u64 {
+pub(super) fn default_width() -> u64 {
     800
 }
 
-fn default_height() -> u64 {
+pub(super) fn default_height() -> u64 {
     600
 }
 

@@ -5,7 +5,10 @@
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
-use super::api::{check_lab_size, check_triangles, overrides, parse_body, request_scene, side};
+use super::api::{
+    check_lab_size, check_triangles, default_height, default_width, overrides, parse_body,
+    request_scene, side,
+};
 use super::http::Response;
 use crate::error::{Error, ErrorCode, Problem};
 use crate::export::{Export, Format};
@@ -37,14 +40,6 @@ pub struct ExportRequest<'a> {
     /// `code` (default: the GLSL and WGSL as JSON) or `html` (the page).
     #[serde(default)]
     pub format: Option<String>,
-}
-
-fn default_width() -> u64 {
-    800
-}
-
-fn default_height() -> u64 {
-    600
 }
 
 /// The answer for `format: "code"`.
