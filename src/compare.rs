@@ -9,14 +9,16 @@
 //!   [`MAX_COLUMNS`] (twelve models: 4 × 3);
 //! - [`CompareBy::Shading`]: one row of 3 panels (Flat, Gouraud, Phong);
 //! - [`CompareBy::Both`]: a row per lighting model, a column per shading
-//!   model.
+//!   model;
+//! - [`CompareBy::Channel`]: every channel of one picture
+//!   (docs/MODELS.md#channels), in rows of at most [`MAX_COLUMNS`].
 //!
 //! The model not varied is the one `options` overrides or the scene's own.
 
 use crate::error::Result;
 use crate::explain::draw::fill_rect;
 use crate::explain::{explain_rendered, overlay};
-use crate::render::{Image, RenderOptions, Renderer};
+use crate::render::{Channel, Image, RenderOptions, Renderer, View};
 use crate::scene::{LightingModel, Scene, ShadingModel};
 use crate::text::{draw_text, fitting_scale, text_width, GLYPH};
 
@@ -40,35 +42,57 @@ pub enum CompareBy {
     Shading,
     /// Every combination: a row per lighting model, a column per shading model.
     Both,
+    /// Every channel of the picture ([`Channel::ALL`]).
+    Channel,
+}
+
+/// What one panel draws: its models, its channel and its label.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct PanelSpec {
+    /// The lighting model.
+    pub lighting: LightingModel,
+    /// The shading model.
+    pub shading: ShadingModel,
+    /// The channel drawn.
+    pub channel: Channel,
+    /// The label.
+    pub label: String,
 }
 
 /// Most panels in a row of a sheet that varies one kind of model.
 pub const MAX_COLUMNS: u32 = 4;
 
 impl CompareBy {
-    /// The models of each panel, row by row, with its label; the model not
-    /// varied is `lighting` / `shading`.
-    pub fn panels(
-        self,
-        lighting: LightingModel,
-        shading: ShadingModel,
-    ) -> Vec<(LightingModel, ShadingModel, String)> {
+    /// What each panel draws, row by row; the model not varied is
+    /// `lighting` / `shading`.
+    pub fn panels(self, lighting: LightingModel, shading: ShadingModel) -> Vec<PanelSpec> {
+        let spec = |lighting, shading, channel, label: String| PanelSpec {
+            lighting,
+            shading,
+            channel,
+            label,
+        };
+        let picture = Channel::Final;
         match self {
             CompareBy::Lighting => LightingModel::ALL
                 .iter()
-                .map(|&l| (l, shading, l.title().to_string()))
+                .map(|&l| spec(l, shading, picture, l.title().to_string()))
                 .collect(),
             CompareBy::Shading => ShadingModel::ALL
                 .iter()
-                .map(|&s| (lighting, s, s.title().to_string()))
+                .map(|&s| spec(lighting, s, picture, s.title().to_string()))
                 .collect(),
             CompareBy::Both => LightingModel::ALL
                 .iter()
                 .flat_map(|&l| {
                     ShadingModel::ALL
                         .iter()
-                        .map(move |&s| (l, s, format!("{}, {}", l.title(), s.title())))
+                        .map(move |&s| spec(l, s, picture, format!("{}, {}", l.title(), s.title())))
                 })
+                .collect(),
+            CompareBy::Channel => Channel::ALL
+                .iter()
+                .map(|&c| spec(lighting, shading, c, c.label().to_string()))
                 .collect(),
         }
     }
@@ -77,14 +101,16 @@ impl CompareBy {
     /// [`MAX_COLUMNS`] a row when one kind of model varies, a column per
     /// shading model for [`CompareBy::Both`].
     pub fn grid(self) -> (u32, u32) {
-        let (lighting, shading) = (
+        let (lighting, shading, channels) = (
             LightingModel::ALL.len() as u32,
             ShadingModel::ALL.len() as u32,
+            Channel::ALL.len() as u32,
         );
         let (count, columns) = match self {
             CompareBy::Lighting => (lighting, lighting.min(MAX_COLUMNS)),
             CompareBy::Shading => (shading, shading.min(MAX_COLUMNS)),
             CompareBy::Both => (lighting * shading, shading),
+            CompareBy::Channel => (channels, channels.min(MAX_COLUMNS)),
         };
         (columns, count.div_ceil(columns))
     }
@@ -97,6 +123,8 @@ pub struct Panel {
     pub lighting: LightingModel,
     /// The shading model rendered.
     pub shading: ShadingModel,
+    /// The channel drawn.
+    pub channel: Channel,
     /// Column in the grid.
     pub column: u32,
     /// Row in the grid.
@@ -137,19 +165,20 @@ pub fn layout(
 ) -> Layout {
     let (cols, rows) = by.grid();
     let mut panels = Vec::new();
-    for (k, (l, s, label)) in by.panels(lighting, shading).into_iter().enumerate() {
+    for (k, spec) in by.panels(lighting, shading).into_iter().enumerate() {
         let (column, row) = (k as u32 % cols, k as u32 / cols);
         let x = column * (width + GAP);
         let label_y = row * (LABEL_HEIGHT + height + GAP);
         panels.push(Panel {
-            lighting: l,
-            shading: s,
+            lighting: spec.lighting,
+            shading: spec.shading,
+            channel: spec.channel,
             column,
             row,
             x,
             label_y,
             y: label_y + LABEL_HEIGHT,
-            label,
+            label: spec.label,
         });
     }
     Layout {
@@ -201,6 +230,10 @@ pub fn compare_with_overlay(
             shading: Some(panel.shading),
             ..*options
         };
+        renderer.set_view(View {
+            channel: panel.channel,
+            light: None,
+        });
         renderer.render(scene, &opts)?;
         let mut img = renderer.image().clone();
         if let Some((x, y)) = overlay_pixel {

@@ -60,6 +60,7 @@ error_codes! {
     InvalidShape => "INVALID_SHAPE",
     InvalidLightType => "INVALID_LIGHT_TYPE",
     InvalidFalloff => "INVALID_FALLOFF",
+    InvalidNormals => "INVALID_NORMALS",
     InvalidShadingModel => "INVALID_SHADING_MODEL",
     InvalidLightingModel => "INVALID_LIGHTING_MODEL",
     InvalidDirection => "INVALID_DIRECTION",

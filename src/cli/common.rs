@@ -35,6 +35,18 @@ pub fn lighting_help(lead: &str) -> String {
     )
 }
 
+/// The long help of `--channel`: every channel with what it shows.
+pub fn channel_help() -> String {
+    let lines: Vec<String> = lightlab::render::Channel::ALL
+        .iter()
+        .map(|c| format!("  {:<12} {}", c.name(), c.title()))
+        .collect();
+    format!(
+        "Draw one channel (docs/MODELS.md#channels), under the same shading model:\n{}",
+        lines.join("\n")
+    )
+}
+
 impl ModelArgs {
     /// The render options these arguments ask for.
     pub fn options(&self) -> Result<RenderOptions, Error> {

@@ -14,12 +14,15 @@ use super::output::{self, Format};
 /// What the sheet varies.
 #[derive(ValueEnum, Debug, Clone, Copy)]
 pub enum By {
-    /// The four lighting models (4 panels).
+    /// Every lighting model (a panel each, four to a row).
     Lighting,
     /// The three shading models (3 panels).
     Shading,
-    /// Every combination (3 rows of shading × 4 columns of lighting).
+    /// Every combination (a row per lighting model, a column per shading model).
     Both,
+    /// Every channel of one picture: its terms and the quantities they are
+    /// made of (docs/MODELS.md#channels).
+    Channel,
 }
 
 /// Arguments of `lightlab compare`.
@@ -64,6 +67,7 @@ impl By {
             By::Lighting => CompareBy::Lighting,
             By::Shading => CompareBy::Shading,
             By::Both => CompareBy::Both,
+            By::Channel => CompareBy::Channel,
         }
     }
 
@@ -72,6 +76,7 @@ impl By {
             By::Lighting => "lighting",
             By::Shading => "shading",
             By::Both => "both",
+            By::Channel => "channel",
         }
     }
 }

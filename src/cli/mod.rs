@@ -132,6 +132,7 @@ fn is_invalid_input(p: &lightlab::Problem) -> bool {
         | InvalidShape
         | InvalidLightType
         | InvalidFalloff
+        | InvalidNormals
         | InvalidShadingModel
         | InvalidLightingModel
         | InvalidDirection

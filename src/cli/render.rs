@@ -19,9 +19,9 @@ pub struct RenderArgs {
     pub output: PathBuf,
     #[command(flatten)]
     pub models: ModelArgs,
-    /// Draw one channel of the lighting model: final (the picture),
-    /// ambient, diffuse or specular (docs/MODELS.md#channels).
-    #[arg(long, default_value = "final")]
+    /// Draw one channel: a term of the lighting model or a quantity it
+    /// reads (docs/MODELS.md#channels).
+    #[arg(long, default_value = "final", long_help = super::common::channel_help())]
     pub channel: String,
     /// Draw only this light's contribution (its index in the scene, from 0).
     #[arg(long)]

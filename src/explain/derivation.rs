@@ -170,6 +170,7 @@ pub fn derivation(e: &Explanation) -> String {
     }
     if let Some(n) = &e.normal {
         let _ = writeln!(out, "normal: {}", n.description);
+        let _ = writeln!(out, "  vertex normals {}", n.rule);
         if let Some(nn) = n.n {
             let _ = writeln!(out, "  N = {}", v3(nn));
         }

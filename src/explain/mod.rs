@@ -162,6 +162,9 @@ pub struct NormalInfo {
     pub source: &'static str,
     /// In words, after docs/MODELS.md#normals-and-shading.
     pub description: String,
+    /// The object's vertex-normal rule (its `normals` key:
+    /// docs/MODELS.md#normal-rules) and how it made the vertex normals.
+    pub rule: String,
     /// The normal N used at p (Flat: the face normal; Phong: the
     /// interpolated, renormalised vertex normal); `None` for Gouraud, whose
     /// evaluations each carry their own N.
@@ -460,6 +463,7 @@ pub fn explain_rendered(
     });
 
     let lights = &l.lights[..];
+    let rule = surface.normals.rule().to_string();
     let colour = match l.shading {
         ShadingModel::Flat => {
             // docs/MODELS.md#normals-and-shading: lit once at the centroid with the surface normal.
@@ -472,6 +476,7 @@ pub fn explain_rendered(
                     "Flat shading: the polygon's surface normal, one colour per polygon, \
                      lit once at its centroid (polygon {local_polygon})"
                 ),
+                rule: rule.clone(),
                 n: Some(n.to_array()),
             });
             e.evaluations.push(evaluation(
@@ -511,11 +516,11 @@ pub fn explain_rendered(
             }
             e.normal = Some(NormalInfo {
                 source: "vertex",
-                description: "Gouraud shading: each vertex lit with its vertex normal (the \
-                              normalised sum of the surface normals of the polygons sharing \
-                              its position); the clamped vertex colours interpolated \
-                              perspective-correctly with the barycentric weights"
+                description: "Gouraud shading: each vertex lit with its vertex normal; the \
+                              clamped vertex colours interpolated perspective-correctly with \
+                              the barycentric weights"
                     .into(),
+                rule: rule.clone(),
                 n: None,
             });
             // The interpolation by the renderer's own fragment stage, from
@@ -543,6 +548,7 @@ pub fn explain_rendered(
                               perspective-correctly with the barycentric weights and \
                               renormalised, N = normalize(w0·N0 + w1·N1 + w2·N2)"
                     .into(),
+                rule: rule.clone(),
                 n: Some(n.to_array()),
             });
             e.evaluations.push(evaluation(

@@ -4,6 +4,7 @@
 mod grid;
 pub mod mesh;
 pub mod normal_map;
+pub mod normal_rule;
 pub mod polygon;
 pub mod query;
 pub mod ray;
@@ -12,6 +13,7 @@ pub mod shapes;
 
 pub use mesh::{Mesh, PolygonKind};
 pub use normal_map::NormalMap;
+pub use normal_rule::NormalRule;
 pub use polygon::Polygon;
 pub use query::{triangle_corners, Hit, QUAD_SPLIT, RAY_T_MIN};
 pub use ray::Ray;

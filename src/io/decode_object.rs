@@ -78,6 +78,17 @@ impl Ctx<'_> {
                 o.material.set(param, v);
             }
         }
+        if let Some(x) = f.get("normals") {
+            o.normals = self
+                .name(
+                    x,
+                    &p("normals"),
+                    names::normals,
+                    &names::NORMALS_NAMES,
+                    ErrorCode::InvalidNormals,
+                )
+                .unwrap_or(o.normals);
+        }
         if let Some(x) = f.get("detail") {
             match shape {
                 Some(s) => {

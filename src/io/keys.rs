@@ -30,9 +30,9 @@ pub const TOP_KEYS: &[&str] = &[
 pub const OBJECT_KEYS: &[&str] = &object_keys();
 
 /// An object's keys: its shape and place, every material parameter
-/// ([`Param::ALL`]) and the tessellation's `detail`.
-const fn object_keys() -> [&'static str; Param::ALL.len() + 4] {
-    let mut keys = [""; Param::ALL.len() + 4];
+/// ([`Param::ALL`]), the tessellation's `detail` and the `normals` rule.
+const fn object_keys() -> [&'static str; Param::ALL.len() + 5] {
+    let mut keys = [""; Param::ALL.len() + 5];
     keys[0] = "type";
     keys[1] = "position";
     keys[2] = "size";
@@ -42,6 +42,7 @@ const fn object_keys() -> [&'static str; Param::ALL.len() + 4] {
         i += 1;
     }
     keys[Param::ALL.len() + 3] = "detail";
+    keys[Param::ALL.len() + 4] = "normals";
     keys
 }
 /// The keys of a light.

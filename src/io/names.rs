@@ -2,6 +2,7 @@
 //! model and type names (docs/SCENE_FORMAT.md), and "did you mean" hints.
 
 use crate::error::{Error, ErrorCode, Problem};
+use crate::geometry::NormalRule;
 use crate::scene::{Falloff, LightType, LightingModel, ShadingModel, Shape};
 
 /// A name folded for comparison: lower case, without '-', '_' and spaces.
@@ -93,6 +94,23 @@ pub fn falloff(name: &str) -> Option<Falloff> {
     .into_iter()
     .find(|x| fold(x.name()) == f)
 }
+
+/// Parses a normal rule's name (docs/MODELS.md#normal-rules).
+pub fn normals(name: &str) -> Option<NormalRule> {
+    let f = fold(name);
+    NormalRule::ALL.into_iter().find(|r| fold(r.name()) == f)
+}
+
+/// The normal rules' names, as files spell them.
+pub const NORMALS_NAMES: [&str; NormalRule::ALL.len()] = {
+    let mut names = [""; NormalRule::ALL.len()];
+    let mut i = 0;
+    while i < names.len() {
+        names[i] = NormalRule::ALL[i].name();
+        i += 1;
+    }
+    names
+};
 
 /// Parses a lighting model name, aliases included (`docs/MODELS.md`).
 pub fn lighting(name: &str) -> Option<LightingModel> {

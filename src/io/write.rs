@@ -75,6 +75,9 @@ fn object(o: &Object) -> String {
     if let Some(d) = o.detail {
         items.push(("detail", d.to_string()));
     }
+    if o.normals != crate::geometry::NormalRule::default() {
+        items.push(("normals", string(o.normals.name())));
+    }
     block("    ", &items)
 }
 

@@ -69,8 +69,8 @@ pub struct RenderRequest<'a> {
     /// `rgba` (default: raw bytes) or `png`.
     #[serde(default)]
     pub format: Option<String>,
-    /// The channel drawn: `final` (default), `ambient`, `diffuse` or
-    /// `specular` (docs/MODELS.md#channels).
+    /// The channel drawn: `final` (default) or another of
+    /// [`Channel::ALL`]'s names (docs/MODELS.md#channels).
     #[serde(default)]
     pub channel: Option<String>,
     /// Only this light's contribution.
@@ -364,7 +364,7 @@ fn layout(
                 panels: by
                     .panels(l0, s0)
                     .into_iter()
-                    .map(|(l, s, _)| (l, s))
+                    .map(|p| (p.lighting, p.shading))
                     .collect(),
             }
         }

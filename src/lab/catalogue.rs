@@ -7,8 +7,10 @@
 use serde::Serialize;
 
 use crate::compare::CompareBy;
+use crate::geometry::NormalRule;
 use crate::lighting::params::{Param, ParamSpec};
 use crate::lighting::{Descriptor, LightingModel};
+use crate::render::Channel;
 use crate::scene::{defaults, LightType, ShadingModel, Shape};
 
 /// The whole document.
@@ -26,6 +28,10 @@ pub struct Catalogue {
     pub lights: Vec<LightEntry>,
     /// The shapes and their tessellation limits.
     pub shapes: Vec<ShapeEntry>,
+    /// The channels a picture can show.
+    pub channels: Vec<NamedEntry>,
+    /// The rules an object's vertex normals can follow (its `normals` key).
+    pub normals: Vec<NamedEntry>,
     /// The defaults a scene takes for what it leaves out.
     pub scene: SceneDefaults,
 }
@@ -67,6 +73,15 @@ pub struct LightEntry {
     pub positional: bool,
     /// Whether it has a direction.
     pub directed: bool,
+}
+
+/// A choice with a name (the request's or the file's value) and a title.
+#[derive(Debug, Serialize)]
+pub struct NamedEntry {
+    /// The value.
+    pub name: &'static str,
+    /// What it is, for the menu.
+    pub title: &'static str,
 }
 
 /// One shape.
@@ -164,6 +179,20 @@ pub fn catalogue() -> Catalogue {
                 detail: s.default_detail(),
                 min_detail: s.min_detail(),
                 max_detail: s.max_detail(),
+            })
+            .collect(),
+        channels: Channel::ALL
+            .iter()
+            .map(|c| NamedEntry {
+                name: c.name(),
+                title: c.title(),
+            })
+            .collect(),
+        normals: NormalRule::ALL
+            .iter()
+            .map(|r| NamedEntry {
+                name: r.name(),
+                title: r.title(),
             })
             .collect(),
         scene: SceneDefaults {

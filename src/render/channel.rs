@@ -1,7 +1,9 @@
-//! Channels: the whole picture of one term of the lighting model, or of one
-//! light's contribution, under the same shading model (`docs/MODELS.md#channels`).
+//! Channels: the whole picture of one term of the lighting model, of one
+//! light's contribution, or of one quantity the terms are made of (the
+//! normal, N·L, the light's attenuation, the spotlight cone, the depth),
+//! under the same shading model (`docs/MODELS.md#channels`).
 //!
-//! A channel keeps some of each light's terms and drops the others, by
+//! A term channel keeps some of each light's terms and drops the others, by
 //! zeroing the per-surface term constants ([`TermConstants`]) of the
 //! dropped ones before rasterisation: every term is its constant times
 //! factors of the point, so the shaders run unchanged and the full picture
@@ -9,9 +11,19 @@
 //! vertices and interpolated, under Flat shading lit at the centroid, like
 //! the colour. Where nothing clamps, the ambient, diffuse and specular
 //! channels add up to the picture, and so do the pictures of each light.
+//!
+//! A quantity channel ([`Quantity`]) replaces the lighting model by the
+//! quantity's own function ([`quantity`]), evaluated where the shading
+//! model evaluates the lighting model: at the centroid with the polygon's
+//! normal (Flat), at the vertices and interpolated (Gouraud), at every pixel
+//! with the renormalised normal (Phong).
+
+use glam::Vec3;
 
 use crate::error::{Error, ErrorCode, Problem, Result};
-use crate::lighting::TermConstants;
+use crate::lighting::light::attenuation;
+use crate::lighting::{PreparedLight, TermConstants};
+use crate::scene::LightType;
 
 /// Which terms a channel keeps.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -25,15 +37,40 @@ pub enum Channel {
     Diffuse,
     /// The specular terms (the highlights).
     Specular,
+    /// A quantity the terms are made of.
+    Quantity(Quantity),
+}
+
+/// A quantity of the lighting computation shown as a picture
+/// (`docs/MODELS.md#channels`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Quantity {
+    /// The shading normal N as a colour, (N + 1)/2.
+    Normal,
+    /// max(0, N·L) summed over the lights (ambient lights have no L).
+    NdotL,
+    /// The intensity reaching p from each light after its distance falloff,
+    /// I·falloff(d) ⊙ Cl, summed over the lights (the cone left out).
+    Attenuation,
+    /// Each spotlight's cone factor, summed (other lights have no cone).
+    Spot,
+    /// The depth along the viewing direction, linear: 0 at the eye, 1 at the
+    /// farthest vertex of the scene.
+    Depth,
 }
 
 impl Channel {
     /// Every channel, in the order the help lists them.
-    pub const ALL: [Channel; 4] = [
+    pub const ALL: [Channel; 9] = [
         Channel::Final,
         Channel::Ambient,
         Channel::Diffuse,
         Channel::Specular,
+        Channel::Quantity(Quantity::Normal),
+        Channel::Quantity(Quantity::NdotL),
+        Channel::Quantity(Quantity::Attenuation),
+        Channel::Quantity(Quantity::Spot),
+        Channel::Quantity(Quantity::Depth),
     ];
 
     /// Its name, as `--channel` takes it.
@@ -43,6 +80,49 @@ impl Channel {
             Channel::Ambient => "ambient",
             Channel::Diffuse => "diffuse",
             Channel::Specular => "specular",
+            Channel::Quantity(Quantity::Normal) => "normal",
+            Channel::Quantity(Quantity::NdotL) => "ndotl",
+            Channel::Quantity(Quantity::Attenuation) => "attenuation",
+            Channel::Quantity(Quantity::Spot) => "spot",
+            Channel::Quantity(Quantity::Depth) => "depth",
+        }
+    }
+
+    /// What it shows, in words (menus, sheet labels, help).
+    pub fn title(self) -> &'static str {
+        match self {
+            Channel::Final => "The picture (every term)",
+            Channel::Ambient => "Ambient terms",
+            Channel::Diffuse => "Diffuse terms",
+            Channel::Specular => "Specular terms",
+            Channel::Quantity(Quantity::Normal) => "Normal, (N + 1)/2",
+            Channel::Quantity(Quantity::NdotL) => "N·L, summed over the lights",
+            Channel::Quantity(Quantity::Attenuation) => "Light after distance falloff",
+            Channel::Quantity(Quantity::Spot) => "Spotlight cone factor",
+            Channel::Quantity(Quantity::Depth) => "Depth, linear",
+        }
+    }
+
+    /// Its short label on a contact sheet.
+    pub fn label(self) -> &'static str {
+        match self {
+            Channel::Final => "final",
+            Channel::Ambient => "ambient",
+            Channel::Diffuse => "diffuse",
+            Channel::Specular => "specular",
+            Channel::Quantity(Quantity::Normal) => "normal",
+            Channel::Quantity(Quantity::NdotL) => "N·L",
+            Channel::Quantity(Quantity::Attenuation) => "attenuation",
+            Channel::Quantity(Quantity::Spot) => "spot cone",
+            Channel::Quantity(Quantity::Depth) => "depth",
+        }
+    }
+
+    /// The quantity it shows, if it is not a sum of terms.
+    pub fn quantity(self) -> Option<Quantity> {
+        match self {
+            Channel::Final | Channel::Ambient | Channel::Diffuse | Channel::Specular => None,
+            Channel::Quantity(q) => Some(q),
         }
     }
 
@@ -114,9 +194,10 @@ impl View {
         if self.light.is_some_and(|l| l != index) {
             return TermConstants::default();
         }
-        let zero = glam::Vec3::ZERO;
+        let zero = Vec3::ZERO;
         match self.channel {
-            Channel::Final => k,
+            // A quantity channel does not evaluate the terms.
+            Channel::Final | Channel::Quantity(_) => k,
             Channel::Ambient => TermConstants {
                 ambient: k.ambient,
                 ..TermConstants::default()
@@ -132,4 +213,57 @@ impl View {
             },
         }
     }
+}
+
+/// What a quantity channel needs besides the point: the quantity, the
+/// lights it reads (one, or all) and the depth mapping.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QuantityFrame {
+    /// The quantity shown.
+    pub quantity: Quantity,
+    /// Only this light (index in the scene), or every light.
+    pub light: Option<usize>,
+    /// The observer's position.
+    pub eye: Vec3,
+    /// The unit viewing direction.
+    pub forward: Vec3,
+    /// 1 / the depth of the farthest vertex (0 when there is none).
+    pub depth_scale: f32,
+}
+
+/// The value of `frame`'s quantity at surface point `p` with unit normal
+/// `n`, each channel clamped to 0..1 like a colour
+/// (`docs/MODELS.md#channels`).
+#[inline]
+pub fn quantity(frame: &QuantityFrame, lights: &[PreparedLight], p: Vec3, n: Vec3) -> Vec3 {
+    let lit = || {
+        lights
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| frame.light.is_none_or(|l| l == *k))
+            .filter_map(|(_, light)| light.sample(p).map(|s| (light, s)))
+    };
+    let v = match frame.quantity {
+        Quantity::Normal => (n + Vec3::ONE) * 0.5,
+        Quantity::NdotL => Vec3::splat(lit().map(|(_, s)| n.dot(s.l).max(0.0)).sum()),
+        Quantity::Attenuation => lit()
+            .map(|(light, s)| {
+                let falloff = match light.kind {
+                    LightType::Point | LightType::Spotlight => {
+                        attenuation(light.falloff, s.distance)
+                    }
+                    LightType::Directional | LightType::Ambient => 1.0,
+                };
+                light.intensity * falloff * light.colour
+            })
+            .sum(),
+        Quantity::Spot => Vec3::splat(
+            lit()
+                .filter(|(light, _)| light.kind == LightType::Spotlight)
+                .map(|(_, s)| s.cone)
+                .sum(),
+        ),
+        Quantity::Depth => Vec3::splat((p - frame.eye).dot(frame.forward) * frame.depth_scale),
+    };
+    v.clamp(Vec3::ZERO, Vec3::ONE)
 }

@@ -5,10 +5,11 @@
 use glam::Vec3;
 use rayon::prelude::*;
 
-use super::channel::View;
+use super::camera::Camera;
+use super::channel::{quantity, QuantityFrame, View};
 use crate::error::Result;
 use crate::geometry::room::{Wall, ROOM_SUBDIVISIONS};
-use crate::geometry::{shapes, Mesh, PolygonKind};
+use crate::geometry::{shapes, Mesh, NormalRule, PolygonKind};
 use crate::lighting::{
     constants, shade, shade_with, PreparedLight, PreparedMaterial, TermConstants,
 };
@@ -34,8 +35,11 @@ pub struct Surface {
     /// Its material, as the scene gives it ([`Lighting::materials`] holds
     /// it prepared for the frame's lighting model).
     pub material: Material,
-    /// The mesh in world space.
+    /// The mesh in world space (under [`NormalRule::Face`] each polygon
+    /// has corners of its own).
     pub mesh: Mesh,
+    /// The rule its vertex normals follow (docs/MODELS.md#normal-rules).
+    pub normals: NormalRule,
     /// Index of its first vertex in [`Geometry::positions`].
     pub first_vertex: u32,
     /// Index of its first polygon in [`Geometry::polygon_normals`].
@@ -76,10 +80,14 @@ pub struct Geometry {
     pub triangles: Vec<Triangle>,
 }
 
+/// What of an object its tessellation depends on: shape, detail, position,
+/// size (as bits) and the normal rule.
+type ObjectKey = (crate::scene::Shape, u32, [u32; 3], u32, NormalRule);
+
 /// The key deciding whether [`Geometry`] can be reused.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GeometryKey {
-    objects: Vec<(crate::scene::Shape, u32, [u32; 3], u32)>,
+    objects: Vec<ObjectKey>,
     room: Option<[u32; 3]>,
 }
 
@@ -103,12 +111,13 @@ impl GeometryKey {
                 .all(|(k, o)| *k == Self::object(o))
     }
 
-    fn object(o: &Object) -> (crate::scene::Shape, u32, [u32; 3], u32) {
+    fn object(o: &Object) -> ObjectKey {
         (
             o.shape,
             o.effective_detail(),
             o.position.to_array().map(f32::to_bits),
             o.size.to_bits(),
+            o.normals,
         )
     }
 
@@ -132,11 +141,17 @@ impl Geometry {
         let meshes: Vec<Tessellated> = kinds
             .par_iter()
             .map(|&kind| {
-                let mesh = match kind {
-                    SurfaceKind::Object(i) => shapes::tessellate(&scene.objects[i])?,
-                    SurfaceKind::Room(wall) => wall.mesh(scene.room_size(), ROOM_SUBDIVISIONS),
+                let (mesh, rule) = match kind {
+                    SurfaceKind::Object(i) => {
+                        let o = &scene.objects[i];
+                        (shapes::tessellate(o)?, o.normals)
+                    }
+                    SurfaceKind::Room(wall) => (
+                        wall.mesh(scene.room_size(), ROOM_SUBDIVISIONS),
+                        NormalRule::Welded,
+                    ),
                 };
-                Ok(Tessellated::of(mesh))
+                Ok(Tessellated::of(mesh, rule))
             })
             .collect::<Result<Vec<_>>>()?;
         let mut g = Geometry::default();
@@ -175,6 +190,7 @@ impl Geometry {
     fn push(&mut self, kind: SurfaceKind, material: &Material, t: Tessellated) {
         let Tessellated {
             mesh,
+            rule,
             surface_normals,
             vertex_normals,
             centroids,
@@ -214,6 +230,7 @@ impl Geometry {
             kind,
             material: *material,
             mesh,
+            normals: rule,
             first_vertex,
             first_polygon,
         });
@@ -224,20 +241,22 @@ impl Geometry {
 /// surface at once before the flat arrays are filled.
 struct Tessellated {
     mesh: Mesh,
+    rule: NormalRule,
     surface_normals: Vec<Vec3>,
     vertex_normals: Vec<Vec3>,
     centroids: Vec<Vec3>,
 }
 
 impl Tessellated {
-    fn of(mesh: Mesh) -> Tessellated {
+    fn of(mesh: Mesh, rule: NormalRule) -> Tessellated {
         let surface_normals = mesh.surface_normals();
-        let vertex_normals = mesh.vertex_normals_from(&surface_normals);
         let centroids = (0..mesh.polygon_count())
             .map(|p| mesh.centroid(p))
             .collect();
+        let (mesh, vertex_normals) = rule.apply(mesh, &surface_normals);
         Tessellated {
             mesh,
+            rule,
             surface_normals,
             vertex_normals,
             centroids,
@@ -267,6 +286,10 @@ pub struct Lighting {
     pub materials: Vec<PreparedMaterial>,
     /// Each surface's [`TermConstants`] for every light, surface-major.
     pub constants: Vec<TermConstants>,
+    /// A quantity channel's frame: the quantity is drawn in place of the
+    /// lighting model (`docs/MODELS.md#channels`). `None` for the picture
+    /// and the term channels.
+    pub quantity: Option<QuantityFrame>,
 }
 
 impl Lighting {
@@ -300,12 +323,30 @@ impl Lighting {
                     .map(|(k, l)| view.keep(k, constants(model, &m, l))),
             );
         }
+        self.quantity = view.channel.quantity().map(|q| {
+            let camera = Camera::new(&scene.observer, 1, 1);
+            let far = geometry
+                .positions
+                .iter()
+                .map(|&p| camera.to_camera(p).z)
+                .fold(0.0f32, f32::max);
+            QuantityFrame {
+                quantity: q,
+                light: view.light,
+                eye: camera.eye,
+                forward: camera.forward,
+                depth_scale: if far > 0.0 { 1.0 / far } else { 0.0 },
+            }
+        });
         let (lights, eye, materials) = (&self.lights[..], self.eye, &self.materials[..]);
         let all = &self.constants[..];
+        let frame = self.quantity;
         // The colour at p of surface s: the model as `explain` evaluates it,
-        // or, for a channel, with the masked constants.
+        // or, for a channel, with the masked constants, or the quantity.
         let colour = |s: usize, m: &PreparedMaterial, p: Vec3, n: Vec3| {
-            if view.is_picture() {
+            if let Some(frame) = &frame {
+                quantity(frame, lights, p, n)
+            } else if view.is_picture() {
                 shade(model, m, lights, eye, p, n)
             } else {
                 let k = &all[s * lights.len()..(s + 1) * lights.len()];

@@ -10,7 +10,9 @@ use super::encode::{assemble, Segment};
 use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting};
 use super::raster::{draw_into_band, setup_triangle, RasterTriangle, NO_TRIANGLE};
-use super::shade::{same_unit_normal, FlatShader, Fragment, GouraudShader, PhongShader};
+use super::shade::{
+    same_unit_normal, FlatShader, Fragment, GouraudShader, PhongShader, QuantityShader,
+};
 use super::RenderOptions;
 use crate::error::Result;
 use crate::lanes::{Backend, InstructionSet, MAX_LANES};
@@ -463,6 +465,18 @@ fn draw_band_with<B: Backend, P: Backend>(
                     l.vertex_colours[v[2]],
                 ],
             }),
+            ShadingModel::Phong if l.quantity.is_some() => {
+                let normals = [g.normals[v[0]], g.normals[v[1]], g.normals[v[2]]];
+                if let Some(frame) = &l.quantity {
+                    draw!(QuantityShader {
+                        positions: [g.positions[v[0]], g.positions[v[1]], g.positions[v[2]]],
+                        flat: same_unit_normal(&normals),
+                        normals,
+                        frame,
+                        lights: &l.lights,
+                    })
+                }
+            }
             ShadingModel::Phong => {
                 let normals = [g.normals[v[0]], g.normals[v[1]], g.normals[v[2]]];
                 l.model.visit(PhongDraw::<P> {

@@ -10,6 +10,7 @@
 
 use glam::Vec3;
 
+use super::channel::{quantity, QuantityFrame};
 use super::prepare::{Geometry, Lighting, Triangle};
 use crate::lanes::{clamp01, normalize_or_zero, Backend, F8, V8};
 use crate::lighting::{
@@ -96,6 +97,16 @@ pub fn phong_fragment<T: Trace>(f: &Fragment, g: &Geometry, l: &Lighting, trace:
     let n = f.phong_normal(g);
     let m = &l.materials[f.triangle.surface as usize];
     shade_traced(l.model, m, &l.lights, l.eye, p, n, trace)
+}
+
+/// A quantity channel under Phong shading (docs/MODELS.md#channels): the
+/// quantity at the interpolated position with the renormalised normal,
+/// where [`phong_fragment`] evaluates the lighting model. (Under Flat and
+/// Gouraud shading the quantity is lit ahead of rasterisation in place of
+/// the colour, so [`flat_fragment`] and [`gouraud_fragment`] give it.)
+#[inline]
+pub fn quantity_fragment(f: &Fragment, g: &Geometry, l: &Lighting, frame: &QuantityFrame) -> Vec3 {
+    quantity(frame, &l.lights, f.position(g), f.phong_normal(g))
 }
 
 /// A colour in 0..1 to 8-bit output (docs/MODELS.md#conventions): clamped, optionally sRGB
@@ -214,5 +225,48 @@ impl<M: Model, const FLAT: bool> LaneShader for PhongShader<'_, M, FLAT> {
             interpolate8(&self.normals, b).normalize_or_zero()
         };
         shade8::<M, B>(self.material, self.lights, self.constants, self.eye, p, n)
+    }
+}
+
+/// A quantity channel under Phong shading on the lanes: each pixel's
+/// quantity from the interpolated position and normal (as [`PhongShader`]
+/// interpolates them), lane by lane with the scalar [`quantity`] that
+/// [`quantity_fragment`] calls, so the two give the same bits.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct QuantityShader<'a> {
+    /// The three vertices' positions.
+    pub positions: [Vec3; 3],
+    /// The three vertices' normals.
+    pub normals: [Vec3; 3],
+    /// Whether the three normals are one ([`same_unit_normal`]).
+    pub flat: bool,
+    /// The quantity and what it reads.
+    pub frame: &'a QuantityFrame,
+    /// The lights.
+    pub lights: &'a [PreparedLight],
+}
+
+impl LaneShader for QuantityShader<'_> {
+    const NEEDS_BARY: bool = true;
+    #[inline(always)]
+    fn shade<B: Backend>(&self, b: &[F8<B>; 3]) -> V8<B> {
+        let p = interpolate8(&self.positions, b);
+        let n = if self.flat {
+            V8::splat(self.normals[0])
+        } else {
+            interpolate8(&self.normals, b).normalize_or_zero()
+        };
+        let (mut x, mut y, mut z) = (p.x.to_array(), p.y.to_array(), p.z.to_array());
+        for i in 0..B::LANES {
+            let q = quantity(self.frame, self.lights, p.lane(i), n.lane(i));
+            x.as_mut()[i] = q.x;
+            y.as_mut()[i] = q.y;
+            z.as_mut()[i] = q.z;
+        }
+        V8 {
+            x: F8::from_array(x),
+            y: F8::from_array(y),
+            z: F8::from_array(z),
+        }
     }
 }

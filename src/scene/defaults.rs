@@ -11,8 +11,10 @@ pub const FOV: f32 = 60.0;
 /// Default spotlight half-angle, degrees.
 pub const SPOT_ANGLE: f32 = 30.0;
 /// Default intensity of point and spot lights: with inverse-square falloff it
-/// lights the default scene well (the sphere's lit side near full white).
-pub const POSITIONAL_INTENSITY: f32 = 40.0;
+/// lights the default scene's sphere so that ambient plus diffuse stays
+/// below 1 (at most 0.1 + 0.87 at the point nearest the light) and only a
+/// specular highlight reaches white.
+pub const POSITIONAL_INTENSITY: f32 = 32.0;
 /// Default intensity of directional and ambient lights.
 pub const UNIFORM_INTENSITY: f32 = 1.0;
 
@@ -84,6 +86,7 @@ pub fn object(shape: Shape, room: Vec3) -> Object {
         size: 1.0,
         material: Material::default(),
         detail: None,
+        normals: crate::geometry::NormalRule::Welded,
     }
 }
 

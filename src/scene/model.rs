@@ -251,6 +251,8 @@ pub struct Object {
     pub material: Material,
     /// Tessellation fineness; `None` means the shape's own default.
     pub detail: Option<u32>,
+    /// How its vertex normals are made (docs/MODELS.md#normal-rules).
+    pub normals: crate::geometry::NormalRule,
 }
 
 impl Object {

@@ -194,6 +194,8 @@
     const shape = shapeOf();
     $('shape').value = shape;
     fillDetail(shape, get(o, 'detail', null));
+    // The first rule is the default: a scene leaves it out.
+    $('normals').value = get(o, 'normals', CAT.normals[0].name);
     // The current model's parameters, each at the object's value or its default.
     const model = modelOf();
     $('model-note').textContent = model.summary[0].toUpperCase() + model.summary.slice(1) + '.';
@@ -280,6 +282,10 @@
     remove(object(), 'detail');
     fillDetail(v, null);
   });
+  onInput('normals', (v) => {
+    if (v === CAT.normals[0].name) remove(object(), 'normals');
+    else put(object(), 'normals', v);
+  });
   onInput('detail', (v) => {
     if (v === '') remove(object(), 'detail');
     else put(object(), 'detail', Number(v));
@@ -365,6 +371,13 @@
     const compare = $('compare');
     compare.innerHTML = '';
     CAT.compare.forEach((c) => opt(compare, c.value, c.label));
+    const channel = $('channel');
+    channel.innerHTML = '';
+    CAT.channels.forEach((c) => opt(channel, c.name, c.title));
+    channel.value = lab.channel;
+    const normals = $('normals');
+    normals.innerHTML = '';
+    CAT.normals.forEach((r) => opt(normals, r.name, r.title));
     const shape = $('shape');
     shape.innerHTML = '';
     CAT.shapes.forEach((s) => opt(shape, s.name, s.name[0].toUpperCase() + s.name.slice(1)));
