@@ -115,7 +115,7 @@ fn error_examples_are_real_check_output() {
         checked += 1;
     }
     // Every code a scene file can trigger has an example.
-    assert_eq!(checked, 29);
+    assert_eq!(checked, 30);
     assert!(!dir.join("no-such-file.json").exists());
 }
 
