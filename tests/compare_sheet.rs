@@ -4,6 +4,7 @@
 use lightlab::compare::{
     compare, compare_with_overlay, CompareBy, GAP, LABEL_BACKGROUND, LABEL_HEIGHT,
 };
+use lightlab::render::{Channel, Renderer, View};
 use lightlab::scene::{LightingModel, ShadingModel};
 use lightlab::{render, Image, RenderOptions, Scene};
 
@@ -20,25 +21,31 @@ fn crop(img: &Image, x: u32, y: u32, w: u32, h: u32) -> Image {
     out
 }
 
-/// (lighting, shading) of the panel at (column, row), as the layout is
-/// documented: the lighting models four a row, the shading models in one
-/// row, and for both a row per lighting model, a column per shading model.
-/// `None` for a cell past the last panel.
+/// (lighting, shading, channel) of the panel at (column, row), as the
+/// layout is documented: the lighting models four a row, the shading models
+/// in one row, for both a row per lighting model, a column per shading
+/// model, and the channels four a row. `None` for a cell past the last
+/// panel.
 fn models(
     by: CompareBy,
     col: u32,
     row: u32,
     scene: &Scene,
-) -> Option<(LightingModel, ShadingModel)> {
+) -> Option<(LightingModel, ShadingModel, Channel)> {
+    let picture = Channel::Final;
     match by {
         CompareBy::Lighting => LightingModel::ALL
             .get((row * 4 + col) as usize)
-            .map(|&l| (l, scene.shading)),
-        CompareBy::Shading => Some((scene.lighting, ShadingModel::ALL[col as usize])),
+            .map(|&l| (l, scene.shading, picture)),
+        CompareBy::Shading => Some((scene.lighting, ShadingModel::ALL[col as usize], picture)),
         CompareBy::Both => Some((
             LightingModel::ALL[row as usize],
             ShadingModel::ALL[col as usize],
+            picture,
         )),
+        CompareBy::Channel => Channel::ALL
+            .get((row * 4 + col) as usize)
+            .map(|&c| (scene.lighting, scene.shading, c)),
     }
 }
 
@@ -52,6 +59,7 @@ fn sheets_have_the_documented_layout_labels_and_panels() {
         (CompareBy::Lighting, 4, n.div_ceil(4)),
         (CompareBy::Shading, 3, 1),
         (CompareBy::Both, 3, n),
+        (CompareBy::Channel, 4, Channel::ALL.len().div_ceil(4) as u32),
     ] {
         let sheet = compare(&scene, &opts, by).unwrap();
         assert_eq!(sheet.width, cols * W + (cols - 1) * GAP, "{by:?}");
@@ -63,7 +71,7 @@ fn sheets_have_the_documented_layout_labels_and_panels() {
         let mut strips = Vec::new();
         for row in 0..rows {
             for col in 0..cols {
-                let Some((l, s)) = models(by, col, row, &scene) else {
+                let Some((l, s, c)) = models(by, col, row, &scene) else {
                     continue;
                 };
                 let x = col * (W + GAP);
@@ -80,17 +88,27 @@ fn sheets_have_the_documented_layout_labels_and_panels() {
                 assert_eq!(strip.pixel(0, 0), LABEL_BACKGROUND);
                 strips.push(strip);
                 // The panel is the render of its models, pixel for pixel.
-                let single = render(
-                    &scene,
-                    &RenderOptions {
-                        lighting: Some(l),
-                        shading: Some(s),
-                        ..opts
-                    },
-                )
-                .unwrap();
+                let mut renderer = Renderer::new();
+                renderer.set_view(View {
+                    channel: c,
+                    light: None,
+                });
+                let single = renderer
+                    .render(
+                        &scene,
+                        &RenderOptions {
+                            lighting: Some(l),
+                            shading: Some(s),
+                            ..opts
+                        },
+                    )
+                    .unwrap()
+                    .clone();
                 let panel = crop(&sheet, x, label_y + LABEL_HEIGHT, W, H);
-                assert!(panel == single, "{by:?} panel ({col},{row}) = {l:?}/{s:?}");
+                assert!(
+                    panel == single,
+                    "{by:?} panel ({col},{row}) = {l:?}/{s:?}/{c:?}"
+                );
             }
         }
         // Every label is different (each names its own models).

@@ -32,6 +32,7 @@ fn scene(shape: Shape) -> Scene {
             ..Material::default()
         },
         detail: None,
+        normals: Default::default(),
     };
     let room = s.room_size();
     let mut spot = defaults::light(LightType::Spotlight, room);

@@ -91,6 +91,7 @@ fn scene() -> Scene {
             ..Material::default()
         },
         detail: Some(256),
+        normals: Default::default(),
     };
     let room = s.room_size();
     s.lights[0].position = Vec3::new(8.0, 7.0, 8.0);

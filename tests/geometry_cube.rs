@@ -13,6 +13,7 @@ fn cube(detail: u32, position: Vec3, size: f32) -> lightlab::geometry::Mesh {
         size,
         material: Material::default(),
         detail: Some(detail),
+        normals: Default::default(),
     })
     .unwrap()
 }

@@ -30,6 +30,7 @@ fn object(shape: Shape, detail: u32) -> Object {
         size: 1.0,
         material: Material::default(),
         detail: Some(detail),
+        normals: Default::default(),
     }
 }
 

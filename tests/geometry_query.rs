@@ -24,6 +24,7 @@ fn object(shape: Shape, position: Vec3, size: f32, detail: u32) -> Object {
         size,
         material: Material::default(),
         detail: Some(detail),
+        normals: Default::default(),
     }
 }
 

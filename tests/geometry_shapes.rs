@@ -17,6 +17,7 @@ fn object(shape: Shape, detail: u32) -> Object {
         size: SIZE,
         material: Material::default(),
         detail: Some(detail),
+        normals: Default::default(),
     }
 }
 

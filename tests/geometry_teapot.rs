@@ -45,6 +45,7 @@ fn scaled_centred_and_y_up() {
             size,
             material: Material::default(),
             detail: Some(d),
+            normals: Default::default(),
         })
         .unwrap();
         let (lo, hi) = bounds(&m);

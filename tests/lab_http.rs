@@ -1316,3 +1316,65 @@ fn export_gives_the_code_and_the_page_of_the_scene_shown() {
     assert_eq!(js.status, 200);
     assert!(String::from_utf8(js.body).unwrap().contains("/api/export"));
 }
+
+#[test]
+fn plots_give_the_models_lobes_and_albedo_curve_for_the_object() {
+    let lab = server();
+    let addr = lab.local_addr();
+    let scene = default_scene(addr);
+    let a = post(
+        addr,
+        "/api/plots",
+        &json!({"scene": scene, "lighting": "ggx", "incidence": 30, "view": -20}),
+    );
+    assert_eq!(a.status, 200);
+    let p = a.json();
+    assert_eq!(p["lighting"], "GGX");
+    assert_eq!(p["incidence"], 30.0);
+    // The same plots `lightlab lobe` and `lightlab albedo` draw for the
+    // default object's coefficients.
+    let m = &Scene::default().objects[0].material;
+    let params = lightlab::lobe::LobeParams {
+        incidence: 30.0,
+        ka: m.ka,
+        kd: m.kd,
+        ks: m.ks,
+        alpha: m.alpha,
+        roughness: m.roughness,
+        minnaert_k: m.minnaert_k,
+        bands: m.bands,
+        view: Some(-20.0),
+        ..Default::default()
+    };
+    let model = [lightlab::scene::LightingModel::Ggx];
+    let curves = lightlab::lobe::lobe_curves(&model, &params, lightlab::lobe::SAMPLES).unwrap();
+    assert_eq!(
+        p["lobe"].as_str().unwrap(),
+        lightlab::lobe::lobe_svg(&curves, &params, 480, 300).unwrap()
+    );
+    assert!(p["lobe"].as_str().unwrap().contains(r#"class="view""#));
+    assert!(p["cartesian"].as_str().unwrap().contains(r#"class="lobe""#));
+    let albedo = lightlab::albedo::albedo_curves(&model, &params).unwrap();
+    assert_eq!(
+        p["albedo"].as_str().unwrap(),
+        lightlab::albedo::albedo_svg(&albedo, 480, 300).unwrap()
+    );
+    assert_eq!(p["summary"].as_str().unwrap(), albedo[0].summary());
+    // Refusals name the field.
+    let bad = post(addr, "/api/plots", &json!({"scene": scene, "object": 3}));
+    assert_eq!(bad.status, 422);
+    assert_eq!(
+        bad.problems(),
+        vec![("INVALID_OPTION".into(), "object".into())]
+    );
+    let bad = post(addr, "/api/plots", &json!({"scene": scene, "view": 120}));
+    assert_eq!(bad.status, 422);
+    assert_eq!(
+        bad.problems(),
+        vec![("INVALID_DIRECTION".into(), "view".into())]
+    );
+    assert_eq!(get(addr, "/api/plots").status, 405);
+    let js = get(addr, "/plots.js");
+    assert_eq!(js.status, 200);
+    assert!(String::from_utf8(js.body).unwrap().contains("/api/plots"));
+}

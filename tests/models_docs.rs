@@ -2,7 +2,7 @@
 //! made from the descriptors and parameter definitions, and every model
 //! has its own section, where `explain` and the lab link to it.
 
-use lightlab::lighting::tables::{models_table, params_table};
+use lightlab::lighting::tables::{channels_table, models_table, params_table};
 use lightlab::lighting::LightingModel;
 
 fn doc() -> String {
@@ -30,6 +30,12 @@ fn the_tables_are_made_from_the_model_list() {
         models_table(),
         "docs/MODELS.md's models table differs from the model list; paste this:\n{}",
         models_table()
+    );
+    assert_eq!(
+        table(&doc, "channels"),
+        channels_table(),
+        "docs/MODELS.md's channels table differs; paste this:\n{}",
+        channels_table()
     );
     assert_eq!(
         table(&doc, "parameters"),

@@ -35,6 +35,7 @@ fn sphere_scene(light: LightSource, model: LightingModel) -> Scene {
             ..Material::default()
         },
         detail: Some(384),
+        normals: Default::default(),
     }];
     scene.lights = vec![light];
     scene.observer = Observer {

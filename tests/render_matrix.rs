@@ -118,6 +118,7 @@ fn matrix_scene(shape: Shape, light: LightType) -> Scene {
         size: 1.2,
         material: material(),
         detail: None,
+        normals: Default::default(),
     }];
     s.observer = Observer {
         position: Vec3::new(5.0, 6.0, 9.5),
@@ -290,6 +291,7 @@ fn crowded_scene() -> Scene {
                 size: 0.35,
                 material: material(),
                 detail: None,
+                normals: Default::default(),
             });
         }
     }
@@ -521,6 +523,7 @@ fn ambient_scene(
                 ..material()
             },
             detail: None,
+            normals: Default::default(),
         })
         .collect();
     s.lights = vec![LightSource {

@@ -23,6 +23,7 @@ fn base_scene(shape: Shape, shading: ShadingModel) -> Scene {
             ..Material::default()
         },
         detail: None,
+        normals: Default::default(),
     };
     s.lights[0].position = Vec3::new(8.0, 9.0, 9.5);
     s.lights[0].intensity = Vec3::splat(30.0);

@@ -956,6 +956,15 @@ fn invalid_names() {
         "\"quadratic\"",
     );
 
+    let text = with_object(r#""normals": "angle""#);
+    let p = one_at(
+        &text,
+        ErrorCode::InvalidNormals,
+        "Object[0].normals",
+        "\"angle\"",
+    );
+    assert!(p.rule.contains("did you mean `angle-weighted`?"), "{p}");
+
     let text = scene_with(OBJ, LIGHT, OBS).replace("\"Gouraud\"", "\"Smooth\"");
     one_at(
         &text,
@@ -1316,6 +1325,7 @@ fn every_scene_file_code_is_produced() {
         "{\"Height\": 1000, \"Width\": 1000, \"Depth\": 1000}".into(),
         with_object(r#""base_colour": [-1, -1, -1], "ka": -1, "kd": 2"#),
         with_light(r#""falloff": "cubic""#),
+        with_object(r#""normals": "smooth""#),
         scene_with(
             r#"{"type": "blob", "position": [11, 0, 0]}, {}"#,
             r#"{"type": "x"}, {"type": "spot", "position": [-1, 0, 0], "direction": [0, 0, 0]}"#,

@@ -154,6 +154,7 @@ fn object(room: Vec3) -> impl Strategy<Value = Object> {
                 size,
                 material,
                 detail,
+                normals: Default::default(),
             })
         },
     )
@@ -307,6 +308,7 @@ fn the_largest_scene_is_far_below_the_size_limit() {
             position: Vec3::new(odd(i), odd(i + 1), odd(i + 2)),
             size: odd(i),
             detail: Some(100),
+            normals: Default::default(),
             material: Material {
                 ka: 0.123_456_79,
                 kd: Some(0.567_890_1),

@@ -3,8 +3,12 @@
 use std::path::PathBuf;
 
 use clap::Args;
+use clap::ValueEnum;
 use lightlab::lighting::Param;
-use lightlab::lobe::{lobe_curves_alphas, lobe_png, lobe_svg, LobeParams, LobeTerms, SAMPLES};
+use lightlab::lobe::{
+    lobe_3d_png, lobe_cartesian_png, lobe_cartesian_svg, lobe_curves_alphas, lobe_png, lobe_svg,
+    LobeParams, LobeTerms, SAMPLES,
+};
 
 use super::material::{models, plot_size, MaterialFlags};
 use super::output::{self, Format};
@@ -28,6 +32,9 @@ pub struct LobeArgs {
     /// Which terms to plot: all (their sum), ambient, diffuse or specular.
     #[arg(long, default_value = "all")]
     pub terms: String,
+    /// The kind of plot.
+    #[arg(long, value_enum, default_value = "polar")]
+    pub plot: Plot,
     /// The file to write: an SVG when the name ends in .svg, otherwise a PNG
     /// (named .png, or without an extension).
     #[arg(short, long, default_value = "lobe.png")]
@@ -43,9 +50,36 @@ pub struct LobeArgs {
     pub force: bool,
 }
 
+/// The kinds of lobe plot.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Plot {
+    /// Intensity as the distance from the point of incidence, in the plane
+    /// of incidence (BRDF explorers' plot).
+    Polar,
+    /// Intensity against the outgoing angle, in the plane of incidence.
+    Cartesian,
+    /// The lobe over the whole hemisphere, drawn by the renderer (PNG only;
+    /// a panel per model and alpha).
+    #[value(name = "3d")]
+    Solid,
+}
+
 /// The files to write, each with whether it is the SVG drawing.
 fn outputs(args: &LobeArgs) -> Result<Vec<(PathBuf, bool)>, lightlab::Error> {
-    let format = output::check(&args.output, args.force, &[Format::Png, Format::Svg])?;
+    let formats: &[Format] = match args.plot {
+        Plot::Polar | Plot::Cartesian => &[Format::Png, Format::Svg],
+        Plot::Solid => &[Format::Png],
+    };
+    if args.plot == Plot::Solid && args.svg {
+        return Err(lightlab::Error::one(
+            lightlab::Problem::new(
+                lightlab::ErrorCode::InvalidOption,
+                "a 3D lobe is drawn by the renderer as a PNG; --svg draws only the polar and cartesian plots",
+            )
+            .field("--svg"),
+        ));
+    }
+    let format = output::check(&args.output, args.force, formats)?;
     let mut writes = vec![(args.output.clone(), format == Format::Svg)];
     if args.svg && format == Format::Png {
         let svg = args.output.with_extension("svg");
@@ -89,10 +123,19 @@ pub fn run(args: LobeArgs) -> i32 {
     };
     for (path, svg) in &writes {
         let result = if *svg {
-            lobe_svg(&curves, &params, width, height)
-                .and_then(|text| lightlab::io::write_atomic(path, text.as_bytes(), args.force))
+            let text = match args.plot {
+                Plot::Polar => lobe_svg(&curves, &params, width, height),
+                Plot::Cartesian => lobe_cartesian_svg(&curves, &params, width, height),
+                Plot::Solid => unreachable!("refused by outputs()"),
+            };
+            text.and_then(|text| lightlab::io::write_atomic(path, text.as_bytes(), args.force))
         } else {
-            lobe_png(&curves, &params, width, height).and_then(|img| img.save_png(path, args.force))
+            let img = match args.plot {
+                Plot::Polar => lobe_png(&curves, &params, width, height),
+                Plot::Cartesian => lobe_cartesian_png(&curves, &params, width, height),
+                Plot::Solid => lobe_3d_png(&curves, &params, width, height),
+            };
+            img.and_then(|img| img.save_png(path, args.force))
         };
         if let Err(e) = result {
             return super::report(&e);

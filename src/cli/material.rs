@@ -50,6 +50,7 @@ impl MaterialFlags {
             minnaert_k: self.minnaert_k,
             bands: self.bands,
             terms: lightlab::lobe::LobeTerms::All,
+            view: None,
         }
     }
 

@@ -179,6 +179,10 @@ pub(crate) fn handle<'b>(
             "text/javascript; charset=utf-8",
             Body::Static(assets::CODE_JS.as_bytes()),
         ),
+        "/plots.js" if get => Response::ok(
+            "text/javascript; charset=utf-8",
+            Body::Static(assets::PLOTS_JS.as_bytes()),
+        ),
         "/style.css" if get => Response::ok(
             "text/css; charset=utf-8",
             Body::Static(assets::STYLE_CSS.as_bytes()),
@@ -193,18 +197,20 @@ pub(crate) fn handle<'b>(
         "/api/explain" if post => api_explain(req.body),
         "/api/check" if post => api_check(req.body),
         "/api/export" if post => super::export::api_export(req.body),
-        "/" | "/index.html" | "/app.js" | "/code.js" | "/style.css" | "/favicon.ico" | "/api/scene"
+        "/api/plots" if post => super::plots::api_plots(req.body),
+        "/" | "/index.html" | "/app.js" | "/code.js" | "/plots.js" | "/style.css" | "/favicon.ico"
+        | "/api/scene"
         | "/api/models" => {
             wrong_method(req, "GET, HEAD")
         }
-        "/api/render" | "/api/explain" | "/api/check" | "/api/export" => {
+        "/api/render" | "/api/explain" | "/api/check" | "/api/export" | "/api/plots" => {
             wrong_method(req, "POST")
         }
         _ => Response::problem(
             404,
             Problem::new(
                 ErrorCode::NotFound,
-                "no such page; the lab serves /, /app.js, /code.js, /style.css, /api/scene, /api/models, /api/render, /api/explain, /api/check and /api/export",
+                "no such page; the lab serves /, /app.js, /code.js, /plots.js, /style.css, /api/scene, /api/models, /api/render, /api/explain, /api/check, /api/export and /api/plots",
             )
             .field("path")
             .value(short(req.path)),

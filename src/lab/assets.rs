@@ -6,6 +6,8 @@ pub(crate) const INDEX_HTML: &str = include_str!("assets/index.html");
 pub(crate) const APP_JS: &str = include_str!("assets/app.js");
 /// The page's Code view (an ES module).
 pub(crate) const CODE_JS: &str = include_str!("assets/code.js");
+/// The page's lobe and energy view (an ES module).
+pub(crate) const PLOTS_JS: &str = include_str!("assets/plots.js");
 /// The page's style.
 pub(crate) const STYLE_CSS: &str = include_str!("assets/style.css");
 /// A small icon, so the browser's request for one is answered.

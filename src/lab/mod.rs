@@ -12,12 +12,14 @@
 //! | method and path | request | answer |
 //! |---|---|---|
 //! | `GET /` | | the page (HTML) |
-//! | `GET /app.js`, `GET /style.css` | | its script and style |
+//! | `GET /app.js`, `GET /code.js`, `GET /plots.js`, `GET /style.css` | | its scripts (the last two ES modules) and style |
 //! | `GET /api/scene` | | the starting scene as scene-file JSON |
 //! | `GET /api/models` | | [`catalogue::Catalogue`]: the lighting models, material parameters, shading models, compare grids, light types and shapes the page builds its controls from |
 //! | `POST /api/render` | [`RenderRequest`] | the picture, see below |
 //! | `POST /api/explain` | [`ExplainRequest`] | [`crate::explain::Explanation`] as JSON |
 //! | `POST /api/check` | [`CheckRequest`] | [`CheckAnswer`] as JSON |
+//! | `POST /api/export` | `ExportRequest` | the GLSL and WGSL as JSON, or the WebGL2 page |
+//! | `POST /api/plots` | `PlotsRequest`: `scene`, `lighting`, `object`, `incidence`, `view` | the model's polar and cartesian lobes and albedo curve (SVG) and the albedo's sentence, as JSON |
 //!
 //! `/api/render` answers with raw RGBA bytes (`application/octet-stream`,
 //! `width·height·4` bytes, rows from the top: ready for `putImageData`, no
@@ -102,6 +104,7 @@ pub mod catalogue;
 mod export;
 mod hosts;
 mod http;
+mod plots;
 mod pool;
 mod respond;
 mod server;

@@ -43,6 +43,27 @@ pub fn models_table() -> String {
     t
 }
 
+/// The channels table: which of each model's terms (their formulas, per
+/// light) the `ambient`, `diffuse` and `specular` channels show
+/// (`docs/MODELS.md#channels`); every model's ambient lights add to the
+/// `ambient` channel besides.
+pub fn channels_table() -> String {
+    let mut t = String::from("| model | `ambient` | `diffuse` | `specular` |\n|---|---|---|---|\n");
+    let cell = |f: Option<&str>| f.map_or("–".to_string(), str::to_string);
+    for m in LightingModel::ALL {
+        let d = m.descriptor();
+        t.push_str(&format!(
+            "| [{}](#{}) | {} | {} | {} |\n",
+            d.title,
+            d.name,
+            cell(d.formulas.ambient),
+            cell(d.formulas.diffuse),
+            cell(d.formulas.specular)
+        ));
+    }
+    t
+}
+
 /// The parameters table: key, symbol, kind and range, default, meaning.
 pub fn params_table() -> String {
     let mut t =

@@ -1,6 +1,8 @@
 //! Lobe plots: the reflected intensity of each lighting model as a function
-//! of the outgoing direction, in the plane of incidence, drawn as a polar
-//! plot the way BRDF explorers draw them.
+//! of the outgoing direction: in the plane of incidence as a polar plot the
+//! way BRDF explorers draw them ([`lobe_png`]) or as a graph against the
+//! angle ([`lobe_cartesian_png`]), and over the whole hemisphere as a 3D
+//! lobe drawn by the renderer ([`lobe_3d_png`]).
 //!
 //! The set-up: a surface point at the origin with normal N = +y, lit by one
 //! directional light of intensity 1 and white colour arriving at
@@ -13,9 +15,14 @@
 //! (docs/MODELS.md#lighting-models: every term, ambient included), computed by the same lighting
 //! code the renderer uses ([`crate::lighting::evaluate`]).
 
+mod cartesian;
 mod plot;
+mod solid;
 
 pub(crate) use plot::nice_scale;
+
+pub use cartesian::{lobe_cartesian_png, lobe_cartesian_svg, CartesianGeometry};
+pub use solid::{direction, lobe_3d_png, lobe_mesh};
 
 pub use plot::{check_plot_size, label_scale, lobe_png, lobe_svg, model_colour, PlotGeometry};
 
@@ -47,6 +54,9 @@ pub struct LobeParams {
     pub bands: u32,
     /// Which terms are plotted.
     pub terms: LobeTerms,
+    /// An outgoing angle to mark on the plot (degrees, −90..=90, positive
+    /// on the mirror side): the view direction V of a point being explained.
+    pub view: Option<f32>,
 }
 
 /// Which of a model's terms a lobe shows.
@@ -114,6 +124,7 @@ impl Default for LobeParams {
             minnaert_k: m.minnaert_k,
             bands: m.bands,
             terms: LobeTerms::All,
+            view: None,
         }
     }
 }
@@ -147,6 +158,13 @@ impl LobeParams {
             problems.push(
                 Problem::new(ErrorCode::InvalidDirection, "0 ≤ incidence ≤ 90")
                     .field("--incidence")
+                    .value(v.to_string()),
+            );
+        }
+        if let Some(v) = self.view.filter(|v| !(-90.0..=90.0).contains(v)) {
+            problems.push(
+                Problem::new(ErrorCode::InvalidDirection, "−90 ≤ view ≤ 90")
+                    .field("view")
                     .value(v.to_string()),
             );
         }
@@ -241,6 +259,13 @@ impl LobeCurve {
 /// The intensity of `model` reflected towards outgoing angle `angle`
 /// (degrees from the normal) under `params`.
 pub fn intensity(model: LightingModel, params: &LobeParams, angle: f32) -> f32 {
+    let t = angle.to_radians();
+    intensity_towards(model, params, Vec3::new(t.sin(), t.cos(), 0.0))
+}
+
+/// The intensity of `model` reflected towards the unit outgoing direction
+/// `v` (N = +y, the light as [`LobeParams::light_vector`]) under `params`.
+pub fn intensity_towards(model: LightingModel, params: &LobeParams, v: Vec3) -> f32 {
     let light = PreparedLight::new(&LightSource {
         kind: LightType::Directional,
         position: Vec3::ZERO,
@@ -252,8 +277,6 @@ pub fn intensity(model: LightingModel, params: &LobeParams, angle: f32) -> f32 {
         falloff: Falloff::None,
     });
     let material = PreparedMaterial::new(&params.material(), model);
-    let t = angle.to_radians();
-    let v = Vec3::new(t.sin(), t.cos(), 0.0);
     let (terms, _) = evaluate(model, &material, &light, Vec3::ZERO, Vec3::Y, v);
     params.terms.of(&terms).x
 }

@@ -19,12 +19,14 @@ use crate::render::{check_size, Image};
 use crate::scene::LightingModel;
 use crate::text::{draw_text, text_width};
 
-const BACKGROUND: [u8; 3] = [18, 18, 26];
-const GRID: [u8; 3] = [70, 70, 86];
-const AXIS: [u8; 3] = [170, 170, 185];
-const TEXT: [u8; 3] = [220, 220, 230];
-const LIGHT: [u8; 3] = [255, 214, 60];
-const MARGIN: f32 = 16.0;
+pub(super) const BACKGROUND: [u8; 3] = [18, 18, 26];
+pub(super) const GRID: [u8; 3] = [70, 70, 86];
+pub(super) const AXIS: [u8; 3] = [170, 170, 185];
+pub(super) const TEXT: [u8; 3] = [220, 220, 230];
+pub(super) const LIGHT: [u8; 3] = [255, 214, 60];
+pub(super) const MARGIN: f32 = 16.0;
+/// The colour of the view direction V (as the explain overlay draws V).
+pub(super) const VIEW: [u8; 3] = [80, 220, 240];
 
 /// The colour of a model's curve.
 pub fn model_colour(model: LightingModel) -> [u8; 3] {
@@ -113,7 +115,7 @@ pub fn label_scale(width: u32, height: u32) -> u32 {
 /// The plot's caption: the incidence, then each number parameter that a
 /// plotted model reads (alpha as the list plotted), and the terms shown
 /// unless all; `degrees` is how the angle's unit is written.
-fn title(params: &LobeParams, curves: &[LobeCurve], degrees: &str) -> String {
+pub(super) fn title(params: &LobeParams, curves: &[LobeCurve], degrees: &str) -> String {
     let m = params.material();
     let mut t = format!("incidence {}{degrees}", num(params.incidence));
     if params.terms != super::LobeTerms::All {
@@ -271,6 +273,24 @@ pub fn lobe_png(
         ts,
         LIGHT,
     );
+    // The view direction being explained.
+    if let Some(v) = params.view {
+        line(
+            &mut img,
+            [g.cx, g.cy],
+            g.at(v, g.radius),
+            Pen::solid(VIEW, 2),
+        );
+        let [vx, vy] = g.at(v, g.radius + 10.0);
+        draw_text(
+            &mut img,
+            vx as i64 - glyph / 2,
+            vy as i64 - glyph / 2,
+            "V",
+            ts,
+            VIEW,
+        );
+    }
     // The curves.
     for c in curves {
         let pen = Pen::solid(c.colour(), 2);
@@ -310,7 +330,7 @@ pub fn lobe_png(
     Ok(img)
 }
 
-fn hex(c: [u8; 3]) -> String {
+pub(super) fn hex(c: [u8; 3]) -> String {
     format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
 }
 
@@ -449,6 +469,21 @@ pub fn lobe_svg(
         m[1],
         hex(LIGHT)
     );
+    if let Some(v) = params.view {
+        let (e, t) = (g.at(v, g.radius), g.at(v, g.radius + 12.0));
+        let _ = writeln!(
+            s,
+            r#"<line class="view" x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{}" stroke-width="2"/><text x="{:.2}" y="{:.2}" fill="{}" text-anchor="middle">V</text>"#,
+            g.cx,
+            g.cy,
+            e[0],
+            e[1],
+            hex(VIEW),
+            t[0],
+            t[1],
+            hex(VIEW)
+        );
+    }
     // Curves.
     for c in curves {
         let points: Vec<String> = c.points.iter().map(|p| pt(g.to_pixel(p))).collect();

@@ -175,6 +175,21 @@ impl Geometry {
         Ok(g)
     }
 
+    /// The geometry of meshes given as they are (in world space), each
+    /// with its material and normal rule, in place of a scene's objects and
+    /// room: surface i is [`SurfaceKind::Object`]`(i)`.
+    pub fn from_meshes(meshes: Vec<(Mesh, Material, NormalRule)>) -> Geometry {
+        let mut g = Geometry::default();
+        for (i, (mesh, material, rule)) in meshes.into_iter().enumerate() {
+            g.push(
+                SurfaceKind::Object(i),
+                &material,
+                Tessellated::of(mesh, rule),
+            );
+        }
+        g
+    }
+
     /// Takes the objects' materials from `scene` (whose shapes are the ones
     /// this geometry was built from).
     pub fn update_materials(&mut self, scene: &Scene) {

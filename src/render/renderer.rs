@@ -55,6 +55,8 @@ pub struct Renderer {
     isa: Option<InstructionSet>,
     segments: Vec<Segment>,
     view: super::channel::View,
+    /// Whether this frame's geometry was given ([`Renderer::render_meshes`]).
+    given: bool,
 }
 
 impl Default for Image {
@@ -72,6 +74,33 @@ impl Renderer {
     /// Renders `scene` and returns the image (valid until the next call).
     pub fn render(&mut self, scene: &Scene, options: &RenderOptions) -> Result<&Image> {
         self.frame(scene, options, Target::Picture)?;
+        Ok(&self.image)
+    }
+
+    /// Renders `meshes` (world space, each with its material and normal
+    /// rule) in place of `scene`'s objects and room, lit by the scene's
+    /// lights and seen by its observer, with the scene's models unless
+    /// `options` overrides them. Surface i of [`Renderer::geometry`] is
+    /// mesh i. (For pictures of things that are not scenes, such as a 3D
+    /// lobe; `explain` explains scenes, not these.)
+    pub fn render_meshes(
+        &mut self,
+        meshes: Vec<(
+            crate::geometry::Mesh,
+            crate::scene::Material,
+            crate::geometry::NormalRule,
+        )>,
+        scene: &Scene,
+        options: &RenderOptions,
+    ) -> Result<&Image> {
+        options.check()?;
+        self.geometry = Geometry::from_meshes(meshes);
+        // The next scene is tessellated afresh.
+        self.key = None;
+        self.given = true;
+        let drawn = self.frame(scene, options, Target::Picture);
+        self.given = false;
+        drawn?;
         Ok(&self.image)
     }
 
@@ -95,7 +124,9 @@ impl Renderer {
         let shading = options.shading.unwrap_or(scene.shading);
         // Prepare: tessellate only when the shapes or the room changed.
         let mut tessellation = std::time::Duration::ZERO;
-        if !self.key.as_ref().is_some_and(|k| k.matches(scene)) {
+        if self.given {
+            // `render_meshes` set the geometry.
+        } else if !self.key.as_ref().is_some_and(|k| k.matches(scene)) {
             let start = std::time::Instant::now();
             self.geometry = Geometry::build(scene)?;
             self.key = Some(GeometryKey::of(scene));

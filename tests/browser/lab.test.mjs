@@ -588,6 +588,45 @@ async function main() {
       await andDrawn(page, () => page.selectOption('#shading', 'Gouraud'));
     });
 
+    await step('the lobe and energy view shows the model\'s albedo curve and follows a click', async () => {
+      await andDrawn(page, () => page.selectOption('#lighting', 'GGX'));
+      await page.waitForFunction(() => document.getElementById('plots').dataset.shown === 'GGX', null, { timeout: 30000 });
+      // The albedo plot has the model's curve and the ρ = 1 line; the
+      // sentence says where GGX creates energy.
+      assert.ok(await page.$('#plot-albedo svg polyline'), 'an albedo curve is drawn');
+      assert.match(await page.textContent('#plots-summary'), /GGX creates energy/);
+      assert.ok(await page.$('#plot-lobe svg polyline.lobe'), 'a polar lobe is drawn');
+      assert.ok(await page.$('#plot-cartesian svg polyline.lobe'), 'a cartesian lobe is drawn');
+      assert.equal(await page.$('#plot-lobe svg line.view'), null, 'no V before a click');
+      // A click on the sphere plots the lobe at that point, V marked.
+      const before = await page.textContent('#plots-incidence');
+      await page.click('#view', { position: { x: 400, y: 300 } });
+      await page.waitForFunction(() => document.querySelector('#plot-lobe svg line.view'), null, { timeout: 30000 });
+      const after = await page.textContent('#plots-incidence');
+      assert.notEqual(after, before, `the incidence follows the click (${before} → ${after})`);
+      assert.match(after, /V at -?\d/);
+      await andDrawn(page, () => page.selectOption('#lighting', 'Phong'));
+      await page.waitForFunction(() => document.getElementById('plots').dataset.shown === 'Phong', null, { timeout: 30000 });
+    });
+
+    await step('the normal channel and the Vertex normals menu', async () => {
+      await andDrawn(page, () => page.selectOption('#channel', 'normal'));
+      // At the picture's centre the sphere faces the camera: (N + 1)/2 has
+      // blue above red and green.
+      const [r, g, b] = await page.evaluate(() => window.__t.pixel(400, 300));
+      assert.ok(b > 180 && b > r && b > g, `normal colour at the centre (${r}, ${g}, ${b})`);
+      const welded = await page.evaluate(() => window.__t.pixels().d.slice());
+      await andDrawn(page, () => page.selectOption('#normals', 'face'));
+      assert.match(await page.evaluate(() => JSON.stringify(window.__lab.scene)), /"normals":\s*"face"/);
+      const face = await page.evaluate(() => window.__t.pixels().d.slice());
+      let changed = 0;
+      for (let i = 0; i < face.length; i += 4) if (face[i] !== welded[i]) changed++;
+      assert.ok(changed > 1000, `face normals change the normal channel (${changed} pixels)`);
+      await andDrawn(page, () => page.selectOption('#normals', 'welded'));
+      assert.doesNotMatch(await page.evaluate(() => JSON.stringify(window.__lab.scene)), /normals/);
+      await andDrawn(page, () => page.selectOption('#channel', 'final'));
+    });
+
     await step('two tabs keep their own scenes', async () => {
       const other = await openLab(browser.context, server.url);
       await andDrawn(other, () => other.selectOption('#shape', 'torus'));

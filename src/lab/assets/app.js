@@ -838,6 +838,7 @@
 
   function showExplanation(ex, where) {
     lab.explained = ex;
+    window.dispatchEvent(new CustomEvent('lightlab:explained', { detail: ex }));
     lab.explains = (lab.explains || 0) + 1;
     $('explain').classList.remove('stale');
     const sum = $('explain-summary');
