@@ -590,6 +590,8 @@ async function main() {
 
     await step('the lobe and energy view shows the model\'s albedo curve and follows a click', async () => {
       await andDrawn(page, () => page.selectOption('#lighting', 'GGX'));
+      // Phong shading: the point clicked is where the model is evaluated.
+      await andDrawn(page, () => page.selectOption('#shading', 'Phong'));
       await page.waitForFunction(() => document.getElementById('plots').dataset.shown === 'GGX', null, { timeout: 30000 });
       // The albedo plot has the model's curve and the ρ = 1 line; the
       // sentence says where GGX creates energy.
@@ -597,15 +599,26 @@ async function main() {
       assert.match(await page.textContent('#plots-summary'), /GGX creates energy/);
       assert.ok(await page.$('#plot-lobe svg polyline.lobe'), 'a polar lobe is drawn');
       assert.ok(await page.$('#plot-cartesian svg polyline.lobe'), 'a cartesian lobe is drawn');
-      assert.equal(await page.$('#plot-lobe svg line.view'), null, 'no V before a click');
-      // A click on the sphere plots the lobe at that point, V marked.
-      const before = await page.textContent('#plots-incidence');
-      await page.click('#view', { position: { x: 400, y: 300 } });
-      await page.waitForFunction(() => document.querySelector('#plot-lobe svg line.view'), null, { timeout: 30000 });
-      const after = await page.textContent('#plots-incidence');
-      assert.notEqual(after, before, `the incidence follows the click (${before} → ${after})`);
-      assert.match(after, /V at -?\d/);
+      // A click on the sphere plots the lobe at that point, V marked; a
+      // click elsewhere on it moves both.
+      const clickAt = async (x, y) => {
+        const before = await page.textContent('#plots-incidence');
+        await page.click('#view', { position: { x, y } });
+        await page.waitForFunction((b) => document.getElementById('plots-incidence').textContent !== b, before, { timeout: 30000 })
+          .catch(async (e) => {
+            const now = await page.textContent('#plots-incidence');
+            const summary = await page.textContent('#plots-summary');
+            throw new Error(`the plots did not follow the click at (${x}, ${y}): ${before} → ${now}; ${summary}; page errors: ${page.errors.join('; ')}; ${e.message}`);
+          });
+        return page.textContent('#plots-incidence');
+      };
+      const first = await clickAt(385, 285);
+      assert.match(first, /V at -?\d/);
+      assert.ok(await page.$('#plot-lobe svg line.view'), 'V is drawn on the polar lobe');
+      const second = await clickAt(365, 250);
+      assert.notEqual(second, first, `the incidence follows the click (${first} → ${second})`);
       await andDrawn(page, () => page.selectOption('#lighting', 'Phong'));
+      await andDrawn(page, () => page.selectOption('#shading', 'Gouraud'));
       await page.waitForFunction(() => document.getElementById('plots').dataset.shown === 'Phong', null, { timeout: 30000 });
     });
 

@@ -10,11 +10,12 @@ const view = $('plots');
 // The point explained last: incidence and view angle, and its object.
 let at = null;
 
-// θi = acos(N·L) of the first light that has a direction; θo = acos(N·V),
-// positive when V lies on the mirror side of N (its tangent part opposite
-// L's).
+// At the evaluation of largest weight (the point itself under Phong and
+// Flat shading, the nearest vertex under Gouraud): θi = acos(N·L) of the
+// first light that has a direction; θo = acos(N·V), positive when V lies on
+// the mirror side of N (its tangent part opposite L's).
 function angles(ex) {
-  const ev = (ex.evaluations || [])[0];
+  const ev = (ex.evaluations || []).reduce((a, b) => (!a || b.weight > a.weight ? b : a), null);
   if (!ev) return null;
   const light = (ev.lights || []).find((l) => Array.isArray(l.L));
   if (!light) return null;
