@@ -1354,6 +1354,10 @@ fn plots_give_the_models_lobes_and_albedo_curve_for_the_object() {
     );
     assert!(p["lobe"].as_str().unwrap().contains(r#"class="view""#));
     assert!(p["cartesian"].as_str().unwrap().contains(r#"class="lobe""#));
+    assert!(p["solid"]
+        .as_str()
+        .unwrap()
+        .starts_with("data:image/png;base64,iVBOR"));
     let albedo = lightlab::albedo::albedo_curves(&model, &params).unwrap();
     assert_eq!(
         p["albedo"].as_str().unwrap(),

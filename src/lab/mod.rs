@@ -19,7 +19,7 @@
 //! | `POST /api/explain` | [`ExplainRequest`] | [`crate::explain::Explanation`] as JSON |
 //! | `POST /api/check` | [`CheckRequest`] | [`CheckAnswer`] as JSON |
 //! | `POST /api/export` | `ExportRequest` | the GLSL and WGSL as JSON, or the WebGL2 page |
-//! | `POST /api/plots` | `PlotsRequest`: `scene`, `lighting`, `object`, `incidence`, `view` | the model's polar and cartesian lobes and albedo curve (SVG) and the albedo's sentence, as JSON |
+//! | `POST /api/plots` | `PlotsRequest`: `scene`, `lighting`, `object`, `incidence`, `view` | the model's polar and cartesian lobes and albedo curve (SVG), its 3D lobe (a PNG data URL) and the albedo's sentence, as JSON |
 //!
 //! `/api/render` answers with raw RGBA bytes (`application/octet-stream`,
 //! `width·height·4` bytes, rows from the top: ready for `putImageData`, no

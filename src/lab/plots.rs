@@ -1,7 +1,8 @@
 //! `POST /api/plots`: the lab's lobe and energy view. For the lighting
 //! model and the material of the object the controls edit, the lobe in the
-//! plane of incidence (polar and cartesian, with V marked when the page
-//! sends the explained point's view angle) and the directional albedo curve
+//! plane of incidence (polar and cartesian) and over the hemisphere (3D),
+//! with V marked when the page sends the explained point's view angle, and
+//! the directional albedo curve
 //! with its sentence saying where the model creates or loses energy
 //! (`docs/MODELS.md#directional-albedo`).
 
@@ -13,7 +14,10 @@ use super::http::Response;
 use crate::albedo::{albedo_curves, albedo_svg};
 use crate::error::{Error, ErrorCode, Problem};
 use crate::io::Missing;
-use crate::lobe::{lobe_cartesian_svg, lobe_curves, lobe_svg, LobeParams, SAMPLES};
+use base64::engine::general_purpose::STANDARD;
+use base64::Engine;
+
+use crate::lobe::{lobe_3d_png, lobe_cartesian_svg, lobe_curves, lobe_svg, LobeParams, SAMPLES};
 
 /// The size of each plot, in SVG units.
 const PLOT_SIZE: (u32, u32) = (480, 300);
@@ -51,6 +55,8 @@ struct Plots {
     lobe: String,
     /// The cartesian lobe (SVG).
     cartesian: String,
+    /// The 3D lobe, drawn by the renderer, as a `data:image/png;base64,` URL.
+    solid: String,
     /// The directional albedo curve (SVG).
     albedo: String,
     /// Where the model creates or loses energy, in a sentence.
@@ -98,6 +104,10 @@ pub(crate) fn api_plots(body: &[u8]) -> Response<'static> {
             incidence: params.incidence,
             lobe: lobe_svg(&curves, &params, w, h)?,
             cartesian: lobe_cartesian_svg(&curves, &params, w, h)?,
+            solid: format!(
+                "data:image/png;base64,{}",
+                STANDARD.encode(lobe_3d_png(&curves, &params, w, h)?.encode_png()?)
+            ),
             albedo: albedo_svg(&albedo, w, h)?,
             summary: albedo.first().map(|c| c.summary()).unwrap_or_default(),
         })

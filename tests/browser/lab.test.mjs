@@ -599,6 +599,7 @@ async function main() {
       assert.match(await page.textContent('#plots-summary'), /GGX creates energy/);
       assert.ok(await page.$('#plot-lobe svg polyline.lobe'), 'a polar lobe is drawn');
       assert.ok(await page.$('#plot-cartesian svg polyline.lobe'), 'a cartesian lobe is drawn');
+      assert.match(await page.getAttribute('#plot-solid', 'src'), /^data:image\/png;base64,/);
       // A click on the sphere plots the lobe at that point, V marked; a
       // click elsewhere on it moves both.
       const clickAt = async (x, y) => {

@@ -64,6 +64,7 @@ async function refresh() {
     $('plot-lobe').innerHTML = answer.lobe;
     $('plot-cartesian').innerHTML = answer.cartesian;
     $('plot-albedo').innerHTML = answer.albedo;
+    $('plot-solid').src = answer.solid;
     $('plots-summary').textContent = answer.summary;
     $('plots-object').textContent = `object ${req.object}`;
     $('plots-incidence').textContent = `${Math.round(answer.incidence * 10) / 10}°`
