@@ -208,3 +208,56 @@ fn the_command_draws_a_channel_and_refuses_unknown_ones() {
     assert!(!dir.join("x.png").exists());
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn on_the_default_scene_only_a_highlight_reaches_white() {
+    // The default light leaves ambient + diffuse below 1 on the sphere
+    // (docs/SCENE_FORMAT.md, the default intensity), under the two classic
+    // models with a highlight; the highlight itself does reach 1.
+    let scene = Scene::default();
+    for lighting in [LightingModel::Phong, LightingModel::BlinnPhong] {
+        let opts = RenderOptions {
+            lighting: Some(lighting),
+            shading: Some(ShadingModel::Phong),
+            ..RenderOptions::sized(400, 300)
+        };
+        let mut r = Renderer::new();
+        let whole = r.render(&scene, &opts).unwrap().data.clone();
+        let on_sphere: Vec<bool> = (0..300u32)
+            .flat_map(|y| (0..400u32).map(move |x| (x, y)))
+            .map(|(x, y)| r.fragment_at(x, y).is_some_and(|f| f.triangle.surface == 0))
+            .collect();
+        let parts: Vec<Vec<u8>> = [Channel::Ambient, Channel::Diffuse]
+            .into_iter()
+            .map(|channel| {
+                picture(
+                    &scene,
+                    &opts,
+                    View {
+                        channel,
+                        light: None,
+                    },
+                )
+            })
+            .collect();
+        let mut brightest = 0;
+        let mut white = 0;
+        for (i, &sphere) in on_sphere.iter().enumerate() {
+            if !sphere {
+                continue;
+            }
+            for c in 0..3 {
+                brightest = brightest.max(parts[0][3 * i + c] as u32 + parts[1][3 * i + c] as u32);
+            }
+            white += (whole[3 * i..3 * i + 3] == [255, 255, 255]) as usize;
+        }
+        assert!(
+            brightest < 250,
+            "{lighting:?}: ambient + diffuse reaches {brightest}/255"
+        );
+        assert!(
+            white > 20,
+            "{lighting:?}: the highlight reaches white at {white} pixels"
+        );
+    }
+}
