@@ -85,9 +85,40 @@ pub(crate) fn shade8<M: Model, B: Backend>(
     let v = (V8::splat(eye) - p).normalize_or_zero();
     let mut sum = V8::splat(Vec3::ZERO);
     for (light, k) in lights.iter().zip(constants) {
-        sum = sum + light_terms::<M, B>(m, light, k, p, n, v).sum();
+        sum = sum + light_sum::<M, B>(m, light, k, p, n, v);
     }
     sum.clamp01()
+}
+
+/// [`light_terms`]' sum, with the lanes where the light is undefined set
+/// to zero once, on the sum, rather than on each term: the same bits
+/// (where it is defined the terms are summed in the same order; elsewhere
+/// both give +0), three selects instead of nine.
+#[inline(always)]
+fn light_sum<M: Model, B: Backend>(
+    m: &PreparedMaterial,
+    light: &PreparedLight,
+    k: &TermConstants,
+    p: V8<B>,
+    n: V8<B>,
+    v: V8<B>,
+) -> V8<B> {
+    if light.kind == LightType::Ambient {
+        return Terms {
+            ambient: V8::splat(k.ambient),
+            ..Terms::zero()
+        }
+        .sum();
+    }
+    let (l, scale, defined) = sample_lanes(light, p);
+    let x = Local {
+        n,
+        l,
+        v,
+        nl: n.dot(l),
+        scale,
+    };
+    V8::select(defined, M::terms(&x, m, k).sum(), V8::splat(Vec3::ZERO))
 }
 
 /// One light's terms at point `p` with unit normal `n` and unit view
