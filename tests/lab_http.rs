@@ -285,6 +285,10 @@ fn compare_gives_one_labelled_panel_per_model_each_equal_to_its_own_render() {
         .map(|m| format!("{}/gouraud", m.name()))
         .collect();
     let n = LightingModel::COUNT as u32;
+    let channels: Vec<String> = lightlab::render::Channel::ALL
+        .iter()
+        .map(|c| format!("lambert/gouraud/{}", c.name()))
+        .collect();
     let cases = [
         (
             "lighting",
@@ -297,6 +301,12 @@ fn compare_gives_one_labelled_panel_per_model_each_equal_to_its_own_render() {
             3,
             1,
             vec!["lambert/flat", "lambert/gouraud", "lambert/phong"],
+        ),
+        (
+            "channel",
+            4,
+            channels.len().div_ceil(4) as u32,
+            channels.iter().map(String::as_str).collect(),
         ),
     ];
     for (by, cols, rows, panels) in cases {
@@ -319,10 +329,12 @@ fn compare_gives_one_labelled_panel_per_model_each_equal_to_its_own_render() {
         assert_eq!(a.body.len(), (w * h * 4) as usize);
         let sheet = rgb_of(&a.body);
         for (i, name) in panels.iter().enumerate() {
-            let (l, s) = name.split_once('/').unwrap();
+            let parts: Vec<&str> = name.split('/').collect();
+            let (l, s) = (parts[0], parts[1]);
+            let channel = parts.get(2).copied().unwrap_or("final");
             let (_, _, alone) = render_rgba(
                 addr,
-                &json!({ "scene": scene, "width": pw, "height": ph, "lighting": l, "shading": s }),
+                &json!({ "scene": scene, "width": pw, "height": ph, "lighting": l, "shading": s, "channel": channel }),
             );
             let (col, row) = (i as u32 % cols, i as u32 / cols);
             for y in 0..ph {

@@ -322,11 +322,12 @@ pub(super) fn side(v: u64) -> u32 {
     u32::try_from(v).unwrap_or(u32::MAX)
 }
 
-/// The panels of a picture: columns, rows, and each panel's models.
+/// The panels of a picture: columns, rows, and each panel's models and
+/// channel (`None`: the request's own).
 struct Layout {
     columns: u32,
     rows: u32,
-    panels: Vec<(LightingModel, ShadingModel)>,
+    panels: Vec<(LightingModel, ShadingModel, Option<Channel>)>,
 }
 
 /// The `compare` of a request: none, or which models the panels vary
@@ -337,10 +338,11 @@ fn compare_by(compare: Option<&str>) -> Result<Option<CompareBy>, Error> {
         Some("lighting") => Ok(Some(CompareBy::Lighting)),
         Some("shading") => Ok(Some(CompareBy::Shading)),
         Some("both") => Ok(Some(CompareBy::Both)),
+        Some("channel") => Ok(Some(CompareBy::Channel)),
         Some(_) => Err(Error::one(
             Problem::new(
                 ErrorCode::TypeMismatch,
-                "one of off, lighting, shading, both",
+                "one of off, lighting, shading, both, channel",
             )
             .field("compare")
             .value(short(compare.unwrap_or_default())),
@@ -360,7 +362,7 @@ fn layout(
         None => Layout {
             columns: 1,
             rows: 1,
-            panels: vec![(l0, s0)],
+            panels: vec![(l0, s0, None)],
         },
         Some(by) => {
             let (columns, rows) = by.grid();
@@ -370,7 +372,10 @@ fn layout(
                 panels: by
                     .panels(l0, s0)
                     .into_iter()
-                    .map(|p| (p.lighting, p.shading))
+                    .map(|p| {
+                        let channel = (by == CompareBy::Channel).then_some(p.channel);
+                        (p.lighting, p.shading, channel)
+                    })
                     .collect(),
             }
         }
@@ -499,7 +504,11 @@ fn render_request<'b>(
         bufs.out.clear();
         bufs.out.resize(w_us * h as usize * channels, 255);
     }
-    for (i, &(l, s)) in layout.panels.iter().enumerate() {
+    for (i, &(l, s, channel)) in layout.panels.iter().enumerate() {
+        renderer.set_view(View {
+            channel: channel.unwrap_or(view.channel),
+            ..view
+        });
         let opts = RenderOptions {
             width: pw,
             height: ph,
@@ -540,7 +549,10 @@ fn render_request<'b>(
     let panels: Vec<String> = layout
         .panels
         .iter()
-        .map(|(l, s)| format!("{}/{}", l.name(), s.name()))
+        .map(|(l, s, c)| match c {
+            Some(c) => format!("{}/{}/{}", l.name(), s.name(), c.name()),
+            None => format!("{}/{}", l.name(), s.name()),
+        })
         .collect();
     let (content_type, body) = if png {
         ("image/png", Body::Borrowed(bufs.png.as_slice()))

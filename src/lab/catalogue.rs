@@ -162,6 +162,11 @@ pub fn catalogue() -> Catalogue {
                 Some(CompareBy::Both),
                 format!("All {} combinations", n * s),
             ),
+            compare(
+                "channel",
+                Some(CompareBy::Channel),
+                format!("The {} channels", Channel::ALL.len()),
+            ),
         ],
         lights: LightType::ALL
             .iter()

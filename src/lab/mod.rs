@@ -30,7 +30,8 @@
 //! `compare` there is one panel; `"compare": "lighting"` gives every
 //! lighting model, at most four a row, `"shading"` the three shading models
 //! side by side, `"both"` every combination (a row per lighting model, a
-//! column per shading model): the grids of [`crate::compare::CompareBy::grid`],
+//! column per shading model), `"channel"` every channel of the picture
+//! (its `X-Panels` entries then `lighting/shading/channel`): the grids of [`crate::compare::CompareBy::grid`],
 //! listed by `GET /api/models`. `width` and `height` are the size of one panel. `Server-Timing`
 //! gives the time spent drawing (and encoding) the picture.
 //!

@@ -357,7 +357,7 @@ async function main() {
       assert.equal(scene.Object[0].ka, 0.5, 'the picture shows the last value');
     });
 
-    await step('compare shows every lighting model, labelled, then the three shading models', async () => {
+    await step('compare shows every lighting model, labelled, then the three shading models, then the channels', async () => {
       const cat = await page.evaluate(async () => (await fetch('/api/models')).json());
       await andDrawn(page, () => page.selectOption('#compare', 'lighting'));
       const labels = await page.$$eval('#labels .panel span', (s) => s.map((e) => e.textContent));
@@ -384,6 +384,9 @@ async function main() {
       await andDrawn(page, () => page.selectOption('#compare', 'shading'));
       const labels3 = await page.$$eval('#labels .panel span', (s) => s.map((e) => e.textContent));
       assert.deepEqual(labels3, ['Flat', 'Gouraud', 'Phong']);
+      await andDrawn(page, () => page.selectOption('#compare', 'channel'));
+      const labels9 = await page.$$eval('#labels .panel span', (s) => s.map((e) => e.textContent));
+      assert.deepEqual(labels9, cat.channels.map((c) => c.title));
       await andDrawn(page, () => page.selectOption('#compare', 'off'));
       assert.equal(await page.$$eval('#labels .panel', (p) => p.length), 0);
     });

@@ -689,7 +689,7 @@
     canvas.style.width = s.width + 'px';
     canvas.style.height = s.height + 'px';
     if (s.compare === 'off') return;
-    s.panels.forEach(([l, sh], i) => {
+    s.panels.forEach(([l, sh, ch], i) => {
       const col = i % s.columns;
       const row = Math.floor(i / s.columns);
       const div = document.createElement('div');
@@ -701,8 +701,10 @@
       const span = document.createElement('span');
       const lt = title(l);
       const st = title(sh);
+      const channel = CAT.channels.find((c) => c.name === ch);
       span.textContent = s.compare === 'lighting' ? lt
-        : s.compare === 'shading' ? st : `${lt} · ${st}`;
+        : s.compare === 'shading' ? st
+          : s.compare === 'channel' ? (channel ? channel.title : ch) : `${lt} · ${st}`;
       if (s.compare === 'both' || s.compare === 'shading') span.title = `${lt} lighting, ${st} shading`;
       div.appendChild(span);
       box.appendChild(div);
