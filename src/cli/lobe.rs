@@ -122,20 +122,18 @@ pub fn run(args: LobeArgs) -> i32 {
         Err(e) => return super::report(&e),
     };
     for (path, svg) in &writes {
-        let result = if *svg {
-            let text = match args.plot {
-                Plot::Polar => lobe_svg(&curves, &params, width, height),
-                Plot::Cartesian => lobe_cartesian_svg(&curves, &params, width, height),
-                Plot::Solid => unreachable!("refused by outputs()"),
-            };
-            text.and_then(|text| lightlab::io::write_atomic(path, text.as_bytes(), args.force))
-        } else {
-            let img = match args.plot {
-                Plot::Polar => lobe_png(&curves, &params, width, height),
-                Plot::Cartesian => lobe_cartesian_png(&curves, &params, width, height),
-                Plot::Solid => lobe_3d_png(&curves, &params, width, height),
-            };
-            img.and_then(|img| img.save_png(path, args.force))
+        let text = |t: lightlab::Result<String>| {
+            t.and_then(|t| lightlab::io::write_atomic(path, t.as_bytes(), args.force))
+        };
+        let png =
+            |i: lightlab::Result<lightlab::Image>| i.and_then(|i| i.save_png(path, args.force));
+        let result = match (*svg, args.plot) {
+            (true, Plot::Polar) => text(lobe_svg(&curves, &params, width, height)),
+            (true, Plot::Cartesian) => text(lobe_cartesian_svg(&curves, &params, width, height)),
+            (false, Plot::Polar) => png(lobe_png(&curves, &params, width, height)),
+            (false, Plot::Cartesian) => png(lobe_cartesian_png(&curves, &params, width, height)),
+            // `outputs` names no SVG file for a 3D lobe.
+            (_, Plot::Solid) => png(lobe_3d_png(&curves, &params, width, height)),
         };
         if let Err(e) = result {
             return super::report(&e);
