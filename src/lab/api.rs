@@ -733,7 +733,14 @@ mod tests {
         // A row per lighting model, a column per shading model.
         let b = layout(Some("both"), &scene, None, None).unwrap();
         assert_eq!((b.columns, b.rows as usize, b.panels.len()), (3, n, 3 * n));
-        assert_eq!(b.panels[3], (LightingModel::ALL[1], ShadingModel::Flat));
+        assert_eq!(
+            b.panels[3],
+            (LightingModel::ALL[1], ShadingModel::Flat, None)
+        );
+        // Every channel, four a row, each panel naming its own.
+        let c = layout(Some("channel"), &scene, None, None).unwrap();
+        assert_eq!((c.columns, c.panels.len()), (4, Channel::ALL.len()));
+        assert_eq!(c.panels[4].2, Some(Channel::ALL[4]));
         assert!(layout(Some("colour"), &scene, None, None).is_err());
     }
 
