@@ -68,13 +68,19 @@ pub(crate) fn light_terms<M: Model, B: Backend>(
         nl: n.dot(l),
         scale,
     };
-    Terms::select(defined, M::terms(&x, m, k))
+    let mut t = M::terms(&x, m, k);
+    // No specular constant (ks = 0, or a channel without it): no specular
+    // term, exactly, as `light_sum` leaves it out.
+    if k.specular == Vec3::ZERO {
+        t.specular = V8::splat(Vec3::ZERO);
+    }
+    Terms::select(defined, t)
 }
 
 /// The clamped colour at the lanes' points under model `M`: the sum of
 /// every light's [`light_terms`]; `constants[k]` belong to `lights[k]`.
 #[inline(always)]
-pub(crate) fn shade8<M: Model, B: Backend>(
+pub(crate) fn shade8<M: Model, B: Backend, const SPEC: bool>(
     m: &PreparedMaterial,
     lights: &[PreparedLight],
     constants: &[TermConstants],
@@ -85,7 +91,7 @@ pub(crate) fn shade8<M: Model, B: Backend>(
     let v = (V8::splat(eye) - p).normalize_or_zero();
     let mut sum = V8::splat(Vec3::ZERO);
     for (light, k) in lights.iter().zip(constants) {
-        sum = sum + light_sum::<M, B>(m, light, k, p, n, v);
+        sum = sum + light_sum::<M, B, SPEC>(m, light, k, p, n, v);
     }
     sum.clamp01()
 }
@@ -93,9 +99,12 @@ pub(crate) fn shade8<M: Model, B: Backend>(
 /// [`light_terms`]' sum, with the lanes where the light is undefined set
 /// to zero once, on the sum, rather than on each term: the same bits
 /// (where it is defined the terms are summed in the same order; elsewhere
-/// both give +0), three selects instead of nine.
+/// both give +0), three selects instead of nine. Without `SPEC` (no light
+/// has a specular constant on this surface: ks = 0, as on the room's
+/// walls) the specular term is not computed at all; with it, a light
+/// without a specular constant adds none, as in [`light_terms`].
 #[inline(always)]
-fn light_sum<M: Model, B: Backend>(
+fn light_sum<M: Model, B: Backend, const SPEC: bool>(
     m: &PreparedMaterial,
     light: &PreparedLight,
     k: &TermConstants,
@@ -118,7 +127,13 @@ fn light_sum<M: Model, B: Backend>(
         nl: n.dot(l),
         scale,
     };
-    V8::select(defined, M::terms(&x, m, k).sum(), V8::splat(Vec3::ZERO))
+    let t = M::terms(&x, m, k);
+    let sum = if SPEC && k.specular != Vec3::ZERO {
+        t.sum()
+    } else {
+        t.ambient + t.diffuse
+    };
+    V8::select(defined, sum, V8::splat(Vec3::ZERO))
 }
 
 /// One light's terms at point `p` with unit normal `n` and unit view
@@ -203,7 +218,7 @@ pub(crate) fn shade_with(
     impl Visit for With<'_> {
         type Output = Vec3;
         fn visit<M: Model>(self) -> Vec3 {
-            shade8::<M, Scalar>(
+            shade8::<M, Scalar, true>(
                 self.m,
                 self.lights,
                 self.constants,
@@ -403,10 +418,19 @@ mod tests {
             let m = PreparedMaterial::new(&mat, model);
             let (pl, nl) = (lanes::<B>(&p), lanes::<B>(&n));
             let k: Vec<_> = lights.iter().map(|l| constants_of::<M>(&m, l)).collect();
-            let c = shade8::<M, B>(&m, &lights, &k, eye, pl, nl);
+            let c = shade8::<M, B, true>(&m, &lights, &k, eye, pl, nl);
             for i in 0..B::LANES {
                 let want = shade(model, &m, &lights, eye, p[i % 8], n[i % 8]);
                 assert_eq!(c.lane(i), want, "{model:?} lane {i}");
+            }
+            // With ks = 0 the lanes leave the specular term out and give
+            // the same bits as the scalar shade.
+            let dull = PreparedMaterial::new(&Material { ks: 0.0, ..mat }, model);
+            let k: Vec<_> = lights.iter().map(|l| constants_of::<M>(&dull, l)).collect();
+            let c = shade8::<M, B, false>(&dull, &lights, &k, eye, pl, nl);
+            for i in 0..B::LANES {
+                let want = shade(model, &dull, &lights, eye, p[i % 8], n[i % 8]);
+                assert_eq!(c.lane(i), want, "{model:?} with ks = 0, lane {i}");
             }
         }
     }

@@ -574,11 +574,11 @@ impl<P: Backend> Visit for PhongDraw<'_, P> {
         } = self.band;
         let (depth, ids, colours) = self.buffers;
         macro_rules! draw {
-            ($flat:literal) => {
+            ($flat:literal, $spec:literal) => {
                 draw_into_band::<P, _>(
                     self.rt,
                     self.t,
-                    &PhongShader::<M, $flat> {
+                    &PhongShader::<M, $flat, $spec> {
                         positions: self.positions,
                         normals: self.normals,
                         material: self.material,
@@ -597,10 +597,15 @@ impl<P: Backend> Visit for PhongDraw<'_, P> {
                 )
             };
         }
-        if self.flat {
-            draw!(true)
-        } else {
-            draw!(false)
+        let spec = self
+            .constants
+            .iter()
+            .any(|k| k.specular != glam::Vec3::ZERO);
+        match (self.flat, spec) {
+            (true, true) => draw!(true, true),
+            (true, false) => draw!(true, false),
+            (false, true) => draw!(false, true),
+            (false, false) => draw!(false, false),
         }
     }
 }
