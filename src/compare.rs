@@ -240,7 +240,7 @@ pub fn compare_with_overlay(
             let e = explain_rendered(&renderer, scene, &opts, x, y)?;
             overlay(&mut img, scene, Some(&e));
         }
-        blit(&mut sheet, &img, panel.x, panel.y);
+        sheet.blit(&img, panel.x, panel.y);
     }
     // One text style for the whole sheet: one line at scale 2 when every
     // label fits, else one line at scale 1, else two lines at scale 1.
@@ -259,16 +259,6 @@ pub fn compare_with_overlay(
         draw_label(&mut sheet, panel, w, scale, split);
     }
     Ok(sheet)
-}
-
-/// Copies `src` into `dst` with its top-left corner at (x, y).
-fn blit(dst: &mut Image, src: &Image, x: u32, y: u32) {
-    let row = src.width as usize * 3;
-    for j in 0..src.height as usize {
-        let s = j * row;
-        let d = ((y as usize + j) * dst.width as usize + x as usize) * 3;
-        dst.data[d..d + row].copy_from_slice(&src.data[s..s + row]);
-    }
 }
 
 /// The label strip: the model names on one line at `scale`, or (`split`)
@@ -302,5 +292,5 @@ fn draw_label(sheet: &mut Image, panel: &Panel, width: u32, scale: u32, split: b
         draw_text(&mut strip, x, y, line, scale, LABEL_TEXT);
         y += line_h as i64;
     }
-    blit(sheet, &strip, panel.x, panel.label_y);
+    sheet.blit(&strip, panel.x, panel.label_y);
 }

@@ -83,18 +83,11 @@ pub(crate) fn api_plots(body: &[u8]) -> Response<'static> {
                 .value(req.object.to_string()),
             )
         })?;
-        let m = &object.material;
+        let own = LobeParams::of_material(&object.material);
         let params = LobeParams {
-            incidence: req.incidence.unwrap_or(LobeParams::default().incidence),
-            ka: m.ka,
-            kd: m.kd,
-            ks: m.ks,
-            alpha: m.alpha,
-            roughness: m.roughness,
-            minnaert_k: m.minnaert_k,
-            bands: m.bands,
+            incidence: req.incidence.unwrap_or(own.incidence),
             view: req.view,
-            ..LobeParams::default()
+            ..own
         };
         let curves = lobe_curves(&[model], &params, SAMPLES)?;
         let (w, h) = PLOT_SIZE;

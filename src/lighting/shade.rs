@@ -11,7 +11,7 @@ use super::light::{sample_lanes, LightSample, PreparedLight};
 use super::models::{LightingModel, Model, Steps, Visit, Worked};
 use super::terms::{view_vector, LightTerms, Local, TermConstants, Terms};
 use super::PreparedMaterial;
-use crate::lanes::{clamp01, Backend, Scalar, V8};
+use crate::lanes::{clamp01, Backend, Scalar, M8, V8};
 use crate::scene::LightType;
 
 /// The constants of `light`'s terms on material `m` under model `M`. An
@@ -43,6 +43,22 @@ pub fn constants(
     model.visit(Constants(m, light))
 }
 
+/// What the models read of a non-ambient light at the lanes' points `p`
+/// with unit normals `n` and unit view vectors `v` ([`sample_lanes`]: L,
+/// N·L, the scale of its intensity), and the lanes where it is defined.
+#[inline(always)]
+fn local<B: Backend>(light: &PreparedLight, p: V8<B>, n: V8<B>, v: V8<B>) -> (Local<B>, M8<B>) {
+    let (l, scale, defined) = sample_lanes(light, p);
+    let x = Local {
+        n,
+        l,
+        v,
+        nl: n.dot(l),
+        scale,
+    };
+    (x, defined)
+}
+
 /// One light's terms at the lanes' points `p` with unit normals `n` and
 /// unit view vectors `v`, under model `M`; `k` is [`constants_of`].
 #[inline(always)]
@@ -60,14 +76,7 @@ pub(crate) fn light_terms<M: Model, B: Backend>(
             ..Terms::zero()
         };
     }
-    let (l, scale, defined) = sample_lanes(light, p);
-    let x = Local {
-        n,
-        l,
-        v,
-        nl: n.dot(l),
-        scale,
-    };
+    let (x, defined) = local(light, p, n, v);
     let mut t = M::terms(&x, m, k);
     // No specular constant (ks = 0, or a channel without it): no specular
     // term, exactly, as `light_sum` leaves it out.
@@ -80,7 +89,7 @@ pub(crate) fn light_terms<M: Model, B: Backend>(
 /// The clamped colour at the lanes' points under model `M`: the sum of
 /// every light's [`light_terms`]; `constants[k]` belong to `lights[k]`.
 #[inline(always)]
-pub(crate) fn shade8<M: Model, B: Backend, const SPEC: bool>(
+pub(crate) fn shade8<M: Model, B: Backend, const SPECULAR: bool>(
     m: &PreparedMaterial,
     lights: &[PreparedLight],
     constants: &[TermConstants],
@@ -91,7 +100,7 @@ pub(crate) fn shade8<M: Model, B: Backend, const SPEC: bool>(
     let v = (V8::splat(eye) - p).normalize_or_zero();
     let mut sum = V8::splat(Vec3::ZERO);
     for (light, k) in lights.iter().zip(constants) {
-        sum = sum + light_sum::<M, B, SPEC>(m, light, k, p, n, v);
+        sum = sum + light_sum::<M, B, SPECULAR>(m, light, k, p, n, v);
     }
     sum.clamp01()
 }
@@ -99,12 +108,12 @@ pub(crate) fn shade8<M: Model, B: Backend, const SPEC: bool>(
 /// [`light_terms`]' sum, with the lanes where the light is undefined set
 /// to zero once, on the sum, rather than on each term: the same bits
 /// (where it is defined the terms are summed in the same order; elsewhere
-/// both give +0), three selects instead of nine. Without `SPEC` (no light
+/// both give +0), three selects instead of nine. Without `SPECULAR` (no light
 /// has a specular constant on this surface: ks = 0, as on the room's
 /// walls) the specular term is not computed at all; with it, a light
 /// without a specular constant adds none, as in [`light_terms`].
 #[inline(always)]
-fn light_sum<M: Model, B: Backend, const SPEC: bool>(
+fn light_sum<M: Model, B: Backend, const SPECULAR: bool>(
     m: &PreparedMaterial,
     light: &PreparedLight,
     k: &TermConstants,
@@ -119,16 +128,9 @@ fn light_sum<M: Model, B: Backend, const SPEC: bool>(
         }
         .sum();
     }
-    let (l, scale, defined) = sample_lanes(light, p);
-    let x = Local {
-        n,
-        l,
-        v,
-        nl: n.dot(l),
-        scale,
-    };
+    let (x, defined) = local(light, p, n, v);
     let t = M::terms(&x, m, k);
-    let sum = if SPEC && k.specular != Vec3::ZERO {
+    let sum = if SPECULAR && k.specular != Vec3::ZERO {
         t.sum()
     } else {
         t.ambient + t.diffuse

@@ -5,13 +5,16 @@
 
 use std::fmt::Write;
 
-use super::plot::{hex, nice_scale, title, AXIS, BACKGROUND, GRID, LIGHT, MARGIN, TEXT, VIEW};
+use super::plot::{
+    blank_plot, draw_curves, draw_title, hex, nice_scale, title, AXIS, BACKGROUND, GRID, LIGHT,
+    MARGIN, TEXT, VIEW,
+};
 use super::{check_plot_size, label_scale, LobeCurve, LobeParams, LobePoint};
 use crate::error::Result;
-use crate::explain::draw::{fill_rect, line, Pen};
+use crate::explain::draw::{line, Pen};
 use crate::lighting::models::num;
 use crate::render::Image;
-use crate::text::{draw_text, fitting_scale, text_width};
+use crate::text::{draw_text, text_width};
 
 /// Where a cartesian plot of a given size puts things.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -78,12 +81,9 @@ pub fn lobe_cartesian_png(
     width: u32,
     height: u32,
 ) -> Result<Image> {
-    check_plot_size(width, height)?;
-    let ts = label_scale(width, height);
+    let (mut img, ts) = blank_plot(width, height)?;
     let glyph = 8 * ts as i64;
     let g = CartesianGeometry::new(width, height, curves, ts);
-    let mut img = Image::new(width, height);
-    fill_rect(&mut img, 0, 0, width as i64, height as i64, BACKGROUND);
     for y in g.ticks() {
         let [_, py] = g.at(0.0, y);
         let pen = if y == 0.0 {
@@ -154,24 +154,9 @@ pub fn lobe_cartesian_png(
             VIEW,
         );
     }
-    for c in curves {
-        let pen = Pen::solid(c.colour(), 2);
-        for w in c.points.windows(2) {
-            line(&mut img, g.to_pixel(&w[0]), g.to_pixel(&w[1]), pen);
-        }
-    }
+    draw_curves(&mut img, curves, |p| g.to_pixel(p));
     // Title on the first line, the legend below it.
-    let t = title(params, curves, "°");
-    let title_scale = fitting_scale(&t, width.saturating_sub(2 * MARGIN as u32), ts).unwrap_or(1);
-    let tw = text_width(&t, title_scale) as i64;
-    draw_text(
-        &mut img,
-        (width as i64 - MARGIN as i64 - tw).max(2),
-        MARGIN as i64,
-        &t,
-        title_scale,
-        TEXT,
-    );
+    let title_scale = draw_title(&mut img, &title(params, curves, "°"), ts, MARGIN as i64);
     let row = glyph + 6;
     let top = MARGIN as i64 + 8 * title_scale as i64 + 8;
     for (k, c) in curves.iter().enumerate() {

@@ -130,6 +130,22 @@ impl Default for LobeParams {
 }
 
 impl LobeParams {
+    /// The coefficients of `material` (its colours left out: a lobe is
+    /// plotted for a white material), every other field at its default.
+    pub fn of_material(material: &Material) -> LobeParams {
+        let m = material;
+        LobeParams {
+            ka: m.ka,
+            kd: m.kd,
+            ks: m.ks,
+            alpha: m.alpha,
+            roughness: m.roughness,
+            minnaert_k: m.minnaert_k,
+            bands: m.bands,
+            ..LobeParams::default()
+        }
+    }
+
     /// The white material with these coefficients.
     pub fn material(&self) -> Material {
         Material {

@@ -162,6 +162,48 @@ pub fn check_plot_size(width: u32, height: u32) -> Result<()> {
     Ok(())
 }
 
+/// A `width`×`height` plot image filled with the background, after
+/// checking its size, and the scale of its text ([`label_scale`]).
+pub(super) fn blank_plot(width: u32, height: u32) -> Result<(Image, u32)> {
+    check_plot_size(width, height)?;
+    let mut img = Image::new(width, height);
+    fill_rect(&mut img, 0, 0, width as i64, height as i64, BACKGROUND);
+    Ok((img, label_scale(width, height)))
+}
+
+/// Draws `text` right-aligned at the top of `img`, `y` pixels down, at
+/// scale `ts` or the largest smaller one that fits; returns that scale.
+pub(super) fn draw_title(img: &mut Image, text: &str, ts: u32, y: i64) -> u32 {
+    let width = img.width;
+    let scale =
+        crate::text::fitting_scale(text, width.saturating_sub(2 * MARGIN as u32), ts).unwrap_or(1);
+    let tw = text_width(text, scale) as i64;
+    draw_text(
+        img,
+        (width as i64 - MARGIN as i64 - tw).max(2),
+        y,
+        text,
+        scale,
+        TEXT,
+    );
+    scale
+}
+
+/// Draws each curve as a polyline in its colour, its samples placed by
+/// `to_pixel`.
+pub(super) fn draw_curves(
+    img: &mut Image,
+    curves: &[LobeCurve],
+    to_pixel: impl Fn(&LobePoint) -> [f32; 2],
+) {
+    for c in curves {
+        let pen = Pen::solid(c.colour(), 2);
+        for w in c.points.windows(2) {
+            line(img, to_pixel(&w[0]), to_pixel(&w[1]), pen);
+        }
+    }
+}
+
 /// Draws the lobe plot of `curves` (from [`super::lobe_curves`] with the
 /// same `params`) as a `width`×`height` image.
 pub fn lobe_png(
@@ -170,12 +212,9 @@ pub fn lobe_png(
     width: u32,
     height: u32,
 ) -> Result<Image> {
-    check_plot_size(width, height)?;
+    let (mut img, ts) = blank_plot(width, height)?;
     let g = PlotGeometry::new(width, height, curves);
-    let ts = label_scale(width, height);
     let glyph = 8 * ts as i64;
-    let mut img = Image::new(width, height);
-    fill_rect(&mut img, 0, 0, width as i64, height as i64, BACKGROUND);
     // Grid: half-circles at each step, radial lines every 30°.
     let circles = (g.full_scale / g.step).round() as u32;
     for k in 1..=circles {
@@ -291,27 +330,9 @@ pub fn lobe_png(
             VIEW,
         );
     }
-    // The curves.
-    for c in curves {
-        let pen = Pen::solid(c.colour(), 2);
-        for w in c.points.windows(2) {
-            line(&mut img, g.to_pixel(&w[0]), g.to_pixel(&w[1]), pen);
-        }
-    }
-    // Legend (top left) and title (top right).
-    // The title on the first line, the legend below it.
-    let t = title(params, curves, "°");
-    let title_scale =
-        crate::text::fitting_scale(&t, width.saturating_sub(2 * MARGIN as u32), ts).unwrap_or(1);
-    let tw = text_width(&t, title_scale) as i64;
-    draw_text(
-        &mut img,
-        (width as i64 - MARGIN as i64 - tw).max(2),
-        MARGIN as i64,
-        &t,
-        title_scale,
-        TEXT,
-    );
+    draw_curves(&mut img, curves, |p| g.to_pixel(p));
+    // The title on the first line (top right), the legend below it.
+    let title_scale = draw_title(&mut img, &title(params, curves, "°"), ts, MARGIN as i64);
     let scale = if width >= 480 { ts.max(2) } else { ts };
     let row = 8 * scale as i64 + 6;
     let top = MARGIN as i64 + 8 * title_scale as i64 + 8;

@@ -10,17 +10,17 @@
 
 use glam::Vec3;
 
-use super::plot::{BACKGROUND, LIGHT, MARGIN, TEXT, VIEW};
-use super::{check_plot_size, intensity_towards, label_scale, LobeCurve, LobeParams};
+use super::plot::{blank_plot, draw_title, title, LIGHT, MARGIN, VIEW};
+use super::{intensity_towards, LobeCurve, LobeParams};
 use crate::error::Result;
-use crate::explain::draw::{arrow, fill_rect, line, Pen};
+use crate::explain::draw::{arrow, line, Pen};
 use crate::geometry::{Mesh, NormalRule, PolygonKind};
 use crate::lighting::models::num;
 use crate::render::{Camera, Image, RenderOptions, Renderer};
 use crate::scene::{
     Colour, Falloff, LightSource, LightType, LightingModel, Material, Observer, Scene, ShadingModel,
 };
-use crate::text::{draw_text, fitting_scale, text_width};
+use crate::text::draw_text;
 
 /// Rings of the mesh from the normal (θ = 0) to the horizon (θ = 90°).
 pub const RINGS: u32 = 45;
@@ -84,11 +84,8 @@ pub fn lobe_3d_png(
     width: u32,
     height: u32,
 ) -> Result<Image> {
-    check_plot_size(width, height)?;
-    let ts = label_scale(width, height);
+    let (mut img, ts) = blank_plot(width, height)?;
     let glyph = 8 * ts;
-    let mut img = Image::new(width, height);
-    fill_rect(&mut img, 0, 0, width as i64, height as i64, BACKGROUND);
     let title_h = MARGIN as u32 + glyph + 6;
     let n = curves.len().max(1) as u32;
     let cols = (n as f32).sqrt().ceil() as u32;
@@ -104,19 +101,9 @@ pub fn lobe_3d_png(
             ..*params
         };
         let panel = panel(&mut renderer, c, &p, pw, ph, ts)?;
-        blit(&mut img, &panel, x0, y0);
+        img.blit(&panel, x0, y0);
     }
-    let t = super::plot::title(params, curves, "°");
-    let scale = fitting_scale(&t, width.saturating_sub(2 * MARGIN as u32), ts).unwrap_or(1);
-    let tw = text_width(&t, scale) as i64;
-    draw_text(
-        &mut img,
-        (width as i64 - MARGIN as i64 - tw).max(2),
-        MARGIN as i64 / 2,
-        &t,
-        scale,
-        TEXT,
-    );
+    draw_title(&mut img, &title(params, curves, "°"), ts, MARGIN as i64 / 2);
     Ok(img)
 }
 
@@ -236,17 +223,6 @@ fn panel(
     let label = format!("{}  max {}", curve.label(), num(largest));
     draw_text(&mut img, 6, 6, &label, ts, colour);
     Ok(img)
-}
-
-/// Copies `src` into `dst` with its top-left corner at (x, y), cut at
-/// `dst`'s edges.
-fn blit(dst: &mut Image, src: &Image, x: u32, y: u32) {
-    let w = src.width.min(dst.width.saturating_sub(x)) as usize;
-    for j in 0..src.height.min(dst.height.saturating_sub(y)) as usize {
-        let s = j * src.width as usize * 3;
-        let d = ((y as usize + j) * dst.width as usize + x as usize) * 3;
-        dst.data[d..d + 3 * w].copy_from_slice(&src.data[s..s + 3 * w]);
-    }
 }
 
 #[cfg(test)]

@@ -40,6 +40,17 @@ impl Image {
         self.data[i..i + 3].copy_from_slice(&c);
     }
 
+    /// Copies `src` into this image with its top-left corner at (x, y),
+    /// cut at this image's edges.
+    pub fn blit(&mut self, src: &Image, x: u32, y: u32) {
+        let w = src.width.min(self.width.saturating_sub(x)) as usize;
+        for j in 0..src.height.min(self.height.saturating_sub(y)) as usize {
+            let s = j * src.width as usize * 3;
+            let d = ((y as usize + j) * self.width as usize + x as usize) * 3;
+            self.data[d..d + 3 * w].copy_from_slice(&src.data[s..s + 3 * w]);
+        }
+    }
+
     /// The image encoded as PNG bytes (Sub filter, fast compression, its
     /// rows compressed on every core: see [`super::encode`]).
     pub fn encode_png(&self) -> Result<Vec<u8>> {

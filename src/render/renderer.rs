@@ -496,39 +496,39 @@ fn draw_band_with<B: Backend, P: Backend>(
                     l.vertex_colours[v[2]],
                 ],
             }),
-            ShadingModel::Phong if l.quantity.is_some() => {
-                let normals = [g.normals[v[0]], g.normals[v[1]], g.normals[v[2]]];
-                if let Some(frame) = &l.quantity {
-                    draw!(QuantityShader {
-                        positions: [g.positions[v[0]], g.positions[v[1]], g.positions[v[2]]],
-                        flat: same_unit_normal(&normals),
-                        normals,
-                        frame,
-                        lights: &l.lights,
-                    })
-                }
-            }
             ShadingModel::Phong => {
                 let normals = [g.normals[v[0]], g.normals[v[1]], g.normals[v[2]]];
-                l.model.visit(PhongDraw::<P> {
-                    rt,
-                    t,
-                    band: BandOut {
-                        width,
-                        y0,
-                        rows,
-                        gamma,
-                    },
-                    flat: same_unit_normal(&normals),
-                    positions: [g.positions[v[0]], g.positions[v[1]], g.positions[v[2]]],
-                    normals,
-                    material: &l.materials[tri.surface as usize],
-                    lights: &l.lights,
-                    constants: l.constants_of(tri.surface),
-                    eye: l.eye,
-                    buffers: (&mut *depth, &mut *ids, &mut *rgb),
-                    lanes: std::marker::PhantomData,
-                });
+                let positions = [g.positions[v[0]], g.positions[v[1]], g.positions[v[2]]];
+                let flat = same_unit_normal(&normals);
+                match &l.quantity {
+                    // A quantity channel: the quantity in place of the model.
+                    Some(frame) => draw!(QuantityShader {
+                        positions,
+                        normals,
+                        flat,
+                        frame,
+                        lights: &l.lights,
+                    }),
+                    None => l.model.visit(PhongDraw::<P> {
+                        rt,
+                        t,
+                        band: BandOut {
+                            width,
+                            y0,
+                            rows,
+                            gamma,
+                        },
+                        flat,
+                        positions,
+                        normals,
+                        material: &l.materials[tri.surface as usize],
+                        lights: &l.lights,
+                        constants: l.constants_of(tri.surface),
+                        eye: l.eye,
+                        buffers: (&mut *depth, &mut *ids, &mut *rgb),
+                        lanes: std::marker::PhantomData,
+                    }),
+                }
             }
         }
     }

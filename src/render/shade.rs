@@ -194,11 +194,11 @@ impl LaneShader for GouraudShader {
 
 /// Phong shading on the lanes: the lighting model `M` (see [`shade8`]) per
 /// pixel; `FLAT` when the triangle's three normals are one
-/// ([`same_unit_normal`]), so the normal needs no interpolation; `SPEC`
+/// ([`same_unit_normal`]), so the normal needs no interpolation; `SPECULAR`
 /// unless no light has a specular constant on the surface (ks = 0), so
 /// the specular term need not be computed.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct PhongShader<'a, M: Model, const FLAT: bool, const SPEC: bool> {
+pub(crate) struct PhongShader<'a, M: Model, const FLAT: bool, const SPECULAR: bool> {
     /// The three vertices' positions.
     pub positions: [Vec3; 3],
     /// The three vertices' normals.
@@ -215,7 +215,9 @@ pub(crate) struct PhongShader<'a, M: Model, const FLAT: bool, const SPEC: bool> 
     pub model: std::marker::PhantomData<M>,
 }
 
-impl<M: Model, const FLAT: bool, const SPEC: bool> LaneShader for PhongShader<'_, M, FLAT, SPEC> {
+impl<M: Model, const FLAT: bool, const SPECULAR: bool> LaneShader
+    for PhongShader<'_, M, FLAT, SPECULAR>
+{
     const NEEDS_BARY: bool = true;
     const GATHER: bool = true;
     #[inline(always)]
@@ -226,7 +228,7 @@ impl<M: Model, const FLAT: bool, const SPEC: bool> LaneShader for PhongShader<'_
         } else {
             interpolate8(&self.normals, b).normalize_or_zero()
         };
-        shade8::<M, B, SPEC>(self.material, self.lights, self.constants, self.eye, p, n)
+        shade8::<M, B, SPECULAR>(self.material, self.lights, self.constants, self.eye, p, n)
     }
 }
 
