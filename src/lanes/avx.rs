@@ -5,33 +5,27 @@
 //! block below.
 use core::arch::x86_64::*;
 
-/// [`super::store_block`] without branches on the lanes: masked stores
-/// of depth, id and packed colour.
+/// [`super::store_block`] without branches on the lanes: the block's old
+/// depth and colours blended with the new ones where `win` is set, and all
+/// eight lanes stored. (Not `vmaskmovps`: masked stores are microcoded on
+/// some CPUs, AMD's among them, and a load that overlaps one waits for it
+/// instead of taking its data, so the next block's depth test stalls. A
+/// band belongs to one thread, so writing back the unchanged lanes is safe.)
 #[inline(always)]
-pub fn store_block(
-    rgb8: [F; 3],
-    z: F,
-    win: M,
-    n: usize,
-    i0: usize,
-    id: u32,
-    out: super::BlockOut<'_>,
-) {
-    let whole = i0 + 8 <= out.depth.len() && i0 + 8 <= out.ids.len() && i0 + 8 <= out.colours.len();
+pub fn store_block(rgb8: [F; 3], z: F, win: M, n: usize, i0: usize, out: super::BlockOut<'_>) {
+    let whole = i0 + 8 <= out.depth.len() && i0 + 8 <= out.colours.len();
     if !whole {
         // A block at the end of a buffer without padding.
         let packed = pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
-        return super::store_block_lanes(&packed, &to_array(z), bits(win), n, i0, id, out);
+        return super::store_block_lanes(&packed, &to_array(z), bits(win), n, i0, out);
     }
-    // SAFETY: the eight lanes' depth, id and colour lie inside the slices
-    // (checked above); masked-off lanes are not accessed.
+    // SAFETY: the eight lanes' depth and colour lie inside the slices
+    // (checked above).
     unsafe {
-        let m = _mm256_castps_si256(win);
-        _mm256_maskstore_ps(out.depth.as_mut_ptr().add(i0), m, z);
-        _mm256_maskstore_epi32(
-            out.ids.as_mut_ptr().add(i0).cast(),
-            m,
-            _mm256_set1_epi32(id as i32),
+        let depth = out.depth.as_mut_ptr().add(i0);
+        _mm256_storeu_ps(
+            depth,
+            _mm256_blendv_ps(_mm256_loadu_ps(opaque(depth)), z, win),
         );
         let px = _mm256_or_si256(
             _mm256_cvttps_epi32(rgb8[0]),
@@ -40,21 +34,41 @@ pub fn store_block(
                 _mm256_slli_epi32::<16>(_mm256_cvttps_epi32(rgb8[2])),
             ),
         );
-        _mm256_maskstore_epi32(out.colours.as_mut_ptr().add(i0).cast(), m, px);
+        let colours = out.colours.as_mut_ptr().add(i0).cast::<f32>();
+        let old = _mm256_loadu_ps(opaque(colours));
+        _mm256_storeu_ps(colours, _mm256_blendv_ps(old, _mm256_castsi256_ps(px), win));
     }
+}
+
+/// `p` unchanged, but hidden from the optimiser (an empty `asm!` block):
+/// a block read through it and written back blended through `p` stays a
+/// load, a blend and a store. LLVM would otherwise see one address and
+/// fold the three into the masked store they replace.
+#[inline(always)]
+fn opaque<T>(mut p: *mut T) -> *const T {
+    // SAFETY: the block is empty; it only claims to read and write `p`.
+    unsafe {
+        core::arch::asm!("/* {0} */", inout(reg) p, options(pure, nomem, nostack, preserves_flags));
+    }
+    p
 }
 
 /// [`super::Backend::resolve`] eight pixels at a time: the packed colours
 /// where the depth is above 0 (zero elsewhere), every fourth byte dropped,
-/// 24 bytes stored.
+/// 24 bytes kept. Each block is stored as a whole register, whose last 8
+/// bytes the next block overwrites; only a last block without 8 bytes of
+/// room after it is stored masked.
 #[inline(always)]
 pub fn resolve(depth: &[f32], colours: &[u32], rgb: &mut [u8]) {
     let pixels = rgb.len() / 3;
     assert!(depth.len() >= pixels && colours.len() >= pixels);
     let blocks = pixels / 8;
+    // Blocks k < whole have 32 bytes from 24k inside `rgb`.
+    let whole = (rgb.len().saturating_sub(8) / 24).min(blocks);
     // SAFETY: block k reads pixels 8k..8k + 8 ≤ `pixels` of `depth` and
-    // `colours` and writes bytes 24k..24k + 24 ≤ rgb.len() (six of the
-    // eight words the masked store addresses).
+    // `colours`; it writes bytes 24k..24k + 32 ≤ rgb.len() when k < whole,
+    // else bytes 24k..24k + 24 ≤ rgb.len() (six of the eight words the
+    // masked store addresses).
     unsafe {
         // Drop every fourth byte in each half, then join the halves' 12
         // bytes: pixel i's r, g, b at bytes 3i..3i+3.
@@ -71,7 +85,12 @@ pub fn resolve(depth: &[f32], colours: &[u32], rgb: &mut [u8]) {
             let c = _mm256_loadu_si256(colours.as_ptr().add(i).cast());
             let c = _mm256_and_si256(c, drawn);
             let bytes = _mm256_permutevar8x32_epi32(_mm256_shuffle_epi8(c, shuf), join);
-            _mm256_maskstore_epi32(rgb.as_mut_ptr().add(3 * i).cast(), six, bytes);
+            let to = rgb.as_mut_ptr().add(3 * i).cast();
+            if k < whole {
+                _mm256_storeu_si256(to, bytes);
+            } else {
+                _mm256_maskstore_epi32(to.cast(), six, bytes);
+            }
         }
     }
     let done = 8 * blocks;

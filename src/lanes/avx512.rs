@@ -166,29 +166,14 @@ pub fn compress(m: M, x: F) -> F {
 pub fn expand(q: F, m: M, x: F) -> F {
     unsafe { _mm512_mask_expand_ps(q, m, x) }
 }
-/// Masked stores: lanes outside `m` are not accessed.
+/// A masked store: lanes outside `m` are not accessed.
 #[inline(always)]
-pub fn store_depth_id(
-    m: M,
-    n: usize,
-    z: F,
-    id: u32,
-    i0: usize,
-    depth: &mut [f32],
-    ids: &mut [u32],
-) {
-    // Every set lane is among the first n, inside both slices.
+pub fn store_depth(m: M, n: usize, z: F, i0: usize, depth: &mut [f32]) {
+    // Every set lane is among the first n, inside the slice.
     let m = m & first(n);
-    assert!(i0 + n <= depth.len() && i0 + n <= ids.len());
+    assert!(i0 + n <= depth.len());
     // SAFETY: only lanes i < n are written, and i0 + n is in bounds.
-    unsafe {
-        _mm512_mask_storeu_ps(depth.as_mut_ptr().add(i0), m, z);
-        _mm512_mask_storeu_epi32(
-            ids.as_mut_ptr().add(i0).cast(),
-            m,
-            _mm512_set1_epi32(id as i32),
-        );
-    }
+    unsafe { _mm512_mask_storeu_ps(depth.as_mut_ptr().add(i0), m, z) }
 }
 /// [`super::Backend::store_colours_at`] with one masked scatter of the
 /// packed words.

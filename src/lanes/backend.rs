@@ -134,23 +134,14 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
         let packed = Self::pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
         store_colours_at_lanes(packed.as_ref(), Self::to_array(at).as_ref(), n, colours)
     }
-    /// Stores depth `z` and triangle `id` at the lanes where `m` is set (all
-    /// among the first `n`) of the pixels from `i0`.
+    /// Stores depth `z` at the lanes where `m` is set (all among the first
+    /// `n`) of the pixels from `i0`.
     #[inline(always)]
-    fn store_depth_id(
-        m: Self::M,
-        n: usize,
-        z: Self::F,
-        id: u32,
-        i0: usize,
-        depth: &mut [f32],
-        ids: &mut [u32],
-    ) {
+    fn store_depth(m: Self::M, n: usize, z: Self::F, i0: usize, depth: &mut [f32]) {
         let (z, bits) = (Self::to_array(z), Self::bits(m));
         for i in 0..n {
             if bits >> i & 1 == 1 {
                 depth[i0 + i] = z.as_ref()[i];
-                ids[i0 + i] = id;
             }
         }
     }
@@ -171,12 +162,11 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
         win: Self::M,
         n: usize,
         i0: usize,
-        id: u32,
         out: BlockOut<'_>,
     ) {
         let packed = Self::pack_rgb(rgb8[0], rgb8[1], rgb8[2]);
         let (z, bits) = (Self::to_array(z), Self::bits(win));
-        store_block_lanes(packed.as_ref(), z.as_ref(), bits, n, i0, id, out)
+        store_block_lanes(packed.as_ref(), z.as_ref(), bits, n, i0, out)
     }
 }
 
@@ -213,8 +203,6 @@ pub(super) fn resolve_lanes(depth: &[f32], colours: &[u32], rgb: &mut [u8]) {
 pub struct BlockOut<'a> {
     /// Depth (1/w) per pixel.
     pub depth: &'a mut [f32],
-    /// Triangle id per pixel.
-    pub ids: &'a mut [u32],
     /// Colour per pixel, packed as by [`Backend::pack_rgb`].
     pub colours: &'a mut [u32],
 }
@@ -235,25 +223,18 @@ pub(super) fn store_block_lanes(
     bits: u32,
     n: usize,
     i0: usize,
-    id: u32,
     out: BlockOut<'_>,
 ) {
-    let BlockOut {
-        depth,
-        ids,
-        colours,
-    } = out;
+    let BlockOut { depth, colours } = out;
     let lanes = packed.len();
     if n == lanes && bits == (1 << lanes) - 1 {
         // The common case inside a triangle: every lane at once.
         depth[i0..i0 + lanes].copy_from_slice(z);
-        ids[i0..i0 + lanes].fill(id);
         colours[i0..i0 + lanes].copy_from_slice(packed);
     } else {
         for i in 0..n {
             if bits >> i & 1 == 1 {
                 depth[i0 + i] = z[i];
-                ids[i0 + i] = id;
                 colours[i0 + i] = packed[i];
             }
         }
@@ -406,10 +387,9 @@ backend_impl!(
         win: Self::M,
         n: usize,
         i0: usize,
-        id: u32,
         out: BlockOut<'_>,
     ) {
-        avx::store_block(rgb8, z, win, n, i0, id, out)
+        avx::store_block(rgb8, z, win, n, i0, out)
     },
     #[inline(always)]
     fn select(m: Self::M, a: Self::F, b: Self::F) -> Self::F {
@@ -447,16 +427,8 @@ backend_impl!(
         zmm::expand(q, m, x)
     },
     #[inline(always)]
-    fn store_depth_id(
-        m: Self::M,
-        n: usize,
-        z: Self::F,
-        id: u32,
-        i0: usize,
-        depth: &mut [f32],
-        ids: &mut [u32],
-    ) {
-        zmm::store_depth_id(m, n, z, id, i0, depth, ids)
+    fn store_depth(m: Self::M, n: usize, z: Self::F, i0: usize, depth: &mut [f32]) {
+        zmm::store_depth(m, n, z, i0, depth)
     },
     #[inline(always)]
     fn store_colours_at(rgb8: [Self::F; 3], at: Self::F, n: usize, colours: &mut [u32]) {

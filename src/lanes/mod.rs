@@ -222,14 +222,13 @@ mod tests {
                     assert_eq!(e.as_ref()[i], -100.0 + i as f32);
                 }
             }
-            // store_depth_id: only the set lanes among the first `len`.
+            // store_depth: only the set lanes among the first `len`.
             let len = (seed as usize >> 20) % (n + 1);
-            let (mut depth, mut ids) = (vec![-1.0f32; n + 3], vec![7u32; n + 3]);
-            x.store_depth_id(m.and(M8::first(len)), len, 9, 3, &mut depth, &mut ids);
+            let mut depth = vec![-1.0f32; n + 3];
+            x.store_depth(m.and(M8::first(len)), len, 3, &mut depth);
             for i in 0..n {
                 let set = i < len && bits >> i & 1 == 1;
                 assert_eq!(depth[3 + i], if set { 10.0 + i as f32 } else { -1.0 });
-                assert_eq!(ids[3 + i], if set { 9 } else { 7 });
             }
             // store_colours_at: pixels at increasing indices, some adjacent;
             // every other pixel's word is untouched.

@@ -19,10 +19,9 @@ pub struct F8<B: Backend = Native>(B::F);
 pub struct M8<B: Backend = Native>(B::M);
 
 /// Stores the winning lanes `win` (all among the first `n`) of the block
-/// of pixels starting at pixel `i0`: depth `z`, triangle `id` and the
-/// colour whose channels `rgb8` (each lane in 0..256) are truncated to bytes
-/// and packed as by [`F8::pack_rgb`]. Pixels outside `win` are left as they
-/// were.
+/// of pixels starting at pixel `i0`: depth `z` and the colour whose
+/// channels `rgb8` (each lane in 0..256) are truncated to bytes and packed
+/// as by [`F8::pack_rgb`]. Pixels outside `win` are left as they were.
 #[inline(always)]
 pub fn store_block<B: Backend>(
     rgb8: [F8<B>; 3],
@@ -30,18 +29,9 @@ pub fn store_block<B: Backend>(
     win: M8<B>,
     n: usize,
     i0: usize,
-    id: u32,
     out: BlockOut<'_>,
 ) {
-    B::store_block(
-        [rgb8[0].0, rgb8[1].0, rgb8[2].0],
-        z.0,
-        win.0,
-        n,
-        i0,
-        id,
-        out,
-    )
+    B::store_block([rgb8[0].0, rgb8[1].0, rgb8[2].0], z.0, win.0, n, i0, out)
 }
 
 impl<B: Backend> F8<B> {
@@ -82,19 +72,11 @@ impl<B: Backend> F8<B> {
         B::store_colours_at([rgb8[0].0, rgb8[1].0, rgb8[2].0], at.0, n, colours)
     }
 
-    /// Stores depth `self` and triangle `id` at the lanes where `m` is set
-    /// (all among the first `n`) of the pixels from `i0`.
+    /// Stores depth `self` at the lanes where `m` is set (all among the
+    /// first `n`) of the pixels from `i0`.
     #[inline(always)]
-    pub fn store_depth_id(
-        self,
-        m: M8<B>,
-        n: usize,
-        id: u32,
-        i0: usize,
-        depth: &mut [f32],
-        ids: &mut [u32],
-    ) {
-        B::store_depth_id(m.0, n, self.0, id, i0, depth, ids)
+    pub fn store_depth(self, m: M8<B>, n: usize, i0: usize, depth: &mut [f32]) {
+        B::store_depth(m.0, n, self.0, i0, depth)
     }
 
     /// The lanes where `m` is set, in lane order, in the lowest lanes (the

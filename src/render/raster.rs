@@ -305,14 +305,15 @@ pub fn rasterize_into_band(
     }
 }
 
-/// Scan-converts `tri` (index `id`) into a band and shades the pixels it
+/// Scan-converts `tri` into a band and shades the pixels it
 /// wins, `B::LANES` at a time: the forward, early-depth-tested version of
 /// [`rasterize_into_band`] (same coverage, same depth test) that also writes
 /// the 8-bit colour of each visible pixel into `colours` (one word per
 /// pixel, r | g << 8 | b << 16, sRGB-encoded when `gamma`; see
-/// [`Backend::resolve`]). `depth` holds [`crate::lanes::MAX_LANES`] elements of
-/// padding past the band's pixels; `ids` and `colours` are written only
-/// where `depth` is.
+/// [`Backend::resolve`]). `depth` and `colours` hold
+/// [`crate::lanes::MAX_LANES`] elements of padding past the band's pixels
+/// (a block may be read and written back whole); a pixel's colour is
+/// written only where its depth is.
 ///
 /// Where the shader asks for it ([`LaneShader::GATHER`]) and the lanes can
 /// gather in registers ([`Backend::GATHERS`]), the winning pixels of short
@@ -321,13 +322,11 @@ pub fn rasterize_into_band(
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn draw_into_band<B: Backend, S: LaneShader>(
     tri: &RasterTriangle,
-    id: u32,
     shader: &S,
     width: u32,
     y0: u32,
     rows: u32,
     depth: &mut [f32],
-    ids: &mut [u32],
     colours: &mut [u32],
     gamma: bool,
 ) {
@@ -375,7 +374,7 @@ pub(crate) fn draw_into_band<B: Backend, S: LaneShader>(
             let win = z.gt(old).and(M8::first(n));
             if gather {
                 if win.any() {
-                    z.store_depth_id(win, n, id, i0, depth, ids);
+                    z.store_depth(win, n, i0, depth);
                     if let Some(full) = pending.push(win, xf, fy, i0) {
                         shade_gathered(shader, &planes, &full, B::LANES, gamma, colours);
                     }
@@ -387,15 +386,11 @@ pub(crate) fn draw_into_band<B: Backend, S: LaneShader>(
                     [F8::splat(0.0); 3]
                 };
                 let c = shader.shade(&b);
-                let out = BlockOut {
-                    depth,
-                    ids,
-                    colours,
-                };
+                let out = BlockOut { depth, colours };
                 if gamma {
-                    store_block(rgb8_lanes(c, true), z, win, n, i0, id, out);
+                    store_block(rgb8_lanes(c, true), z, win, n, i0, out);
                 } else {
-                    store_block(rgb8_lanes(c, false), z, win, n, i0, id, out);
+                    store_block(rgb8_lanes(c, false), z, win, n, i0, out);
                 }
             }
             x += B::LANES as u32;
@@ -409,7 +404,7 @@ pub(crate) fn draw_into_band<B: Backend, S: LaneShader>(
 /// Pixels of one triangle waiting to be shaded, packed into the lowest
 /// lanes of three registers: pixel centre x, pixel centre y and the pixel's
 /// index in the band (as f32: exact, bands hold fewer than 2^24 pixels).
-/// Their depth and id are already stored; their colour is written when
+/// Their depth is already stored; their colour is written when
 /// they are shaded, before the next triangle is drawn.
 struct Pending<B: Backend> {
     lanes: [F8<B>; 3],
@@ -794,12 +789,13 @@ mod tests {
         assert!(count.iter().all(|&c| c == 0));
     }
 
-    /// Marks every pixel it is asked to shade; the colour is irrelevant.
-    struct Mark;
+    /// Marks every pixel it is asked to shade with its triangle: red 255,
+    /// green the triangle's index.
+    struct Mark(u32);
     impl LaneShader for Mark {
         const NEEDS_BARY: bool = false;
         fn shade<B: crate::lanes::Backend>(&self, _: &[F8<B>; 3]) -> crate::lanes::V8<B> {
-            crate::lanes::V8::splat(Vec3::X)
+            crate::lanes::V8::splat(Vec3::new(1.0, self.0 as f32 / 255.0, 0.0))
         }
     }
 
@@ -833,41 +829,46 @@ mod tests {
             }
             let n = (w * h) as usize;
             let (mut d1, mut i1) = (vec![0.0f32; n], vec![NO_TRIANGLE; n]);
-            let (mut d2, mut i2) = (vec![0.0f32; n], vec![NO_TRIANGLE; n]);
+            let mut d2 = vec![0.0f32; n];
             let mut colours = vec![0u32; n];
             for (k, rt) in raster.iter().enumerate() {
                 rasterize_into_band(rt, k as u32, w, 0, h, &mut d1, &mut i1);
                 for y0 in (0..h).step_by(5) {
                     let rows = 5.min(h - y0);
                     let r = (y0 * w) as usize..((y0 + rows) * w) as usize;
-                    // A band's depth with its padding.
+                    // A band's depth and colours with their padding.
                     let mut band = d2[r.clone()].to_vec();
                     band.extend([0.0; crate::lanes::MAX_LANES]);
+                    let mut band_colours = colours[r.clone()].to_vec();
+                    band_colours.extend([0; crate::lanes::MAX_LANES]);
                     draw_into_band::<crate::lanes::Native, _>(
                         rt,
-                        k as u32,
-                        &Mark,
+                        &Mark(k as u32),
                         w,
                         y0,
                         rows,
                         &mut band,
-                        &mut i2[r.clone()],
-                        &mut colours[r.clone()],
+                        &mut band_colours,
                         false,
                     );
                     d2[r.clone()].copy_from_slice(&band[..r.len()]);
+                    colours[r.clone()].copy_from_slice(&band_colours[..r.len()]);
                 }
             }
-            assert_eq!(i1, i2);
-            for (k, &id) in i2.iter().enumerate() {
-                assert_eq!(colours[k] & 0xff == 255, id != NO_TRIANGLE);
+            // The same triangle at every pixel.
+            for (k, &id) in i1.iter().enumerate() {
+                let drawn = colours[k] & 0xff == 255;
+                assert_eq!(drawn, id != NO_TRIANGLE);
+                if drawn {
+                    assert_eq!(colours[k] >> 8 & 0xff, id, "pixel {k}");
+                }
             }
             // Resolved: the marked colour where drawn, black elsewhere.
             let mut rgb = vec![7u8; 3 * n];
             crate::lanes::Native::resolve(&d2, &colours, &mut rgb);
-            for (k, &id) in i2.iter().enumerate() {
+            for (k, &id) in i1.iter().enumerate() {
                 let want = if id != NO_TRIANGLE {
-                    [255, 0, 0]
+                    [255, id as u8, 0]
                 } else {
                     [0, 0, 0]
                 };

@@ -9,7 +9,7 @@ use super::clip::ClipVertex;
 use super::encode::{assemble, Segment};
 use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting};
-use super::raster::{draw_into_band, setup_triangle, RasterTriangle, NO_TRIANGLE};
+use super::raster::{draw_into_band, setup_triangle, RasterTriangle};
 use super::shade::{
     same_unit_normal, FlatShader, Fragment, GouraudShader, PhongShader, QuantityShader,
 };
@@ -107,7 +107,7 @@ impl Renderer {
     /// Renders `scene` as [`Renderer::render`] does (the same pixels) and
     /// returns the picture as the bytes of a PNG file, each band compressed
     /// by the thread that drew it as soon as it is drawn (see
-    /// [`super::encode`]). The picture and its triangle ids are not kept:
+    /// [`super::encode`]). The picture is not kept:
     /// afterwards [`Renderer::image`] is empty and [`Renderer::fragment_at`]
     /// finds nothing, until the next [`Renderer::render`].
     pub fn render_png(&mut self, scene: &Scene, options: &RenderOptions) -> Result<Vec<u8>> {
@@ -372,36 +372,34 @@ fn fragment(rt: &RasterTriangle, x: f32, y: f32, g: &Geometry) -> Fragment {
 /// Where a frame's pixels go.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Target {
-    /// The renderer's image, with every pixel's triangle id.
+    /// The renderer's image.
     Picture,
     /// Compressed PNG rows, one segment per band.
     Png,
 }
 
-/// A worker thread's buffers for the band it is drawing: depth, triangle
-/// id and packed colour per pixel, each with [`MAX_LANES`] elements of
-/// padding past the band's pixels (so the scan converter can always read a
+/// A worker thread's buffers for the band it is drawing: depth and packed
+/// colour per pixel, each with [`MAX_LANES`] elements of padding past the
+/// band's pixels (so the scan converter can always read and write back a
 /// whole block), and the band's RGB rows when they are not the image's.
 #[derive(Debug, Default)]
 struct BandScratch {
     depth: Vec<f32>,
-    ids: Vec<u32>,
     colours: Vec<u32>,
     rgb: Vec<u8>,
 }
 
 impl BandScratch {
-    /// Depth (cleared), ids and colours for a band of `pixels` pixels.
-    fn band(&mut self, pixels: usize) -> (&mut [f32], &mut [u32], &mut [u32]) {
+    /// Depth (cleared) and colours for a band of `pixels` pixels.
+    fn band(&mut self, pixels: usize) -> (&mut [f32], &mut [u32]) {
         let len = pixels + MAX_LANES;
         if self.depth.len() < len {
             self.depth.resize(len, 0.0);
-            self.ids.resize(len, NO_TRIANGLE);
             self.colours.resize(len, 0);
         }
         let depth = &mut self.depth[..len];
         depth.fill(0.0);
-        (depth, &mut self.ids[..len], &mut self.colours[..len])
+        (depth, &mut self.colours[..len])
     }
 }
 
@@ -474,7 +472,7 @@ fn draw_band_with<B: Backend, P: Backend>(
     let rows = (pixels / width as usize) as u32;
     // `rgb`: the band's packed colours, which the draw macros below write;
     // they become `picture`'s RGB bytes when the band is done.
-    let (depth, ids, rgb) = scratch.band(pixels);
+    let (depth, rgb) = scratch.band(pixels);
     let (g, l, gamma) = (frame.geometry, frame.lighting, frame.gamma);
     for &t in &frame.bins[b] {
         let rt = &frame.raster[t as usize];
@@ -482,7 +480,7 @@ fn draw_band_with<B: Backend, P: Backend>(
         let v = [tri.v[0] as usize, tri.v[1] as usize, tri.v[2] as usize];
         macro_rules! draw {
             ($shader:expr) => {
-                draw_into_band::<B, _>(rt, t, &$shader, width, y0, rows, depth, ids, rgb, gamma)
+                draw_into_band::<B, _>(rt, &$shader, width, y0, rows, depth, rgb, gamma)
             };
         }
         match l.shading {
@@ -511,7 +509,6 @@ fn draw_band_with<B: Backend, P: Backend>(
                     }),
                     None => l.model.visit(PhongDraw::<P> {
                         rt,
-                        t,
                         band: BandOut {
                             width,
                             y0,
@@ -525,7 +522,7 @@ fn draw_band_with<B: Backend, P: Backend>(
                         lights: &l.lights,
                         constants: l.constants_of(tri.surface),
                         eye: l.eye,
-                        buffers: (&mut *depth, &mut *ids, &mut *rgb),
+                        buffers: (&mut *depth, &mut *rgb),
                         lanes: std::marker::PhantomData,
                     }),
                 }
@@ -548,7 +545,6 @@ struct BandOut {
 /// model's own lane shader ([`LightingModel::visit`](crate::lighting::LightingModel::visit)).
 struct PhongDraw<'a, P: Backend> {
     rt: &'a RasterTriangle,
-    t: u32,
     band: BandOut,
     flat: bool,
     positions: [Vec3; 3],
@@ -557,8 +553,8 @@ struct PhongDraw<'a, P: Backend> {
     lights: &'a [PreparedLight],
     constants: &'a [TermConstants],
     eye: Vec3,
-    /// The band's depth, triangle ids and packed colours.
-    buffers: (&'a mut [f32], &'a mut [u32], &'a mut [u32]),
+    /// The band's depth and packed colours.
+    buffers: (&'a mut [f32], &'a mut [u32]),
     lanes: std::marker::PhantomData<P>,
 }
 
@@ -572,12 +568,11 @@ impl<P: Backend> Visit for PhongDraw<'_, P> {
             rows,
             gamma,
         } = self.band;
-        let (depth, ids, colours) = self.buffers;
+        let (depth, colours) = self.buffers;
         macro_rules! draw {
             ($flat:literal, $spec:literal) => {
                 draw_into_band::<P, _>(
                     self.rt,
-                    self.t,
                     &PhongShader::<M, $flat, $spec> {
                         positions: self.positions,
                         normals: self.normals,
@@ -591,7 +586,6 @@ impl<P: Backend> Visit for PhongDraw<'_, P> {
                     y0,
                     rows,
                     depth,
-                    ids,
                     colours,
                     gamma,
                 )
