@@ -40,17 +40,20 @@ pub fn store_block(rgb8: [F; 3], z: F, win: M, n: usize, i0: usize, out: super::
     }
 }
 
-/// `p` unchanged, but hidden from the optimiser (an empty `asm!` block):
-/// a block read through it and written back blended through `p` stays a
-/// load, a blend and a store. LLVM would otherwise see one address and
-/// fold the three into the masked store they replace.
+/// `p` unchanged, but hidden from the optimiser: its address goes through
+/// an empty `asm!` block (no instructions, no memory touched) and comes
+/// back with `p`'s provenance. A block read through it and written back
+/// blended through `p` stays a load, a blend and a store; LLVM would
+/// otherwise see one address and fold the three into the masked store they
+/// replace.
 #[inline(always)]
-fn opaque<T>(mut p: *mut T) -> *const T {
-    // SAFETY: the block is empty; it only claims to read and write `p`.
+fn opaque<T>(p: *mut T) -> *const T {
+    let mut addr = p.addr();
+    // SAFETY: the block is empty; it only claims to read and write `addr`.
     unsafe {
-        core::arch::asm!("/* {0} */", inout(reg) p, options(pure, nomem, nostack, preserves_flags));
+        core::arch::asm!("/* {0} */", inout(reg) addr, options(pure, nomem, nostack, preserves_flags));
     }
-    p
+    p.with_addr(addr)
 }
 
 /// [`super::Backend::resolve`] eight pixels at a time: the packed colours
