@@ -39,13 +39,11 @@ pub struct Segment {
 }
 
 /// A thread's buffers for the segment it is compressing, kept between
-/// segments: the filtered rows, room for their compressed form in the worst
-/// case, and the compressor (creating one allocates and clears a few
-/// hundred kilobytes).
+/// segments: one filtered row, and the compressor (creating one allocates
+/// and clears a few hundred kilobytes).
 #[derive(Default)]
 struct Scratch {
-    filtered: Vec<u8>,
-    compressed: Vec<u8>,
+    row: Vec<u8>,
     deflate: Option<Deflate>,
 }
 
@@ -63,7 +61,10 @@ fn failed(what: impl std::fmt::Display) -> Error {
 impl Segment {
     /// Filters and compresses `rows` (whole rows of `width` RGB pixels, 3
     /// bytes each) into this segment; `last` when they are the picture's
-    /// last rows. Reuses the segment's buffer.
+    /// last rows. Reuses the segment's buffer. Each row is filtered and
+    /// handed to the compressor in turn, which writes straight into the
+    /// segment's spare capacity: nothing the size of the segment is
+    /// filled first (in a fresh process every such page is a page fault).
     pub fn encode(&mut self, rows: &[u8], width: u32, last: bool) -> Result<()> {
         let stride = width as usize * BPP;
         if stride == 0 || !rows.len().is_multiple_of(stride) {
@@ -74,12 +75,7 @@ impl Segment {
         }
         SCRATCH.with(|scratch| {
             let mut scratch = scratch.borrow_mut();
-            let Scratch {
-                filtered,
-                compressed,
-                deflate,
-            } = &mut *scratch;
-            filter_sub(rows, stride, filtered);
+            let Scratch { row, deflate } = &mut *scratch;
             let deflate = deflate.get_or_insert_with(|| {
                 Deflate::new_with_config(DeflateConfig {
                     level: 1,
@@ -92,49 +88,55 @@ impl Segment {
                 })
             });
             deflate.reset();
+            let count = rows.len() / stride;
+            let filtered_len = count * (stride + 1);
             // Room for the worst case plus the sync flush's empty stored
-            // block; the segment keeps only what was written.
-            let bound = zlib_rs::compress_bound(filtered.len()) + 16;
-            if compressed.len() < bound {
-                compressed.resize(bound, 0);
-            }
-            let flush = if last {
-                DeflateFlush::Finish
-            } else {
-                DeflateFlush::SyncFlush
-            };
-            deflate
-                .compress(filtered, compressed, flush)
-                .map_err(|e| failed(e.as_str()))?;
-            if deflate.total_in() != filtered.len() as u64 {
-                return Err(failed("the compressor did not take every row"));
-            }
+            // block, reserved and not filled: only what is written is touched.
             self.deflate.clear();
             self.deflate
-                .extend_from_slice(&compressed[..deflate.total_out() as usize]);
-            self.adler = zlib_rs::adler32::adler32(1, filtered);
-            self.filtered_len = filtered.len() as u64;
+                .reserve(zlib_rs::compress_bound(filtered_len) + 16);
+            let mut adler = 1;
+            for (k, r) in rows.chunks_exact(stride).enumerate() {
+                filter_sub_row(r, row);
+                adler = zlib_rs::adler32::adler32(adler, row);
+                let flush = if k + 1 < count {
+                    DeflateFlush::NoFlush
+                } else if last {
+                    DeflateFlush::Finish
+                } else {
+                    DeflateFlush::SyncFlush
+                };
+                let (taken, written) = (deflate.total_in(), deflate.total_out());
+                deflate
+                    .compress_uninit(row, self.deflate.spare_capacity_mut(), flush)
+                    .map_err(|e| failed(e.as_str()))?;
+                if deflate.total_in() - taken != row.len() as u64 {
+                    return Err(failed("the compressor did not take every row"));
+                }
+                let new = (deflate.total_out() - written) as usize;
+                // SAFETY: the compressor initialised the `new` bytes it
+                // wrote at the start of the spare capacity (its
+                // `total_out` counts them).
+                unsafe { self.deflate.set_len(self.deflate.len() + new) };
+            }
+            self.adler = adler;
+            self.filtered_len = filtered_len as u64;
             Ok(())
         })
     }
 }
 
-/// PNG's Sub filter over whole rows: each row becomes its filter type byte
-/// and, per byte, the difference to the same channel one pixel to the left.
-fn filter_sub(rows: &[u8], stride: usize, out: &mut Vec<u8>) {
+/// PNG's Sub filter on one row: its filter type byte and, per byte, the
+/// difference to the same channel one pixel to the left.
+fn filter_sub_row(row: &[u8], out: &mut Vec<u8>) {
     // Every byte is written below: no need to clear what is kept.
-    out.resize(rows.len() / stride * (stride + 1), 0);
-    for (row, o) in rows
-        .chunks_exact(stride)
-        .zip(out.chunks_exact_mut(stride + 1))
-    {
-        o[0] = FILTER_SUB;
-        let o = &mut o[1..];
-        let first = BPP.min(stride);
-        o[..first].copy_from_slice(&row[..first]);
-        for ((d, &cur), &left) in o[first..].iter_mut().zip(&row[first..]).zip(row) {
-            *d = cur.wrapping_sub(left);
-        }
+    out.resize(row.len() + 1, 0);
+    out[0] = FILTER_SUB;
+    let o = &mut out[1..];
+    let first = BPP.min(row.len());
+    o[..first].copy_from_slice(&row[..first]);
+    for ((d, &cur), &left) in o[first..].iter_mut().zip(&row[first..]).zip(row) {
+        *d = cur.wrapping_sub(left);
     }
 }
 
@@ -266,10 +268,9 @@ mod tests {
     fn sub_filter_matches_its_definition() {
         let (w, h) = (4usize, 2usize);
         let rows: Vec<u8> = (0..(w * h * 3) as u8).map(|v| v.wrapping_mul(37)).collect();
-        let mut out = Vec::new();
-        filter_sub(&rows, w * 3, &mut out);
+        let mut o = Vec::new();
         for y in 0..h {
-            let o = &out[y * (w * 3 + 1)..(y + 1) * (w * 3 + 1)];
+            filter_sub_row(&rows[y * w * 3..(y + 1) * w * 3], &mut o);
             assert_eq!(o[0], FILTER_SUB);
             for i in 0..w * 3 {
                 let left = if i >= 3 { rows[y * w * 3 + i - 3] } else { 0 };

@@ -6,6 +6,7 @@ use rayon::prelude::*;
 
 use super::camera::Camera;
 use super::clip::ClipVertex;
+use super::clip::MAX_CLIPPED;
 use super::encode::{assemble, Segment};
 use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting};
@@ -23,6 +24,12 @@ use crate::scene::{Scene, ShadingModel};
 const BAND_ROWS: u32 = 32;
 /// Triangles per setup task.
 const SETUP_CHUNK: usize = 2048;
+/// Low bits of a drawn triangle's id that are its index in its setup
+/// chunk ([`drawn`]); the chunk is in the bits above.
+const PIECE_BITS: u32 = 16;
+// A clipped triangle is set up as up to MAX_CLIPPED − 2 pieces: a chunk's
+// pieces fit in the low bits.
+const _: () = assert!(SETUP_CHUNK * (MAX_CLIPPED - 2) < 1 << PIECE_BITS);
 
 /// Counts and times from the last frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -46,8 +53,9 @@ pub struct Renderer {
     lighting: Lighting,
     camera: Option<Camera>,
     clip: Vec<ClipVertex>,
+    /// The drawn (set-up) triangles, in drawing order, as each setup task
+    /// left them; the bins hold their ids ([`drawn`]).
     setup_chunks: Vec<Vec<RasterTriangle>>,
-    raster: Vec<RasterTriangle>,
     bins: Vec<Vec<u32>>,
     image: Image,
     gamma: bool,
@@ -192,10 +200,7 @@ impl Renderer {
                     setup_triangle(&v, (start + t) as u32, width, height, out);
                 }
             });
-        self.raster.clear();
-        for out in &self.setup_chunks[..chunks] {
-            self.raster.extend_from_slice(out);
-        }
+        let raster = &self.setup_chunks[..chunks];
         // Binning by bands of rows.
         let bands = height.div_ceil(BAND_ROWS) as usize;
         if self.bins.len() < bands {
@@ -204,9 +209,12 @@ impl Renderer {
         for bin in &mut self.bins[..bands] {
             bin.clear();
         }
-        for (i, rt) in self.raster.iter().enumerate() {
-            for b in (rt.min_y / BAND_ROWS)..=(rt.max_y / BAND_ROWS) {
-                self.bins[b as usize].push(i as u32);
+        for (c, chunk) in raster.iter().enumerate() {
+            for (i, rt) in chunk.iter().enumerate() {
+                let id = (c as u32) << PIECE_BITS | i as u32;
+                for b in (rt.min_y / BAND_ROWS)..=(rt.max_y / BAND_ROWS) {
+                    self.bins[b as usize].push(id);
+                }
             }
         }
 
@@ -228,7 +236,7 @@ impl Renderer {
             }
         }
         let frame = Frame {
-            raster: &self.raster,
+            raster,
             bins: &self.bins,
             geometry: &self.geometry,
             lighting: &self.lighting,
@@ -265,7 +273,7 @@ impl Renderer {
         }
         self.stats = FrameStats {
             triangles: tris.len(),
-            drawn: self.raster.len(),
+            drawn: raster.iter().map(Vec::len).sum(),
             tessellation,
         };
         Ok(())
@@ -333,7 +341,7 @@ impl Renderer {
         }
         let id = self.visible_triangle(x, y)?;
         Some(fragment(
-            &self.raster[id as usize],
+            drawn(&self.setup_chunks, id),
             x as f32 + 0.5,
             y as f32 + 0.5,
             &self.geometry,
@@ -348,7 +356,7 @@ impl Renderer {
         let bin = self.bins.get((y / BAND_ROWS) as usize)?;
         let mut nearest = (0.0f32, None);
         for &t in bin {
-            let rt = &self.raster[t as usize];
+            let rt = drawn(&self.setup_chunks, t);
             if rt.covers(x, y) {
                 let z = rt.pixel_depth(x, y);
                 if z > nearest.0 {
@@ -358,6 +366,15 @@ impl Renderer {
         }
         nearest.1
     }
+}
+
+/// The drawn triangle with id `id`: piece `id`'s low [`PIECE_BITS`] of
+/// setup chunk `id`'s high bits (the chunks are not joined into one list:
+/// that would copy them all, and in a fresh process touch as much memory
+/// again).
+#[inline(always)]
+fn drawn(chunks: &[Vec<RasterTriangle>], id: u32) -> &RasterTriangle {
+    &chunks[(id >> PIECE_BITS) as usize][(id & ((1 << PIECE_BITS) - 1)) as usize]
 }
 
 #[inline]
@@ -410,7 +427,7 @@ thread_local! {
 
 /// What every band of a frame reads.
 struct Frame<'a> {
-    raster: &'a [RasterTriangle],
+    raster: &'a [Vec<RasterTriangle>],
     bins: &'a [Vec<u32>],
     geometry: &'a Geometry,
     lighting: &'a Lighting,
@@ -475,7 +492,7 @@ fn draw_band_with<B: Backend, P: Backend>(
     let (depth, rgb) = scratch.band(pixels);
     let (g, l, gamma) = (frame.geometry, frame.lighting, frame.gamma);
     for &t in &frame.bins[b] {
-        let rt = &frame.raster[t as usize];
+        let rt = drawn(frame.raster, t);
         let tri = &g.triangles[rt.triangle as usize];
         let v = [tri.v[0] as usize, tri.v[1] as usize, tri.v[2] as usize];
         macro_rules! draw {
