@@ -5,8 +5,7 @@ use glam::Vec3;
 use rayon::prelude::*;
 
 use super::camera::Camera;
-use super::clip::ClipVertex;
-use super::clip::MAX_CLIPPED;
+use super::clip::{ClipVertex, MAX_CLIPPED};
 use super::encode::{assemble, Segment};
 use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting};
@@ -15,7 +14,7 @@ use super::shade::{
     same_unit_normal, FlatShader, Fragment, GouraudShader, PhongShader, QuantityShader,
 };
 use super::RenderOptions;
-use crate::error::Result;
+use crate::error::{Error, ErrorCode, Result};
 use crate::lanes::{Backend, InstructionSet, MAX_LANES};
 use crate::lighting::{Model, PreparedLight, PreparedMaterial, TermConstants, Visit};
 use crate::scene::{Scene, ShadingModel};
@@ -25,7 +24,8 @@ const BAND_ROWS: u32 = 32;
 /// Triangles per setup task.
 const SETUP_CHUNK: usize = 2048;
 /// Low bits of a drawn triangle's id that are its index in its setup
-/// chunk ([`drawn`]); the chunk is in the bits above.
+/// chunk ([`drawn`]); the chunk's index is in the bits above, so a frame
+/// has at most 2^(32 − PIECE_BITS) chunks of [`SETUP_CHUNK`] triangles.
 const PIECE_BITS: u32 = 16;
 // A clipped triangle is set up as up to MAX_CLIPPED − 2 pieces: a chunk's
 // pieces fit in the low bits.
@@ -180,6 +180,16 @@ impl Renderer {
         // Setup: clip, cull, snap, precompute planes; in parallel chunks.
         let tris = &self.geometry.triangles;
         let chunks = tris.len().div_ceil(SETUP_CHUNK);
+        if chunks > 1 << (32 - PIECE_BITS) {
+            return Err(Error::new(
+                ErrorCode::InvalidMesh,
+                format!(
+                    "{} triangles are too many to draw in one frame: at most {}",
+                    tris.len(),
+                    SETUP_CHUNK << (32 - PIECE_BITS)
+                ),
+            ));
+        }
         if self.setup_chunks.len() < chunks {
             self.setup_chunks.resize_with(chunks, Vec::new);
         }
@@ -368,10 +378,10 @@ impl Renderer {
     }
 }
 
-/// The drawn triangle with id `id`: piece `id`'s low [`PIECE_BITS`] of
-/// setup chunk `id`'s high bits (the chunks are not joined into one list:
-/// that would copy them all, and in a fresh process touch as much memory
-/// again).
+/// The drawn triangle with id `id`: in setup chunk `id >> PIECE_BITS`, at
+/// the index in `id`'s low [`PIECE_BITS`] bits. (The chunks are not joined
+/// into one list: that would copy them all, and in a fresh process touch
+/// as much memory again.)
 #[inline(always)]
 fn drawn(chunks: &[Vec<RasterTriangle>], id: u32) -> &RasterTriangle {
     &chunks[(id >> PIECE_BITS) as usize][(id & ((1 << PIECE_BITS) - 1)) as usize]
