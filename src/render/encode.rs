@@ -38,17 +38,26 @@ pub struct Segment {
     filtered_len: u64,
 }
 
-/// A thread's buffers for the segment it is compressing, kept between
-/// segments: one filtered row, and the compressor (creating one allocates
-/// and clears a few hundred kilobytes).
+/// A thread's buffers for the segments it compresses, kept between
+/// segments: one row of RGB bytes, the same row filtered, and the
+/// compressor (creating one allocates and clears a few hundred kilobytes).
 #[derive(Default)]
-struct Scratch {
+pub struct Encoder {
+    rgb: Vec<u8>,
     row: Vec<u8>,
     deflate: Option<Deflate>,
 }
 
+impl std::fmt::Debug for Encoder {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Encoder")
+            .field("row", &self.row.len())
+            .finish_non_exhaustive()
+    }
+}
+
 thread_local! {
-    static SCRATCH: RefCell<Scratch> = RefCell::new(Scratch::default());
+    static ENCODER: RefCell<Encoder> = RefCell::new(Encoder::default());
 }
 
 fn failed(what: impl std::fmt::Display) -> Error {
@@ -58,13 +67,121 @@ fn failed(what: impl std::fmt::Display) -> Error {
     )
 }
 
+impl Encoder {
+    /// Starts writing `rows` rows of `width` RGB pixels into `segment`
+    /// (reusing its buffer); `last` when they are the picture's last rows.
+    /// Each row is filled through [`SegmentWriter::row`] and handed on with
+    /// [`SegmentWriter::push`]: it is filtered and compressed at once,
+    /// straight into the segment's spare capacity, so nothing the size of
+    /// the segment is filled first (in a fresh process every such page is
+    /// a page fault).
+    pub fn begin<'a>(
+        &'a mut self,
+        segment: &'a mut Segment,
+        width: u32,
+        rows: usize,
+        last: bool,
+    ) -> Result<SegmentWriter<'a>> {
+        let stride = width as usize * BPP;
+        if stride == 0 || rows == 0 {
+            return Err(failed(format!(
+                "{rows} rows of {width} pixels are not a picture"
+            )));
+        }
+        let deflate = self.deflate.get_or_insert_with(|| {
+            Deflate::new_with_config(DeflateConfig {
+                level: 1,
+                method: Method::Deflated,
+                // Raw deflate (negative): the zlib header and checksum
+                // are written once for the whole picture.
+                window_bits: -15,
+                mem_level: 8,
+                strategy: Strategy::Default,
+            })
+        });
+        deflate.reset();
+        self.rgb.resize(stride, 0);
+        let filtered_len = rows * (stride + 1);
+        // Room for the worst case plus the sync flush's empty stored
+        // block, reserved and not filled: only what is written is touched.
+        segment.deflate.clear();
+        segment
+            .deflate
+            .reserve(zlib_rs::compress_bound(filtered_len) + 16);
+        segment.adler = 1;
+        segment.filtered_len = filtered_len as u64;
+        Ok(SegmentWriter {
+            encoder: self,
+            segment,
+            left: rows,
+            last,
+        })
+    }
+}
+
+/// A segment being written, one row at a time ([`Encoder::begin`]).
+pub struct SegmentWriter<'a> {
+    encoder: &'a mut Encoder,
+    segment: &'a mut Segment,
+    /// Rows still to push.
+    left: usize,
+    last: bool,
+}
+
+impl SegmentWriter<'_> {
+    /// The next row's RGB bytes (3·width), to be filled before
+    /// [`SegmentWriter::push`].
+    pub fn row(&mut self) -> &mut [u8] {
+        &mut self.encoder.rgb
+    }
+
+    /// Filters and compresses the row filled through [`SegmentWriter::row`].
+    pub fn push(&mut self) -> Result<()> {
+        if self.left == 0 {
+            return Err(failed("more rows than the segment was begun with"));
+        }
+        self.left -= 1;
+        let Encoder { rgb, row, deflate } = &mut *self.encoder;
+        let Some(deflate) = deflate else {
+            return Err(failed("no compressor"));
+        };
+        filter_sub_row(rgb, row);
+        let segment = &mut *self.segment;
+        segment.adler = zlib_rs::adler32::adler32(segment.adler, row);
+        let flush = if self.left > 0 {
+            DeflateFlush::NoFlush
+        } else if self.last {
+            DeflateFlush::Finish
+        } else {
+            DeflateFlush::SyncFlush
+        };
+        let (taken, written) = (deflate.total_in(), deflate.total_out());
+        deflate
+            .compress_uninit(row, segment.deflate.spare_capacity_mut(), flush)
+            .map_err(|e| failed(e.as_str()))?;
+        if deflate.total_in() - taken != row.len() as u64 {
+            return Err(failed("the compressor did not take every row"));
+        }
+        let new = (deflate.total_out() - written) as usize;
+        // SAFETY: the compressor initialised the `new` bytes it wrote at
+        // the start of the spare capacity (its `total_out` counts them).
+        unsafe { segment.deflate.set_len(segment.deflate.len() + new) };
+        Ok(())
+    }
+
+    /// Ends the segment: every row it was begun with must have been pushed.
+    pub fn finish(self) -> Result<()> {
+        if self.left > 0 {
+            return Err(failed(format!("{} rows were never pushed", self.left)));
+        }
+        Ok(())
+    }
+}
+
 impl Segment {
     /// Filters and compresses `rows` (whole rows of `width` RGB pixels, 3
-    /// bytes each) into this segment; `last` when they are the picture's
-    /// last rows. Reuses the segment's buffer. Each row is filtered and
-    /// handed to the compressor in turn, which writes straight into the
-    /// segment's spare capacity: nothing the size of the segment is
-    /// filled first (in a fresh process every such page is a page fault).
+    /// bytes each) into this segment, with this thread's [`Encoder`];
+    /// `last` when they are the picture's last rows.
     pub fn encode(&mut self, rows: &[u8], width: u32, last: bool) -> Result<()> {
         let stride = width as usize * BPP;
         if stride == 0 || !rows.len().is_multiple_of(stride) {
@@ -73,55 +190,14 @@ impl Segment {
                 rows.len()
             )));
         }
-        SCRATCH.with(|scratch| {
-            let mut scratch = scratch.borrow_mut();
-            let Scratch { row, deflate } = &mut *scratch;
-            let deflate = deflate.get_or_insert_with(|| {
-                Deflate::new_with_config(DeflateConfig {
-                    level: 1,
-                    method: Method::Deflated,
-                    // Raw deflate (negative): the zlib header and checksum
-                    // are written once for the whole picture.
-                    window_bits: -15,
-                    mem_level: 8,
-                    strategy: Strategy::Default,
-                })
-            });
-            deflate.reset();
-            let count = rows.len() / stride;
-            let filtered_len = count * (stride + 1);
-            // Room for the worst case plus the sync flush's empty stored
-            // block, reserved and not filled: only what is written is touched.
-            self.deflate.clear();
-            self.deflate
-                .reserve(zlib_rs::compress_bound(filtered_len) + 16);
-            let mut adler = 1;
-            for (k, r) in rows.chunks_exact(stride).enumerate() {
-                filter_sub_row(r, row);
-                adler = zlib_rs::adler32::adler32(adler, row);
-                let flush = if k + 1 < count {
-                    DeflateFlush::NoFlush
-                } else if last {
-                    DeflateFlush::Finish
-                } else {
-                    DeflateFlush::SyncFlush
-                };
-                let (taken, written) = (deflate.total_in(), deflate.total_out());
-                deflate
-                    .compress_uninit(row, self.deflate.spare_capacity_mut(), flush)
-                    .map_err(|e| failed(e.as_str()))?;
-                if deflate.total_in() - taken != row.len() as u64 {
-                    return Err(failed("the compressor did not take every row"));
-                }
-                let new = (deflate.total_out() - written) as usize;
-                // SAFETY: the compressor initialised the `new` bytes it
-                // wrote at the start of the spare capacity (its
-                // `total_out` counts them).
-                unsafe { self.deflate.set_len(self.deflate.len() + new) };
+        ENCODER.with(|encoder| {
+            let mut encoder = encoder.borrow_mut();
+            let mut writer = encoder.begin(self, width, rows.len() / stride, last)?;
+            for r in rows.chunks_exact(stride) {
+                writer.row().copy_from_slice(r);
+                writer.push()?;
             }
-            self.adler = adler;
-            self.filtered_len = filtered_len as u64;
-            Ok(())
+            writer.finish()
         })
     }
 }
@@ -141,30 +217,36 @@ fn filter_sub_row(row: &[u8], out: &mut Vec<u8>) {
 }
 
 /// The PNG file of a `width`×`height` 8-bit RGB picture whose rows, top to
-/// bottom, were encoded into `segments` (the last with `last` set).
+/// bottom, were encoded into `segments` (the last with `last` set). The
+/// zlib stream is written as IDAT chunks in order (the decoder joins
+/// them): its two-byte header, each segment's deflate blocks as they are,
+/// and the Adler-32 of all the filtered rows, combined from the segments'
+/// own; so each compressed byte is copied once, into the file.
 pub fn assemble(width: u32, height: u32, segments: &[Segment]) -> Result<Vec<u8>> {
     let compressed: usize = segments.iter().map(|s| s.deflate.len()).sum();
-    // zlib header: deflate with a 32 KiB window, fastest level; the check
-    // bits make 0x7801 a multiple of 31.
-    let mut zlib = Vec::with_capacity(compressed + 6);
-    zlib.extend_from_slice(&[0x78, 0x01]);
-    let mut adler = 1u32;
-    for s in segments {
-        zlib.extend_from_slice(&s.deflate);
-        adler = zlib_rs::adler32::adler32_combine(adler, s.adler, s.filtered_len);
-    }
-    zlib.extend_from_slice(&adler.to_be_bytes());
-
-    let mut out = Vec::with_capacity(zlib.len() + 64);
+    // Signature, IHDR and IEND, and 12 bytes around each IDAT chunk.
+    let mut out = Vec::with_capacity(compressed + 12 * (segments.len() + 2) + 64);
     let mut enc = png::Encoder::new(&mut out, width, height);
     enc.set_color(png::ColorType::Rgb);
     enc.set_depth(png::BitDepth::Eight);
-    // The image data is written as a ready-made chunk, not through the
+    // The image data is written as ready-made chunks, not through the
     // encoder's own compressor.
     enc.validate_sequence(false);
     let mut writer = enc.write_header().map_err(failed)?;
+    // zlib header: deflate with a 32 KiB window, fastest level; the check
+    // bits make 0x7801 a multiple of 31.
     writer
-        .write_chunk(png::chunk::IDAT, &zlib)
+        .write_chunk(png::chunk::IDAT, &[0x78, 0x01])
+        .map_err(failed)?;
+    let mut adler = 1u32;
+    for s in segments {
+        writer
+            .write_chunk(png::chunk::IDAT, &s.deflate)
+            .map_err(failed)?;
+        adler = zlib_rs::adler32::adler32_combine(adler, s.adler, s.filtered_len);
+    }
+    writer
+        .write_chunk(png::chunk::IDAT, &adler.to_be_bytes())
         .map_err(failed)?;
     writer.finish().map_err(failed)?;
     Ok(out)

@@ -6,7 +6,7 @@ use rayon::prelude::*;
 
 use super::camera::Camera;
 use super::clip::{ClipVertex, MAX_CLIPPED};
-use super::encode::{assemble, Segment};
+use super::encode::{assemble, Encoder, Segment};
 use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting};
 use super::raster::{draw_into_band, setup_triangle, RasterTriangle};
@@ -201,6 +201,10 @@ impl Renderer {
                 out.clear();
                 let start = c * SETUP_CHUNK;
                 let end = (start + SETUP_CHUNK).min(tris.len());
+                // Room for every triangle (clipping rarely adds pieces),
+                // reserved once: no growing copies, and only what is
+                // written is touched.
+                out.reserve(end - start);
                 for (t, tri) in tris[start..end].iter().enumerate() {
                     let [a, b, c] = tri.v;
                     let mut v = [clip[a as usize], clip[b as usize], clip[c as usize]];
@@ -261,23 +265,22 @@ impl Renderer {
                 .data
                 .par_chunks_mut(band_bytes)
                 .enumerate()
-                .for_each(|(b, rgb)| {
-                    BAND_SCRATCH
-                        .with(|scratch| draw_band(&frame, b, rgb, &mut scratch.borrow_mut()));
-                }),
+                .try_for_each(|(b, rgb)| {
+                    let rows = (rgb.len() / (3 * width as usize)) as u32;
+                    BAND_SCRATCH.with(|scratch| {
+                        let out = BandTarget::Picture(rgb);
+                        draw_band(&frame, b, rows, out, &mut scratch.borrow_mut())
+                    })
+                })?,
             Target::Png => self.segments[..bands]
                 .par_iter_mut()
                 .enumerate()
                 .try_for_each(|(b, segment)| {
+                    let rows = BAND_ROWS.min(height - b as u32 * BAND_ROWS);
+                    let last = b + 1 == bands;
                     BAND_SCRATCH.with(|scratch| {
-                        let rows = BAND_ROWS.min(height - b as u32 * BAND_ROWS);
-                        let mut scratch = scratch.borrow_mut();
-                        let mut rgb = std::mem::take(&mut scratch.rgb);
-                        rgb.resize(3 * (rows * width) as usize, 0);
-                        draw_band(&frame, b, &mut rgb, &mut scratch);
-                        let encoded = segment.encode(&rgb, width, b + 1 == bands);
-                        scratch.rgb = rgb;
-                        encoded
+                        let out = BandTarget::Png { segment, last };
+                        draw_band(&frame, b, rows, out, &mut scratch.borrow_mut())
                     })
                 })?,
         }
@@ -408,26 +411,42 @@ enum Target {
 /// A worker thread's buffers for the band it is drawing: depth and packed
 /// colour per pixel, each with [`MAX_LANES`] elements of padding past the
 /// band's pixels (so the scan converter can always read and write back a
-/// whole block), and the band's RGB rows when they are not the image's.
+/// whole block), and the PNG encoder its rows go to when they are not the
+/// image's.
 #[derive(Debug, Default)]
 struct BandScratch {
     depth: Vec<f32>,
     colours: Vec<u32>,
-    rgb: Vec<u8>,
+    encoder: Encoder,
 }
 
-impl BandScratch {
-    /// Depth (cleared) and colours for a band of `pixels` pixels.
-    fn band(&mut self, pixels: usize) -> (&mut [f32], &mut [u32]) {
-        let len = pixels + MAX_LANES;
-        if self.depth.len() < len {
-            self.depth.resize(len, 0.0);
-            self.colours.resize(len, 0);
-        }
-        let depth = &mut self.depth[..len];
-        depth.fill(0.0);
-        (depth, &mut self.colours[..len])
+/// Depth (cleared) and colours for a band of `pixels` pixels, from a
+/// thread's buffers.
+fn band_buffers<'a>(
+    depth: &'a mut Vec<f32>,
+    colours: &'a mut Vec<u32>,
+    pixels: usize,
+) -> (&'a mut [f32], &'a mut [u32]) {
+    let len = pixels + MAX_LANES;
+    if depth.len() < len {
+        depth.resize(len, 0.0);
+        colours.resize(len, 0);
     }
+    let depth = &mut depth[..len];
+    depth.fill(0.0);
+    (depth, &mut colours[..len])
+}
+
+/// Where a band's finished pixels go.
+enum BandTarget<'a> {
+    /// The band's rows of the image (RGB).
+    Picture(&'a mut [u8]),
+    /// Compressed into the band's PNG segment, row by row; `last` for the
+    /// picture's last band.
+    Png {
+        segment: &'a mut Segment,
+        last: bool,
+    },
 }
 
 thread_local! {
@@ -446,18 +465,27 @@ struct Frame<'a> {
     isa: InstructionSet,
 }
 
-/// Clears band `b` and draws every triangle binned to it with the frame's
-/// shading model, on the lanes of the frame's [`InstructionSet`] (which the
-/// CPU has: [`Renderer::instruction_set`] never exceeds what it detects).
-fn draw_band(frame: &Frame<'_>, b: usize, rgb: &mut [u8], scratch: &mut BandScratch) {
+/// Clears band `b` (`rows` rows) and draws every triangle binned to it
+/// with the frame's shading model, on the lanes of the frame's
+/// [`InstructionSet`] (which the CPU has: [`Renderer::instruction_set`]
+/// never exceeds what it detects), then hands its pixels to `out`.
+fn draw_band(
+    frame: &Frame<'_>,
+    b: usize,
+    rows: u32,
+    out: BandTarget<'_>,
+    scratch: &mut BandScratch,
+) -> Result<()> {
     match frame.isa {
         #[cfg(target_arch = "x86_64")]
         // SAFETY: the CPU has AVX-512 F/VL/BW/DQ and AVX2 (detected).
-        InstructionSet::Avx512 => unsafe { draw_band_avx512(frame, b, rgb, scratch) },
+        InstructionSet::Avx512 => unsafe { draw_band_avx512(frame, b, rows, out, scratch) },
         #[cfg(target_arch = "x86_64")]
         // SAFETY: the CPU has AVX2, BMI1/2, LZCNT and POPCNT (detected).
-        InstructionSet::Avx2 => unsafe { draw_band_avx2(frame, b, rgb, scratch) },
-        _ => draw_band_with::<crate::lanes::Native, crate::lanes::Native>(frame, b, rgb, scratch),
+        InstructionSet::Avx2 => unsafe { draw_band_avx2(frame, b, rows, out, scratch) },
+        _ => draw_band_with::<crate::lanes::Native, crate::lanes::Native>(
+            frame, b, rows, out, scratch,
+        ),
     }
 }
 
@@ -467,8 +495,14 @@ fn draw_band(frame: &Frame<'_>, b: usize, rgb: &mut [u8], scratch: &mut BandScra
 /// The CPU must have AVX2, BMI1, BMI2, LZCNT and POPCNT.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt")]
-unsafe fn draw_band_avx2(frame: &Frame<'_>, b: usize, rgb: &mut [u8], scratch: &mut BandScratch) {
-    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx>(frame, b, rgb, scratch);
+unsafe fn draw_band_avx2(
+    frame: &Frame<'_>,
+    b: usize,
+    rows: u32,
+    out: BandTarget<'_>,
+    scratch: &mut BandScratch,
+) -> Result<()> {
+    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx>(frame, b, rows, out, scratch)
 }
 
 /// [`draw_band_with`] on [`crate::lanes::Avx512`] lanes: the scan converter
@@ -481,8 +515,14 @@ unsafe fn draw_band_avx2(frame: &Frame<'_>, b: usize, rgb: &mut [u8], scratch: &
 /// [`draw_band_avx2`] needs.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt,avx512f,avx512vl,avx512bw,avx512dq")]
-unsafe fn draw_band_avx512(frame: &Frame<'_>, b: usize, rgb: &mut [u8], scratch: &mut BandScratch) {
-    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx512Wide>(frame, b, rgb, scratch);
+unsafe fn draw_band_avx512(
+    frame: &Frame<'_>,
+    b: usize,
+    rows: u32,
+    out: BandTarget<'_>,
+    scratch: &mut BandScratch,
+) -> Result<()> {
+    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx512Wide>(frame, b, rows, out, scratch)
 }
 
 /// The band loop on lanes of backend `B`, and of `P` for Phong shading.
@@ -490,16 +530,21 @@ unsafe fn draw_band_avx512(frame: &Frame<'_>, b: usize, rgb: &mut [u8], scratch:
 fn draw_band_with<B: Backend, P: Backend>(
     frame: &Frame<'_>,
     b: usize,
-    picture: &mut [u8],
+    rows: u32,
+    out: BandTarget<'_>,
     scratch: &mut BandScratch,
-) {
+) -> Result<()> {
     let width = frame.width;
     let y0 = b as u32 * BAND_ROWS;
-    let pixels = picture.len() / 3;
-    let rows = (pixels / width as usize) as u32;
+    let pixels = (rows * width) as usize;
+    let BandScratch {
+        depth,
+        colours,
+        encoder,
+    } = scratch;
     // `rgb`: the band's packed colours, which the draw macros below write;
-    // they become `picture`'s RGB bytes when the band is done.
-    let (depth, rgb) = scratch.band(pixels);
+    // they become RGB bytes when the band is done.
+    let (depth, rgb) = band_buffers(depth, colours, pixels);
     let (g, l, gamma) = (frame.geometry, frame.lighting, frame.gamma);
     for &t in &frame.bins[b] {
         let rt = drawn(frame.raster, t);
@@ -556,7 +601,20 @@ fn draw_band_with<B: Backend, P: Backend>(
             }
         }
     }
-    P::resolve(depth, rgb, picture);
+    match out {
+        BandTarget::Picture(picture) => P::resolve(depth, rgb, picture),
+        BandTarget::Png { segment, last } => {
+            // Row by row into the encoder: no band of RGB bytes is kept.
+            let mut writer = encoder.begin(segment, width, rows as usize, last)?;
+            for r in 0..rows as usize {
+                let at = r * width as usize;
+                P::resolve(&depth[at..], &rgb[at..], writer.row());
+                writer.push()?;
+            }
+            writer.finish()?;
+        }
+    }
+    Ok(())
 }
 
 /// Where a band's pixels go.
