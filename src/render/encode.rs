@@ -362,6 +362,53 @@ mod tests {
     }
 
     #[test]
+    fn rows_pushed_one_at_a_time_make_the_picture() {
+        // Two segments written through the row writer, as the renderer
+        // writes its bands: the same picture as encoding the rows at once.
+        let (w, h) = (19u32, 9u32);
+        let data = picture(w, h, 3);
+        let stride = w as usize * 3;
+        let mut encoder = Encoder::default();
+        let mut segments = vec![Segment::default(), Segment::default()];
+        for (k, (segment, rows)) in segments.iter_mut().zip([0..5usize, 5..9]).enumerate() {
+            let mut writer = encoder.begin(segment, w, rows.len(), k == 1).unwrap();
+            for r in rows {
+                writer
+                    .row()
+                    .copy_from_slice(&data[r * stride..(r + 1) * stride]);
+                writer.push().unwrap();
+            }
+            writer.finish().unwrap();
+        }
+        let bytes = assemble(w, h, &segments).unwrap();
+        assert_eq!(decode(&bytes), (w, h, data.clone()));
+        // And the very bytes of the segments encoded whole.
+        let mut whole = vec![Segment::default(), Segment::default()];
+        whole[0].encode(&data[..5 * stride], w, false).unwrap();
+        whole[1].encode(&data[5 * stride..], w, true).unwrap();
+        assert_eq!(bytes, assemble(w, h, &whole).unwrap());
+    }
+
+    #[test]
+    fn a_segment_takes_exactly_the_rows_it_was_begun_with() {
+        let mut encoder = Encoder::default();
+        let mut segment = Segment::default();
+        let mut writer = encoder.begin(&mut segment, 4, 2, true).unwrap();
+        writer.push().unwrap();
+        let short = writer.finish().unwrap_err();
+        assert!(
+            short.to_string().contains("1 rows were never pushed"),
+            "{short}"
+        );
+        let mut writer = encoder.begin(&mut segment, 4, 1, true).unwrap();
+        writer.push().unwrap();
+        let over = writer.push().unwrap_err();
+        assert!(over.to_string().contains("more rows"), "{over}");
+        assert!(encoder.begin(&mut segment, 0, 1, true).is_err());
+        assert!(encoder.begin(&mut segment, 4, 0, true).is_err());
+    }
+
+    #[test]
     fn refuses_data_that_is_not_the_picture() {
         assert!(encode_rgb(4, 4, &[0; 47]).is_err());
         assert!(encode_rgb(0, 4, &[]).is_err());
