@@ -112,7 +112,7 @@ FRAGMENT_TAIL = """
 
 
 def fragment_shader(lights):
-    """Per-pixel Blinn-Phong (SPEC §6) for these lights, each one's kind and
+    """Per-pixel Blinn-Phong (docs/MODELS.md#blinn-phong) for these lights, each one's kind and
     falloff compiled in (as lightlab's lanes branch on them per register,
     not per pixel): straight-line code, which is what llvmpipe runs best."""
     body = []
