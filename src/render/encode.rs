@@ -113,6 +113,7 @@ impl Encoder {
         Ok(SegmentWriter {
             encoder: self,
             segment,
+            stride,
             left: rows,
             last,
         })
@@ -123,6 +124,8 @@ impl Encoder {
 pub struct SegmentWriter<'a> {
     encoder: &'a mut Encoder,
     segment: &'a mut Segment,
+    /// Bytes per row (3·width).
+    stride: usize,
     /// Rows still to push.
     left: usize,
     last: bool,
@@ -137,11 +140,27 @@ impl SegmentWriter<'_> {
 
     /// Filters and compresses the row filled through [`SegmentWriter::row`].
     pub fn push(&mut self) -> Result<()> {
+        let rgb = std::mem::take(&mut self.encoder.rgb);
+        let pushed = self.push_row(&rgb);
+        self.encoder.rgb = rgb;
+        pushed
+    }
+
+    /// Filters and compresses `rgb`, a row of 3·width bytes that is
+    /// already somewhere (no copy into [`SegmentWriter::row`] first).
+    pub fn push_row(&mut self, rgb: &[u8]) -> Result<()> {
+        if rgb.len() != self.stride {
+            return Err(failed(format!(
+                "a row of {} bytes where the segment's rows have {}",
+                rgb.len(),
+                self.stride
+            )));
+        }
         if self.left == 0 {
             return Err(failed("more rows than the segment was begun with"));
         }
         self.left -= 1;
-        let Encoder { rgb, row, deflate } = &mut *self.encoder;
+        let Encoder { row, deflate, .. } = &mut *self.encoder;
         let Some(deflate) = deflate else {
             return Err(failed("no compressor"));
         };
@@ -194,8 +213,7 @@ impl Segment {
             let mut encoder = encoder.borrow_mut();
             let mut writer = encoder.begin(self, width, rows.len() / stride, last)?;
             for r in rows.chunks_exact(stride) {
-                writer.row().copy_from_slice(r);
-                writer.push()?;
+                writer.push_row(r)?;
             }
             writer.finish()
         })
