@@ -207,6 +207,9 @@ fn snap(x: f32) -> i64 {
     (t + 0.5f64.copysign(t)) as i64
 }
 
+/// Rows whose runs of covered pixels [`draw_into_band`] finds in one go.
+const SPAN_ROWS: usize = 32;
+
 /// A triangle's three edge functions at a pixel centre and their steps.
 struct Edges {
     /// E_k at the pixel centre the edges were set up at.
@@ -344,56 +347,68 @@ pub(crate) fn draw_into_band<B: Backend, S: LaneShader>(
     let [pa, pb, pc] = planes;
     let gather = S::GATHER && B::GATHERS;
     let mut pending = Pending::<B>::new();
-    let mut spans = SpanWalker::new(&e_row, &step_x, &step_y);
-    for y in y_start..=y_end {
-        // The row's covered pixels form one run [lo, hi] (exact, in integers).
-        let (lo, hi) = spans.row(&e_row, &step_x, x_start, x_end);
-        for k in 0..3 {
-            e_row[k] += step_y[k];
+    let mut walker = SpanWalker::new(&e_row, &step_x, &step_y);
+    let mut y_first = y_start;
+    while y_first <= y_end {
+        // Each row's covered pixels form one run [lo, hi] (exact, in
+        // integers). The runs of up to SPAN_ROWS rows are found first, in a
+        // loop of their own: the walker's state is not kept (and spilled)
+        // around every row's blocks.
+        let count = ((y_end - y_first) as usize + 1).min(SPAN_ROWS);
+        let mut spans = [(1u32, 0u32); SPAN_ROWS];
+        for span in &mut spans[..count] {
+            *span = walker.row(&e_row, &step_x, x_start, x_end);
+            for k in 0..3 {
+                e_row[k] += step_y[k];
+            }
         }
-        if lo > hi {
-            continue;
-        }
-        let row = ((y - y0) * width) as usize;
-        let fy = y as f32 + 0.5;
-        let z_row = F8::<B>::splat(db * fy + dc);
-        let n_row = [
-            F8::splat(pa.y * fy + pa.z),
-            F8::splat(pb.y * fy + pb.z),
-            F8::splat(pc.y * fy + pc.z),
-        ];
-        let mut x = lo;
-        while x <= hi {
-            let n = ((hi - x + 1) as usize).min(B::LANES);
-            let i0 = row + x as usize;
-            let xf = F8::ramp(x as f32 + 0.5);
-            let z = F8::splat(da) * xf + z_row;
-            // The band's depth buffer has MAX_LANES elements of padding, so a
-            // whole block can always be read; lanes past `n` are masked.
-            let old = F8::load(&depth[i0..i0 + B::LANES]);
-            let win = z.gt(old).and(M8::first(n));
-            if gather {
-                if win.any() {
-                    z.store_depth(win, n, i0, depth);
-                    if let Some(full) = pending.push(win, xf, fy, i0) {
-                        shade_gathered(shader, &planes, &full, B::LANES, gamma, colours);
+        let first = y_first;
+        y_first += count as u32;
+        for (y, &(lo, hi)) in (first..).zip(&spans[..count]) {
+            if lo > hi {
+                continue;
+            }
+            let row = ((y - y0) * width) as usize;
+            let fy = y as f32 + 0.5;
+            let z_row = F8::<B>::splat(db * fy + dc);
+            let n_row = [
+                F8::splat(pa.y * fy + pa.z),
+                F8::splat(pb.y * fy + pb.z),
+                F8::splat(pc.y * fy + pc.z),
+            ];
+            let mut x = lo;
+            while x <= hi {
+                let n = ((hi - x + 1) as usize).min(B::LANES);
+                let i0 = row + x as usize;
+                let xf = F8::ramp(x as f32 + 0.5);
+                let z = F8::splat(da) * xf + z_row;
+                // The band's depth buffer has MAX_LANES elements of padding, so a
+                // whole block can always be read; lanes past `n` are masked.
+                let old = F8::load(&depth[i0..i0 + B::LANES]);
+                let win = z.gt(old).and(M8::first(n));
+                if gather {
+                    if win.any() {
+                        z.store_depth(win, n, i0, depth);
+                        if let Some(full) = pending.push(win, xf, fy, i0) {
+                            shade_gathered(shader, &planes, &full, B::LANES, gamma, colours);
+                        }
+                    }
+                } else if win.any() {
+                    let b = if S::NEEDS_BARY {
+                        lane_barycentrics(&planes, &n_row, xf)
+                    } else {
+                        [F8::splat(0.0); 3]
+                    };
+                    let c = shader.shade(&b);
+                    let out = BlockOut { depth, colours };
+                    if gamma {
+                        store_block(rgb8_lanes(c, true, S::CLAMPED), z, win, n, i0, out);
+                    } else {
+                        store_block(rgb8_lanes(c, false, S::CLAMPED), z, win, n, i0, out);
                     }
                 }
-            } else if win.any() {
-                let b = if S::NEEDS_BARY {
-                    lane_barycentrics(&planes, &n_row, xf)
-                } else {
-                    [F8::splat(0.0); 3]
-                };
-                let c = shader.shade(&b);
-                let out = BlockOut { depth, colours };
-                if gamma {
-                    store_block(rgb8_lanes(c, true), z, win, n, i0, out);
-                } else {
-                    store_block(rgb8_lanes(c, false), z, win, n, i0, out);
-                }
+                x += B::LANES as u32;
             }
-            x += B::LANES as u32;
         }
     }
     if gather && pending.len > 0 {
@@ -474,7 +489,7 @@ fn shade_gathered<B: Backend, S: LaneShader>(
         F8::splat(planes[2].y) * py + F8::splat(planes[2].z),
     ];
     let c = shader.shade(&lane_barycentrics(planes, &n_row, px));
-    F8::store_colours_at(rgb8_lanes(c, gamma), at, n, colours);
+    F8::store_colours_at(rgb8_lanes(c, gamma, S::CLAMPED), at, n, colours);
 }
 
 /// The run of pixels [lo, hi] of a row inside all three edges: the x in

@@ -132,9 +132,11 @@ pub fn srgb(x: f32) -> f32 {
 
 /// The lanes' colours to 8-bit output: [`to_rgb8`] lane by lane up to the last
 /// step, c·255 + 0.5 per channel, which the block store truncates to bytes.
+/// `clamped` when `c` is already clamped to 0..1 ([`LaneShader::CLAMPED`]):
+/// clamping again would give the same bits.
 #[inline(always)]
-pub(crate) fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool) -> [F8<B>; 3] {
-    let mut c = c.clamp01();
+pub(crate) fn rgb8_lanes<B: Backend>(c: V8<B>, gamma: bool, clamped: bool) -> [F8<B>; 3] {
+    let mut c = if clamped { c } else { c.clamp01() };
     if gamma {
         for ch in [&mut c.x, &mut c.y, &mut c.z] {
             let mut a = ch.to_array();
@@ -158,7 +160,11 @@ pub(crate) trait LaneShader {
     /// blocks into whole ones before shading (worth it where shading costs
     /// far more than gathering).
     const GATHER: bool = false;
-    /// The colours (0..1) of the lanes' pixels with barycentrics `b`.
+    /// Whether [`LaneShader::shade`]'s colours are clamped to 0..1 already
+    /// (else the output stage clamps them).
+    const CLAMPED: bool = false;
+    /// The colours of the lanes' pixels with barycentrics `b` (0..1, up to
+    /// rounding unless [`LaneShader::CLAMPED`]).
     fn shade<B: Backend>(&self, b: &[F8<B>; 3]) -> V8<B>;
 }
 
@@ -220,6 +226,8 @@ impl<M: Model, const FLAT: bool, const SPECULAR: bool> LaneShader
 {
     const NEEDS_BARY: bool = true;
     const GATHER: bool = true;
+    // shade8 clamps the sum of the lights.
+    const CLAMPED: bool = true;
     #[inline(always)]
     fn shade<B: Backend>(&self, b: &[F8<B>; 3]) -> V8<B> {
         let p = interpolate8(&self.positions, b);
