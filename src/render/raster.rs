@@ -338,7 +338,7 @@ pub(crate) fn draw_into_band<B: Backend, S: LaneShader>(
     };
     let (x_start, x_end) = (tri.min_x, tri.max_x);
     let Edges {
-        mut e_row,
+        e_row,
         step_x,
         step_y,
     } = edges;
@@ -355,19 +355,15 @@ pub(crate) fn draw_into_band<B: Backend, S: LaneShader>(
         // loop of their own: the walker's state is not kept (and spilled)
         // around every row's blocks.
         let count = ((y_end - y_first) as usize + 1).min(SPAN_ROWS);
-        let mut spans = [(1u32, 0u32); SPAN_ROWS];
-        for span in &mut spans[..count] {
-            *span = walker.row(&e_row, &step_x, x_start, x_end);
-            for k in 0..3 {
-                e_row[k] += step_y[k];
-            }
-        }
+        let mut spans = [(0i64, 0i64); SPAN_ROWS];
+        walker.rows((x_end - x_start) as i64, &mut spans[..count]);
         let first = y_first;
         y_first += count as u32;
         for (y, &(lo, hi)) in (first..).zip(&spans[..count]) {
             if lo > hi {
                 continue;
             }
+            let (lo, hi) = (x_start + lo as u32, x_start + hi as u32);
             let row = ((y - y0) * width) as usize;
             let fy = y as f32 + 0.5;
             let z_row = F8::<B>::splat(db * fy + dc);
@@ -521,18 +517,32 @@ fn row_span(e: &[i64; 3], step: &[i64; 3], inv: &[f64; 3], x_start: u32, x_end: 
 /// [`row_span`] row after row without a division: for each edge with a
 /// step along the row, the quotient q = ⌊e / |step|⌋ that bounds the run and
 /// its remainder, advanced by the row step's own quotient and remainder
-/// (exact integers, as a line-drawing loop steps).
+/// (exact integers, as a line-drawing loop steps); for an edge without one,
+/// its value e itself, which must not be negative.
 struct SpanWalker {
-    /// ⌊e / d⌋ for the current row.
+    /// Which bound each edge gives.
+    side: [Side; 3],
+    /// ⌊e / d⌋ for the current row (e for a [`Side::Flat`] edge).
     q: [i64; 3],
-    /// e − q·d, in 0..d.
+    /// e − q·d, in 0..d (0 for a flat edge).
     r: [i64; 3],
-    /// ⌊step_y / d⌋.
+    /// ⌊step_y / d⌋ (step_y for a flat edge).
     dq: [i64; 3],
-    /// step_y − dq·d, in 0..d.
+    /// step_y − dq·d, in 0..d (0 for a flat edge).
     dr: [i64; 3],
-    /// d = |step_x| (1 where the step is 0: not used).
+    /// d = |step_x| (`i64::MAX` for a flat edge: its remainder never carries).
     d: [i64; 3],
+}
+
+/// What an edge bounds in each row, by the sign of its step along the row.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Side {
+    /// step > 0: the run's first pixel.
+    Left,
+    /// step < 0: the run's last pixel.
+    Right,
+    /// step = 0: the whole row, in or out.
+    Flat,
 }
 
 impl SpanWalker {
@@ -541,15 +551,21 @@ impl SpanWalker {
     fn new(e: &[i64; 3], step_x: &[i64; 3], step_y: &[i64; 3]) -> SpanWalker {
         let inv = span_reciprocals(step_x);
         let mut w = SpanWalker {
-            q: [0; 3],
+            side: [Side::Flat; 3],
+            q: *e,
             r: [0; 3],
-            dq: [0; 3],
+            dq: *step_y,
             dr: [0; 3],
-            d: [1; 3],
+            d: [i64::MAX; 3],
         };
         for k in 0..3 {
             if step_x[k] != 0 {
                 let d = step_x[k].abs();
+                w.side[k] = if step_x[k] > 0 {
+                    Side::Left
+                } else {
+                    Side::Right
+                };
                 w.d[k] = d;
                 w.q[k] = floor_div(e[k], d, inv[k]);
                 w.r[k] = e[k] - w.q[k] * d;
@@ -560,32 +576,57 @@ impl SpanWalker {
         w
     }
 
-    /// [`row_span`] of the current row (edge values `e`), then a step to
-    /// the next row.
+    /// The runs of the next `spans.len()` rows from the current one (as
+    /// [`row_span`], but as offsets from the row's first pixel `x_start`,
+    /// in `0..=len`, and empty when lo > hi); then the walker is at the
+    /// row after them. Edge by edge, each over all the rows: a loop holds
+    /// one edge's state, in registers.
     #[inline(always)]
-    fn row(&mut self, e: &[i64; 3], step: &[i64; 3], x_start: u32, x_end: u32) -> (u32, u32) {
-        let (mut lo, mut hi) = (0i64, (x_end - x_start) as i64);
-        let mut empty = false;
+    fn rows(&mut self, len: i64, spans: &mut [(i64, i64)]) {
+        spans.fill((0, len));
         for k in 0..3 {
-            let s = step[k];
-            // t ≥ −e / s (s > 0): the smallest such integer is −⌊e / s⌋;
-            // t ≤ e / −s (s < 0): ⌊e / −s⌋.
-            if s > 0 {
-                lo = lo.max(-self.q[k]);
-            } else if s < 0 {
-                hi = hi.min(self.q[k]);
-            } else {
-                empty |= e[k] < 0;
+            let (mut q, mut r) = (self.q[k], self.r[k]);
+            let (dq, dr, d) = (self.dq[k], self.dr[k], self.d[k]);
+            // One row down: r + dr carries into q when it reaches d. (A
+            // select, not a multiply by the carry: r's chain from row to
+            // row stays three single-cycle steps.)
+            macro_rules! step {
+                () => {{
+                    r += dr;
+                    let over = r - d;
+                    let carry = over >= 0;
+                    r = if carry { over } else { r };
+                    q += dq + carry as i64;
+                }};
             }
-            let r = self.r[k] + self.dr[k];
-            let carry = (r >= self.d[k]) as i64;
-            self.r[k] = r - carry * self.d[k];
-            self.q[k] += self.dq[k] + carry;
+            match self.side[k] {
+                // t ≥ −e / s: the smallest such integer is −⌊e / s⌋.
+                Side::Left => {
+                    for span in spans.iter_mut() {
+                        span.0 = span.0.max(-q);
+                        step!();
+                    }
+                }
+                // t ≤ e / −s: ⌊e / −s⌋.
+                Side::Right => {
+                    for span in spans.iter_mut() {
+                        span.1 = span.1.min(q);
+                        step!();
+                    }
+                }
+                // Out where e < 0: hi = −1 lies below every lo.
+                Side::Flat => {
+                    for span in spans.iter_mut() {
+                        if q < 0 {
+                            span.1 = -1;
+                        }
+                        q += dq;
+                    }
+                }
+            }
+            self.q[k] = q;
+            self.r[k] = r;
         }
-        if empty || lo > hi {
-            return (1, 0);
-        }
-        (x_start + lo as u32, x_start + hi as u32)
     }
 }
 
@@ -757,17 +798,26 @@ mod tests {
             let x_end = x_start + x_end + rnd(3000) as u32;
             let inv = span_reciprocals(&step_x);
             let mut walker = SpanWalker::new(&e, &step_x, &step_y);
-            for _ in 0..40 {
-                let want = row_span(&e, &step_x, &inv, x_start, x_end);
-                let got = walker.row(&e, &step_x, x_start, x_end);
-                let empty = |(lo, hi): (u32, u32)| lo > hi;
-                assert!(
-                    got == want || (empty(got) && empty(want)),
-                    "{e:?} {step_x:?}"
-                );
-                for k in 0..3 {
-                    e[k] += step_y[k];
+            // Rows in runs of several lengths, as the scan converter asks.
+            let mut rows_left = 40;
+            while rows_left > 0 {
+                let count = (1 + rnd(SPAN_ROWS as u64) as usize).min(rows_left);
+                let mut spans = [(0i64, 0i64); SPAN_ROWS];
+                walker.rows((x_end - x_start) as i64, &mut spans[..count]);
+                for &(lo, hi) in &spans[..count] {
+                    let want = row_span(&e, &step_x, &inv, x_start, x_end);
+                    let got = (x_start as i64 + lo, x_start as i64 + hi);
+                    let empty = |(lo, hi): (i64, i64)| lo > hi;
+                    let want = (want.0 as i64, want.1 as i64);
+                    assert!(
+                        got == want || (empty(got) && empty(want)),
+                        "{e:?} {step_x:?}: {got:?} against {want:?}"
+                    );
+                    for k in 0..3 {
+                        e[k] += step_y[k];
+                    }
                 }
+                rows_left -= count;
             }
         }
     }
