@@ -201,6 +201,14 @@ pub fn uniform(c: bool) -> M {
     unsafe { _mm256_castsi256_ps(_mm256_set1_epi32(if c { -1 } else { 0 })) }
 }
 #[inline(always)]
+pub fn first(n: usize) -> M {
+    // Eight words of a table whose first half is set: one load.
+    static HALF_SET: [i32; 16] = [-1, -1, -1, -1, -1, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0];
+    let n = n.min(8);
+    // SAFETY: words 8 − n .. 16 − n of the table.
+    unsafe { _mm256_loadu_ps(HALF_SET.as_ptr().add(8 - n).cast()) }
+}
+#[inline(always)]
 pub fn bits(m: M) -> u32 {
     unsafe { _mm256_movemask_ps(m) as u32 }
 }

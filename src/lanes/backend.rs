@@ -62,6 +62,8 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
     fn bits_between(a: Self::F, lo: i32, hi: i32) -> Self::M;
     /// Every lane set if `c`.
     fn uniform(c: bool) -> Self::M;
+    /// Lanes i < n set.
+    fn first(n: usize) -> Self::M;
     /// One bit per lane.
     fn bits(m: Self::M) -> u32;
     /// r | g << 8 | b << 16 per lane, each truncated (lanes in 0..256).
@@ -326,6 +328,10 @@ macro_rules! backend_impl {
             #[inline(always)]
             fn uniform(c: bool) -> Self::M {
                 $module::uniform(c)
+            }
+            #[inline(always)]
+            fn first(n: usize) -> Self::M {
+                $module::first(n)
             }
             #[inline(always)]
             fn bits(m: Self::M) -> u32 {

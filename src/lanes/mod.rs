@@ -225,7 +225,7 @@ mod tests {
             // store_depth: only the set lanes among the first `len`.
             let len = (seed as usize >> 20) % (n + 1);
             let mut depth = vec![-1.0f32; n + 3];
-            x.store_depth(m.and(M8::from_bits((1 << len) - 1)), len, 3, &mut depth);
+            x.store_depth(m.and(M8::first(len)), len, 3, &mut depth);
             for i in 0..n {
                 let set = i < len && bits >> i & 1 == 1;
                 assert_eq!(depth[3 + i], if set { 10.0 + i as f32 } else { -1.0 });

@@ -129,6 +129,10 @@ pub fn uniform(c: bool) -> M {
     [if c { u32::MAX } else { 0 }; 8]
 }
 #[inline(always)]
+pub fn first(n: usize) -> M {
+    mask_from_bits((1u32 << n.min(8)) - 1)
+}
+#[inline(always)]
 pub fn mask_from_bits(b: u32) -> M {
     let mut out = [0u32; 8];
     for (i, o) in out.iter_mut().enumerate() {

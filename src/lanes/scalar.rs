@@ -106,6 +106,10 @@ pub fn uniform(c: bool) -> M {
     mask(c)
 }
 #[inline(always)]
+pub fn first(n: usize) -> M {
+    mask(n >= 1)
+}
+#[inline(always)]
 pub fn bits(m: M) -> u32 {
     m >> 31
 }

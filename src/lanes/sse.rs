@@ -116,6 +116,18 @@ pub fn bits_between(a: F, lo: i32, hi: i32) -> M {
 pub fn uniform(c: bool) -> M {
     unsafe { [_mm_castsi128_ps(_mm_set1_epi32(if c { -1 } else { 0 })); 2] }
 }
+/// Lanes i < n set.
+#[inline(always)]
+pub fn first(n: usize) -> M {
+    // Eight words of a table whose first half is set: two loads.
+    static HALF_SET: [i32; 16] = [-1, -1, -1, -1, -1, -1, -1, -1, 0, 0, 0, 0, 0, 0, 0, 0];
+    let n = n.min(8);
+    // SAFETY: words 8 − n .. 16 − n of the table.
+    unsafe {
+        let p = HALF_SET.as_ptr().add(8 - n).cast::<f32>();
+        [_mm_loadu_ps(p), _mm_loadu_ps(p.add(4))]
+    }
+}
 #[inline(always)]
 pub fn bits(m: M) -> u32 {
     unsafe { (_mm_movemask_ps(m[0]) | (_mm_movemask_ps(m[1]) << 4)) as u32 }

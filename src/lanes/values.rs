@@ -280,6 +280,12 @@ impl<B: Backend> M8<B> {
         M8(B::uniform(c))
     }
 
+    /// The first `n` lanes set.
+    #[inline(always)]
+    pub fn first(n: usize) -> M8<B> {
+        M8(B::first(n))
+    }
+
     /// Lane i set where bit i of `bits` is.
     #[inline(always)]
     pub fn from_bits(bits: u32) -> M8<B> {

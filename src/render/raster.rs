@@ -372,21 +372,16 @@ pub(crate) fn draw_into_band<B: Backend, S: LaneShader>(
                 F8::splat(pb.y * fy + pb.z),
                 F8::splat(pc.y * fy + pc.z),
             ];
-            // Pixel centres x + 1/2 are exact in f32 (x < 2^23), so the
-            // block's are stepped by adding LANES, and a lane lies on the
-            // run where its centre is at most hi + 1/2.
-            let (last, step) = (F8::<B>::splat(hi as f32 + 0.5), F8::splat(B::LANES as f32));
-            let mut xf = F8::<B>::ramp(lo as f32 + 0.5);
             let mut x = lo;
             while x <= hi {
+                let n = ((hi - x + 1) as usize).min(B::LANES);
                 let i0 = row + x as usize;
+                let xf = F8::ramp(x as f32 + 0.5);
                 let z = F8::splat(da) * xf + z_row;
                 // The band's depth buffer has MAX_LANES elements of padding, so a
-                // whole block can always be read; lanes past the run are masked.
+                // whole block can always be read; lanes past `n` are masked.
                 let old = F8::load(&depth[i0..i0 + B::LANES]);
-                let win = z.gt(old).and(xf.le(last));
-                // The lanes on the run.
-                let n = ((hi - x + 1) as usize).min(B::LANES);
+                let win = z.gt(old).and(M8::first(n));
                 if gather {
                     if win.any() {
                         z.store_depth(win, n, i0, depth);
@@ -409,7 +404,6 @@ pub(crate) fn draw_into_band<B: Backend, S: LaneShader>(
                     }
                 }
                 x += B::LANES as u32;
-                xf = xf + step;
             }
         }
     }
