@@ -8,6 +8,7 @@ pub mod image;
 pub mod prepare;
 pub mod raster;
 pub mod renderer;
+mod schedule;
 pub mod shade;
 
 pub use crate::geometry::Ray;

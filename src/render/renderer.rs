@@ -10,6 +10,7 @@ use super::encode::{assemble, Encoder, Segment};
 use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting};
 use super::raster::{draw_into_band, setup_triangle, RasterTriangle};
+use super::schedule::{BandPlan, Claims};
 use super::shade::{
     same_unit_normal, FlatShader, Fragment, GouraudShader, PhongShader, QuantityShader,
 };
@@ -22,7 +23,7 @@ use crate::scene::{Scene, ShadingModel};
 /// Image rows per band: the unit of parallel work in scan conversion.
 const BAND_ROWS: u32 = 32;
 /// Triangles per setup task.
-const SETUP_CHUNK: usize = 2048;
+const SETUP_CHUNK: usize = 512;
 /// Low bits of a drawn triangle's id that are its index in its setup
 /// chunk ([`drawn`]); the chunk's index is in the bits above, so a frame
 /// has at most 2^(32 − PIECE_BITS) chunks of [`SETUP_CHUNK`] triangles.
@@ -57,6 +58,8 @@ pub struct Renderer {
     /// left them; the bins hold their ids ([`drawn`]).
     setup_chunks: Vec<Vec<RasterTriangle>>,
     bins: Vec<Vec<u32>>,
+    /// The bands' estimated costs and drawing order.
+    plan: BandPlan,
     image: Image,
     gamma: bool,
     stats: FrameStats,
@@ -223,18 +226,24 @@ impl Renderer {
         for bin in &mut self.bins[..bands] {
             bin.clear();
         }
+        self.plan.clear(bands);
         for (c, chunk) in raster.iter().enumerate() {
             for (i, rt) in chunk.iter().enumerate() {
                 let id = (c as u32) << PIECE_BITS | i as u32;
                 for b in (rt.min_y / BAND_ROWS)..=(rt.max_y / BAND_ROWS) {
                     self.bins[b as usize].push(id);
+                    let rows = rt.max_y.min(b * BAND_ROWS + BAND_ROWS - 1)
+                        - rt.min_y.max(b * BAND_ROWS)
+                        + 1;
+                    self.plan.add(b as usize, rows, rt.max_x - rt.min_x + 1);
                 }
             }
         }
 
-        // Scan conversion and shading, one band per task, into its thread's
-        // band-sized buffers ([`BandScratch`]: they stay in cache), then the
-        // band's pixels go to the image or to PNG rows.
+        // Scan conversion and shading, one band at a time on each thread,
+        // the most expensive first (see [`super::schedule`]), into its
+        // thread's band-sized buffers ([`BandScratch`]: they stay in cache),
+        // then the band's pixels go to the image or to PNG rows.
         match target {
             Target::Picture => {
                 if self.image.width != width || self.image.height != height {
@@ -259,30 +268,27 @@ impl Renderer {
             isa: self.instruction_set(),
         };
         let band_bytes = 3 * (BAND_ROWS * width) as usize;
+        let order = self.plan.order();
+        let workers = rayon::current_num_threads().min(bands);
+        let rows_of = |b: usize| BAND_ROWS.min(height - b as u32 * BAND_ROWS);
         match target {
-            Target::Picture => self
-                .image
-                .data
-                .par_chunks_mut(band_bytes)
-                .enumerate()
-                .try_for_each(|(b, rgb)| {
-                    let rows = (rgb.len() / (3 * width as usize)) as u32;
-                    BAND_SCRATCH.with(|scratch| {
-                        let out = BandTarget::Picture(rgb);
-                        draw_band(&frame, b, rows, out, &mut scratch.borrow_mut())
-                    })
-                })?,
-            Target::Png => self.segments[..bands]
-                .par_iter_mut()
-                .enumerate()
-                .try_for_each(|(b, segment)| {
-                    let rows = BAND_ROWS.min(height - b as u32 * BAND_ROWS);
-                    let last = b + 1 == bands;
-                    BAND_SCRATCH.with(|scratch| {
-                        let out = BandTarget::Png { segment, last };
-                        draw_band(&frame, b, rows, out, &mut scratch.borrow_mut())
-                    })
-                })?,
+            Target::Picture => {
+                let claims = Claims::new(&mut self.image.data, band_bytes, order);
+                for_each_band(&claims, workers, |b, rgb, scratch| {
+                    let out = BandTarget::Picture(rgb);
+                    draw_band(&frame, b, rows_of(b), out, scratch)
+                })?
+            }
+            Target::Png => {
+                let claims = Claims::new(&mut self.segments[..bands], 1, order);
+                for_each_band(&claims, workers, |b, segment, scratch| {
+                    let out = BandTarget::Png {
+                        segment: &mut segment[0],
+                        last: b + 1 == bands,
+                    };
+                    draw_band(&frame, b, rows_of(b), out, scratch)
+                })?
+            }
         }
         self.stats = FrameStats {
             triangles: tris.len(),
@@ -463,6 +469,25 @@ struct Frame<'a> {
     gamma: bool,
     width: u32,
     isa: InstructionSet,
+}
+
+/// Runs `draw` on each band's chunk that `claims` hands out, on `workers`
+/// threads at once, each with its own band buffers, until every band is
+/// drawn (or one fails).
+fn for_each_band<T: Send>(
+    claims: &Claims<'_, T>,
+    workers: usize,
+    draw: impl Fn(usize, &mut [T], &mut BandScratch) -> Result<()> + Sync,
+) -> Result<()> {
+    (0..workers).into_par_iter().try_for_each(|_| {
+        BAND_SCRATCH.with(|scratch| {
+            let scratch = &mut scratch.borrow_mut();
+            while let Some((b, chunk)) = claims.next() {
+                draw(b, chunk, scratch)?;
+            }
+            Ok(())
+        })
+    })
 }
 
 /// Clears band `b` (`rows` rows) and draws every triangle binned to it
