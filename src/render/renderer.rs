@@ -55,9 +55,10 @@ pub struct Renderer {
     camera: Option<Camera>,
     clip: Vec<ClipVertex>,
     /// The drawn (set-up) triangles, in drawing order, as each setup task
-    /// left them; the bins hold their ids ([`drawn`]).
-    setup_chunks: Vec<Vec<RasterTriangle>>,
-    bins: Vec<Vec<u32>>,
+    /// left them, each with its own bins; the first `chunks` are this
+    /// frame's.
+    setup_chunks: Vec<SetupChunk>,
+    chunks: usize,
     /// The bands' estimated costs and drawing order.
     plan: BandPlan,
     image: Image,
@@ -194,13 +195,16 @@ impl Renderer {
             ));
         }
         if self.setup_chunks.len() < chunks {
-            self.setup_chunks.resize_with(chunks, Vec::new);
+            self.setup_chunks.resize_with(chunks, SetupChunk::default);
         }
+        self.chunks = chunks;
+        let bands = height.div_ceil(BAND_ROWS) as usize;
         let clip = &self.clip;
         self.setup_chunks[..chunks]
             .par_iter_mut()
             .enumerate()
-            .for_each(|(c, out)| {
+            .for_each(|(c, chunk)| {
+                let out = &mut chunk.raster;
                 out.clear();
                 let start = c * SETUP_CHUNK;
                 let end = (start + SETUP_CHUNK).min(tris.len());
@@ -216,28 +220,12 @@ impl Renderer {
                     v[2].bary = Vec3::Z;
                     setup_triangle(&v, (start + t) as u32, width, height, out);
                 }
+                chunk.bin(bands);
             });
         let raster = &self.setup_chunks[..chunks];
-        // Binning by bands of rows.
-        let bands = height.div_ceil(BAND_ROWS) as usize;
-        if self.bins.len() < bands {
-            self.bins.resize_with(bands, Vec::new);
-        }
-        for bin in &mut self.bins[..bands] {
-            bin.clear();
-        }
         self.plan.clear(bands);
-        for (c, chunk) in raster.iter().enumerate() {
-            for (i, rt) in chunk.iter().enumerate() {
-                let id = (c as u32) << PIECE_BITS | i as u32;
-                for b in (rt.min_y / BAND_ROWS)..=(rt.max_y / BAND_ROWS) {
-                    self.bins[b as usize].push(id);
-                    let rows = rt.max_y.min(b * BAND_ROWS + BAND_ROWS - 1)
-                        - rt.min_y.max(b * BAND_ROWS)
-                        + 1;
-                    self.plan.add(b as usize, rows, rt.max_x - rt.min_x + 1);
-                }
-            }
+        for chunk in raster {
+            self.plan.absorb(&chunk.plan);
         }
 
         // Scan conversion and shading, one band at a time on each thread,
@@ -260,7 +248,6 @@ impl Renderer {
         }
         let frame = Frame {
             raster,
-            bins: &self.bins,
             geometry: &self.geometry,
             lighting: &self.lighting,
             gamma: self.gamma,
@@ -292,7 +279,7 @@ impl Renderer {
         }
         self.stats = FrameStats {
             triangles: tris.len(),
-            drawn: raster.iter().map(Vec::len).sum(),
+            drawn: raster.iter().map(|c| c.raster.len()).sum(),
             tessellation,
         };
         Ok(())
@@ -372,14 +359,16 @@ impl Renderer {
     /// triangles in drawing order, with the same coverage and depth bits
     /// (the frame keeps no id per pixel).
     fn visible_triangle(&self, x: u32, y: u32) -> Option<u32> {
-        let bin = self.bins.get((y / BAND_ROWS) as usize)?;
+        let b = (y / BAND_ROWS) as usize;
         let mut nearest = (0.0f32, None);
-        for &t in bin {
-            let rt = drawn(&self.setup_chunks, t);
-            if rt.covers(x, y) {
-                let z = rt.pixel_depth(x, y);
-                if z > nearest.0 {
-                    nearest = (z, Some(t));
+        for (c, chunk) in self.setup_chunks[..self.chunks].iter().enumerate() {
+            for &i in chunk.bins.get(b)? {
+                let rt = &chunk.raster[i as usize];
+                if rt.covers(x, y) {
+                    let z = rt.pixel_depth(x, y);
+                    if z > nearest.0 {
+                        nearest = (z, Some((c as u32) << PIECE_BITS | i));
+                    }
                 }
             }
         }
@@ -392,8 +381,40 @@ impl Renderer {
 /// into one list: that would copy them all, and in a fresh process touch
 /// as much memory again.)
 #[inline(always)]
-fn drawn(chunks: &[Vec<RasterTriangle>], id: u32) -> &RasterTriangle {
-    &chunks[(id >> PIECE_BITS) as usize][(id & ((1 << PIECE_BITS) - 1)) as usize]
+fn drawn(chunks: &[SetupChunk], id: u32) -> &RasterTriangle {
+    &chunks[(id >> PIECE_BITS) as usize].raster[(id & ((1 << PIECE_BITS) - 1)) as usize]
+}
+
+/// What one setup task leaves: its drawn triangles, in drawing order, and
+/// for each band the indices of those whose bounding box reaches it, with
+/// the band's cost estimate (binned by the same task, while the triangles
+/// are in its cache).
+#[derive(Debug, Default)]
+struct SetupChunk {
+    raster: Vec<RasterTriangle>,
+    bins: Vec<Vec<u32>>,
+    plan: BandPlan,
+}
+
+impl SetupChunk {
+    /// Bins the chunk's triangles into `bands` bands of rows.
+    fn bin(&mut self, bands: usize) {
+        if self.bins.len() < bands {
+            self.bins.resize_with(bands, Vec::new);
+        }
+        for bin in &mut self.bins[..bands] {
+            bin.clear();
+        }
+        self.plan.clear(bands);
+        for (i, rt) in self.raster.iter().enumerate() {
+            for b in (rt.min_y / BAND_ROWS)..=(rt.max_y / BAND_ROWS) {
+                self.bins[b as usize].push(i as u32);
+                let rows =
+                    rt.max_y.min(b * BAND_ROWS + BAND_ROWS - 1) - rt.min_y.max(b * BAND_ROWS) + 1;
+                self.plan.add(b as usize, rows, rt.max_x - rt.min_x + 1);
+            }
+        }
+    }
 }
 
 #[inline]
@@ -462,8 +483,8 @@ thread_local! {
 
 /// What every band of a frame reads.
 struct Frame<'a> {
-    raster: &'a [Vec<RasterTriangle>],
-    bins: &'a [Vec<u32>],
+    /// This frame's setup chunks, in drawing order.
+    raster: &'a [SetupChunk],
     geometry: &'a Geometry,
     lighting: &'a Lighting,
     gamma: bool,
@@ -571,8 +592,12 @@ fn draw_band_with<B: Backend, P: Backend>(
     // they become RGB bytes when the band is done.
     let (depth, rgb) = band_buffers(depth, colours, pixels);
     let (g, l, gamma) = (frame.geometry, frame.lighting, frame.gamma);
-    for &t in &frame.bins[b] {
-        let rt = drawn(frame.raster, t);
+    // The band's triangles in drawing order: chunk by chunk.
+    let binned = frame
+        .raster
+        .iter()
+        .flat_map(|chunk| chunk.bins[b].iter().map(|&i| &chunk.raster[i as usize]));
+    for rt in binned {
         let tri = &g.triangles[rt.triangle as usize];
         let v = [tri.v[0] as usize, tri.v[1] as usize, tri.v[2] as usize];
         macro_rules! draw {

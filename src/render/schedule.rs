@@ -41,6 +41,13 @@ impl BandPlan {
         self.cost[b] += u64::from(rows) * (u64::from(width) + ROW_COST);
     }
 
+    /// Adds `other`'s estimates (of as many bands) to these.
+    pub(crate) fn absorb(&mut self, other: &BandPlan) {
+        for (c, o) in self.cost.iter_mut().zip(&other.cost) {
+            *c += o;
+        }
+    }
+
     /// The bands from the most to the least expensive (ties by position,
     /// so the order depends only on the estimates).
     pub(crate) fn order(&mut self) -> Order<'_> {
