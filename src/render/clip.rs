@@ -62,12 +62,12 @@ pub fn inside_all(t: &[ClipVertex; 3]) -> bool {
 /// w ≥ NEAR) on the outside of one plane, so it can be dropped unclipped.
 #[inline]
 pub fn outside_frustum(t: &[ClipVertex; 3]) -> bool {
-    let all = |f: &dyn Fn(&ClipVertex) -> bool| t.iter().all(f);
-    all(&|v| v.w < NEAR)
-        || all(&|v| v.x > v.w)
-        || all(&|v| v.x < -v.w)
-        || all(&|v| v.y > v.w)
-        || all(&|v| v.y < -v.w)
+    let all = |f: fn(&ClipVertex) -> bool| f(&t[0]) && f(&t[1]) && f(&t[2]);
+    all(|v| v.w < NEAR)
+        || all(|v| v.x > v.w)
+        || all(|v| v.x < -v.w)
+        || all(|v| v.y > v.w)
+        || all(|v| v.y < -v.w)
 }
 
 /// Clips a triangle against the near plane and the guard band

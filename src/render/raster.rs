@@ -92,6 +92,9 @@ impl RasterTriangle {
 
 /// Projects a triangle's clip-space vertices, clips, culls and sets it up,
 /// appending zero or more raster triangles to `out`.
+/// (Inlined into the setup loop, so the vertices stay in registers; a
+/// triangle that needs clipping goes to [`setup_clipped`].)
+#[inline(always)]
 pub fn setup_triangle(
     verts: &[ClipVertex; 3],
     triangle: u32,
@@ -106,6 +109,19 @@ pub fn setup_triangle(
         setup_piece(verts, triangle, width, height, out);
         return;
     }
+    setup_clipped(verts, triangle, width, height, out);
+}
+
+/// [`setup_triangle`] of a triangle that crosses a clipping plane: each
+/// piece of its clipped polygon (a fan) set up in turn.
+#[inline(never)]
+fn setup_clipped(
+    verts: &[ClipVertex; 3],
+    triangle: u32,
+    width: u32,
+    height: u32,
+    out: &mut Vec<RasterTriangle>,
+) {
     let poly = clip_triangle(verts);
     for k in 1..poly.len.saturating_sub(1) {
         setup_piece(
@@ -118,6 +134,7 @@ pub fn setup_triangle(
     }
 }
 
+#[inline(always)]
 fn setup_piece(
     v: &[ClipVertex; 3],
     triangle: u32,

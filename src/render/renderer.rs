@@ -8,7 +8,7 @@ use super::camera::Camera;
 use super::clip::{ClipVertex, MAX_CLIPPED};
 use super::encode::{assemble, Encoder, Segment};
 use super::image::Image;
-use super::prepare::{Geometry, GeometryKey, Lighting};
+use super::prepare::{Geometry, GeometryKey, Lighting, Triangle};
 use super::raster::{draw_into_band, setup_triangle, RasterTriangle};
 use super::schedule::{BandPlan, Claims};
 use super::shade::{
@@ -200,26 +200,14 @@ impl Renderer {
         self.chunks = chunks;
         let bands = height.div_ceil(BAND_ROWS) as usize;
         let clip = &self.clip;
+        let isa = self.instruction_set();
         self.setup_chunks[..chunks]
             .par_iter_mut()
             .enumerate()
             .for_each(|(c, chunk)| {
-                let out = &mut chunk.raster;
-                out.clear();
                 let start = c * SETUP_CHUNK;
                 let end = (start + SETUP_CHUNK).min(tris.len());
-                // Room for every triangle (clipping rarely adds pieces),
-                // reserved once: no growing copies, and only what is
-                // written is touched.
-                out.reserve(end - start);
-                for (t, tri) in tris[start..end].iter().enumerate() {
-                    let [a, b, c] = tri.v;
-                    let mut v = [clip[a as usize], clip[b as usize], clip[c as usize]];
-                    v[0].bary = Vec3::X;
-                    v[1].bary = Vec3::Y;
-                    v[2].bary = Vec3::Z;
-                    setup_triangle(&v, (start + t) as u32, width, height, out);
-                }
+                chunk.set_up(isa, &tris[start..end], start, clip, width, height);
                 chunk.bin(bands);
             });
         let raster = &self.setup_chunks[..chunks];
@@ -397,6 +385,35 @@ struct SetupChunk {
 }
 
 impl SetupChunk {
+    /// Sets up `tris`, triangles `first..` of the frame whose clip-space
+    /// vertices are `clip`, as the chunk's drawn triangles, on `isa`'s
+    /// encodings: the same operations in the same order on each (no fused
+    /// multiply-adds), so the same bits.
+    fn set_up(
+        &mut self,
+        isa: InstructionSet,
+        tris: &[Triangle],
+        first: usize,
+        clip: &[ClipVertex],
+        width: u32,
+        height: u32,
+    ) {
+        let out = &mut self.raster;
+        out.clear();
+        // Room for every triangle (clipping rarely adds pieces), reserved
+        // once: no growing copies, and only what is written is touched.
+        out.reserve(tris.len());
+        match isa {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the CPU has AVX2, BMI1/2, LZCNT and POPCNT (detected;
+            // AVX-512 CPUs have them too).
+            InstructionSet::Avx2 | InstructionSet::Avx512 => unsafe {
+                set_up_avx2(tris, first, clip, width, height, out)
+            },
+            _ => set_up_with(tris, first, clip, width, height, out),
+        }
+    }
+
     /// Bins the chunk's triangles into `bands` bands of rows.
     fn bin(&mut self, bands: usize) {
         if self.bins.len() < bands {
@@ -415,6 +432,45 @@ impl SetupChunk {
             }
         }
     }
+}
+
+/// [`SetupChunk::set_up`]'s loop: each triangle's vertices, with their
+/// barycentrics in it, to [`setup_triangle`].
+#[inline(always)]
+fn set_up_with(
+    tris: &[Triangle],
+    first: usize,
+    clip: &[ClipVertex],
+    width: u32,
+    height: u32,
+    out: &mut Vec<RasterTriangle>,
+) {
+    for (t, tri) in tris.iter().enumerate() {
+        let [a, b, c] = tri.v.map(|i| clip[i as usize]);
+        let v = [
+            ClipVertex { bary: Vec3::X, ..a },
+            ClipVertex { bary: Vec3::Y, ..b },
+            ClipVertex { bary: Vec3::Z, ..c },
+        ];
+        setup_triangle(&v, (first + t) as u32, width, height, out);
+    }
+}
+
+/// [`set_up_with`] compiled for AVX2.
+///
+/// # Safety
+/// The CPU must have AVX2, BMI1, BMI2, LZCNT and POPCNT.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt")]
+unsafe fn set_up_avx2(
+    tris: &[Triangle],
+    first: usize,
+    clip: &[ClipVertex],
+    width: u32,
+    height: u32,
+    out: &mut Vec<RasterTriangle>,
+) {
+    set_up_with(tris, first, clip, width, height, out)
 }
 
 #[inline]
