@@ -12,6 +12,7 @@ use crate::explain::explain;
 use crate::io::{
     asked_default, names, only_asked_keys_missing, parse_scene, scene_to_json, Missing,
 };
+use crate::render::encode::encode_rgb;
 use crate::render::{check_size, Channel, RenderOptions, View};
 use crate::scene::{LightingModel, Scene, ShadingModel};
 
@@ -437,24 +438,11 @@ pub(super) fn check_triangles(scene: &Scene) -> Result<(), Error> {
     Ok(())
 }
 
-/// Encodes 8-bit RGB pixels as PNG into `out`, with the fastest settings
-/// (rendered pictures compress well with a cheap filter).
+/// Encodes 8-bit RGB pixels as PNG into `out`, with the renderer's own
+/// encoder ([`encode_rgb`]: the one `lightlab render` writes with).
 fn encode_png(rgb: &[u8], width: u32, height: u32, out: &mut Vec<u8>) -> Result<(), Error> {
-    let failed = |e: png::EncodingError| {
-        Error::new(
-            ErrorCode::NoDataToWrite,
-            format!("PNG encoding failed: {e}"),
-        )
-    };
-    out.clear();
-    let mut enc = png::Encoder::new(&mut *out, width, height);
-    enc.set_color(png::ColorType::Rgb);
-    enc.set_depth(png::BitDepth::Eight);
-    enc.set_compression(png::Compression::Fast);
-    enc.set_filter(png::FilterType::Sub);
-    let mut writer = enc.write_header().map_err(failed)?;
-    writer.write_image_data(rgb).map_err(failed)?;
-    writer.finish().map_err(failed)
+    *out = encode_rgb(width, height, rgb)?;
+    Ok(())
 }
 
 fn render_request<'b>(
