@@ -410,7 +410,11 @@ impl SetupChunk {
             InstructionSet::Avx2 | InstructionSet::Avx512 => unsafe {
                 set_up_avx2(tris, first, clip, width, height, out)
             },
-            _ => set_up_with(tris, first, clip, width, height, out),
+            #[cfg(not(target_arch = "x86_64"))]
+            InstructionSet::Avx2 | InstructionSet::Avx512 => {
+                set_up_with(tris, first, clip, width, height, out)
+            }
+            InstructionSet::Baseline => set_up_with(tris, first, clip, width, height, out),
         }
     }
 
@@ -585,7 +589,12 @@ fn draw_band(
         #[cfg(target_arch = "x86_64")]
         // SAFETY: the CPU has AVX2, BMI1/2, LZCNT and POPCNT (detected).
         InstructionSet::Avx2 => unsafe { draw_band_avx2(frame, b, rows, out, scratch) },
-        _ => draw_band_with::<crate::lanes::Native, crate::lanes::Native>(
+        #[cfg(not(target_arch = "x86_64"))]
+        InstructionSet::Avx2 | InstructionSet::Avx512 => draw_band_with::<
+            crate::lanes::Native,
+            crate::lanes::Native,
+        >(frame, b, rows, out, scratch),
+        InstructionSet::Baseline => draw_band_with::<crate::lanes::Native, crate::lanes::Native>(
             frame, b, rows, out, scratch,
         ),
     }
