@@ -15,8 +15,11 @@ use super::camera::NEAR;
 /// The guard band, in NDC units: triangles are clipped to |ndc| ≤ GUARD.
 pub const GUARD: f32 = 2.0;
 
-/// A clip-space vertex with its barycentric coordinates in the original triangle.
+/// A clip-space vertex with its barycentric coordinates in the original
+/// triangle: six `f32` in this order (`repr(C)`: the AVX2 setup loads x,
+/// y and w together).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(C)]
 pub struct ClipVertex {
     /// Clip-space x.
     pub x: f32,

@@ -9,6 +9,8 @@ pub mod prepare;
 pub mod raster;
 pub mod renderer;
 mod schedule;
+#[cfg(target_arch = "x86_64")]
+mod setup_avx2;
 pub mod shade;
 
 pub use crate::geometry::Ray;

@@ -14,12 +14,13 @@
 use glam::Vec3;
 
 use super::clip::{clip_triangle, inside_all, outside_frustum, ClipVertex};
+use super::prepare::Triangle;
 use super::shade::{rgb8_lanes, LaneShader};
 use crate::lanes::{recip, store_block, Backend, BlockOut, F8, M8};
 
 /// Sub-pixel precision: vertices snap to 1/2^SUB_BITS of a pixel.
 pub const SUB_BITS: u32 = 8;
-const SUB: f32 = (1 << SUB_BITS) as f32;
+pub(super) const SUB: f32 = (1 << SUB_BITS) as f32;
 const HALF: i64 = 1 << (SUB_BITS - 1);
 
 /// A triangle ready for scan conversion and shading.
@@ -112,10 +113,23 @@ pub fn setup_triangle(
     setup_clipped(verts, triangle, width, height, out);
 }
 
+/// Triangle `tri`'s clip-space vertices (from the frame's `clip`), each
+/// carrying its barycentric coordinates in the triangle: what
+/// [`setup_triangle`] sets up.
+#[inline(always)]
+pub(super) fn vertices_of(tri: &Triangle, clip: &[ClipVertex]) -> [ClipVertex; 3] {
+    let [a, b, c] = tri.v.map(|i| clip[i as usize]);
+    [
+        ClipVertex { bary: Vec3::X, ..a },
+        ClipVertex { bary: Vec3::Y, ..b },
+        ClipVertex { bary: Vec3::Z, ..c },
+    ]
+}
+
 /// [`setup_triangle`] of a triangle that crosses a clipping plane: each
 /// piece of its clipped polygon (a fan) set up in turn.
 #[inline(never)]
-fn setup_clipped(
+pub(super) fn setup_clipped(
     verts: &[ClipVertex; 3],
     triangle: u32,
     width: u32,
@@ -152,37 +166,20 @@ fn setup_piece(
         sx[k] = (v[k].x * inv_w[k] + 1.0) * 0.5 * w;
         sy[k] = (1.0 - v[k].y * inv_w[k]) * 0.5 * h;
     }
-    let mut fx = [snap(sx[0]), snap(sx[1]), snap(sx[2])];
-    let mut fy = [snap(sy[0]), snap(sy[1]), snap(sy[2])];
-    let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fy[1] - fy[0]) * (fx[2] - fx[0]);
-    // Counter-clockwise seen from outside appears with negative area in
-    // y-down pixel coordinates: keep those (front faces), drop the rest.
-    if area >= 0 {
+    let fx = [snap(sx[0]), snap(sx[1]), snap(sx[2])];
+    let fy = [snap(sy[0]), snap(sy[1]), snap(sy[2])];
+    let Some((fx, fy, [min_x, max_x, min_y, max_y])) = front_face_box(fx, fy, width, height) else {
         return;
-    }
-    // Reorder to positive area so the interior is where every edge function > 0.
-    fx.swap(1, 2);
-    fy.swap(1, 2);
+    };
+    // The same reordering as front_face_box's.
     let sx = [sx[0], sx[2], sx[1]];
     let sy = [sy[0], sy[2], sy[1]];
     let inv_w = [inv_w[0], inv_w[2], inv_w[1]];
     let bary_in = [v[0].bary, v[2].bary, v[1].bary];
 
-    // Pixel i's centre is i + 1/2: the pixels whose centres lie in [lo, hi]
-    // are ceil(lo − 1/2) ..= floor(hi − 1/2) (>> floors, also below zero).
-    let first = |lo: i64| (lo - HALF + (1 << SUB_BITS) - 1) >> SUB_BITS;
-    let last = |hi: i64| (hi - HALF) >> SUB_BITS;
-    let min_x = first(fx.iter().copied().min().unwrap_or(0)).max(0);
-    let max_x = last(fx.iter().copied().max().unwrap_or(0)).min(width as i64 - 1);
-    let min_y = first(fy.iter().copied().min().unwrap_or(0)).max(0);
-    let max_y = last(fy.iter().copied().max().unwrap_or(0)).min(height as i64 - 1);
-    if min_x > max_x || min_y > max_y {
-        return;
-    }
-
     // Screen-space barycentric planes λ_k(x, y) = a_k x + b_k y + c_k (float).
     let area_f = (sx[1] - sx[0]) * (sy[2] - sy[0]) - (sy[1] - sy[0]) * (sx[2] - sx[0]);
-    if area_f == 0.0 || !area_f.is_finite() {
+    if !drawable_area(area_f) {
         return;
     }
     let mut lambda = [Vec3::ZERO; 3];
@@ -205,14 +202,56 @@ fn setup_piece(
     out.push(RasterTriangle {
         fx,
         fy,
-        min_x: min_x as u32,
-        max_x: max_x as u32,
-        min_y: min_y as u32,
-        max_y: max_y as u32,
+        min_x,
+        max_x,
+        min_y,
+        max_y,
         depth: depth_plane.to_array(),
         bary,
         triangle,
     });
+}
+
+/// The integer half of [`setup_piece`]: a triangle's snapped vertices
+/// reordered to positive area (vertices 1 and 2 swapped), so the interior
+/// is where every edge function is positive, and its inclusive pixel
+/// bounding box `[min_x, max_x, min_y, max_y]` clamped to the image; `None`
+/// for a back face or a degenerate one, or a box with no pixel centre in
+/// the image.
+#[inline(always)]
+pub(super) fn front_face_box(
+    mut fx: [i64; 3],
+    mut fy: [i64; 3],
+    width: u32,
+    height: u32,
+) -> Option<([i64; 3], [i64; 3], [u32; 4])> {
+    let area = (fx[1] - fx[0]) * (fy[2] - fy[0]) - (fy[1] - fy[0]) * (fx[2] - fx[0]);
+    // Counter-clockwise seen from outside appears with negative area in
+    // y-down pixel coordinates: keep those (front faces), drop the rest.
+    if area >= 0 {
+        return None;
+    }
+    fx.swap(1, 2);
+    fy.swap(1, 2);
+    // Pixel i's centre is i + 1/2: the pixels whose centres lie in [lo, hi]
+    // are ceil(lo − 1/2) ..= floor(hi − 1/2) (>> floors, also below zero).
+    let first = |lo: i64| (lo - HALF + (1 << SUB_BITS) - 1) >> SUB_BITS;
+    let last = |hi: i64| (hi - HALF) >> SUB_BITS;
+    let min_x = first(fx.iter().copied().min().unwrap_or(0)).max(0);
+    let max_x = last(fx.iter().copied().max().unwrap_or(0)).min(width as i64 - 1);
+    let min_y = first(fy.iter().copied().min().unwrap_or(0)).max(0);
+    let max_y = last(fy.iter().copied().max().unwrap_or(0)).min(height as i64 - 1);
+    if min_x > max_x || min_y > max_y {
+        return None;
+    }
+    Some((fx, fy, [min_x, max_x, min_y, max_y].map(|b| b as u32)))
+}
+
+/// Whether a triangle of screen area `area_f` (pixels², either sign) has
+/// barycentric planes: its area is neither zero nor infinite nor NaN.
+#[inline(always)]
+pub(super) fn drawable_area(area_f: f32) -> bool {
+    area_f != 0.0 && area_f.is_finite()
 }
 
 /// A pixel coordinate in sub-pixel fixed point: `(x·SUB).round() as i64`

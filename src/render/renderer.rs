@@ -9,7 +9,7 @@ use super::clip::{ClipVertex, MAX_CLIPPED};
 use super::encode::{assemble, Encoder, Segment};
 use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting, Triangle};
-use super::raster::{draw_into_band, setup_triangle, RasterTriangle};
+use super::raster::{draw_into_band, setup_triangle, vertices_of, RasterTriangle};
 use super::schedule::{BandPlan, Claims};
 use super::shade::{
     same_unit_normal, FlatShader, Fragment, GouraudShader, PhongShader, QuantityShader,
@@ -450,17 +450,14 @@ fn set_up_with(
     out: &mut Vec<RasterTriangle>,
 ) {
     for (t, tri) in tris.iter().enumerate() {
-        let [a, b, c] = tri.v.map(|i| clip[i as usize]);
-        let v = [
-            ClipVertex { bary: Vec3::X, ..a },
-            ClipVertex { bary: Vec3::Y, ..b },
-            ClipVertex { bary: Vec3::Z, ..c },
-        ];
+        let v = vertices_of(tri, clip);
         setup_triangle(&v, (first + t) as u32, width, height, out);
     }
 }
 
-/// [`set_up_with`] compiled for AVX2.
+/// [`SetupChunk::set_up`] on AVX2: eight triangles at a time
+/// ([`super::setup_avx2`]), the last few as [`set_up_with`], compiled for
+/// AVX2 too.
 ///
 /// # Safety
 /// The CPU must have AVX2, BMI1, BMI2, LZCNT and POPCNT.
@@ -474,7 +471,8 @@ unsafe fn set_up_avx2(
     height: u32,
     out: &mut Vec<RasterTriangle>,
 ) {
-    set_up_with(tris, first, clip, width, height, out)
+    let done = super::setup_avx2::set_up_groups(tris, first, clip, width, height, out);
+    set_up_with(&tris[done..], first + done, clip, width, height, out)
 }
 
 #[inline]
