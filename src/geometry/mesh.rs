@@ -181,11 +181,13 @@ impl Mesh {
     #[inline(always)]
     fn surface_normal_of<const N: usize>(&self, i: usize) -> Vec3 {
         let idx = &self.indices[i * N..i * N + N];
+        // Each corner read once (not three times, as p, next and prev).
+        let corner: [Vec3; N] = std::array::from_fn(|c| self.positions[idx[c] as usize]);
         let mut best = Vec3::ZERO;
         for c in 0..N {
-            let p = self.positions[idx[c] as usize];
-            let next = self.positions[idx[(c + 1) % N] as usize];
-            let prev = self.positions[idx[(c + N - 1) % N] as usize];
+            let p = corner[c];
+            let next = corner[(c + 1) % N];
+            let prev = corner[(c + N - 1) % N];
             let cross = (next - p).cross(prev - p);
             if cross.length_squared() > best.length_squared() {
                 best = cross;

@@ -80,8 +80,9 @@ impl Wall {
     /// it exactly, wound counter-clockwise seen from inside the room.
     pub fn mesh(self, size: Vec3, subdivisions: u32) -> Mesh {
         let (axis, high) = self.placement();
-        let mut positions = Vec::new();
-        let mut indices = Vec::new();
+        let n = subdivisions.max(1) as usize;
+        let mut positions = Vec::with_capacity((n + 1) * (n + 1));
+        let mut indices = Vec::with_capacity(4 * n * n);
         box_face(
             &mut positions,
             &mut indices,

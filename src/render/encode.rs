@@ -95,7 +95,11 @@ impl Encoder {
                 // Raw deflate (negative): the zlib header and checksum
                 // are written once for the whole picture.
                 window_bits: -15,
-                mem_level: 8,
+                // Level 1 writes its bits straight into the pending
+                // buffer, 2^(mem_level + 8) bytes, and the same bits
+                // whatever its size: a small one leaves fewer fresh pages
+                // to touch (zlib's default is 8).
+                mem_level: 4,
                 strategy: Strategy::Default,
             })
         });

@@ -2,6 +2,8 @@
 //! one vertex and triangle list, with normals (docs/MODELS.md#normals-and-shading) and, for Flat and
 //! Gouraud shading, the colours lit per polygon or per vertex.
 
+use std::mem::MaybeUninit;
+
 use glam::Vec3;
 use rayon::prelude::*;
 
@@ -138,56 +140,104 @@ impl Geometry {
             .map(SurfaceKind::Object)
             .chain(walls.iter().map(|&w| SurfaceKind::Room(w)))
             .collect();
-        let meshes: Vec<Tessellated> = kinds
+        let room = Material::room();
+        let parts: Vec<Tessellated> = kinds
             .par_iter()
             .map(|&kind| {
-                let (mesh, rule) = match kind {
+                let (mesh, rule, material) = match kind {
                     SurfaceKind::Object(i) => {
                         let o = &scene.objects[i];
-                        (shapes::tessellate(o)?, o.normals)
+                        (shapes::tessellate(o)?, o.normals, o.material)
                     }
                     SurfaceKind::Room(wall) => (
                         wall.mesh(scene.room_size(), ROOM_SUBDIVISIONS),
                         NormalRule::Welded,
+                        room,
                     ),
                 };
-                Ok(Tessellated::of(mesh, rule))
+                Ok(Tessellated::of(kind, material, mesh, rule))
             })
             .collect::<Result<Vec<_>>>()?;
-        let mut g = Geometry::default();
-        let (vertices, polygons) = meshes.iter().fold((0, 0), |(v, p), t| {
-            (v + t.mesh.positions.len(), p + t.surface_normals.len())
-        });
-        g.positions.reserve_exact(vertices);
-        g.normals.reserve_exact(vertices);
-        g.polygon_normals.reserve_exact(polygons);
-        g.centroids.reserve_exact(polygons);
-        g.polygon_surface.reserve_exact(polygons);
-        g.triangles.reserve(polygons * 2);
-        let room = Material::room();
-        for (kind, t) in kinds.into_iter().zip(meshes) {
-            let material = match kind {
-                SurfaceKind::Object(i) => &scene.objects[i].material,
-                SurfaceKind::Room(_) => &room,
-            };
-            g.push(kind, material, t);
-        }
-        Ok(g)
+        Ok(Geometry::flatten(parts))
     }
 
     /// The geometry of meshes given as they are (in world space), each
     /// with its material and normal rule, in place of a scene's objects and
     /// room: surface i is [`SurfaceKind::Object`]`(i)`.
     pub fn from_meshes(meshes: Vec<(Mesh, Material, NormalRule)>) -> Geometry {
-        let mut g = Geometry::default();
-        for (i, (mesh, material, rule)) in meshes.into_iter().enumerate() {
-            g.push(
-                SurfaceKind::Object(i),
-                &material,
-                Tessellated::of(mesh, rule),
-            );
+        let parts = meshes
+            .into_par_iter()
+            .enumerate()
+            .map(|(i, (mesh, material, rule))| {
+                Tessellated::of(SurfaceKind::Object(i), material, mesh, rule)
+            })
+            .collect();
+        Geometry::flatten(parts)
+    }
+
+    /// The flat arrays of `parts`, one surface each, in order: each
+    /// surface's stretch of every array is filled on its own, all at once
+    /// (so the fresh pages they take are touched on every core).
+    fn flatten(parts: Vec<Tessellated>) -> Geometry {
+        let vertices: Vec<usize> = parts.iter().map(|t| t.mesh.positions.len()).collect();
+        let polygons: Vec<usize> = parts.iter().map(|t| t.surface_normals.len()).collect();
+        let triangles: Vec<usize> = parts.iter().map(|t| t.triangles).collect();
+        // Each surface's first vertex and first polygon.
+        let firsts: Vec<(u32, u32)> = vertices
+            .iter()
+            .zip(&polygons)
+            .scan((0u32, 0u32), |(v, p), (&nv, &np)| {
+                let first = (*v, *p);
+                (*v, *p) = (*v + nv as u32, *p + np as u32);
+                Some(first)
+            })
+            .collect();
+        let positions = concat_parts(&vertices, |i, out| {
+            parts[i].mesh.positions.iter().for_each(|&p| out.push(p))
+        });
+        let normals = concat_parts(&vertices, |i, out| {
+            parts[i].vertex_normals.iter().for_each(|&n| out.push(n))
+        });
+        let polygon_normals = concat_parts(&polygons, |i, out| {
+            parts[i].surface_normals.iter().for_each(|&n| out.push(n))
+        });
+        let centroids = concat_parts(&polygons, |i, out| {
+            (0..polygons[i]).for_each(|p| out.push(parts[i].mesh.centroid(p)))
+        });
+        let polygon_surface = concat_parts(&polygons, |i, out| {
+            (0..polygons[i]).for_each(|_| out.push(i as u32))
+        });
+        let triangles = concat_parts(&triangles, |i, out| {
+            let (first_vertex, first_polygon) = firsts[i];
+            parts[i].for_each_triangle(|v, p| {
+                out.push(Triangle {
+                    v: v.map(|k| first_vertex + k),
+                    polygon: first_polygon + p as u32,
+                    surface: i as u32,
+                })
+            })
+        });
+        let surfaces = parts
+            .into_iter()
+            .zip(firsts)
+            .map(|(t, (first_vertex, first_polygon))| Surface {
+                kind: t.kind,
+                material: t.material,
+                mesh: t.mesh,
+                normals: t.rule,
+                first_vertex,
+                first_polygon,
+            })
+            .collect();
+        Geometry {
+            surfaces,
+            positions,
+            normals,
+            polygon_normals,
+            centroids,
+            polygon_surface,
+            triangles,
         }
-        g
     }
 
     /// Takes the objects' materials from `scene` (whose shapes are the ones
@@ -201,82 +251,107 @@ impl Geometry {
             }
         }
     }
-
-    fn push(&mut self, kind: SurfaceKind, material: &Material, t: Tessellated) {
-        let Tessellated {
-            mesh,
-            rule,
-            surface_normals,
-            vertex_normals,
-            centroids,
-        } = t;
-        let surface = self.surfaces.len() as u32;
-        let first_vertex = self.positions.len() as u32;
-        let first_polygon = self.polygon_normals.len() as u32;
-        self.positions.extend_from_slice(&mesh.positions);
-        self.normals.extend_from_slice(&vertex_normals);
-        self.polygon_normals.extend_from_slice(&surface_normals);
-        self.centroids.extend_from_slice(&centroids);
-        self.polygon_surface
-            .extend(std::iter::repeat_n(surface, surface_normals.len()));
-        for (p, &normal) in surface_normals.iter().enumerate() {
-            let polygon = first_polygon + p as u32;
-            // Degenerate polygons carry no normal and add nothing (docs/MODELS.md#normals-and-shading).
-            if normal == Vec3::ZERO {
-                continue;
-            }
-            let idx = mesh.polygon_indices(p);
-            let g = |k: usize| first_vertex + idx[k];
-            let mut tri = |a: usize, b: usize, c: usize| {
-                if idx[a] != idx[b] && idx[b] != idx[c] && idx[a] != idx[c] {
-                    self.triangles.push(Triangle {
-                        v: [g(a), g(b), g(c)],
-                        polygon,
-                        surface,
-                    });
-                }
-            };
-            tri(0, 1, 2);
-            if mesh.kind == PolygonKind::Quad {
-                tri(0, 2, 3);
-            }
-        }
-        self.surfaces.push(Surface {
-            kind,
-            material: *material,
-            mesh,
-            normals: rule,
-            first_vertex,
-            first_polygon,
-        });
-    }
 }
 
 /// A surface's mesh with what is computed from it alone: computed for every
 /// surface at once before the flat arrays are filled.
 struct Tessellated {
+    kind: SurfaceKind,
+    material: Material,
     mesh: Mesh,
     rule: NormalRule,
     surface_normals: Vec<Vec3>,
     vertex_normals: Vec<Vec3>,
-    centroids: Vec<Vec3>,
+    /// How many triangles [`Tessellated::for_each_triangle`] gives.
+    triangles: usize,
 }
 
 impl Tessellated {
-    fn of(mesh: Mesh, rule: NormalRule) -> Tessellated {
+    fn of(kind: SurfaceKind, material: Material, mesh: Mesh, rule: NormalRule) -> Tessellated {
         let surface_normals = mesh.surface_normals();
-        let centroids = (0..mesh.polygon_count())
-            .map(|p| mesh.centroid(p))
-            .collect();
         let (mesh, vertex_normals) = rule.apply(mesh, &surface_normals);
-        Tessellated {
+        let mut t = Tessellated {
+            kind,
+            material,
             mesh,
             rule,
             surface_normals,
             vertex_normals,
-            centroids,
+            triangles: 0,
+        };
+        let mut triangles = 0;
+        t.for_each_triangle(|_, _| triangles += 1);
+        t.triangles = triangles;
+        t
+    }
+
+    /// Calls `f` with each of the surface's triangles, its corners' vertex
+    /// indices and its polygon's index (both in the surface): each
+    /// polygon's (0,1,2) and, for a quad, (0,2,3), leaving out degenerate
+    /// polygons (no normal, docs/MODELS.md#normals-and-shading) and
+    /// triangles with a repeated corner.
+    fn for_each_triangle(&self, mut f: impl FnMut([u32; 3], usize)) {
+        for (p, &normal) in self.surface_normals.iter().enumerate() {
+            if normal == Vec3::ZERO {
+                continue;
+            }
+            let idx = self.mesh.polygon_indices(p);
+            let mut tri = |a: usize, b: usize, c: usize| {
+                if idx[a] != idx[b] && idx[b] != idx[c] && idx[a] != idx[c] {
+                    f([idx[a], idx[b], idx[c]], p);
+                }
+            };
+            tri(0, 1, 2);
+            if self.mesh.kind == PolygonKind::Quad {
+                tri(0, 2, 3);
+            }
         }
     }
+}
+
+/// A part's stretch of a vector [`concat_parts`] is filling.
+struct Stretch<'a, T> {
+    slots: &'a mut [MaybeUninit<T>],
+    written: usize,
+}
+
+impl<T> Stretch<'_, T> {
+    /// Writes the stretch's next element (panics past its end).
+    fn push(&mut self, value: T) {
+        self.slots[self.written].write(value);
+        self.written += 1;
+    }
+}
+
+/// One vector of `lens.iter().sum()` elements: part i's `lens[i]`, pushed
+/// in order by `fill(i, stretch)`, each part's stretch filled on its own,
+/// all parts at once. Panics if a part pushes more or fewer than `lens[i]`.
+fn concat_parts<T: Send>(lens: &[usize], fill: impl Fn(usize, &mut Stretch<T>) + Sync) -> Vec<T> {
+    let total = lens.iter().sum();
+    let mut out = Vec::with_capacity(total);
+    let mut rest = &mut out.spare_capacity_mut()[..total];
+    let mut stretches = Vec::with_capacity(lens.len());
+    for &n in lens {
+        let (slots, after) = rest.split_at_mut(n);
+        stretches.push(Stretch { slots, written: 0 });
+        rest = after;
+    }
+    stretches
+        .into_par_iter()
+        .enumerate()
+        .for_each(|(i, mut stretch)| {
+            fill(i, &mut stretch);
+            assert_eq!(
+                stretch.written,
+                stretch.slots.len(),
+                "a part pushes as many elements as counted"
+            );
+        });
+    // SAFETY: the stretches cover the first `total` elements, and each
+    // was written in full above (pushes are in order from its start, and
+    // a part that pushes fewer than its length panics before this line).
+    unsafe { out.set_len(total) };
+    out
 }
 
 /// Per-frame lighting data: the models, lights and the colours lit ahead of
@@ -438,4 +513,95 @@ impl Lighting {
 /// the pipeline).
 pub fn object_material(object: &Object, model: LightingModel) -> PreparedMaterial {
     PreparedMaterial::new(&object.material, model)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The flat arrays hold each surface's mesh, in surface order, under
+    /// every normal rule: positions, surface normals, centroids and
+    /// surfaces polygon by polygon, and the triangles each polygon splits
+    /// into, enumerated here afresh.
+    #[test]
+    fn the_flat_arrays_are_the_surfaces_one_after_another() {
+        let text = include_str!("../../tests/data/full-example.json");
+        let mut scene = crate::io::parse_scene(text, None, crate::io::Missing::Refuse).unwrap();
+        for rule in NormalRule::ALL {
+            for o in &mut scene.objects {
+                o.normals = rule;
+            }
+            let g = Geometry::build(&scene).unwrap();
+            assert_eq!(g.surfaces.len(), scene.objects.len() + 6);
+            let (mut vertex, mut polygon) = (0usize, 0usize);
+            let mut triangles = g.triangles.iter();
+            for (s, surface) in g.surfaces.iter().enumerate() {
+                let mesh = &surface.mesh;
+                assert_eq!(surface.first_vertex as usize, vertex);
+                assert_eq!(surface.first_polygon as usize, polygon);
+                let n = mesh.positions.len();
+                assert_eq!(g.positions[vertex..vertex + n], mesh.positions[..]);
+                let normals = mesh.surface_normals();
+                let polygons = normals.len();
+                assert_eq!(g.polygon_normals[polygon..polygon + polygons], normals[..]);
+                for (p, normal) in normals.iter().enumerate() {
+                    let global = polygon + p;
+                    assert_eq!(g.centroids[global], mesh.centroid(p));
+                    assert_eq!(g.polygon_surface[global], s as u32);
+                    if *normal == Vec3::ZERO {
+                        continue;
+                    }
+                    let idx = mesh.polygon_indices(p);
+                    let splits: &[[usize; 3]] = if idx.len() == 4 {
+                        &[[0, 1, 2], [0, 2, 3]]
+                    } else {
+                        &[[0, 1, 2]]
+                    };
+                    for &[a, b, c] in splits {
+                        let v = [idx[a], idx[b], idx[c]];
+                        if v[0] == v[1] || v[1] == v[2] || v[0] == v[2] {
+                            continue;
+                        }
+                        let t = triangles.next().expect("a triangle for every split");
+                        assert_eq!(t.v, v.map(|i| vertex as u32 + i));
+                        assert_eq!((t.polygon, t.surface), (global as u32, s as u32));
+                    }
+                }
+                vertex += n;
+                polygon += polygons;
+            }
+            assert!(
+                triangles.next().is_none(),
+                "no triangles beyond the surfaces'"
+            );
+            assert_eq!(
+                (g.positions.len(), g.normals.len(), g.polygon_normals.len()),
+                (vertex, vertex, polygon)
+            );
+            assert_eq!(
+                (g.centroids.len(), g.polygon_surface.len()),
+                (polygon, polygon)
+            );
+        }
+    }
+
+    #[test]
+    #[should_panic(expected = "as many elements as counted")]
+    fn a_part_with_fewer_elements_than_counted_is_refused() {
+        let _: Vec<u32> = concat_parts(&[2, 3], |i, out| {
+            for k in 0..2 {
+                out.push((i * 10 + k) as u32);
+            }
+        });
+    }
+
+    #[test]
+    fn parts_are_concatenated_in_order() {
+        let v: Vec<u32> = concat_parts(&[2, 0, 3], |i, out| {
+            for k in 0..[2, 0, 3][i] {
+                out.push((i * 10 + k) as u32);
+            }
+        });
+        assert_eq!(v, [0, 1, 20, 21, 22]);
+    }
 }

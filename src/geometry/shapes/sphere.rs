@@ -12,7 +12,7 @@ use crate::geometry::mesh::{Mesh, PolygonKind};
 pub fn unit_sphere(segments: u32, rings: u32) -> Result<Mesh> {
     let segments = segments.max(3);
     let rings = rings.max(2);
-    let mut positions = Vec::new();
+    let mut positions = Vec::with_capacity(((rings + 1) * segments) as usize);
     // Ring 0 is the north pole (+y), ring `rings` the south pole.
     for ring in 0..=rings {
         let theta = PI * ring as f32 / rings as f32;
@@ -31,7 +31,8 @@ pub fn unit_sphere(segments: u32, rings: u32) -> Result<Mesh> {
         }
     }
     let at = |ring: u32, seg: u32| ring * segments + seg % segments;
-    let mut indices = Vec::new();
+    // Two triangles a quad, one in each of the two pole rows.
+    let mut indices = Vec::with_capacity((3 * segments * (2 * rings - 2)) as usize);
     for ring in 0..rings {
         for seg in 0..segments {
             let a = at(ring, seg);
