@@ -235,3 +235,25 @@ pub fn f_as_m(a: F) -> M {
 pub fn m_as_f(a: M) -> F {
     a
 }
+#[inline(always)]
+pub fn floor(a: F) -> F {
+    unsafe { _mm256_floor_ps(a) }
+}
+#[inline(always)]
+pub fn exponent_field(a: F) -> F {
+    unsafe { _mm256_cvtepi32_ps(_mm256_srli_epi32::<23>(_mm256_castps_si256(a))) }
+}
+#[inline(always)]
+pub fn significand(a: F) -> F {
+    unsafe {
+        let b = _mm256_and_si256(_mm256_castps_si256(a), _mm256_set1_epi32(0x007f_ffff));
+        _mm256_castsi256_ps(_mm256_or_si256(b, _mm256_set1_epi32(0x3f80_0000)))
+    }
+}
+#[inline(always)]
+pub fn pow2_int(n: F) -> F {
+    unsafe {
+        let e = _mm256_add_epi32(_mm256_cvtps_epi32(n), _mm256_set1_epi32(127));
+        _mm256_castsi256_ps(_mm256_slli_epi32::<23>(e))
+    }
+}

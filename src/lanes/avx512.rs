@@ -256,3 +256,25 @@ pub fn max0(a: F) -> F {
 pub fn min1(a: F) -> F {
     unsafe { _mm512_min_ps(a, _mm512_set1_ps(1.0)) }
 }
+#[inline(always)]
+pub fn floor(a: F) -> F {
+    unsafe { _mm512_roundscale_ps::<{ _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC }>(a) }
+}
+#[inline(always)]
+pub fn exponent_field(a: F) -> F {
+    unsafe { _mm512_cvtepi32_ps(_mm512_srli_epi32::<23>(_mm512_castps_si512(a))) }
+}
+#[inline(always)]
+pub fn significand(a: F) -> F {
+    unsafe {
+        let b = _mm512_and_si512(_mm512_castps_si512(a), _mm512_set1_epi32(0x007f_ffff));
+        _mm512_castsi512_ps(_mm512_or_si512(b, _mm512_set1_epi32(0x3f80_0000)))
+    }
+}
+#[inline(always)]
+pub fn pow2_int(n: F) -> F {
+    unsafe {
+        let e = _mm512_add_epi32(_mm512_cvtps_epi32(n), _mm512_set1_epi32(127));
+        _mm512_castsi512_ps(_mm512_slli_epi32::<23>(e))
+    }
+}

@@ -134,6 +134,7 @@ impl InstructionSet {
 }
 
 mod backend;
+mod math;
 mod values;
 
 #[cfg(target_arch = "x86_64")]

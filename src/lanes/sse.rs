@@ -161,3 +161,24 @@ pub fn pack_rgb(r: F, g: F, b: F) -> [u32; 8] {
     }
     out
 }
+#[inline(always)]
+pub fn exponent_field(a: F) -> F {
+    let f = |v: __m128| unsafe { _mm_cvtepi32_ps(_mm_srli_epi32::<23>(_mm_castps_si128(v))) };
+    [f(a[0]), f(a[1])]
+}
+#[inline(always)]
+pub fn significand(a: F) -> F {
+    let f = |v: __m128| unsafe {
+        let b = _mm_and_si128(_mm_castps_si128(v), _mm_set1_epi32(0x007f_ffff));
+        _mm_castsi128_ps(_mm_or_si128(b, _mm_set1_epi32(0x3f80_0000)))
+    };
+    [f(a[0]), f(a[1])]
+}
+#[inline(always)]
+pub fn pow2_int(n: F) -> F {
+    let f = |v: __m128| unsafe {
+        let e = _mm_add_epi32(_mm_cvtps_epi32(v), _mm_set1_epi32(127));
+        _mm_castsi128_ps(_mm_slli_epi32::<23>(e))
+    };
+    [f(n[0]), f(n[1])]
+}

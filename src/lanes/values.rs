@@ -2,7 +2,7 @@
 //! (masks) and [`V8`] (3-vectors, structure of arrays), generic over a
 //! [`Backend`], with the operators and the few composite operations
 //! (reciprocals, clamps, selects, powers, normalisation) defined once for
-//! every backend.
+//! every backend; the exponentials and logarithms are in `math.rs`.
 
 use std::ops::{Add, Div, Mul, Neg, Not, Sub};
 
@@ -126,16 +126,30 @@ impl<B: Backend> F8<B> {
         F8(B::sqrt(self.0))
     }
 
-    /// `f` applied to each lane on its own: for the few functions with no
-    /// lane instruction (exp, powf, floor), the same library call per lane
-    /// as a scalar evaluation makes, so the bits agree.
+    /// The largest integer not above each lane: `f32::floor`'s value.
     #[inline(always)]
-    pub fn map(self, f: impl Fn(f32) -> f32) -> F8<B> {
-        let mut a = self.to_array();
-        for v in a.as_mut() {
-            *v = f(*v);
-        }
-        F8::from_array(a)
+    pub fn floor(self) -> F8<B> {
+        F8(B::floor(self.0))
+    }
+
+    /// [`Backend::exponent_field`]: the biased exponent of each
+    /// (non-negative) lane, as a float.
+    #[inline(always)]
+    pub(super) fn exponent_field(self) -> F8<B> {
+        F8(B::exponent_field(self.0))
+    }
+
+    /// [`Backend::significand`]: each lane's significand, in [1, 2) for a
+    /// positive normal lane.
+    #[inline(always)]
+    pub(super) fn significand(self) -> F8<B> {
+        F8(B::significand(self.0))
+    }
+
+    /// [`Backend::pow2_int`]: 2ⁿ for each lane's integer n in −127..=128.
+    #[inline(always)]
+    pub(super) fn pow2_int(self) -> F8<B> {
+        F8(B::pow2_int(self.0))
     }
 
     /// min(x, o) per lane: x where x < o, else o.

@@ -52,7 +52,7 @@ pub fn schlick<B: Backend>(cs: Vec3, vh: F8<B>) -> V8<B> {
 pub fn beckmann<B: Backend>(nh: F8<B>, m: f32) -> F8<B> {
     let m2 = F8::splat(m * m);
     let nh2 = nh * nh;
-    let e = ((nh2 - F8::splat(1.0)) / (m2 * nh2)).map(f32::exp);
+    let e = ((nh2 - F8::splat(1.0)) / (m2 * nh2)).exp();
     e / (F8::splat(std::f32::consts::PI) * m2 * nh2 * nh2)
 }
 

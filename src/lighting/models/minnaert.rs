@@ -12,6 +12,25 @@ use crate::lighting::terms::{Local, TermConstants, Terms};
 use crate::lighting::shader::ShaderTerms;
 use crate::lighting::PreparedMaterial;
 
+/// (N·L)^k · (N·V)^(k−1) for N·L > 0 and N·V ≥ 0, as
+/// e^(k·ln N·L + (k − 1)·ln N·V): one exponential for both powers
+/// ([`F8::exp`], [`F8::ln`]). At k = 1 it is N·L exactly (the view factor
+/// is 1, 0^0 included), so k = 1 is Lambert bit for bit; where N·V = 0 and
+/// k ≠ 1 it is 0 for k > 1 and +∞ for k < 1.
+#[inline(always)]
+pub fn limb_factor<B: Backend>(nl: F8<B>, nv: F8<B>, k: f32) -> F8<B> {
+    if k == 1.0 {
+        return nl;
+    }
+    let one = F8::splat(1.0);
+    let seen = nv.gt(F8::splat(0.0));
+    let ln_nl = F8::select(nl.gt(F8::splat(0.0)), nl, one).ln();
+    let ln_nv = F8::select(seen, nv, one).ln();
+    let power = (F8::splat(k) * ln_nl + F8::splat(k - 1.0) * ln_nv).exp();
+    let grazing = if k > 1.0 { 0.0 } else { f32::INFINITY };
+    F8::select(seen, power, F8::splat(grazing))
+}
+
 /// Lambert's cosine raised to a power, with a view-dependent rim.
 #[derive(Debug, Clone, Copy)]
 pub struct Minnaert;
@@ -57,14 +76,10 @@ impl Model for Minnaert {
 
     #[inline(always)]
     fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
-        let e = m.minnaert_k;
-        // powf has no lane instruction: the same library call per lane.
-        let light = x.nl.max0().map(|c| c.powf(e));
-        // Where N·V ≤ 0 this is 0^(k − 1): 0 for k > 1, 1 for k = 1 and
-        // infinite for k < 1, which the select below makes 0.
-        let view = x.nv().max0().map(|c| c.powf(e - 1.0));
-        let diffuse = V8::splat(k.diffuse).scale(light * view * x.scale);
-        let finite = view.le(F8::splat(f32::MAX));
+        let factor = limb_factor(x.nl.max0(), x.nv().max0(), m.minnaert_k);
+        let diffuse = V8::splat(k.diffuse).scale(factor * x.scale);
+        // Where N·V = 0 and k < 1 the factor is infinite: no light there.
+        let finite = factor.le(F8::splat(f32::MAX));
         Terms::select(x.lit().and(finite), Terms::diffuse(diffuse))
     }
 
@@ -91,5 +106,59 @@ impl Model for Minnaert {
             note,
         ));
         s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lanes::Scalar;
+
+    /// The distance in ulp between `got` and the exact value `want`.
+    fn ulps(got: f32, want: f64) -> f64 {
+        let w = want as f32;
+        let ulp = (f32::from_bits(w.abs().to_bits() + 1) - w.abs()) as f64;
+        (got as f64 - want).abs() / ulp
+    }
+
+    fn factor(nl: f32, nv: f32, k: f32) -> f32 {
+        limb_factor(F8::<Scalar>::splat(nl), F8::splat(nv), k).get(0)
+    }
+
+    /// Against f64's powers, over the cosines a picture has (down to 2⁻³⁰)
+    /// and k over its range: within 2 + 3·(|k·ln N·L| + |(k − 1)·ln N·V|)
+    /// ulp of the exact value, the rounding of the exponent (about an ulp
+    /// of each part) carried by exp into a relative error.
+    #[test]
+    fn the_limb_factor_is_within_its_bound() {
+        let cosines: Vec<f32> = (0..=300)
+            .map(|i| 2f32.powf(-(i as f32) / 10.0))
+            .chain((1..100).map(|i| i as f32 * 0.01))
+            .collect();
+        for k in [0.0f32, 0.01, 0.3, 0.5, 0.7, 0.99, 1.01, 1.5, 2.0] {
+            for &nl in &cosines {
+                for &nv in cosines.iter().step_by(7) {
+                    let want = (nl as f64).powf(k as f64) * (nv as f64).powf(k as f64 - 1.0);
+                    let got = factor(nl, nv, k);
+                    let exponent = (k as f64 * (nl as f64).ln()).abs()
+                        + ((k as f64 - 1.0) * (nv as f64).ln()).abs();
+                    let bound = 2.0 + 3.0 * exponent;
+                    assert!(ulps(got, want) <= bound, "{nl}^{k} · {nv}^({k} − 1) = {got}, not {want}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_limb_factor_keeps_its_exact_cases() {
+        for nl in [1e-40f32, 1e-3, 0.5, 1.0] {
+            for nv in [0.0f32, 1e-40, 0.25, 1.0] {
+                assert_eq!(factor(nl, nv, 1.0).to_bits(), nl.to_bits(), "k = 1 at {nl}, {nv}");
+            }
+        }
+        assert_eq!(factor(0.5, 0.0, 1.5), 0.0);
+        assert_eq!(factor(0.5, 0.0, 0.5), f32::INFINITY);
+        assert_eq!(factor(0.5, 1.0, 2.0), 0.25);
+        assert_eq!(factor(1.0, 0.5, 2.0), 0.5);
     }
 }

@@ -21,7 +21,7 @@ pub struct Toon;
 #[inline(always)]
 pub fn band<B: Backend>(nl: F8<B>, bands: u32) -> F8<B> {
     let b = bands.max(2) as f32;
-    let step = (nl.max0() * F8::splat(b)).map(f32::floor);
+    let step = (nl.max0() * F8::splat(b)).floor();
     step.min(F8::splat(b - 1.0)) / F8::splat(b - 1.0)
 }
 

@@ -25,7 +25,7 @@ pub fn lobe<B: Backend>(nl: F8<B>, nv: F8<B>, nh: F8<B>, a: f32) -> F8<B> {
     let a2 = F8::splat(a * a);
     let nh2 = nh * nh;
     let tan2 = (F8::splat(1.0) - nh2) / nh2;
-    let e = (-(tan2 / a2)).map(f32::exp);
+    let e = (-(tan2 / a2)).exp();
     nl * e / (F8::splat(4.0) * a2 * (nl * nv).sqrt())
 }
 
