@@ -85,29 +85,22 @@ pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {
     /// The largest integer not above each lane, as `f32::floor` gives it.
     #[inline(always)]
     fn floor(a: Self::F) -> Self::F {
-        per_lane::<Self>(a, f32::floor)
+        let mut v = Self::to_array(a);
+        for x in v.as_mut() {
+            *x = x.floor();
+        }
+        Self::from_array(v)
     }
     /// Each lane's biased exponent field, `(bits >> 23) as f32`: 127 for
     /// 1.0, 0 for zero and subnormals. The lanes must not be negative.
-    #[inline(always)]
-    fn exponent_field(a: Self::F) -> Self::F {
-        per_lane::<Self>(a, |x| (x.to_bits() >> 23) as f32)
-    }
+    fn exponent_field(a: Self::F) -> Self::F;
     /// Each lane's significand with the exponent of 1.0,
     /// `(bits & 0x007f_ffff) | 0x3f80_0000`: in [1, 2) for a positive
     /// normal lane.
-    #[inline(always)]
-    fn significand(a: Self::F) -> Self::F {
-        per_lane::<Self>(a, |x| {
-            f32::from_bits(x.to_bits() & 0x007f_ffff | 0x3f80_0000)
-        })
-    }
+    fn significand(a: Self::F) -> Self::F;
     /// 2ⁿ for each lane's integer n in −127..=128 (held as f32), built from
     /// its bits, `(n + 127) << 23`: 0 for −127, +∞ for 128.
-    #[inline(always)]
-    fn pow2_int(n: Self::F) -> Self::F {
-        per_lane::<Self>(n, |n| f32::from_bits(((n as i32 + 127) as u32) << 23))
-    }
+    fn pow2_int(n: Self::F) -> Self::F;
     /// Whether [`Backend::compress`] and [`Backend::expand`] are single
     /// instructions, so that gathering pixels in registers pays.
     const GATHERS: bool = false;
@@ -267,17 +260,6 @@ pub(super) fn store_block_lanes(
     }
 }
 
-/// `f` on each lane of `a`, through memory: the definition the trait's
-/// per-lane operations default to.
-#[inline(always)]
-fn per_lane<B: Backend>(a: B::F, f: impl Fn(f32) -> f32) -> B::F {
-    let mut v = B::to_array(a);
-    for x in v.as_mut() {
-        *x = f(*x);
-    }
-    B::from_array(v)
-}
-
 macro_rules! backend_impl {
     ($name:ident, $module:ident, $lanes:literal $(, $extra:item)*) => {
         impl Backend for $name {
@@ -321,6 +303,18 @@ macro_rules! backend_impl {
             #[inline(always)]
             fn sqrt(a: Self::F) -> Self::F {
                 $module::sqrt(a)
+            }
+            #[inline(always)]
+            fn exponent_field(a: Self::F) -> Self::F {
+                $module::exponent_field(a)
+            }
+            #[inline(always)]
+            fn significand(a: Self::F) -> Self::F {
+                $module::significand(a)
+            }
+            #[inline(always)]
+            fn pow2_int(n: Self::F) -> Self::F {
+                $module::pow2_int(n)
             }
             #[inline(always)]
             fn gt(a: Self::F, b: Self::F) -> Self::M {
@@ -404,23 +398,7 @@ macro_rules! backend_impl {
 #[derive(Debug, Clone, Copy)]
 pub struct Sse;
 #[cfg(target_arch = "x86_64")]
-backend_impl!(
-    Sse,
-    sse,
-    8,
-    #[inline(always)]
-    fn exponent_field(a: Self::F) -> Self::F {
-        sse::exponent_field(a)
-    },
-    #[inline(always)]
-    fn significand(a: Self::F) -> Self::F {
-        sse::significand(a)
-    },
-    #[inline(always)]
-    fn pow2_int(n: Self::F) -> Self::F {
-        sse::pow2_int(n)
-    }
-);
+backend_impl!(Sse, sse, 8);
 
 /// One AVX register: x86-64 CPUs with AVX2. Its operations may only run
 /// inside functions compiled for AVX2 (`#[target_feature(enable = "avx2")]`)
@@ -455,18 +433,6 @@ backend_impl!(
     #[inline(always)]
     fn floor(a: Self::F) -> Self::F {
         avx::floor(a)
-    },
-    #[inline(always)]
-    fn exponent_field(a: Self::F) -> Self::F {
-        avx::exponent_field(a)
-    },
-    #[inline(always)]
-    fn significand(a: Self::F) -> Self::F {
-        avx::significand(a)
-    },
-    #[inline(always)]
-    fn pow2_int(n: Self::F) -> Self::F {
-        avx::pow2_int(n)
     }
 );
 
@@ -514,18 +480,6 @@ backend_impl!(
     #[inline(always)]
     fn floor(a: Self::F) -> Self::F {
         zmm::floor(a)
-    },
-    #[inline(always)]
-    fn exponent_field(a: Self::F) -> Self::F {
-        zmm::exponent_field(a)
-    },
-    #[inline(always)]
-    fn significand(a: Self::F) -> Self::F {
-        zmm::significand(a)
-    },
-    #[inline(always)]
-    fn pow2_int(n: Self::F) -> Self::F {
-        zmm::pow2_int(n)
     }
 );
 

@@ -105,15 +105,8 @@ fn poly<B: Backend>(t: F8<B>, c: &[f32]) -> F8<B> {
 
 #[cfg(test)]
 mod tests {
-    use super::super::{Native, Portable, Scalar};
+    use super::super::{ulps, Scalar};
     use super::*;
-
-    /// The distance in ulp between `got` and the exact value `want`.
-    fn ulps(got: f32, want: f64) -> f64 {
-        let w = want as f32;
-        let ulp = (f32::from_bits(w.abs().to_bits() + 1) - w.abs()) as f64;
-        (got as f64 - want).abs() / ulp
-    }
 
     /// Deterministic values spread over the exponents `lo..hi` (powers of
     /// two), with random significands.
@@ -245,29 +238,6 @@ mod tests {
 
     #[test]
     fn every_backend_computes_the_same_bits() {
-        same_bits::<Native>();
-        same_bits::<Portable>();
-        #[cfg(target_arch = "x86_64")]
-        {
-            use super::super::{Avx, Avx512Wide, InstructionSet};
-            #[target_feature(enable = "avx2")]
-            unsafe fn on_avx() {
-                same_bits::<Avx>();
-            }
-            #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
-            unsafe fn on_avx512() {
-                same_bits::<Avx>();
-                same_bits::<Avx512Wide>();
-            }
-            let isa = InstructionSet::detect();
-            if isa >= InstructionSet::Avx2 {
-                // SAFETY: the CPU has AVX2.
-                unsafe { on_avx() };
-            }
-            if isa >= InstructionSet::Avx512 {
-                // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
-                unsafe { on_avx512() };
-            }
-        }
+        super::super::on_every_backend!(same_bits);
     }
 }

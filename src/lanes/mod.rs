@@ -17,6 +17,15 @@
 
 use glam::Vec3;
 
+/// The distance in ulp between `got` and the exact value `want` (the ulp
+/// of `want` rounded to f32): the accuracy tests' measure.
+#[cfg(test)]
+pub(crate) fn ulps(got: f32, want: f64) -> f64 {
+    let w = want as f32;
+    let ulp = (f32::from_bits(w.abs().to_bits() + 1) - w.abs()) as f64;
+    (got as f64 - want).abs() / ulp
+}
+
 /// The most lanes any backend has: the padding the scan converter needs
 /// past a band's depth buffer.
 pub const MAX_LANES: usize = 16;
@@ -132,6 +141,41 @@ impl InstructionSet {
         }
     }
 }
+
+/// Runs the generic test function `$f::<B>()` on each backend `B` this
+/// CPU can run: the portable and native ones, then AVX2 and AVX-512 (each
+/// inside a function compiled for it) where the CPU has them.
+#[cfg(test)]
+macro_rules! on_every_backend {
+    ($f:ident) => {{
+        $f::<$crate::lanes::Native>();
+        $f::<$crate::lanes::Portable>();
+        #[cfg(target_arch = "x86_64")]
+        {
+            use $crate::lanes::{Avx, Avx512Wide, InstructionSet};
+            #[target_feature(enable = "avx2")]
+            unsafe fn on_avx() {
+                $f::<Avx>();
+            }
+            #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
+            unsafe fn on_avx512() {
+                $f::<Avx>();
+                $f::<Avx512Wide>();
+            }
+            let isa = InstructionSet::detect();
+            if isa >= InstructionSet::Avx2 {
+                // SAFETY: the CPU has AVX2.
+                unsafe { on_avx() };
+            }
+            if isa >= InstructionSet::Avx512 {
+                // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
+                unsafe { on_avx512() };
+            }
+        }
+    }};
+}
+#[cfg(test)]
+pub(crate) use on_every_backend;
 
 mod backend;
 mod math;
@@ -259,28 +303,7 @@ mod tests {
 
     #[test]
     fn gather_operations_on_every_backend() {
-        gather_ops::<Native>();
-        gather_ops::<Portable>();
-        #[cfg(target_arch = "x86_64")]
-        {
-            #[target_feature(enable = "avx2")]
-            unsafe fn on_avx() {
-                gather_ops::<Avx>();
-            }
-            #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
-            unsafe fn on_avx512() {
-                gather_ops::<Avx512Wide>();
-            }
-            let isa = InstructionSet::detect();
-            if isa >= InstructionSet::Avx2 {
-                // SAFETY: the CPU has AVX2.
-                unsafe { on_avx() };
-            }
-            if isa >= InstructionSet::Avx512 {
-                // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
-                unsafe { on_avx512() };
-            }
-        }
+        on_every_backend!(gather_ops);
     }
 
     /// max0, min1, clamp01 and select on backend `B`, bit for bit against
@@ -329,29 +352,8 @@ mod tests {
 
     #[test]
     fn clamps_and_selects_match_the_scalar_helpers_on_every_backend() {
-        clamp_ops::<Native>();
-        clamp_ops::<Portable>();
+        on_every_backend!(clamp_ops);
         clamp_ops::<Scalar>();
-        #[cfg(target_arch = "x86_64")]
-        {
-            #[target_feature(enable = "avx2")]
-            unsafe fn on_avx() {
-                clamp_ops::<Avx>();
-            }
-            #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
-            unsafe fn on_avx512() {
-                clamp_ops::<Avx512Wide>();
-            }
-            let isa = InstructionSet::detect();
-            if isa >= InstructionSet::Avx2 {
-                // SAFETY: the CPU has AVX2.
-                unsafe { on_avx() };
-            }
-            if isa >= InstructionSet::Avx512 {
-                // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
-                unsafe { on_avx512() };
-            }
-        }
     }
 
     /// resolve on backend `B` against the definition: each pixel's packed
@@ -392,29 +394,8 @@ mod tests {
 
     #[test]
     fn resolve_matches_its_definition_on_every_backend() {
-        resolve_op::<Native>();
-        resolve_op::<Portable>();
+        on_every_backend!(resolve_op);
         resolve_op::<Scalar>();
-        #[cfg(target_arch = "x86_64")]
-        {
-            #[target_feature(enable = "avx2")]
-            unsafe fn on_avx() {
-                resolve_op::<Avx>();
-            }
-            #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
-            unsafe fn on_avx512() {
-                resolve_op::<Avx512Wide>();
-            }
-            let isa = InstructionSet::detect();
-            if isa >= InstructionSet::Avx2 {
-                // SAFETY: the CPU has AVX2.
-                unsafe { on_avx() };
-            }
-            if isa >= InstructionSet::Avx512 {
-                // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
-                unsafe { on_avx512() };
-            }
-        }
     }
 
     #[test]

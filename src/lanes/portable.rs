@@ -157,3 +157,15 @@ pub fn f_as_m(a: F) -> M {
 pub fn m_as_f(a: M) -> F {
     a.map(f32::from_bits)
 }
+#[inline(always)]
+pub fn exponent_field(a: F) -> F {
+    a.map(super::scalar::exponent_field)
+}
+#[inline(always)]
+pub fn significand(a: F) -> F {
+    a.map(super::scalar::significand)
+}
+#[inline(always)]
+pub fn pow2_int(n: F) -> F {
+    n.map(super::scalar::pow2_int)
+}

@@ -125,3 +125,18 @@ pub fn f_as_m(a: F) -> M {
 pub fn m_as_f(a: M) -> F {
     f32::from_bits(a)
 }
+/// `(bits >> 23) as f32`: the biased exponent of a non-negative `a`.
+#[inline(always)]
+pub fn exponent_field(a: F) -> F {
+    (a.to_bits() >> 23) as f32
+}
+/// `(bits & 0x007f_ffff) | 0x3f80_0000`: the significand, in [1, 2).
+#[inline(always)]
+pub fn significand(a: F) -> F {
+    f32::from_bits(a.to_bits() & 0x007f_ffff | 0x3f80_0000)
+}
+/// 2ⁿ from its bits, `(n + 127) << 23`, for an integer n in −127..=128.
+#[inline(always)]
+pub fn pow2_int(n: F) -> F {
+    f32::from_bits(((n as i32 + 127) as u32) << 23)
+}

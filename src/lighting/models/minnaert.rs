@@ -112,14 +112,7 @@ impl Model for Minnaert {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::lanes::Scalar;
-
-    /// The distance in ulp between `got` and the exact value `want`.
-    fn ulps(got: f32, want: f64) -> f64 {
-        let w = want as f32;
-        let ulp = (f32::from_bits(w.abs().to_bits() + 1) - w.abs()) as f64;
-        (got as f64 - want).abs() / ulp
-    }
+    use crate::lanes::{ulps, Scalar};
 
     fn factor(nl: f32, nv: f32, k: f32) -> f32 {
         limb_factor(F8::<Scalar>::splat(nl), F8::splat(nv), k).get(0)
