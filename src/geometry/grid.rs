@@ -11,6 +11,14 @@ use glam::Vec3;
 /// Grid coordinates are `lo + (hi − lo)·(k/n)` on every face, so points on an
 /// edge shared by two faces have bit-identical coordinates and weld, and the
 /// outermost points lie exactly on `lo` and `hi`.
+///
+/// Returns whether the face's points are all distinct, as welding tells
+/// them apart: its coordinates strictly increase along both of its axes
+/// (they do unless the box is thinner there than the float spacing). Such
+/// a face alone is already welded: [`Mesh::from_indexed`] would give back
+/// its points and indices as they are.
+///
+/// [`Mesh::from_indexed`]: crate::geometry::mesh::Mesh::from_indexed
 pub(crate) fn box_face(
     positions: &mut Vec<Vec3>,
     indices: &mut Vec<u32>,
@@ -19,7 +27,7 @@ pub(crate) fn box_face(
     high: bool,
     normal_sign: f32,
     n: u32,
-) {
+) -> bool {
     let n = n.max(1);
     let a1 = (axis + 1) % 3;
     let a2 = (axis + 2) % 3;
@@ -48,4 +56,8 @@ pub(crate) fn box_face(
             indices.extend_from_slice(&[at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]);
         }
     }
+    // Strictly increasing: no two equal, and never both −0 and +0 (which
+    // welding takes as one).
+    let increasing = |a: usize| (0..n).all(|k| coord(a, k) < coord(a, k + 1));
+    increasing(ua) && increasing(va)
 }

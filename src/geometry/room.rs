@@ -83,7 +83,7 @@ impl Wall {
         let n = subdivisions.max(1) as usize;
         let mut positions = Vec::with_capacity((n + 1) * (n + 1));
         let mut indices = Vec::with_capacity(4 * n * n);
-        box_face(
+        let distinct = box_face(
             &mut positions,
             &mut indices,
             (Vec3::ZERO, size),
@@ -92,6 +92,14 @@ impl Wall {
             self.normal()[axis],
             subdivisions,
         );
+        if distinct {
+            // Nothing to weld: the grid is the welded mesh as it is.
+            return Mesh {
+                kind: PolygonKind::Quad,
+                positions,
+                indices,
+            };
+        }
         Mesh::from_indexed(PolygonKind::Quad, &positions, &indices)
             .expect("a box face grid is a valid mesh")
     }
@@ -106,4 +114,78 @@ pub fn room_meshes(size: Vec3, subdivisions: u32) -> Vec<Mesh> {
         .iter()
         .map(|w| w.mesh(size, subdivisions))
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::grid::box_face;
+
+    /// The grid of `wall` as `box_face` lays it, and whether it said its
+    /// points are distinct.
+    fn grid(wall: Wall, size: Vec3, n: u32) -> (Vec<Vec3>, Vec<u32>, bool) {
+        let (axis, high) = wall.placement();
+        let (mut positions, mut indices) = (Vec::new(), Vec::new());
+        let distinct = box_face(
+            &mut positions,
+            &mut indices,
+            (Vec3::ZERO, size),
+            axis,
+            high,
+            wall.normal()[axis],
+            n,
+        );
+        (positions, indices, distinct)
+    }
+
+    fn bits(v: &[Vec3]) -> Vec<[u32; 3]> {
+        v.iter().map(|p| p.to_array().map(f32::to_bits)).collect()
+    }
+
+    #[test]
+    fn each_wall_is_its_grid_welded() {
+        let sizes = [
+            Vec3::splat(10.0),
+            Vec3::new(7.3, 2.5, 11.9),
+            Vec3::new(1e-30, 3.0, 1e30),
+            // Thinner than the float spacing: points collapse and weld.
+            Vec3::new(1e-45, 1.0, 3e-45),
+            Vec3::new(16_777_216.0, 1.0, 1.0),
+        ];
+        for size in sizes {
+            for n in [1, 2, 3, ROOM_SUBDIVISIONS, 97] {
+                for wall in Wall::ALL {
+                    let (positions, indices, _) = grid(wall, size, n);
+                    let welded =
+                        Mesh::from_indexed(PolygonKind::Quad, &positions, &indices).unwrap();
+                    let mesh = wall.mesh(size, n);
+                    assert_eq!(mesh.kind, PolygonKind::Quad);
+                    assert_eq!(
+                        bits(&mesh.positions),
+                        bits(&welded.positions),
+                        "{wall:?} {size} {n}"
+                    );
+                    assert_eq!(mesh.indices, welded.indices, "{wall:?} {size} {n}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn distinct_grids_are_told_apart_from_collapsed_ones() {
+        for wall in Wall::ALL {
+            assert!(
+                grid(wall, Vec3::splat(10.0), ROOM_SUBDIVISIONS).2,
+                "{wall:?}"
+            );
+            let (positions, _, distinct) = grid(wall, Vec3::splat(1e-45), ROOM_SUBDIVISIONS);
+            assert!(!distinct, "{wall:?}");
+            assert!(
+                wall.mesh(Vec3::splat(1e-45), ROOM_SUBDIVISIONS)
+                    .positions
+                    .len()
+                    < positions.len()
+            );
+        }
+    }
 }

@@ -15,9 +15,9 @@ within 2 levels), so the frame really is the same work.
 Not run by CI. Needs Debian's Mesa (libegl1, libegl-mesa0, libgl1-mesa-dri)
 and, from pip, moderngl and numpy:
 
-    python3 -m venv /tmp/llvenv && /tmp/llvenv/bin/pip install moderngl numpy
+    python3 -m venv .venv-llvmpipe && .venv-llvmpipe/bin/pip install moderngl numpy
     cargo build --release --example export_frame
-    /tmp/llvenv/bin/python tools/llvmpipe/compare.py
+    .venv-llvmpipe/bin/python tools/llvmpipe/compare.py
 
 llvmpipe uses LP_NUM_THREADS rasteriser threads; the script sets it to 2 (the
 bench's threads) unless it is already set.
