@@ -8,8 +8,8 @@
 //! *Methods and Programs for Mathematical Functions*, 1989), whose
 //! coefficients these are. Every step is one IEEE operation per lane (no
 //! fused multiply-add), so every backend — the one-lane [`super::Scalar`]
-//! that `explain` and the vertex lighting run included — computes the same
-//! bits, and the renderer's lanes, `explain` and Gouraud's vertices agree.
+//! that `explain` runs included — computes the same bits, and the
+//! renderer's pixels and vertices agree with `explain`.
 //!
 //! Accuracy, measured against f64 by the tests below: within 1 ulp of the
 //! exact value where it is a normal f32. A power computed as e^(e·ln x)

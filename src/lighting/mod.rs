@@ -20,6 +20,8 @@ pub use material::PreparedMaterial;
 pub use models::{Descriptor, LightingModel};
 pub(crate) use models::{Model, Visit};
 pub use params::{Param, ParamKind, ParamSpec};
-pub(crate) use shade::{constants, shade8, shade_with};
+#[cfg(test)]
+pub(crate) use shade::shade_with;
+pub(crate) use shade::{constants, shade8};
 pub use shade::{evaluate, shade, shade_traced, worked_steps, Trace};
 pub use terms::{half_vector, reflect, specular_power, view_vector, LightTerms, TermConstants};

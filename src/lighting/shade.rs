@@ -198,8 +198,11 @@ fn one_light(
 }
 
 /// [`shade`] with each light's term constants given (`constants[k]`
-/// belongs to `lights[k]`): the Flat and Gouraud lighting of a channel,
-/// whose constants are masked (`docs/MODELS.md#channels`).
+/// belongs to `lights[k]`), on one point: the scalar form of the Flat and
+/// Gouraud lighting of a channel, whose constants are masked
+/// (`docs/MODELS.md#channels`), which the renderer computes on its lanes
+/// (`render::light_ahead`) and its tests hold to this.
+#[cfg(test)]
 pub(crate) fn shade_with(
     model: LightingModel,
     m: &PreparedMaterial,

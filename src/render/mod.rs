@@ -5,6 +5,7 @@ pub mod channel;
 pub mod clip;
 pub mod encode;
 pub mod image;
+mod light_ahead;
 pub mod prepare;
 pub mod raster;
 pub mod renderer;

@@ -9,16 +9,17 @@ use rayon::prelude::*;
 
 use super::camera::Camera;
 use super::channel::{quantity, QuantityFrame, View};
+use super::light_ahead::light_points;
 use crate::error::Result;
 use crate::geometry::room::{Wall, ROOM_SUBDIVISIONS};
 use crate::geometry::{shapes, Mesh, NormalRule, PolygonKind};
-use crate::lighting::{
-    constants, shade, shade_with, PreparedLight, PreparedMaterial, TermConstants,
-};
+use crate::lanes::InstructionSet;
+use crate::lighting::{constants, PreparedLight, PreparedMaterial, TermConstants};
 use crate::scene::{LightingModel, Material, Object, Scene, ShadingModel};
 
-/// Vertices per task when lighting them for Gouraud shading.
-const VERTEX_CHUNK: usize = 512;
+/// Points (vertices or polygons) per task when lighting them for Gouraud
+/// or Flat shading.
+const POINT_CHUNK: usize = 512;
 
 /// What a surface of the prepared scene is.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -384,7 +385,8 @@ pub struct Lighting {
 
 impl Lighting {
     /// Lights the geometry for the given models, keeping the terms `view`
-    /// shows (`docs/MODELS.md#channels`).
+    /// shows (`docs/MODELS.md#channels`), on the lanes of `isa` (which the
+    /// CPU must have: [`InstructionSet::detect`] or narrower).
     pub fn compute(
         &mut self,
         geometry: &Geometry,
@@ -392,6 +394,7 @@ impl Lighting {
         model: LightingModel,
         shading: ShadingModel,
         view: View,
+        isa: InstructionSet,
     ) {
         self.model = model;
         self.shading = shading;
@@ -431,71 +434,80 @@ impl Lighting {
         let (lights, eye, materials) = (&self.lights[..], self.eye, &self.materials[..]);
         let all = &self.constants[..];
         let frame = self.quantity;
-        // The colour at p of surface s: the model as `explain` evaluates it,
-        // or, for a channel, with the masked constants, or the quantity.
-        let colour = |s: usize, m: &PreparedMaterial, p: Vec3, n: Vec3| {
+        // The colours of surface s's points `p` with normals `n`: the model
+        // (on the lanes, as `explain` evaluates it), with the surface's
+        // constants (masked for a channel), or the quantity.
+        let lit = |s: usize, p: &[Vec3], n: &[Vec3], out: &mut [Vec3]| {
             if let Some(frame) = &frame {
-                quantity(frame, lights, p, n)
-            } else if view.is_picture() {
-                shade(model, m, lights, eye, p, n)
+                for ((o, &p), &n) in out.iter_mut().zip(p).zip(n) {
+                    *o = quantity(frame, lights, p, n);
+                }
             } else {
                 let k = &all[s * lights.len()..(s + 1) * lights.len()];
-                shade_with(model, m, lights, k, eye, p, n)
+                light_points(isa, model, &materials[s], lights, k, eye, p, n, out);
             }
         };
+        let surfaces = &geometry.surfaces[..];
         match shading {
             ShadingModel::Flat => {
                 let n = geometry.polygon_normals.len();
                 self.polygon_colours.resize(n, Vec3::ZERO);
                 self.polygon_colours
-                    .par_iter_mut()
+                    .par_chunks_mut(POINT_CHUNK)
                     .enumerate()
-                    .with_min_len(256)
-                    .for_each(|(i, c)| {
-                        let s = geometry.polygon_surface[i] as usize;
-                        *c = colour(
-                            s,
-                            &materials[s],
-                            geometry.centroids[i],
-                            geometry.polygon_normals[i],
-                        );
+                    .for_each(|(c, out)| {
+                        let first = |s: &Surface| s.first_polygon as usize;
+                        for_each_run(surfaces, first, c * POINT_CHUNK, out, |s, range, out| {
+                            let (p, n) = (&geometry.centroids, &geometry.polygon_normals);
+                            lit(s, &p[range.clone()], &n[range], out)
+                        });
                     });
             }
             ShadingModel::Gouraud => {
                 let n = geometry.positions.len();
                 self.vertex_colours.resize(n, Vec3::ZERO);
-                let surfaces = &geometry.surfaces[..];
                 // One pass over every surface's vertices (one parallel
                 // dispatch, not one per surface).
                 self.vertex_colours
-                    .par_chunks_mut(VERTEX_CHUNK)
+                    .par_chunks_mut(POINT_CHUNK)
                     .enumerate()
                     .for_each(|(c, out)| {
-                        let start = c * VERTEX_CHUNK;
-                        // The surface of the chunk's first vertex; the next
-                        // ones as their vertices begin.
-                        let mut s = surfaces
-                            .partition_point(|s| s.first_vertex as usize <= start)
-                            .saturating_sub(1);
-                        for (k, out_colour) in out.iter_mut().enumerate() {
-                            let v = start + k;
-                            while surfaces
-                                .get(s + 1)
-                                .is_some_and(|next| next.first_vertex as usize <= v)
-                            {
-                                s += 1;
-                            }
-                            *out_colour = colour(
-                                s,
-                                &materials[s],
-                                geometry.positions[v],
-                                geometry.normals[v],
-                            );
-                        }
+                        let first = |s: &Surface| s.first_vertex as usize;
+                        for_each_run(surfaces, first, c * POINT_CHUNK, out, |s, range, out| {
+                            let (p, n) = (&geometry.positions, &geometry.normals);
+                            lit(s, &p[range.clone()], &n[range], out)
+                        });
                     });
             }
             ShadingModel::Phong => {}
         }
+    }
+}
+
+/// Calls `f(s, range, out)` for each run of `out` that belongs to one
+/// surface s, in order: `out` holds the frame's points (vertices or
+/// polygons) from `start` on, and `first(surface)` is a surface's first
+/// point (the surfaces' points follow one another in order).
+fn for_each_run(
+    surfaces: &[Surface],
+    first: impl Fn(&Surface) -> usize,
+    start: usize,
+    out: &mut [Vec3],
+    mut f: impl FnMut(usize, std::ops::Range<usize>, &mut [Vec3]),
+) {
+    let end = start + out.len();
+    // The surface of the first point: the last one starting at or before it.
+    let mut s = surfaces
+        .partition_point(|x| first(x) <= start)
+        .saturating_sub(1);
+    let mut at = start;
+    while at < end {
+        while surfaces.get(s + 1).is_some_and(|next| first(next) <= at) {
+            s += 1;
+        }
+        let stop = surfaces.get(s + 1).map_or(end, |next| first(next).min(end));
+        f(s, at..stop, &mut out[at - start..stop - start]);
+        at = stop;
     }
 }
 
@@ -518,6 +530,96 @@ pub fn object_material(object: &Object, model: LightingModel) -> PreparedMateria
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::lighting::{shade, shade_with};
+    use crate::render::Channel;
+
+    /// Flat and Gouraud shading's colours, lit on the lanes of every
+    /// instruction set this CPU has, are bit for bit the scalar colours
+    /// `explain` shows: [`shade`] for the picture, [`shade_with`] with the
+    /// masked constants for a channel, point by point (surface runs that
+    /// begin and end inside the lanes' registers and the tasks' chunks).
+    #[test]
+    fn lighting_ahead_on_the_lanes_is_the_scalar_lighting() {
+        let text = include_str!("../../tests/data/full-example.json");
+        let full = crate::io::parse_scene(text, None, crate::io::Missing::Refuse).unwrap();
+        let views = [
+            View::PICTURE,
+            View {
+                channel: Channel::Diffuse,
+                light: Some(0),
+            },
+            View {
+                channel: Channel::Specular,
+                light: None,
+            },
+        ];
+        let mut checked = 0;
+        for scene in [Scene::default(), full] {
+            let geometry = Geometry::build(&scene).unwrap();
+            for isa in InstructionSet::ALL {
+                if isa > InstructionSet::detect() {
+                    continue;
+                }
+                for model in LightingModel::ALL {
+                    for shading in [ShadingModel::Flat, ShadingModel::Gouraud] {
+                        for view in views {
+                            let mut l = Lighting::default();
+                            l.compute(&geometry, &scene, model, shading, view, isa);
+                            let (colours, points): (&[Vec3], Vec<(u32, Vec3, Vec3)>) = match shading
+                            {
+                                ShadingModel::Flat => (
+                                    &l.polygon_colours,
+                                    (0..geometry.centroids.len())
+                                        .map(|i| {
+                                            (
+                                                geometry.polygon_surface[i],
+                                                geometry.centroids[i],
+                                                geometry.polygon_normals[i],
+                                            )
+                                        })
+                                        .collect(),
+                                ),
+                                _ => (
+                                    &l.vertex_colours,
+                                    geometry
+                                        .surfaces
+                                        .iter()
+                                        .enumerate()
+                                        .flat_map(|(s, surface)| {
+                                            let n = surface.mesh.positions.len();
+                                            let first = surface.first_vertex as usize;
+                                            (first..first + n).map(move |v| (s as u32, v))
+                                        })
+                                        .map(|(s, v)| {
+                                            (s, geometry.positions[v], geometry.normals[v])
+                                        })
+                                        .collect(),
+                                ),
+                            };
+                            assert_eq!(colours.len(), points.len());
+                            for (i, (&got, &(s, p, n))) in colours.iter().zip(&points).enumerate() {
+                                let m = &l.materials[s as usize];
+                                let want = if view.is_picture() {
+                                    shade(model, m, &l.lights, l.eye, p, n)
+                                } else {
+                                    let k = l.constants_of(s);
+                                    shade_with(model, m, &l.lights, k, l.eye, p, n)
+                                };
+                                assert_eq!(
+                                    got.to_array().map(f32::to_bits),
+                                    want.to_array().map(f32::to_bits),
+                                    "{isa:?} {model:?} {shading:?} {view:?}: point {i} \
+                                     of surface {s}, {got} against {want}"
+                                );
+                                checked += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        assert!(checked > 100_000, "{checked}");
+    }
 
     /// The flat arrays hold each surface's mesh, in surface order, under
     /// every normal rule: positions, surface normals, centroids and

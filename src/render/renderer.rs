@@ -147,8 +147,15 @@ impl Renderer {
             // Same shapes: only the materials may have changed.
             self.geometry.update_materials(scene);
         }
-        self.lighting
-            .compute(&self.geometry, scene, lighting_model, shading, self.view);
+        let isa = self.instruction_set();
+        self.lighting.compute(
+            &self.geometry,
+            scene,
+            lighting_model,
+            shading,
+            self.view,
+            isa,
+        );
         let camera = Camera::new(&scene.observer, width, height);
         self.camera = Some(camera);
         self.gamma = options.gamma;
@@ -200,7 +207,6 @@ impl Renderer {
         self.chunks = chunks;
         let bands = height.div_ceil(BAND_ROWS) as usize;
         let clip = &self.clip;
-        let isa = self.instruction_set();
         self.setup_chunks[..chunks]
             .par_iter_mut()
             .enumerate()
@@ -240,7 +246,7 @@ impl Renderer {
             lighting: &self.lighting,
             gamma: self.gamma,
             width,
-            isa: self.instruction_set(),
+            isa,
         };
         let band_bytes = 3 * (BAND_ROWS * width) as usize;
         let order = self.plan.order();
