@@ -79,6 +79,22 @@ impl Wall {
     /// `subdivisions`×`subdivisions` grid of quads (at least 1×1) covering
     /// it exactly, wound counter-clockwise seen from inside the room.
     pub fn mesh(self, size: Vec3, subdivisions: u32) -> Mesh {
+        let (positions, indices, distinct) = self.grid(size, subdivisions);
+        if distinct {
+            // Nothing to weld: the grid is the welded mesh as it is.
+            return Mesh {
+                kind: PolygonKind::Quad,
+                positions,
+                indices,
+            };
+        }
+        Mesh::from_indexed(PolygonKind::Quad, &positions, &indices)
+            .expect("a box face grid is a valid mesh")
+    }
+
+    /// The surface's grid as [`box_face`] lays it (points and quads' corner
+    /// indices), and whether its points are all distinct.
+    fn grid(self, size: Vec3, subdivisions: u32) -> (Vec<Vec3>, Vec<u32>, bool) {
         let (axis, high) = self.placement();
         let n = subdivisions.max(1) as usize;
         let mut positions = Vec::with_capacity((n + 1) * (n + 1));
@@ -92,16 +108,7 @@ impl Wall {
             self.normal()[axis],
             subdivisions,
         );
-        if distinct {
-            // Nothing to weld: the grid is the welded mesh as it is.
-            return Mesh {
-                kind: PolygonKind::Quad,
-                positions,
-                indices,
-            };
-        }
-        Mesh::from_indexed(PolygonKind::Quad, &positions, &indices)
-            .expect("a box face grid is a valid mesh")
+        (positions, indices, distinct)
     }
 }
 
@@ -119,24 +126,6 @@ pub fn room_meshes(size: Vec3, subdivisions: u32) -> Vec<Mesh> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::grid::box_face;
-
-    /// The grid of `wall` as `box_face` lays it, and whether it said its
-    /// points are distinct.
-    fn grid(wall: Wall, size: Vec3, n: u32) -> (Vec<Vec3>, Vec<u32>, bool) {
-        let (axis, high) = wall.placement();
-        let (mut positions, mut indices) = (Vec::new(), Vec::new());
-        let distinct = box_face(
-            &mut positions,
-            &mut indices,
-            (Vec3::ZERO, size),
-            axis,
-            high,
-            wall.normal()[axis],
-            n,
-        );
-        (positions, indices, distinct)
-    }
 
     fn bits(v: &[Vec3]) -> Vec<[u32; 3]> {
         v.iter().map(|p| p.to_array().map(f32::to_bits)).collect()
@@ -155,7 +144,7 @@ mod tests {
         for size in sizes {
             for n in [1, 2, 3, ROOM_SUBDIVISIONS, 97] {
                 for wall in Wall::ALL {
-                    let (positions, indices, _) = grid(wall, size, n);
+                    let (positions, indices, _) = wall.grid(size, n);
                     let welded =
                         Mesh::from_indexed(PolygonKind::Quad, &positions, &indices).unwrap();
                     let mesh = wall.mesh(size, n);
@@ -175,10 +164,10 @@ mod tests {
     fn distinct_grids_are_told_apart_from_collapsed_ones() {
         for wall in Wall::ALL {
             assert!(
-                grid(wall, Vec3::splat(10.0), ROOM_SUBDIVISIONS).2,
+                wall.grid(Vec3::splat(10.0), ROOM_SUBDIVISIONS).2,
                 "{wall:?}"
             );
-            let (positions, _, distinct) = grid(wall, Vec3::splat(1e-45), ROOM_SUBDIVISIONS);
+            let (positions, _, distinct) = wall.grid(Vec3::splat(1e-45), ROOM_SUBDIVISIONS);
             assert!(!distinct, "{wall:?}");
             assert!(
                 wall.mesh(Vec3::splat(1e-45), ROOM_SUBDIVISIONS)
