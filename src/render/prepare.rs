@@ -449,39 +449,48 @@ impl Lighting {
         };
         let surfaces = &geometry.surfaces[..];
         match shading {
-            ShadingModel::Flat => {
-                let n = geometry.polygon_normals.len();
-                self.polygon_colours.resize(n, Vec3::ZERO);
-                self.polygon_colours
-                    .par_chunks_mut(POINT_CHUNK)
-                    .enumerate()
-                    .for_each(|(c, out)| {
-                        let first = |s: &Surface| s.first_polygon as usize;
-                        for_each_run(surfaces, first, c * POINT_CHUNK, out, |s, range, out| {
-                            let (p, n) = (&geometry.centroids, &geometry.polygon_normals);
-                            lit(s, &p[range.clone()], &n[range], out)
-                        });
-                    });
-            }
-            ShadingModel::Gouraud => {
-                let n = geometry.positions.len();
-                self.vertex_colours.resize(n, Vec3::ZERO);
-                // One pass over every surface's vertices (one parallel
-                // dispatch, not one per surface).
-                self.vertex_colours
-                    .par_chunks_mut(POINT_CHUNK)
-                    .enumerate()
-                    .for_each(|(c, out)| {
-                        let first = |s: &Surface| s.first_vertex as usize;
-                        for_each_run(surfaces, first, c * POINT_CHUNK, out, |s, range, out| {
-                            let (p, n) = (&geometry.positions, &geometry.normals);
-                            lit(s, &p[range.clone()], &n[range], out)
-                        });
-                    });
-            }
+            ShadingModel::Flat => light_points_by_surface(
+                &mut self.polygon_colours,
+                surfaces,
+                |s| s.first_polygon as usize,
+                (&geometry.centroids, &geometry.polygon_normals),
+                &lit,
+            ),
+            ShadingModel::Gouraud => light_points_by_surface(
+                &mut self.vertex_colours,
+                surfaces,
+                |s| s.first_vertex as usize,
+                (&geometry.positions, &geometry.normals),
+                &lit,
+            ),
             ShadingModel::Phong => {}
         }
     }
+}
+
+/// Fills `out` with the colours of the frame's points (polygons under
+/// Flat shading, vertices under Gouraud) at positions `p` with normals `n`:
+/// `lit(s, p, n, out)` for each run of points of one surface s, where
+/// `first(surface)` is a surface's first point. One parallel pass over
+/// every surface's points in [`POINT_CHUNK`] chunks, not one per surface.
+fn light_points_by_surface<L>(
+    out: &mut Vec<Vec3>,
+    surfaces: &[Surface],
+    first: impl Fn(&Surface) -> usize + Sync,
+    (p, n): (&[Vec3], &[Vec3]),
+    lit: &L,
+) where
+    L: Fn(usize, &[Vec3], &[Vec3], &mut [Vec3]) + Sync,
+{
+    debug_assert_eq!(p.len(), n.len());
+    out.resize(p.len(), Vec3::ZERO);
+    out.par_chunks_mut(POINT_CHUNK)
+        .enumerate()
+        .for_each(|(c, out)| {
+            for_each_run(surfaces, &first, c * POINT_CHUNK, out, |s, range, out| {
+                lit(s, &p[range.clone()], &n[range], out)
+            });
+        });
 }
 
 /// Calls `f(s, range, out)` for each run of `out` that belongs to one
