@@ -359,6 +359,27 @@ impl<B: Backend> V8<B> {
         }
     }
 
+    /// The vectors `f(0), f(1), …, f(LANES − 1)` in the lanes.
+    #[inline(always)]
+    pub fn from_fn(mut f: impl FnMut(usize) -> Vec3) -> V8<B> {
+        let (mut x, mut y, mut z) = (
+            B::Floats::default(),
+            B::Floats::default(),
+            B::Floats::default(),
+        );
+        for i in 0..B::LANES {
+            let v = f(i);
+            x.as_mut()[i] = v.x;
+            y.as_mut()[i] = v.y;
+            z.as_mut()[i] = v.z;
+        }
+        V8 {
+            x: F8::from_array(x),
+            y: F8::from_array(y),
+            z: F8::from_array(z),
+        }
+    }
+
     /// Lane `i` as a Vec3.
     #[inline(always)]
     pub fn lane(&self, i: usize) -> Vec3 {

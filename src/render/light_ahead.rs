@@ -10,7 +10,7 @@
 
 use glam::Vec3;
 
-use crate::lanes::{Backend, InstructionSet, F8, V8};
+use crate::lanes::{Backend, InstructionSet, V8};
 use crate::lighting::{shade8, Model, PreparedLight, PreparedMaterial, TermConstants, Visit};
 use crate::scene::LightingModel;
 
@@ -112,20 +112,5 @@ fn light_with<M: Model, B: Backend>(points: Points<'_>) {
 /// Up to `B::LANES` vectors in lanes (at least one), the last repeated.
 #[inline(always)]
 fn lanes_of<B: Backend>(v: &[Vec3]) -> V8<B> {
-    let (mut x, mut y, mut z) = (
-        B::Floats::default(),
-        B::Floats::default(),
-        B::Floats::default(),
-    );
-    for i in 0..B::LANES {
-        let p = v[i.min(v.len() - 1)];
-        x.as_mut()[i] = p.x;
-        y.as_mut()[i] = p.y;
-        z.as_mut()[i] = p.z;
-    }
-    V8 {
-        x: F8::from_array(x),
-        y: F8::from_array(y),
-        z: F8::from_array(z),
-    }
+    V8::from_fn(|i| v[i.min(v.len() - 1)])
 }

@@ -268,17 +268,6 @@ impl LaneShader for QuantityShader<'_> {
         } else {
             interpolate8(&self.normals, b).normalize_or_zero()
         };
-        let (mut x, mut y, mut z) = (p.x.to_array(), p.y.to_array(), p.z.to_array());
-        for i in 0..B::LANES {
-            let q = quantity(self.frame, self.lights, p.lane(i), n.lane(i));
-            x.as_mut()[i] = q.x;
-            y.as_mut()[i] = q.y;
-            z.as_mut()[i] = q.z;
-        }
-        V8 {
-            x: F8::from_array(x),
-            y: F8::from_array(y),
-            z: F8::from_array(z),
-        }
+        V8::from_fn(|i| quantity(self.frame, self.lights, p.lane(i), n.lane(i)))
     }
 }
