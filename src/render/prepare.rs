@@ -588,7 +588,7 @@ mod tests {
                                         })
                                         .collect(),
                                 ),
-                                _ => (
+                                ShadingModel::Gouraud => (
                                     &l.vertex_colours,
                                     geometry
                                         .surfaces
@@ -604,6 +604,9 @@ mod tests {
                                         })
                                         .collect(),
                                 ),
+                                ShadingModel::Phong => {
+                                    unreachable!("Phong shading lights no points ahead")
+                                }
                             };
                             assert_eq!(colours.len(), points.len());
                             for (i, (&got, &(s, p, n))) in colours.iter().zip(&points).enumerate() {
