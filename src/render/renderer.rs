@@ -165,28 +165,23 @@ impl Renderer {
             1.0 / (camera.tan_half_fov * camera.aspect),
             1.0 / camera.tan_half_fov,
         );
-        self.clip.resize(
-            self.geometry.positions.len(),
-            ClipVertex {
-                x: 0.0,
-                y: 0.0,
-                w: 0.0,
-                bary: Vec3::ZERO,
-            },
-        );
-        self.clip
-            .par_iter_mut()
-            .zip(self.geometry.positions.par_iter())
+        // Written once, in place, on every thread: a first frame's fresh
+        // pages are touched by the thread that fills them, not cleared
+        // first on one (and a kept vector's room is reused).
+        self.geometry
+            .positions
+            .par_iter()
             .with_min_len(1024)
-            .for_each(|(cv, &p)| {
+            .map(|&p| {
                 let c = camera.to_camera(p);
-                *cv = ClipVertex {
+                ClipVertex {
                     x: c.x * sx,
                     y: c.y * sy,
                     w: c.z,
                     bary: Vec3::ZERO,
-                };
-            });
+                }
+            })
+            .collect_into_vec(&mut self.clip);
 
         // Setup: clip, cull, snap, precompute planes; in parallel chunks.
         let tris = &self.geometry.triangles;
@@ -356,7 +351,7 @@ impl Renderer {
         let b = (y / BAND_ROWS) as usize;
         let mut nearest = (0.0f32, None);
         for (c, chunk) in self.setup_chunks[..self.chunks].iter().enumerate() {
-            for &i in chunk.bins.get(b)? {
+            for &i in chunk.band(b)? {
                 let rt = &chunk.raster[i as usize];
                 if rt.covers(x, y) {
                     let z = rt.pixel_depth(x, y);
@@ -386,7 +381,14 @@ fn drawn(chunks: &[SetupChunk], id: u32) -> &RasterTriangle {
 #[derive(Debug, Default)]
 struct SetupChunk {
     raster: Vec<RasterTriangle>,
-    bins: Vec<Vec<u32>>,
+    /// The drawn triangles' indices, band after band, each band's in
+    /// drawing order: band b's are `binned[bin_starts[b]..bin_starts[b + 1]]`.
+    /// (One list, not one per band: a first frame makes one allocation
+    /// here, not one growing list for each band.)
+    binned: Vec<u32>,
+    bin_starts: Vec<u32>,
+    /// Where [`SetupChunk::bin`] writes each band's next index.
+    bin_ends: Vec<u32>,
     plan: BandPlan,
 }
 
@@ -424,23 +426,44 @@ impl SetupChunk {
         }
     }
 
-    /// Bins the chunk's triangles into `bands` bands of rows.
+    /// Bins the chunk's triangles into `bands` bands of rows: counts each
+    /// band's triangles (and adds up its cost estimate), then writes their
+    /// indices in place, band by band, in drawing order.
     fn bin(&mut self, bands: usize) {
-        if self.bins.len() < bands {
-            self.bins.resize_with(bands, Vec::new);
-        }
-        for bin in &mut self.bins[..bands] {
-            bin.clear();
-        }
+        let bands_of = |rt: &RasterTriangle| (rt.min_y / BAND_ROWS)..=(rt.max_y / BAND_ROWS);
         self.plan.clear(bands);
-        for (i, rt) in self.raster.iter().enumerate() {
-            for b in (rt.min_y / BAND_ROWS)..=(rt.max_y / BAND_ROWS) {
-                self.bins[b as usize].push(i as u32);
+        let starts = &mut self.bin_starts;
+        starts.clear();
+        starts.resize(bands + 1, 0);
+        for rt in &self.raster {
+            for b in bands_of(rt) {
+                starts[b as usize + 1] += 1;
                 let rows =
                     rt.max_y.min(b * BAND_ROWS + BAND_ROWS - 1) - rt.min_y.max(b * BAND_ROWS) + 1;
                 self.plan.add(b as usize, rows, rt.max_x - rt.min_x + 1);
             }
         }
+        for b in 0..bands {
+            starts[b + 1] += starts[b];
+        }
+        self.bin_ends.clear();
+        self.bin_ends.extend_from_slice(&starts[..bands]);
+        self.binned.clear();
+        self.binned.resize(starts[bands] as usize, 0);
+        for (i, rt) in self.raster.iter().enumerate() {
+            for b in bands_of(rt) {
+                let end = &mut self.bin_ends[b as usize];
+                self.binned[*end as usize] = i as u32;
+                *end += 1;
+            }
+        }
+    }
+
+    /// The indices of the chunk's triangles in band `b`, in drawing order
+    /// (`None` past the last band binned).
+    fn band(&self, b: usize) -> Option<&[u32]> {
+        let (start, end) = (*self.bin_starts.get(b)?, *self.bin_starts.get(b + 1)?);
+        Some(&self.binned[start as usize..end as usize])
     }
 }
 
@@ -662,10 +685,10 @@ fn draw_band_with<B: Backend, P: Backend>(
     let (depth, rgb) = band_buffers(depth, colours, pixels);
     let (g, l, gamma) = (frame.geometry, frame.lighting, frame.gamma);
     // The band's triangles in drawing order: chunk by chunk.
-    let binned = frame
-        .raster
-        .iter()
-        .flat_map(|chunk| chunk.bins[b].iter().map(|&i| &chunk.raster[i as usize]));
+    let binned = frame.raster.iter().flat_map(|chunk| {
+        let band = chunk.band(b).unwrap_or_default();
+        band.iter().map(|&i| &chunk.raster[i as usize])
+    });
     for rt in binned {
         let tri = &g.triangles[rt.triangle as usize];
         let v = [tri.v[0] as usize, tri.v[1] as usize, tri.v[2] as usize];
@@ -804,6 +827,65 @@ impl<P: Backend> Visit for PhongDraw<'_, P> {
             (true, false) => draw!(true, false),
             (false, true) => draw!(false, true),
             (false, false) => draw!(false, false),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A raster triangle whose bounding box is rows `min_y..=max_y` of
+    /// columns 0..=3 (binning reads nothing else).
+    fn boxed(min_y: u32, max_y: u32) -> RasterTriangle {
+        RasterTriangle {
+            fx: [0; 3],
+            fy: [0; 3],
+            min_x: 0,
+            max_x: 3,
+            min_y,
+            max_y,
+            depth: [0.0; 3],
+            bary: [Vec3::ZERO; 3],
+            triangle: 0,
+        }
+    }
+
+    #[test]
+    fn each_band_lists_the_triangles_reaching_it_in_drawing_order() {
+        let r = BAND_ROWS;
+        let boxes = [
+            (0, 0),
+            (5, r + 8),
+            (r - 1, r),
+            (2 * r, 2 * r),
+            (10, 3 * r + 4),
+            (3 * r - 1, 3 * r - 1),
+            (r + 1, 2 * r - 1),
+        ];
+        let mut chunk = SetupChunk::default();
+        // Four bands, then two, then four again: a chunk's lists are kept
+        // and reused from frame to frame.
+        for bands in [4usize, 2, 4] {
+            // The boxes inside the first `bands` bands, in drawing order.
+            let inside: Vec<(u32, u32)> = boxes
+                .iter()
+                .copied()
+                .filter(|&(_, hi)| hi < bands as u32 * r)
+                .collect();
+            chunk.raster = inside.iter().map(|&(lo, hi)| boxed(lo, hi)).collect();
+            chunk.bin(bands);
+            for b in 0..bands {
+                let (top, bottom) = (b as u32 * r, b as u32 * r + r - 1);
+                let expected: Vec<u32> = (0..inside.len() as u32)
+                    .filter(|&k| {
+                        let (lo, hi) = inside[k as usize];
+                        lo <= bottom && hi >= top
+                    })
+                    .collect();
+                assert_eq!(chunk.band(b), Some(&expected[..]), "band {b} of {bands}");
+            }
+            assert_eq!(chunk.band(bands), None, "past the last of {bands} bands");
         }
     }
 }
