@@ -16,6 +16,7 @@ mod init;
 mod lobe;
 mod material;
 mod output;
+mod pool;
 mod render;
 pub mod scene_arg;
 mod serve;

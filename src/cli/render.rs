@@ -39,9 +39,10 @@ pub fn run(args: RenderArgs) -> i32 {
     let begun = std::time::Instant::now();
     // This thread becomes one of the render's worker threads instead of
     // waiting for them: one thread fewer to start and to compete for the
-    // cores, and nothing waits for the other threads to start. (Without
-    // the pool, rayon's default one is used.)
-    let _pool = rayon::ThreadPoolBuilder::new().use_current_thread().build();
+    // cores, and nothing waits for the other threads to start. Each is held
+    // to a core of its own, so none waits behind another for a core (see
+    // `pool`). (Without the pool, rayon's default one is used.)
+    let _pool = super::pool::one_thread_per_core();
     let threads = begun.elapsed();
     // The options first: they are cheap to check, and all reported together.
     let checked = super::both(
