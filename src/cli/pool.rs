@@ -123,8 +123,8 @@ mod tests {
                     .collect()
             });
             assert_eq!(cores.len(), n);
-            if count < 2 {
-                return;
+            if count < 2 || n < 2 {
+                return; // one core, or one thread: nothing to spread
             }
             for held in &cores {
                 assert_eq!(held.len(), 1, "held to one core: {cores:?}");
