@@ -187,6 +187,8 @@ fn sheet_fits(by: By, width: u32, height: u32, text: &str) -> Result<(), lightla
 
 /// Runs `lightlab compare`.
 pub fn run(args: CompareArgs) -> i32 {
+    // Like `render`: this thread and one per core, each held to its own.
+    let _pool = super::pool::one_thread_per_core();
     let pixel = args
         .overlay
         .as_deref()
