@@ -43,6 +43,9 @@ pub fn parse_pixel(text: &str, field: &str) -> Result<(u32, u32), Error> {
 
 /// Runs `lightlab explain`.
 pub fn run(args: ExplainArgs) -> i32 {
+    // Like `render` (the pixel is explained from a rendered frame): this
+    // thread and one per core, each held to its own.
+    let _pool = super::pool::one_thread_per_core();
     let (x, y) = match parse_pixel(&args.pixel, "--pixel") {
         Ok(p) => p,
         Err(e) => return super::report(&e),

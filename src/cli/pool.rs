@@ -1,7 +1,7 @@
-//! The worker threads of a one-shot command (`lightlab render`,
-//! `lightlab compare`): the calling thread and one more thread per core,
-//! each held to a core of its own for the few milliseconds the command
-//! lasts.
+//! The worker threads of a one-shot command that renders (`lightlab
+//! render`, `compare`, `explain`): the calling thread and one more thread
+//! per core, each held to a core of its own for the few milliseconds the
+//! command lasts.
 //!
 //! Left to itself, the kernel was seen to queue a worker that had just
 //! been started, or woken for the next stage, behind the busy main thread
