@@ -117,6 +117,9 @@ pub fn run(args: LobeArgs) -> i32 {
         terms,
         ..args.material.params(args.incidence, args.ka)
     };
+    // The 3-D lobe renders a frame per panel: on the same pool as `render`
+    // (see `pool`). The flat plots draw on one thread and need none.
+    let _pool = (args.plot == Plot::Solid).then(super::pool::one_thread_per_core);
     let curves = match lobe_curves_alphas(&models, &params, &args.material.alpha, SAMPLES) {
         Ok(c) => c,
         Err(e) => return super::report(&e),
