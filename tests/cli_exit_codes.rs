@@ -2,8 +2,9 @@
 //! success; 2 invalid input (a scene with problems, an unknown flag, a
 //! flag's value or combination refused); 1 anything else (a scene file that
 //! does not exist, an output that exists or is a directory, a write that
-//! fails, a port in use). Each refusal also names its code and flag, and
-//! writes nothing.
+//! fails, a port in use, standard output that cannot be written). Each
+//! refusal also names its code and flag, and writes nothing. A reader of
+//! standard output that goes away ends a command quietly, with 0.
 
 use std::fs;
 use std::path::{Path, PathBuf};
@@ -313,4 +314,103 @@ fn problems_of_several_flags_are_reported_together() {
         err.contains("--lighting") && err.contains("--shading") && err.contains("IMAGE_TOO_LARGE"),
         "{err}"
     );
+}
+
+/// Every subcommand that prints to standard output, with what it writes.
+const PRINTING: &[(&[&str], Option<&str>)] = &[
+    (
+        &["render", "--size", "64x48", "-o", "out.png"],
+        Some("out.png"),
+    ),
+    (&["init", "scene.json"], Some("scene.json")),
+    (&["check", "scene.json"], None),
+    (&["explain", "--pixel", "400,300"], None),
+    (&["explain", "--pixel", "400,300", "--json"], None),
+    (
+        &[
+            "compare",
+            "--by",
+            "shading",
+            "--size",
+            "64x48",
+            "-o",
+            "sheet.png",
+        ],
+        Some("sheet.png"),
+    ),
+    (&["lobe", "-o", "lobe.png"], Some("lobe.png")),
+    (&["albedo", "--lighting", "lambert"], None),
+    (&["albedo", "--lighting", "lambert", "--json"], None),
+    (
+        &["export", "--format", "obj", "-o", "scene.obj"],
+        Some("scene.obj"),
+    ),
+    (
+        &[
+            "bench",
+            "--frames",
+            "1",
+            "--only",
+            "default phong blinn-phong 640x480",
+        ],
+        None,
+    ),
+];
+
+/// Runs each of [`PRINTING`] in turn in one directory with standard output
+/// `out()`, and returns each run's output.
+fn run_printing(dir: &Path, out: impl Fn() -> Stdio) -> Vec<(String, Output)> {
+    PRINTING
+        .iter()
+        .map(|(args, _)| {
+            let o = Command::new(BIN)
+                .args(*args)
+                .current_dir(dir)
+                .stdin(Stdio::null())
+                .stdout(out())
+                .stderr(Stdio::piped())
+                .output()
+                .expect("run lightlab");
+            (args.join(" "), o)
+        })
+        .collect()
+}
+
+#[test]
+fn a_reader_that_has_gone_ends_the_output_quietly_with_exit_0() {
+    let dir = Dir::new("gone");
+    // A pipe whose reading end is closed before the command starts: its
+    // first write to standard output fails (EPIPE).
+    let gone = || {
+        let (reader, writer) = std::io::pipe().expect("a pipe");
+        drop(reader);
+        Stdio::from(writer)
+    };
+    for (args, out) in run_printing(&dir.0, gone) {
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(0), "{args}: {err}");
+        assert!(!err.contains("panicked"), "{args}: {err}");
+    }
+    // What the commands write to files was written before they printed.
+    for (args, file) in PRINTING {
+        if let Some(f) = file {
+            assert!(dir.0.join(f).is_file(), "{}: no {f}", args.join(" "));
+        }
+    }
+}
+
+#[cfg(target_os = "linux")]
+#[test]
+fn standard_output_that_cannot_be_written_is_exit_1() {
+    let dir = Dir::new("full");
+    let full = || Stdio::from(fs::File::create("/dev/full").expect("/dev/full"));
+    for (args, out) in run_printing(&dir.0, full) {
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(1), "{args}: {err}");
+        assert!(!err.contains("panicked"), "{args}: {err}");
+        assert!(
+            err.contains("cannot write to standard output"),
+            "{args}: {err}"
+        );
+    }
 }

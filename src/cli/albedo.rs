@@ -68,30 +68,30 @@ pub fn run(args: AlbedoArgs) -> i32 {
     if args.json {
         let points: Vec<&AlbedoPoint> = curves.iter().flat_map(|c| &c.points).collect();
         match serde_json::to_string_pretty(&points) {
-            Ok(text) => println!("{text}"),
+            Ok(text) => outln!("{text}"),
             Err(e) => {
                 eprintln!("JSON encoding failed: {e}");
                 return 1;
             }
         }
     } else {
-        println!(
+        outln!(
             "directional albedo ρ(θi) (docs/MODELS.md#directional-albedo): white material, ka = 0"
         );
-        print!("{:>6}", "θi");
+        out!("{:>6}", "θi");
         for c in &curves {
-            print!(" {:>12}", shorten(c.model.title()));
+            out!(" {:>12}", shorten(c.model.title()));
         }
-        println!();
+        outln!();
         for deg in (0..=85).step_by(5).chain([89]) {
-            print!("{:>5}°", deg);
+            out!("{:>5}°", deg);
             for c in &curves {
-                print!(" {:>12.4}", c.points[deg as usize].albedo);
+                out!(" {:>12.4}", c.points[deg as usize].albedo);
             }
-            println!();
+            outln!();
         }
         for c in &curves {
-            println!("{}", c.summary());
+            outln!("{}", c.summary());
         }
     }
     0

@@ -75,7 +75,7 @@ pub fn run(args: BenchArgs) -> i32 {
     }
     let mut results: Vec<Measurement> = Vec::new();
     if !args.json {
-        println!(
+        outln!(
             "{:<12} {:<8} {:<12} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>3} lanes",
             "scene",
             "shading",
@@ -98,7 +98,7 @@ pub fn run(args: BenchArgs) -> i32 {
         ) {
             Ok(m) => {
                 if !args.json {
-                    println!(
+                    outln!(
                         "{:<12} {:<8} {:<12} {:>9} {:>9} {:>7.2}ms {:>7.2}ms {:>9.1} {:>8.1} {:>3} {}",
                         m.scene,
                         m.shading,
@@ -120,7 +120,7 @@ pub fn run(args: BenchArgs) -> i32 {
     }
     if args.json {
         match serde_json::to_string_pretty(&results) {
-            Ok(s) => println!("{s}"),
+            Ok(s) => outln!("{s}"),
             Err(e) => {
                 eprintln!("{e}");
                 return 1;

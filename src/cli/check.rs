@@ -21,7 +21,7 @@ pub struct CheckArgs {
 pub fn run(args: CheckArgs) -> i32 {
     match super::scene_arg::load_scene_arg(Some(&args.scene), args.defaults) {
         Ok(scene) => {
-            println!("ok {}: {}", args.scene.display(), summary(&scene));
+            outln!("ok {}: {}", args.scene.display(), summary(&scene));
             0
         }
         Err(code) => code,

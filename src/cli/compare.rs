@@ -214,7 +214,7 @@ pub fn run(args: CompareArgs) -> i32 {
     if let Err(e) = sheet.save_png(&args.output, args.force) {
         return super::report(&e);
     }
-    println!(
+    outln!(
         "wrote {} ({}x{})",
         args.output.display(),
         sheet.width,

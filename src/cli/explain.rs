@@ -65,7 +65,7 @@ pub fn run(args: ExplainArgs) -> i32 {
     };
     if args.json {
         match serde_json::to_string_pretty(&e) {
-            Ok(s) => println!("{s}"),
+            Ok(s) => outln!("{s}"),
             Err(err) => {
                 let e = Error::new(
                     ErrorCode::NoDataToWrite,
@@ -75,7 +75,7 @@ pub fn run(args: ExplainArgs) -> i32 {
             }
         }
     } else {
-        print!("{}", lightlab::explain::derivation(&e));
+        out!("{}", lightlab::explain::derivation(&e));
     }
     0
 }

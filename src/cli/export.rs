@@ -83,7 +83,7 @@ pub fn run(args: ExportArgs) -> i32 {
         }
     }
     let names: Vec<String> = files.iter().map(|p| p.display().to_string()).collect();
-    println!("wrote {}", names.join(", "));
+    outln!("wrote {}", names.join(", "));
     0
 }
 

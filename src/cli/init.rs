@@ -20,7 +20,7 @@ pub struct InitArgs {
 pub fn run(args: InitArgs) -> i32 {
     match Scene::default().save(&args.scene, args.force) {
         Ok(()) => {
-            println!("wrote the default scene to {}", args.scene.display());
+            outln!("wrote the default scene to {}", args.scene.display());
             0
         }
         Err(e) => super::report(&e),

@@ -141,7 +141,7 @@ pub fn run(args: LobeArgs) -> i32 {
         if let Err(e) = result {
             return super::report(&e);
         }
-        println!("wrote {}", path.display());
+        outln!("wrote {}", path.display());
     }
     0
 }

@@ -1,9 +1,13 @@
 //! Command-line interface: argument parsing and dispatch to one module per
 //! subcommand. Exit codes: 0 success, 2 invalid input (a scene with
 //! problems, an unknown flag, a flag's value or combination refused), 1 any
-//! other failure (a file that cannot be read or written).
+//! other failure (a file that cannot be read or written). Standard output
+//! goes through [`stdout`], which never panics.
 
 use clap::{Parser, Subcommand};
+
+#[macro_use]
+mod stdout;
 
 mod albedo;
 mod bench;

@@ -101,7 +101,7 @@ pub fn run(args: RenderArgs) -> i32 {
             ms(written),
         );
     }
-    println!("wrote {}", args.output.display());
+    outln!("wrote {}", args.output.display());
     // The process ends now: its memory goes back with it, without freeing
     // the renderer's buffers one by one first.
     std::mem::forget(renderer);
