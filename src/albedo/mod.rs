@@ -20,10 +20,11 @@ mod plot;
 pub use plot::{albedo_png, albedo_svg};
 
 use glam::Vec3;
+use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::error::Result;
-use crate::lighting::{evaluate, PreparedLight, PreparedMaterial};
+use crate::lighting::{constants, one_light, PreparedLight, PreparedMaterial};
 use crate::lobe::LobeParams;
 use crate::scene::{Colour, Falloff, LightSource, LightType, LightingModel};
 
@@ -141,18 +142,26 @@ pub fn albedo(model: LightingModel, params: &LobeParams, degrees: f32) -> f32 {
     });
     let white = LobeParams { ka: 0.0, ..*params };
     let material = PreparedMaterial::new(&white.material(), model);
+    // What `evaluate` would work out again at every sample: the terms'
+    // constants, and the cosine and sine of each φ.
+    let k = constants(model, &material, &light);
     let (dmu, dphi) = (
         1.0 / MU_STEPS as f64,
         std::f64::consts::PI / PHI_STEPS as f64,
     );
+    let phis: Vec<(f64, f64)> = (0..PHI_STEPS)
+        .map(|j| {
+            let phi = (j as f64 + 0.5) * dphi;
+            (phi.cos(), phi.sin())
+        })
+        .collect();
     let mut sum = 0.0f64;
     for i in 0..MU_STEPS {
         let mu = (i as f64 + 0.5) * dmu;
         let s = (1.0 - mu * mu).sqrt();
-        for j in 0..PHI_STEPS {
-            let phi = (j as f64 + 0.5) * dphi;
-            let v = Vec3::new((s * phi.cos()) as f32, mu as f32, (s * phi.sin()) as f32);
-            let (terms, _) = evaluate(model, &material, &light, Vec3::ZERO, Vec3::Y, v);
+        for &(cos, sin) in &phis {
+            let v = Vec3::new((s * cos) as f32, mu as f32, (s * sin) as f32);
+            let terms = one_light(model, &material, &light, &k, Vec3::ZERO, Vec3::Y, v);
             let c = terms.sum();
             sum += (c.x + c.y + c.z) as f64 / 3.0 * mu;
         }
@@ -162,14 +171,17 @@ pub fn albedo(model: LightingModel, params: &LobeParams, degrees: f32) -> f32 {
     (integral / (std::f64::consts::PI * (t as f64).cos())) as f32
 }
 
-/// The albedo curves of `models` under `params`.
+/// The albedo curves of `models` under `params`, every point on its own
+/// (the models and incidences are shared out among all cores; each point's
+/// sum runs in one order, so the values do not depend on how many).
 pub fn albedo_curves(models: &[LightingModel], params: &LobeParams) -> Result<Vec<AlbedoCurve>> {
     params.check()?;
     Ok(models
-        .iter()
+        .par_iter()
         .map(|&model| AlbedoCurve {
             model,
             points: INCIDENCES
+                .into_par_iter()
                 .map(|deg| AlbedoPoint {
                     lighting: model,
                     incidence: deg,
