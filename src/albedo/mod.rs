@@ -24,7 +24,10 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::error::Result;
-use crate::lighting::{constants, one_light, PreparedLight, PreparedMaterial};
+use crate::lanes::{Backend, InstructionSet, Native, V8};
+use crate::lighting::{
+    constants, light_terms, Model, PreparedLight, PreparedMaterial, TermConstants, Visit,
+};
 use crate::lobe::LobeParams;
 use crate::scene::{Colour, Falloff, LightSource, LightType, LightingModel};
 
@@ -129,6 +132,12 @@ impl AlbedoCurve {
 /// ρ(θi) of `model` with the coefficients of `params` (its incidence and ka
 /// are not used: ka is 0), at incidence `degrees`.
 pub fn albedo(model: LightingModel, params: &LobeParams, degrees: f32) -> f32 {
+    albedo_on(InstructionSet::detect(), model, params, degrees)
+}
+
+/// [`albedo`] with the samples evaluated on the lanes of `isa` (which the
+/// CPU must have; every instruction set gives the same bits).
+fn albedo_on(isa: InstructionSet, model: LightingModel, params: &LobeParams, degrees: f32) -> f32 {
     let t = degrees.to_radians();
     let l = Vec3::new(-t.sin(), t.cos(), 0.0);
     let light = PreparedLight::new(&LightSource {
@@ -142,33 +151,86 @@ pub fn albedo(model: LightingModel, params: &LobeParams, degrees: f32) -> f32 {
     });
     let white = LobeParams { ka: 0.0, ..*params };
     let material = PreparedMaterial::new(&white.material(), model);
-    // What `evaluate` would work out again at every sample: the terms'
-    // constants, and the cosine and sine of each φ.
     let k = constants(model, &material, &light);
-    let (dmu, dphi) = (
-        1.0 / MU_STEPS as f64,
-        std::f64::consts::PI / PHI_STEPS as f64,
-    );
+    let sum = model.visit(Hemisphere {
+        isa,
+        material: &material,
+        light: &light,
+        k: &k,
+    });
+    // Both halves of the hemisphere.
+    let integral = 2.0 * sum * DMU * DPHI;
+    (integral / (std::f64::consts::PI * (t as f64).cos())) as f32
+}
+
+/// The midpoint rule's steps in μ and φ.
+const DMU: f64 = 1.0 / MU_STEPS as f64;
+const DPHI: f64 = std::f64::consts::PI / PHI_STEPS as f64;
+
+/// What the samples of one [`albedo`] share: the light, the material and
+/// the light's term constants on it, for the model's [`Visit`].
+struct Hemisphere<'a> {
+    isa: InstructionSet,
+    material: &'a PreparedMaterial,
+    light: &'a PreparedLight,
+    k: &'a TermConstants,
+}
+
+impl Visit for Hemisphere<'_> {
+    type Output = f64;
+    fn visit<M: Model>(self) -> f64 {
+        match self.isa {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the CPU has AVX2 (the caller's instruction set, detected).
+            InstructionSet::Avx2 | InstructionSet::Avx512 => unsafe { sum_avx2::<M>(self) },
+            #[cfg(not(target_arch = "x86_64"))]
+            InstructionSet::Avx2 | InstructionSet::Avx512 => sum_with::<M, Native>(self),
+            InstructionSet::Baseline => sum_with::<M, Native>(self),
+        }
+    }
+}
+
+/// [`sum_with`] compiled for AVX2, on [`crate::lanes::Avx`] lanes.
+///
+/// # Safety
+/// The CPU must have AVX2, BMI1, BMI2, LZCNT and POPCNT.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt")]
+unsafe fn sum_avx2<M: Model>(h: Hemisphere<'_>) -> f64 {
+    sum_with::<M, crate::lanes::Avx>(h)
+}
+
+/// Σ c̄(V) · μ over the samples of half the hemisphere, c̄ the mean of the
+/// colour's channels: `B::LANES` neighbouring φ evaluated at once (with
+/// the lane function the renderer runs, [`light_terms`]), added one by one
+/// in the order of φ (a last, partial register is filled up with copies of
+/// its last sample, which are not added).
+#[inline(always)]
+fn sum_with<M: Model, B: Backend>(h: Hemisphere<'_>) -> f64 {
     let phis: Vec<(f64, f64)> = (0..PHI_STEPS)
         .map(|j| {
-            let phi = (j as f64 + 0.5) * dphi;
+            let phi = (j as f64 + 0.5) * DPHI;
             (phi.cos(), phi.sin())
         })
         .collect();
+    let (p, n) = (V8::splat(Vec3::ZERO), V8::splat(Vec3::Y));
     let mut sum = 0.0f64;
     for i in 0..MU_STEPS {
-        let mu = (i as f64 + 0.5) * dmu;
+        let mu = (i as f64 + 0.5) * DMU;
         let s = (1.0 - mu * mu).sqrt();
-        for &(cos, sin) in &phis {
-            let v = Vec3::new((s * cos) as f32, mu as f32, (s * sin) as f32);
-            let terms = one_light(model, &material, &light, &k, Vec3::ZERO, Vec3::Y, v);
-            let c = terms.sum();
-            sum += (c.x + c.y + c.z) as f64 / 3.0 * mu;
+        for phis in phis.chunks(B::LANES) {
+            let v = V8::<B>::from_fn(|l| {
+                let (cos, sin) = phis[l.min(phis.len() - 1)];
+                Vec3::new((s * cos) as f32, mu as f32, (s * sin) as f32)
+            });
+            let c = light_terms::<M, B>(h.material, h.light, h.k, p, n, v).sum();
+            for l in 0..phis.len() {
+                let c = c.lane(l);
+                sum += (c.x + c.y + c.z) as f64 / 3.0 * mu;
+            }
         }
     }
-    // Both halves of the hemisphere.
-    let integral = 2.0 * sum * dmu * dphi;
-    (integral / (std::f64::consts::PI * (t as f64).cos())) as f32
+    sum
 }
 
 /// The albedo curves of `models` under `params`, every point on its own
@@ -190,4 +252,31 @@ pub fn albedo_curves(models: &[LightingModel], params: &LobeParams) -> Result<Ve
                 .collect(),
         })
         .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_instruction_set_gives_the_same_albedo() {
+        let params = LobeParams::default();
+        let isas: Vec<InstructionSet> = InstructionSet::ALL
+            .into_iter()
+            .filter(|&i| i <= InstructionSet::detect())
+            .collect();
+        for model in LightingModel::ALL {
+            for deg in [0.0, 30.0, 60.0, 85.0] {
+                let base = albedo_on(InstructionSet::Baseline, model, &params, deg);
+                for &isa in &isas {
+                    let a = albedo_on(isa, model, &params, deg);
+                    assert_eq!(
+                        a.to_bits(),
+                        base.to_bits(),
+                        "{model:?} at {deg}° on {isa:?}"
+                    );
+                }
+            }
+        }
+    }
 }

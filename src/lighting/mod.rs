@@ -22,6 +22,6 @@ pub(crate) use models::{Model, Visit};
 pub use params::{Param, ParamKind, ParamSpec};
 #[cfg(test)]
 pub(crate) use shade::shade_with;
-pub(crate) use shade::{constants, one_light, shade8};
+pub(crate) use shade::{constants, light_terms, shade8};
 pub use shade::{evaluate, shade, shade_traced, worked_steps, Trace};
 pub use terms::{half_vector, reflect, specular_power, view_vector, LightTerms, TermConstants};

@@ -155,9 +155,8 @@ pub fn evaluate(
     (terms, light.sample(p))
 }
 
-/// [`light_terms`] of one point for a model known at run time; `k` is
-/// [`constants`].
-pub(crate) fn one_light(
+/// [`light_terms`] of one point for a model known at run time.
+fn one_light(
     model: LightingModel,
     m: &PreparedMaterial,
     light: &PreparedLight,
