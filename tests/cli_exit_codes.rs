@@ -414,3 +414,34 @@ fn standard_output_that_cannot_be_written_is_exit_1() {
         );
     }
 }
+
+#[test]
+fn a_standard_error_that_cannot_be_written_leaves_the_exit_code_as_it_is() {
+    let dir = Dir::new("err-gone");
+    let gone = || {
+        let (reader, writer) = std::io::pipe().expect("a pipe");
+        drop(reader);
+        Stdio::from(writer)
+    };
+    let cases: &[(&[&str], i32)] = &[
+        (&["render", "--size", "0x10"], 2),
+        (&["check", "missing.json"], 1),
+        (
+            &["render", "--size", "64x48", "-o", "out.png", "--verbose"],
+            0,
+        ),
+        (&["albedo", "--lighting", "lambert", "-o", "albedo.svg"], 0),
+    ];
+    for (args, code) in cases {
+        let out = Command::new(BIN)
+            .args(*args)
+            .current_dir(&dir.0)
+            .stdin(Stdio::null())
+            .stdout(Stdio::null())
+            .stderr(gone())
+            .output()
+            .expect("run lightlab");
+        assert_eq!(out.status.code(), Some(*code), "{}", args.join(" "));
+    }
+    assert!(dir.0.join("out.png").is_file() && dir.0.join("albedo.svg").is_file());
+}

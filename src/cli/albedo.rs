@@ -63,14 +63,14 @@ pub fn run(args: AlbedoArgs) -> i32 {
         if let Err(e) = result {
             return super::report(&e);
         }
-        eprintln!("wrote {}", path.display());
+        errln!("wrote {}", path.display());
     }
     if args.json {
         let points: Vec<&AlbedoPoint> = curves.iter().flat_map(|c| &c.points).collect();
         match serde_json::to_string_pretty(&points) {
             Ok(text) => outln!("{text}"),
             Err(e) => {
-                eprintln!("JSON encoding failed: {e}");
+                errln!("JSON encoding failed: {e}");
                 return 1;
             }
         }

@@ -50,7 +50,7 @@ pub fn run(args: BenchArgs) -> i32 {
             .num_threads(n)
             .build_global()
         {
-            eprintln!("cannot set {n} threads: {e}");
+            errln!("cannot set {n} threads: {e}");
             return 1;
         }
     }
@@ -122,7 +122,7 @@ pub fn run(args: BenchArgs) -> i32 {
         match serde_json::to_string_pretty(&results) {
             Ok(s) => outln!("{s}"),
             Err(e) => {
-                eprintln!("{e}");
+                errln!("{e}");
                 return 1;
             }
         }

@@ -2,12 +2,12 @@
 //! subcommand. Exit codes: 0 success, 2 invalid input (a scene with
 //! problems, an unknown flag, a flag's value or combination refused), 1 any
 //! other failure (a file that cannot be read or written). Standard output
-//! goes through [`stdout`], which never panics.
+//! and standard error go through [`stdio`], which never panics.
 
 use clap::{Parser, Subcommand};
 
 #[macro_use]
-mod stdout;
+mod stdio;
 
 mod albedo;
 mod bench;
@@ -86,7 +86,7 @@ pub fn main() -> i32 {
 /// Prints an error's problems to stderr and returns the exit code for it:
 /// 2 for invalid input, 1 for other failures.
 pub fn report(err: &lightlab::Error) -> i32 {
-    eprintln!("{err}");
+    errln!("{err}");
     exit_code(err)
 }
 

@@ -84,7 +84,7 @@ pub fn run(args: RenderArgs) -> i32 {
         let s = renderer.stats();
         let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
         let written = begun.elapsed();
-        eprintln!(
+        errln!(
             "{}x{}: {} triangles, {} drawn, {} PNG bytes; threads {:.2} ms, scene {:.2} ms, \
              tessellation {:.2} ms, drawing and PNG encoding {:.2} ms, writing {:.2} ms, \
              total {:.2} ms",

@@ -45,7 +45,7 @@ fn ask(file: &str, keys: &[&str]) -> bool {
         .iter()
         .map(|k| format!("{k} = {}", io::asked_default(k)))
         .collect();
-    eprint!(
+    err!(
         "{file} leaves out {}; use the defaults ({})? [y/N] ",
         keys.join(", "),
         listed.join(", ")

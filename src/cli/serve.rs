@@ -73,7 +73,7 @@ pub fn run(args: ServeArgs) -> i32 {
     let mut lab = match Lab::bind(&addrs[..], &scene) {
         Ok(lab) => lab,
         Err(e) => {
-            eprintln!("cannot listen on {}:{}: {e}", args.host, args.port);
+            errln!("cannot listen on {}:{}: {e}", args.host, args.port);
             return 1;
         }
     };
@@ -83,7 +83,7 @@ pub fn run(args: ServeArgs) -> i32 {
         match format!("{host}:{port}").parse::<AllowedHost>() {
             Ok(name) => lab = lab.allow_host(name),
             Err(e) => {
-                eprintln!("--host: {e}");
+                errln!("--host: {e}");
                 return 2;
             }
         }
@@ -98,7 +98,7 @@ pub fn run(args: ServeArgs) -> i32 {
     match lab.run() {
         Ok(()) => 0,
         Err(e) => {
-            eprintln!("the lab stopped: {e}");
+            errln!("the lab stopped: {e}");
             1
         }
     }
