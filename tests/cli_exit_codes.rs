@@ -376,17 +376,18 @@ fn run_printing(dir: &Path, out: impl Fn() -> Stdio) -> Vec<(String, Output)> {
         .collect()
 }
 
+/// A pipe whose reading end is closed before the command starts: its
+/// first write to it fails (EPIPE).
+fn closed_pipe() -> Stdio {
+    let (reader, writer) = std::io::pipe().expect("a pipe");
+    drop(reader);
+    Stdio::from(writer)
+}
+
 #[test]
 fn a_reader_that_has_gone_ends_the_output_quietly_with_exit_0() {
     let dir = Dir::new("gone");
-    // A pipe whose reading end is closed before the command starts: its
-    // first write to standard output fails (EPIPE).
-    let gone = || {
-        let (reader, writer) = std::io::pipe().expect("a pipe");
-        drop(reader);
-        Stdio::from(writer)
-    };
-    for (args, out) in run_printing(&dir.0, gone) {
+    for (args, out) in run_printing(&dir.0, closed_pipe) {
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(0), "{args}: {err}");
         assert!(!err.contains("panicked"), "{args}: {err}");
@@ -418,11 +419,6 @@ fn standard_output_that_cannot_be_written_is_exit_1() {
 #[test]
 fn a_standard_error_that_cannot_be_written_leaves_the_exit_code_as_it_is() {
     let dir = Dir::new("err-gone");
-    let gone = || {
-        let (reader, writer) = std::io::pipe().expect("a pipe");
-        drop(reader);
-        Stdio::from(writer)
-    };
     let cases: &[(&[&str], i32)] = &[
         (&["render", "--size", "0x10"], 2),
         (&["check", "missing.json"], 1),
@@ -438,7 +434,7 @@ fn a_standard_error_that_cannot_be_written_leaves_the_exit_code_as_it_is() {
             .current_dir(&dir.0)
             .stdin(Stdio::null())
             .stdout(Stdio::null())
-            .stderr(gone())
+            .stderr(closed_pipe())
             .output()
             .expect("run lightlab");
         assert_eq!(out.status.code(), Some(*code), "{}", args.join(" "));
