@@ -2,9 +2,11 @@
 //! triangles or all quads, surface and vertex normals.
 
 use glam::Vec3;
-use rustc_hash::FxHashMap;
+use rayon::prelude::*;
 
+use super::weld::weld;
 use crate::error::{Error, ErrorCode, Result};
+use crate::lanes::{Backend, Native, F8, V8};
 
 /// Whether a mesh's polygons are triangles or quads (never mixed, docs/MODELS.md#normals-and-shading).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -51,6 +53,10 @@ impl PolygonKind {
     }
 }
 
+/// The fewest polygons or vertices a core is given when a mesh's
+/// per-polygon or per-vertex work is shared out.
+const PARALLEL_MIN: usize = 4096;
+
 /// A polygon mesh with welded vertex positions.
 ///
 /// `indices` holds `kind.arity()` indices into `positions` per polygon,
@@ -79,8 +85,7 @@ impl Mesh {
             Error::new(ErrorCode::InvalidMesh, "a mesh needs at least one polygon")
         })?;
         let kind = kind_of(first.len(), 0)?;
-        let mut welder = Welder::with_capacity(polygons.len() * kind.arity());
-        let mut indices = Vec::with_capacity(polygons.len() * kind.arity());
+        let mut corners = Vec::with_capacity(polygons.len() * kind.arity());
         for (i, poly) in polygons.iter().enumerate() {
             let k = kind_of(poly.len(), i)?;
             if k != kind {
@@ -100,12 +105,13 @@ impl Mesh {
                         format!("polygon {i} has a point that is not finite: {p}"),
                     ));
                 }
-                indices.push(welder.index(p));
+                corners.push(p);
             }
         }
+        let (positions, indices) = weld(&corners);
         Ok(Mesh {
             kind,
-            positions: welder.positions,
+            positions,
             indices,
         })
     }
@@ -124,8 +130,7 @@ impl Mesh {
                 ),
             ));
         }
-        let mut welder = Welder::with_capacity(positions.len());
-        let remap: Vec<u32> = positions.iter().map(|&p| welder.index(p)).collect();
+        let (welded, remap) = weld(positions);
         let mut out = Vec::with_capacity(indices.len());
         for &i in indices {
             let Some(&j) = remap.get(i as usize) else {
@@ -141,7 +146,7 @@ impl Mesh {
         }
         Ok(Mesh {
             kind,
-            positions: welder.positions,
+            positions: welded,
             indices: out,
         })
     }
@@ -201,11 +206,61 @@ impl Mesh {
         }
     }
 
-    /// All surface normals, one per polygon.
+    /// All surface normals, one per polygon: [`Mesh::surface_normal`] of
+    /// every polygon, the same bits, computed on lanes of polygons side by
+    /// side (and on all cores for a large mesh).
     pub fn surface_normals(&self) -> Vec<Vec3> {
-        (0..self.polygon_count())
-            .map(|i| self.surface_normal(i))
-            .collect()
+        match self.kind {
+            PolygonKind::Triangle => self.surface_normals_of::<3>(),
+            PolygonKind::Quad => self.surface_normals_of::<4>(),
+        }
+    }
+
+    /// [`Mesh::surface_normals`] of polygons of `N` corners.
+    fn surface_normals_of<const N: usize>(&self) -> Vec<Vec3> {
+        let lanes = Native::LANES;
+        let mut out = vec![Vec3::ZERO; self.polygon_count()];
+        out.par_chunks_mut(lanes)
+            .with_min_len(PARALLEL_MIN / lanes)
+            .enumerate()
+            .for_each(|(block, out)| {
+                let first = block * lanes;
+                // The corners of the block's polygons (the last one repeated
+                // in the lanes past the mesh's end).
+                let corner: [V8; N] = std::array::from_fn(|c| {
+                    V8::from_fn(|l| {
+                        let polygon = first + l.min(out.len() - 1);
+                        self.positions[self.indices[polygon * N + c] as usize]
+                    })
+                });
+                // As in `surface_normal_of`, lane by lane.
+                let mut best = V8::splat(Vec3::ZERO);
+                let mut best_squared = F8::splat(0.0);
+                for c in 0..N {
+                    let p = corner[c];
+                    let next = corner[(c + 1) % N];
+                    let prev = corner[(c + N - 1) % N];
+                    let cross = (next - p).cross(prev - p);
+                    let squared = cross.dot(cross);
+                    let larger = squared.gt(best_squared);
+                    best = V8::select(larger, cross, best);
+                    best_squared = F8::select(larger, squared, best_squared);
+                }
+                let len = best_squared.sqrt();
+                let normal = len
+                    .gt(F8::splat(1e-12))
+                    .and(len.ne(F8::splat(f32::INFINITY)));
+                let unit = V8 {
+                    x: best.x / len,
+                    y: best.y / len,
+                    z: best.z / len,
+                };
+                let unit = V8::select(normal, unit, V8::splat(Vec3::ZERO));
+                for (l, n) in out.iter_mut().enumerate() {
+                    *n = unit.lane(l);
+                }
+            });
+        out
     }
 
     /// The centroid (mean of the corners) of polygon `i`.
@@ -241,7 +296,10 @@ impl Mesh {
                 sum[j as usize] += n;
             }
         }
-        sum.into_iter().map(|v| v.normalize_or_zero()).collect()
+        sum.into_par_iter()
+            .with_min_len(PARALLEL_MIN)
+            .map(|v| v.normalize_or_zero())
+            .collect()
     }
 
     /// Moves and scales the mesh in place: p ↦ centre + scale·p.
@@ -267,33 +325,63 @@ fn kind_of(points: usize, polygon: usize) -> Result<PolygonKind> {
     }
 }
 
-/// Gives equal positions one index. Positions are compared exactly (by bit
-/// pattern, with −0 taken as +0), which is what welding generated grids needs.
-/// (The hash need not resist crafted keys: the positions come from shapes
-/// and scene numbers, and a slow hash is most of the cost of welding.)
-struct Welder {
-    positions: Vec<Vec3>,
-    map: FxHashMap<[u32; 3], u32>,
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::shapes::unit_shape;
+    use crate::scene::Shape;
 
-impl Welder {
-    /// A welder with room for `n` positions.
-    fn with_capacity(n: usize) -> Welder {
-        Welder {
-            positions: Vec::with_capacity(n),
-            map: FxHashMap::with_capacity_and_hasher(n, Default::default()),
+    fn bits(v: &[Vec3]) -> Vec<[u32; 3]> {
+        v.iter().map(|p| p.to_array().map(f32::to_bits)).collect()
+    }
+
+    /// The lanes give each polygon the bits of [`Mesh::surface_normal`].
+    fn lanes_match_one_by_one(mesh: &Mesh) {
+        let one_by_one: Vec<Vec3> = (0..mesh.polygon_count())
+            .map(|i| mesh.surface_normal(i))
+            .collect();
+        assert_eq!(bits(&mesh.surface_normals()), bits(&one_by_one));
+    }
+
+    #[test]
+    fn every_shape_gets_each_polygons_own_normal() {
+        for shape in [Shape::Sphere, Shape::Cube, Shape::Torus, Shape::Teapot] {
+            for detail in [3, 8, 37] {
+                lanes_match_one_by_one(&unit_shape(shape, detail).unwrap());
+            }
         }
     }
 
-    fn index(&mut self, p: Vec3) -> u32 {
-        let key = [
-            (p.x + 0.0).to_bits(),
-            (p.y + 0.0).to_bits(),
-            (p.z + 0.0).to_bits(),
-        ];
-        *self.map.entry(key).or_insert_with(|| {
-            self.positions.push(p);
-            (self.positions.len() - 1) as u32
-        })
+    #[test]
+    fn degenerate_huge_and_tiny_polygons_too() {
+        let mut seed = 0x9e37_79b9u32;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 17;
+            seed ^= seed << 5;
+            seed
+        };
+        let scales = [1.0, 1e-7, 1e-20, 1e19, 3e38];
+        let positions: Vec<Vec3> = (0..400)
+            .map(|_| {
+                let s = scales[next() as usize % scales.len()];
+                let mut c = || (next() % 2001) as f32 / 1000.0 - 1.0;
+                Vec3::new(c(), c(), c()) * s
+            })
+            .collect();
+        for kind in [PolygonKind::Triangle, PolygonKind::Quad] {
+            for polygons in [1, 7, 8, 9, 101] {
+                // Corners drawn from a few positions, so that some repeat.
+                let indices: Vec<u32> = (0..polygons * kind.arity())
+                    .map(|_| next() % if next() % 4 == 0 { 3 } else { 400 })
+                    .collect();
+                let mesh = Mesh {
+                    kind,
+                    positions: positions.clone(),
+                    indices,
+                };
+                lanes_match_one_by_one(&mesh);
+            }
+        }
     }
 }

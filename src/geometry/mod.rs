@@ -10,6 +10,7 @@ pub mod query;
 pub mod ray;
 pub mod room;
 pub mod shapes;
+mod weld;
 
 pub use mesh::{Mesh, PolygonKind};
 pub use normal_map::NormalMap;

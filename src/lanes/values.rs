@@ -392,6 +392,17 @@ impl<B: Backend> V8<B> {
         self.x * o.x + self.y * o.y + self.z * o.z
     }
 
+    /// Cross product per lane, each component as glam computes it
+    /// (`y·z' − y'·z`, …), so a lane equals [`Vec3::cross`] bit for bit.
+    #[inline(always)]
+    pub fn cross(self, o: V8<B>) -> V8<B> {
+        V8 {
+            x: self.y * o.z - o.y * self.z,
+            y: self.z * o.x - o.z * self.x,
+            z: self.x * o.y - o.x * self.y,
+        }
+    }
+
     /// Each component times `s`.
     #[inline(always)]
     pub fn scale(self, s: F8<B>) -> V8<B> {
