@@ -3,6 +3,7 @@
 //! Gouraud shading, the colours lit per polygon or per vertex.
 
 use std::mem::MaybeUninit;
+use std::ops::Range;
 
 use glam::Vec3;
 use rayon::prelude::*;
@@ -177,12 +178,12 @@ impl Geometry {
     }
 
     /// The flat arrays of `parts`, one surface each, in order: each
-    /// surface's stretch of every array is filled on its own, all at once
-    /// (so the fresh pages they take are touched on every core).
+    /// surface's stretch of every array is filled in pieces of at most
+    /// [`PIECE`] elements, all at once (so a large surface is copied by
+    /// every core, and the fresh pages are touched on every core).
     fn flatten(parts: Vec<Tessellated>) -> Geometry {
         let vertices: Vec<usize> = parts.iter().map(|t| t.mesh.positions.len()).collect();
         let polygons: Vec<usize> = parts.iter().map(|t| t.surface_normals.len()).collect();
-        let triangles: Vec<usize> = parts.iter().map(|t| t.triangles).collect();
         // Each surface's first vertex and first polygon.
         let firsts: Vec<(u32, u32)> = vertices
             .iter()
@@ -193,28 +194,53 @@ impl Geometry {
                 Some(first)
             })
             .collect();
-        let positions = concat_parts(&vertices, |i, out| {
-            parts[i].mesh.positions.iter().for_each(|&p| out.push(p))
+        let vertex_pieces = Piece::all(&vertices);
+        let polygon_pieces = Piece::all(&polygons);
+        let each_vertex = |v: fn(&Tessellated) -> &[Vec3]| {
+            concat_parts(&Piece::lens(&vertex_pieces), |k, out| {
+                let piece = &vertex_pieces[k];
+                v(&parts[piece.part])[piece.range()]
+                    .iter()
+                    .for_each(|&x| out.push(x))
+            })
+        };
+        let positions = each_vertex(|t| &t.mesh.positions);
+        let normals = each_vertex(|t| &t.vertex_normals);
+        let polygon_lens = Piece::lens(&polygon_pieces);
+        let polygon_normals = concat_parts(&polygon_lens, |k, out| {
+            let piece = &polygon_pieces[k];
+            parts[piece.part].surface_normals[piece.range()]
+                .iter()
+                .for_each(|&n| out.push(n))
         });
-        let normals = concat_parts(&vertices, |i, out| {
-            parts[i].vertex_normals.iter().for_each(|&n| out.push(n))
+        let centroids = concat_parts(&polygon_lens, |k, out| {
+            let piece = &polygon_pieces[k];
+            piece
+                .range()
+                .for_each(|p| out.push(parts[piece.part].mesh.centroid(p)))
         });
-        let polygon_normals = concat_parts(&polygons, |i, out| {
-            parts[i].surface_normals.iter().for_each(|&n| out.push(n))
+        let polygon_surface = concat_parts(&polygon_lens, |k, out| {
+            let piece = &polygon_pieces[k];
+            piece.range().for_each(|_| out.push(piece.part as u32))
         });
-        let centroids = concat_parts(&polygons, |i, out| {
-            (0..polygons[i]).for_each(|p| out.push(parts[i].mesh.centroid(p)))
-        });
-        let polygon_surface = concat_parts(&polygons, |i, out| {
-            (0..polygons[i]).for_each(|_| out.push(i as u32))
-        });
-        let triangles = concat_parts(&triangles, |i, out| {
-            let (first_vertex, first_polygon) = firsts[i];
-            parts[i].for_each_triangle(|v, p| {
+        // Each polygon piece's triangles, counted first: how many there are
+        // decides where the piece's stretch begins.
+        let triangle_lens: Vec<usize> = polygon_pieces
+            .par_iter()
+            .map(|piece| {
+                let mut n = 0;
+                parts[piece.part].for_each_triangle(piece.range(), |_, _| n += 1);
+                n
+            })
+            .collect();
+        let triangles = concat_parts(&triangle_lens, |k, out| {
+            let piece = &polygon_pieces[k];
+            let (first_vertex, first_polygon) = firsts[piece.part];
+            parts[piece.part].for_each_triangle(piece.range(), |v, p| {
                 out.push(Triangle {
                     v: v.map(|k| first_vertex + k),
                     polygon: first_polygon + p as u32,
-                    surface: i as u32,
+                    surface: piece.part as u32,
                 })
             })
         });
@@ -263,37 +289,30 @@ struct Tessellated {
     rule: NormalRule,
     surface_normals: Vec<Vec3>,
     vertex_normals: Vec<Vec3>,
-    /// How many triangles [`Tessellated::for_each_triangle`] gives.
-    triangles: usize,
 }
 
 impl Tessellated {
     fn of(kind: SurfaceKind, material: Material, mesh: Mesh, rule: NormalRule) -> Tessellated {
         let surface_normals = mesh.surface_normals();
         let (mesh, vertex_normals) = rule.apply(mesh, &surface_normals);
-        let mut t = Tessellated {
+        Tessellated {
             kind,
             material,
             mesh,
             rule,
             surface_normals,
             vertex_normals,
-            triangles: 0,
-        };
-        let mut triangles = 0;
-        t.for_each_triangle(|_, _| triangles += 1);
-        t.triangles = triangles;
-        t
+        }
     }
 
-    /// Calls `f` with each of the surface's triangles, its corners' vertex
-    /// indices and its polygon's index (both in the surface): each
-    /// polygon's (0,1,2) and, for a quad, (0,2,3), leaving out degenerate
-    /// polygons (no normal, docs/MODELS.md#normals-and-shading) and
-    /// triangles with a repeated corner.
-    fn for_each_triangle(&self, mut f: impl FnMut([u32; 3], usize)) {
-        for (p, &normal) in self.surface_normals.iter().enumerate() {
-            if normal == Vec3::ZERO {
+    /// Calls `f` with each triangle of the surface's `polygons`, its
+    /// corners' vertex indices and its polygon's index (both in the
+    /// surface): each polygon's (0,1,2) and, for a quad, (0,2,3), leaving
+    /// out degenerate polygons (no normal, docs/MODELS.md#normals-and-shading)
+    /// and triangles with a repeated corner.
+    fn for_each_triangle(&self, polygons: Range<usize>, mut f: impl FnMut([u32; 3], usize)) {
+        for p in polygons {
+            if self.surface_normals[p] == Vec3::ZERO {
                 continue;
             }
             let idx = self.mesh.polygon_indices(p);
@@ -307,6 +326,42 @@ impl Tessellated {
                 tri(0, 2, 3);
             }
         }
+    }
+}
+
+/// Elements of a surface that one task copies into the flat arrays.
+const PIECE: usize = 1 << 14;
+
+/// Elements `start..end` of surface `part`.
+struct Piece {
+    part: usize,
+    start: usize,
+    end: usize,
+}
+
+impl Piece {
+    /// Surface i's `lens[i]` elements cut into pieces of at most [`PIECE`],
+    /// in order.
+    fn all(lens: &[usize]) -> Vec<Piece> {
+        lens.iter()
+            .enumerate()
+            .flat_map(|(part, &n)| {
+                (0..n.div_ceil(PIECE)).map(move |k| Piece {
+                    part,
+                    start: k * PIECE,
+                    end: ((k + 1) * PIECE).min(n),
+                })
+            })
+            .collect()
+    }
+
+    /// The pieces' lengths.
+    fn lens(pieces: &[Piece]) -> Vec<usize> {
+        pieces.iter().map(|p| p.end - p.start).collect()
+    }
+
+    fn range(&self) -> Range<usize> {
+        self.start..self.end
     }
 }
 
