@@ -354,13 +354,7 @@ mod tests {
 
     #[test]
     fn degenerate_huge_and_tiny_polygons_too() {
-        let mut seed = 0x9e37_79b9u32;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            seed
-        };
+        let mut next = crate::lanes::xorshift(0x9e37_79b9);
         let scales = [1.0, 1e-7, 1e-20, 1e19, 3e38];
         let positions: Vec<Vec3> = (0..400)
             .map(|_| {
@@ -373,7 +367,7 @@ mod tests {
             for polygons in [1, 7, 8, 9, 101] {
                 // Corners drawn from a few positions, so that some repeat.
                 let indices: Vec<u32> = (0..polygons * kind.arity())
-                    .map(|_| next() % if next() % 4 == 0 { 3 } else { 400 })
+                    .map(|_| next() % if next().is_multiple_of(4) { 3 } else { 400 })
                     .collect();
                 let mesh = Mesh {
                     kind,

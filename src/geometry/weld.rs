@@ -176,13 +176,8 @@ mod tests {
 
     /// Points on a coarse grid, so that many repeat; −0 among them.
     fn points(n: usize) -> Vec<Vec3> {
-        let mut seed = 0x2545_f491u32;
-        let mut next = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            (seed % 7) as f32 - 3.0
-        };
+        let mut xorshift = crate::lanes::xorshift(0x2545_f491);
+        let mut next = || (xorshift() % 7) as f32 - 3.0;
         (0..n)
             .map(|_| {
                 let p = Vec3::new(next(), next(), next() * 0.5);

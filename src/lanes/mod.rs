@@ -26,6 +26,18 @@ pub(crate) fn ulps(got: f32, want: f64) -> f64 {
     (got as f64 - want).abs() / ulp
 }
 
+/// A deterministic xorshift generator of varied `u32`s from `seed` (not
+/// zero): the tests' source of inputs.
+#[cfg(test)]
+pub(crate) fn xorshift(mut seed: u32) -> impl FnMut() -> u32 {
+    move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 17;
+        seed ^= seed << 5;
+        seed
+    }
+}
+
 /// The most lanes any backend has: the padding the scan converter needs
 /// past a band's depth buffer.
 pub const MAX_LANES: usize = 16;
@@ -361,13 +373,7 @@ mod tests {
     /// bytes past the pixels untouched.
     #[inline(always)]
     fn resolve_op<B: Backend>() {
-        let mut seed = 0x9e37_79b9u32;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 17;
-            seed ^= seed << 5;
-            seed
-        };
+        let mut next = super::xorshift(0x9e37_79b9);
         for pixels in [0usize, 1, 3, 7, 8, 9, 15, 16, 17, 33, 100, 1283] {
             let depth: Vec<f32> = (0..pixels + 16)
                 .map(|_| match next() % 4 {
