@@ -4,6 +4,7 @@
 use glam::Vec3;
 use rayon::prelude::*;
 
+use super::polygon::surface_normal_of;
 use super::weld::weld;
 use crate::error::{Error, ErrorCode, Result};
 use crate::lanes::{Backend, Native, F8, V8};
@@ -176,34 +177,14 @@ impl Mesh {
     /// triangle in disguise, as at the teapot's poles) still gets its normal.
     pub fn surface_normal(&self, i: usize) -> Vec3 {
         match self.kind {
-            PolygonKind::Triangle => self.surface_normal_of::<3>(i),
-            PolygonKind::Quad => self.surface_normal_of::<4>(i),
+            PolygonKind::Triangle => surface_normal_of(&self.corners::<3>(i)),
+            PolygonKind::Quad => surface_normal_of(&self.corners::<4>(i)),
         }
     }
 
-    /// [`Mesh::surface_normal`] of a polygon of `N` corners (a constant, so
-    /// the corner arithmetic needs no division).
-    #[inline(always)]
-    fn surface_normal_of<const N: usize>(&self, i: usize) -> Vec3 {
-        let idx = &self.indices[i * N..i * N + N];
-        // Each corner read once (not three times, as p, next and prev).
-        let corner: [Vec3; N] = std::array::from_fn(|c| self.positions[idx[c] as usize]);
-        let mut best = Vec3::ZERO;
-        for c in 0..N {
-            let p = corner[c];
-            let next = corner[(c + 1) % N];
-            let prev = corner[(c + N - 1) % N];
-            let cross = (next - p).cross(prev - p);
-            if cross.length_squared() > best.length_squared() {
-                best = cross;
-            }
-        }
-        let len = best.length();
-        if len > 1e-12 && len.is_finite() {
-            best / len
-        } else {
-            Vec3::ZERO
-        }
+    /// The corners of polygon `i` of `N` corners.
+    fn corners<const N: usize>(&self, i: usize) -> [Vec3; N] {
+        std::array::from_fn(|c| self.positions[self.indices[i * N + c] as usize])
     }
 
     /// All surface normals, one per polygon: [`Mesh::surface_normal`] of
@@ -233,7 +214,7 @@ impl Mesh {
                         self.positions[self.indices[polygon * N + c] as usize]
                     })
                 });
-                // As in `surface_normal_of`, lane by lane.
+                // `surface_normal_of`'s steps, lane by lane.
                 let mut best = V8::splat(Vec3::ZERO);
                 let mut best_squared = F8::splat(0.0);
                 for c in 0..N {
