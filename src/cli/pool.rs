@@ -24,14 +24,21 @@
 use rayon::{ThreadBuilder, ThreadPool, ThreadPoolBuildError, ThreadPoolBuilder};
 
 /// A pool whose workers are the calling thread and threads started for
-/// it, as many as rayon starts by default (`RAYON_NUM_THREADS`, or one
-/// per core), each held to a core of its own while there are cores
+/// it, `RAYON_NUM_THREADS` of them where that is set, else one per core
+/// this process may run on, each held to a core of its own while there are cores
 /// enough. The calling thread stays one of the pool's workers as long as
 /// the pool lives.
 pub fn one_thread_per_core() -> Result<ThreadPool, ThreadPoolBuildError> {
     let cores = Cores::allowed();
-    let pool = ThreadPoolBuilder::new()
-        .use_current_thread()
+    let mut builder = ThreadPoolBuilder::new().use_current_thread();
+    // One thread per allowed core, counted from the affinity already read:
+    // rayon's own count (`available_parallelism`) reads the cgroup's CPU
+    // quota from three files first, 0.08-0.16 ms of a 7 ms command on a
+    // virtual machine. `RAYON_NUM_THREADS`, where set, is left to rayon.
+    if std::env::var_os("RAYON_NUM_THREADS").is_none() && !cores.0.is_empty() {
+        builder = builder.num_threads(cores.0.len());
+    }
+    let pool = builder
         .spawn_handler(|thread| {
             // Worker 0 is the calling thread; workers 1.. are started here.
             cores.hold_caller_to(thread.index().saturating_sub(1));
