@@ -84,6 +84,15 @@ pub fn unit_shape(shape: Shape, detail: u32) -> Result<Mesh> {
     }
 }
 
+/// The sines and cosines of `n` equal steps round a `turn`: entry k is
+/// `(turn · k / n).sin_cos()`, the angle rounded as the shapes write it.
+/// Worked out once for a shape's inner loop instead of once per point.
+pub(super) fn steps_round(turn: f32, n: u32) -> Vec<(f32, f32)> {
+    (0..n)
+        .map(|k| (turn * k as f32 / n as f32).sin_cos())
+        .collect()
+}
+
 /// The object's mesh in world space: its shape at its effective detail,
 /// scaled by `size` and moved to `position` (docs/SCENE_FORMAT.md).
 ///

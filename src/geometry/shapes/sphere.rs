@@ -13,13 +13,13 @@ pub fn unit_sphere(segments: u32, rings: u32) -> Result<Mesh> {
     let segments = segments.max(3);
     let rings = rings.max(2);
     let mut positions = Vec::with_capacity(((rings + 1) * segments) as usize);
+    // φ of each segment: 2π · seg / segments.
+    let around = super::steps_round(2.0 * PI, segments);
     // Ring 0 is the north pole (+y), ring `rings` the south pole.
     for ring in 0..=rings {
         let theta = PI * ring as f32 / rings as f32;
         let (st, ct) = theta.sin_cos();
-        for seg in 0..segments {
-            let phi = 2.0 * PI * seg as f32 / segments as f32;
-            let (sp, cp) = phi.sin_cos();
+        for &(sp, cp) in &around {
             let p = if ring == 0 {
                 Vec3::Y
             } else if ring == rings {

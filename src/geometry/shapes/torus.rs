@@ -30,12 +30,12 @@ pub fn unit_torus(detail: u32) -> Result<Mesh> {
     // Point (φ, θ): φ around the ring (about +y), θ around the tube.
     // ∂P/∂θ × ∂P/∂φ points out of the tube, so θ is the quad's first
     // direction and φ its second.
+    // θ of each step round the tube: τ · i / tube.
+    let round_tube = super::steps_round(TAU, tube);
     for j in 0..ring {
         let phi = TAU * j as f32 / ring as f32;
         let (sp, cp) = phi.sin_cos();
-        for i in 0..tube {
-            let theta = TAU * i as f32 / tube as f32;
-            let (st, ct) = theta.sin_cos();
+        for &(st, ct) in &round_tube {
             let r = RING_RADIUS + TUBE_RADIUS * ct;
             positions.push(Vec3::new(r * cp, TUBE_RADIUS * st, r * sp));
         }
