@@ -4,6 +4,7 @@ pub mod camera;
 pub mod channel;
 pub mod clip;
 pub mod encode;
+mod filling;
 pub mod image;
 mod light_ahead;
 pub mod prepare;

@@ -2,7 +2,6 @@
 //! one vertex and triangle list, with normals (docs/MODELS.md#normals-and-shading) and, for Flat and
 //! Gouraud shading, the colours lit per polygon or per vertex.
 
-use std::mem::MaybeUninit;
 use std::ops::Range;
 
 use glam::Vec3;
@@ -10,6 +9,7 @@ use rayon::prelude::*;
 
 use super::camera::Camera;
 use super::channel::{quantity, QuantityFrame, View};
+use super::filling::{Filling, Stretch};
 use super::light_ahead::light_points;
 use crate::error::Result;
 use crate::geometry::room::{Wall, ROOM_SUBDIVISIONS};
@@ -180,7 +180,9 @@ impl Geometry {
     /// The flat arrays of `parts`, one surface each, in order: each
     /// surface's stretch of every array is filled in pieces of at most
     /// [`PIECE`] elements, all at once (so a large surface is copied by
-    /// every core, and the fresh pages are touched on every core).
+    /// every core, and the fresh pages are touched on every core). Two
+    /// passes over the pieces: every array but the triangles, with each
+    /// polygon piece's triangles counted, then the triangles.
     fn flatten(parts: Vec<Tessellated>) -> Geometry {
         let vertices: Vec<usize> = parts.iter().map(|t| t.mesh.positions.len()).collect();
         let polygons: Vec<usize> = parts.iter().map(|t| t.surface_normals.len()).collect();
@@ -196,54 +198,65 @@ impl Geometry {
             .collect();
         let vertex_pieces = Piece::all(&vertices);
         let polygon_pieces = Piece::all(&polygons);
-        let each_vertex = |v: fn(&Tessellated) -> &[Vec3]| {
-            concat_parts(&Piece::lens(&vertex_pieces), |k, out| {
-                let piece = &vertex_pieces[k];
-                v(&parts[piece.part])[piece.range()]
-                    .iter()
-                    .for_each(|&x| out.push(x))
-            })
-        };
-        let positions = each_vertex(|t| &t.mesh.positions);
-        let normals = each_vertex(|t| &t.vertex_normals);
+        let vertex_lens = Piece::lens(&vertex_pieces);
         let polygon_lens = Piece::lens(&polygon_pieces);
-        let polygon_normals = concat_parts(&polygon_lens, |k, out| {
-            let piece = &polygon_pieces[k];
-            parts[piece.part].surface_normals[piece.range()]
-                .iter()
-                .for_each(|&n| out.push(n))
-        });
-        let centroids = concat_parts(&polygon_lens, |k, out| {
-            let piece = &polygon_pieces[k];
-            piece
-                .range()
-                .for_each(|p| out.push(parts[piece.part].mesh.centroid(p)))
-        });
-        let polygon_surface = concat_parts(&polygon_lens, |k, out| {
-            let piece = &polygon_pieces[k];
-            piece.range().for_each(|_| out.push(piece.part as u32))
-        });
-        // Each polygon piece's triangles, counted first: how many there are
-        // decides where the piece's stretch begins.
-        let triangle_lens: Vec<usize> = polygon_pieces
-            .par_iter()
-            .map(|piece| {
-                let mut n = 0;
-                parts[piece.part].for_each_triangle(piece.range(), |_, _| n += 1);
-                n
-            })
+        let vertex_count: usize = vertices.iter().sum();
+        let mut positions = Filling::new(vertex_count);
+        let mut normals = Filling::new(vertex_count);
+        let polygon_count: usize = polygons.iter().sum();
+        let mut polygon_normals = Filling::new(polygon_count);
+        let mut centroids = Filling::new(polygon_count);
+        let mut polygon_surface = Filling::new(polygon_count);
+        // Polygon pieces first, so that their counts come out in order.
+        let jobs: Vec<PieceJob> = polygon_pieces
+            .iter()
+            .zip(polygon_normals.stretches(&polygon_lens))
+            .zip(centroids.stretches(&polygon_lens))
+            .zip(polygon_surface.stretches(&polygon_lens))
+            .map(
+                |(((piece, normals), centroids), surfaces)| PieceJob::Polygons {
+                    piece,
+                    normals,
+                    centroids,
+                    surfaces,
+                },
+            )
+            .chain(
+                vertex_pieces
+                    .iter()
+                    .zip(positions.stretches(&vertex_lens))
+                    .zip(normals.stretches(&vertex_lens))
+                    .map(|((piece, positions), normals)| PieceJob::Vertices {
+                        piece,
+                        positions,
+                        normals,
+                    }),
+            )
             .collect();
-        let triangles = concat_parts(&triangle_lens, |k, out| {
-            let piece = &polygon_pieces[k];
-            let (first_vertex, first_polygon) = firsts[piece.part];
-            parts[piece.part].for_each_triangle(piece.range(), |v, p| {
-                out.push(Triangle {
-                    v: v.map(|k| first_vertex + k),
-                    polygon: first_polygon + p as u32,
-                    surface: piece.part as u32,
-                })
-            })
-        });
+        let triangle_lens: Vec<usize> = jobs
+            .into_par_iter()
+            .filter_map(|job| job.fill(&parts))
+            .collect();
+        let mut triangles = Filling::new(triangle_lens.iter().sum());
+        polygon_pieces
+            .par_iter()
+            .zip(triangles.stretches(&triangle_lens))
+            .for_each(|(piece, mut out)| {
+                let (first_vertex, first_polygon) = firsts[piece.part];
+                parts[piece.part].for_each_triangle(piece.range(), |v, p| {
+                    out.push(Triangle {
+                        v: v.map(|k| first_vertex + k),
+                        polygon: first_polygon + p as u32,
+                        surface: piece.part as u32,
+                    })
+                });
+                out.finish();
+            });
+        let (positions, normals) = (positions.into_vec(), normals.into_vec());
+        let polygon_normals = polygon_normals.into_vec();
+        let centroids = centroids.into_vec();
+        let polygon_surface = polygon_surface.into_vec();
+        let triangles = triangles.into_vec();
         let surfaces = parts
             .into_iter()
             .zip(firsts)
@@ -365,49 +378,62 @@ impl Piece {
     }
 }
 
-/// A part's stretch of a vector [`concat_parts`] is filling.
-struct Stretch<'a, T> {
-    slots: &'a mut [MaybeUninit<T>],
-    written: usize,
+/// One task of [`Geometry::flatten`]'s first pass: a piece of a surface's
+/// vertices or of its polygons, and its stretches of the flat arrays.
+enum PieceJob<'a> {
+    Vertices {
+        piece: &'a Piece,
+        positions: Stretch<'a, Vec3>,
+        normals: Stretch<'a, Vec3>,
+    },
+    Polygons {
+        piece: &'a Piece,
+        normals: Stretch<'a, Vec3>,
+        centroids: Stretch<'a, Vec3>,
+        surfaces: Stretch<'a, u32>,
+    },
 }
 
-impl<T> Stretch<'_, T> {
-    /// Writes the stretch's next element (panics past its end).
-    fn push(&mut self, value: T) {
-        self.slots[self.written].write(value);
-        self.written += 1;
+impl PieceJob<'_> {
+    /// Copies the piece into its stretches; for polygons, also counts
+    /// their triangles.
+    fn fill(self, parts: &[Tessellated]) -> Option<usize> {
+        match self {
+            PieceJob::Vertices {
+                piece,
+                mut positions,
+                mut normals,
+            } => {
+                let t = &parts[piece.part];
+                for v in piece.range() {
+                    positions.push(t.mesh.positions[v]);
+                    normals.push(t.vertex_normals[v]);
+                }
+                positions.finish();
+                normals.finish();
+                None
+            }
+            PieceJob::Polygons {
+                piece,
+                mut normals,
+                mut centroids,
+                mut surfaces,
+            } => {
+                let t = &parts[piece.part];
+                for p in piece.range() {
+                    normals.push(t.surface_normals[p]);
+                    centroids.push(t.mesh.centroid(p));
+                    surfaces.push(piece.part as u32);
+                }
+                normals.finish();
+                centroids.finish();
+                surfaces.finish();
+                let mut triangles = 0;
+                t.for_each_triangle(piece.range(), |_, _| triangles += 1);
+                Some(triangles)
+            }
+        }
     }
-}
-
-/// One vector of `lens.iter().sum()` elements: part i's `lens[i]`, pushed
-/// in order by `fill(i, stretch)`, each part's stretch filled on its own,
-/// all parts at once. Panics if a part pushes more or fewer than `lens[i]`.
-fn concat_parts<T: Send>(lens: &[usize], fill: impl Fn(usize, &mut Stretch<T>) + Sync) -> Vec<T> {
-    let total = lens.iter().sum();
-    let mut out = Vec::with_capacity(total);
-    let mut rest = &mut out.spare_capacity_mut()[..total];
-    let mut stretches = Vec::with_capacity(lens.len());
-    for &n in lens {
-        let (slots, after) = rest.split_at_mut(n);
-        stretches.push(Stretch { slots, written: 0 });
-        rest = after;
-    }
-    stretches
-        .into_par_iter()
-        .enumerate()
-        .for_each(|(i, mut stretch)| {
-            fill(i, &mut stretch);
-            assert_eq!(
-                stretch.written,
-                stretch.slots.len(),
-                "a part pushes as many elements as counted"
-            );
-        });
-    // SAFETY: the stretches cover the first `total` elements, and each
-    // was written in full above (pushes are in order from its start, and
-    // a part that pushes fewer than its length panics before this line).
-    unsafe { out.set_len(total) };
-    out
 }
 
 /// Per-frame lighting data: the models, lights and the colours lit ahead of
@@ -752,25 +778,5 @@ mod tests {
                 (polygon, polygon)
             );
         }
-    }
-
-    #[test]
-    #[should_panic(expected = "as many elements as counted")]
-    fn a_part_with_fewer_elements_than_counted_is_refused() {
-        let _: Vec<u32> = concat_parts(&[2, 3], |i, out| {
-            for k in 0..2 {
-                out.push((i * 10 + k) as u32);
-            }
-        });
-    }
-
-    #[test]
-    fn parts_are_concatenated_in_order() {
-        let v: Vec<u32> = concat_parts(&[2, 0, 3], |i, out| {
-            for k in 0..[2, 0, 3][i] {
-                out.push((i * 10 + k) as u32);
-            }
-        });
-        assert_eq!(v, [0, 1, 20, 21, 22]);
     }
 }
