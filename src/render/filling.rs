@@ -166,8 +166,7 @@ mod tests {
             s.push(1);
             s.finish();
         }
-        let mut again = out.stretches(&[2]);
-        drop(again.pop());
+        let _unfinished = out.stretches(&[2]);
         out.into_vec();
     }
 
