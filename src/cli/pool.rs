@@ -112,7 +112,8 @@ mod tests {
     use super::*;
 
     /// Each worker, the calling thread among them, ends held to one core,
-    /// and as long as there are cores enough no two share one.
+    /// and as long as there are cores enough no two share one; unless
+    /// `RAYON_NUM_THREADS` says otherwise, there is one per allowed core.
     #[test]
     fn each_worker_is_held_to_a_core_of_its_own() {
         let allowed = rustix::thread::sched_getaffinity(None).unwrap();
@@ -133,6 +134,9 @@ mod tests {
             assert_eq!(cores.len(), n);
             if count < 2 || n < 2 {
                 return; // one core, or one thread: nothing to spread
+            }
+            if std::env::var_os("RAYON_NUM_THREADS").is_none() {
+                assert_eq!(n, count, "one worker per allowed core");
             }
             for held in &cores {
                 assert_eq!(held.len(), 1, "held to one core: {cores:?}");
