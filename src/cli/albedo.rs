@@ -8,7 +8,7 @@ use lightlab::albedo::{albedo_curves, albedo_png, albedo_svg, AlbedoPoint};
 use super::material::{models, plot_size, MaterialFlags};
 use super::output::{self, Format};
 
-/// Arguments of `lightlab albedo`.
+// Arguments of `lightlab albedo` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
 pub struct AlbedoArgs {
     /// The lighting models (repeat or comma-separate); every model when left out.

@@ -4,7 +4,7 @@ use clap::Args;
 use lightlab::bench::{measure_with, scaling_cases, target_cases, Measurement};
 use lightlab::render::InstructionSet;
 
-/// Arguments of `lightlab bench`.
+// Arguments of `lightlab bench` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
 pub struct BenchArgs {
     /// Print a JSON array, one object per case.

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use clap::Args;
 use lightlab::Scene;
 
-/// Arguments of `lightlab check`.
+// Arguments of `lightlab check` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
 pub struct CheckArgs {
     /// The scene file to check.

@@ -5,7 +5,8 @@ use lightlab::error::Problem;
 use lightlab::scene::{LightingModel, ShadingModel};
 use lightlab::{Error, ErrorCode, RenderOptions};
 
-/// `--size`, `--lighting`, `--shading`, `--gamma`, `--defaults`.
+// `--size`, `--lighting`, `--shading`, `--gamma`, `--defaults` (a plain
+// comment: see `Command`).
 #[derive(Args, Debug, Clone)]
 pub struct ModelArgs {
     /// Image size as WIDTHxHEIGHT (each side 1..=8192).

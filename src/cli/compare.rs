@@ -25,7 +25,7 @@ pub enum By {
     Channel,
 }
 
-/// Arguments of `lightlab compare`.
+// Arguments of `lightlab compare` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
 pub struct CompareArgs {
     /// The scene file; the built-in default scene when left out.

@@ -8,7 +8,7 @@ use lightlab::{Error, ErrorCode};
 
 use super::common::ModelArgs;
 
-/// Arguments of `lightlab explain`.
+// Arguments of `lightlab explain` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
 pub struct ExplainArgs {
     /// The scene file; the built-in default scene when left out.

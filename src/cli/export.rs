@@ -9,7 +9,7 @@ use lightlab::{Error, ErrorCode, Problem, RenderOptions};
 use super::common::{parse_lighting, parse_shading, parse_size};
 use super::output;
 
-/// Arguments of `lightlab export`.
+// Arguments of `lightlab export` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
 pub struct ExportArgs {
     /// The scene file; the built-in default scene when left out.

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use clap::Args;
 use lightlab::Scene;
 
-/// Arguments of `lightlab init`.
+// Arguments of `lightlab init` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
 pub struct InitArgs {
     /// The scene file to write.

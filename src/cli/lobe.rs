@@ -13,7 +13,7 @@ use lightlab::lobe::{
 use super::material::{models, plot_size, MaterialFlags};
 use super::output::{self, Format};
 
-/// Arguments of `lightlab lobe`.
+// Arguments of `lightlab lobe` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
 pub struct LobeArgs {
     /// The lighting models to plot (repeat or comma-separate); every model when left out.

@@ -9,8 +9,9 @@ use lightlab::scene::LightingModel;
 use super::common::{parse_lighting, parse_size};
 use super::size;
 
-/// The coefficients of the white material a plot is made with
-/// (docs/MODELS.md#parameters); each model reads the ones it uses.
+// The coefficients of the white material a plot is made with
+// (docs/MODELS.md#parameters); each model reads the ones it uses. A plain
+// comment: see `Command`.
 #[derive(Args, Debug, Clone)]
 pub struct MaterialFlags {
     /// Diffuse coefficient (0.5..=1); each model's own default when left out.

@@ -35,7 +35,16 @@ pub struct Cli {
 }
 
 /// The subcommands.
+///
+/// Each subcommand's arguments are built only when it is the one run
+/// (`defer`): building all ten subcommands' flags took a tenth of a
+/// millisecond and some thirty fresh heap pages at every start. Each
+/// variant's doc comment is its description in `lightlab --help` and in its
+/// own help. The argument structs, flattened ones too, carry plain comments:
+/// clap would apply their doc comments as the description when it builds the
+/// deferred subcommand, over the variant's.
 #[derive(Subcommand, Debug)]
+#[command(defer = true)]
 pub enum Command {
     /// Render a scene (or the built-in default scene) to a PNG file.
     Render(render::RenderArgs),
@@ -169,5 +178,50 @@ pub fn both<A, B>(
             }
             Err(lightlab::Error { problems })
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::CommandFactory;
+
+    use super::Cli;
+
+    #[test]
+    fn the_command_line_is_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    /// Building a deferred subcommand (as parsing does) keeps the variant's
+    /// description: an argument struct with a doc comment would replace it
+    /// in the subcommand's own help (see `Command`).
+    #[test]
+    fn each_subcommand_keeps_its_description_once_built() {
+        let listed = Cli::command();
+        let mut built = Cli::command();
+        built.build();
+        let mut n = 0;
+        for sub in listed.get_subcommands() {
+            let name = sub.get_name();
+            let b = built.find_subcommand(name).expect("the same subcommands");
+            let text = |a: Option<&clap::builder::StyledStr>| a.map(|s| s.to_string());
+            assert!(sub.get_about().is_some(), "{name} has a description");
+            assert_eq!(
+                text(b.get_about()),
+                text(sub.get_about()),
+                "{name}'s description"
+            );
+            assert_eq!(
+                text(b.get_long_about()),
+                text(sub.get_long_about()),
+                "{name}'s long description"
+            );
+            assert!(
+                b.get_arguments().next().is_some(),
+                "{name}'s flags are built"
+            );
+            n += 1;
+        }
+        assert_eq!(n, 10);
     }
 }

@@ -9,7 +9,7 @@ use lightlab::Scene;
 use super::common::ModelArgs;
 use super::output::{self, Format};
 
-/// Arguments of `lightlab render`.
+// Arguments of `lightlab render` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
 pub struct RenderArgs {
     /// The scene file; the built-in default scene when left out.

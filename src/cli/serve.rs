@@ -8,7 +8,7 @@ use clap::Args;
 use lightlab::lab::{AllowedHost, Lab};
 use lightlab::{Error, ErrorCode, Problem};
 
-/// Arguments of `lightlab serve`.
+// Arguments of `lightlab serve` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
 pub struct ServeArgs {
     /// The scene the page starts from; the built-in default scene when left out.
