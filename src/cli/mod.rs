@@ -38,7 +38,7 @@ pub struct Cli {
 ///
 /// Each subcommand's arguments are built only when it is the one run
 /// (`defer`): building all ten subcommands' flags took a tenth of a
-/// millisecond and some thirty fresh heap pages at every start. Each
+/// millisecond and some 25 fresh heap pages at every start. Each
 /// variant's doc comment is its description in `lightlab --help` and in its
 /// own help. The argument structs, flattened ones too, carry plain comments:
 /// clap would apply their doc comments as the description when it builds the
