@@ -178,7 +178,7 @@ pub fn scaling_cases() -> Vec<Case> {
 /// Renders `case` `frames` times after `warmup` frames and measures each,
 /// with the widest instruction set the CPU has.
 pub fn measure(case: &Case, warmup: usize, frames: usize) -> Result<Measurement> {
-    measure_with(case, warmup, frames, InstructionSet::detect())
+    measure_with(case, warmup, frames, crate::render::Cpu::detect().isa())
 }
 
 /// [`measure`] with the lanes compiled for `isa` (or the widest the CPU has,

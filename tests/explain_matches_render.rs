@@ -151,8 +151,8 @@ fn final_equals_rendered_pixel_for_every_combination() {
 /// baseline's pixels (so explain, which matches the widest, matches all).
 #[test]
 fn every_instruction_set_draws_the_same_pixels() {
-    use lightlab::render::InstructionSet;
-    let available: Vec<_> = InstructionSet::available().collect();
+    use lightlab::render::{Cpu, InstructionSet};
+    let available: Vec<_> = Cpu::available().map(Cpu::isa).collect();
     assert_eq!(available[0], InstructionSet::Baseline);
     for shape in Shape::ALL {
         let scene = scene(shape);

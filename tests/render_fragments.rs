@@ -6,7 +6,7 @@
 //! off (uncovered pixels must have no fragment) and every instruction set.
 
 use lightlab::render::shade::{flat_fragment, gouraud_fragment, to_rgb8};
-use lightlab::render::{InstructionSet, Renderer};
+use lightlab::render::{Cpu, Renderer};
 use lightlab::scene::{LightingModel, ShadingModel};
 use lightlab::{RenderOptions, Scene};
 
@@ -25,7 +25,7 @@ fn every_pixel_has_the_fragment_it_was_drawn_with() {
     no_room.room = false;
     for scene in [full_example(), no_room] {
         for shading in [ShadingModel::Flat, ShadingModel::Gouraud] {
-            for isa in InstructionSet::available() {
+            for isa in Cpu::available().map(Cpu::isa) {
                 let o = RenderOptions {
                     shading: Some(shading),
                     lighting: Some(LightingModel::Lambert),

@@ -4,7 +4,7 @@
 //! `Renderer::render` draws: every shading and lighting model, sizes that
 //! are not whole bands, every instruction set this CPU has.
 
-use lightlab::render::{InstructionSet, Renderer};
+use lightlab::render::{Cpu, Renderer};
 use lightlab::scene::{LightingModel, Scene, ShadingModel, Shape};
 use lightlab::RenderOptions;
 
@@ -35,7 +35,7 @@ fn the_png_holds_exactly_the_rendered_pixels() {
     teapot.objects[0].shape = Shape::Teapot;
     let scenes = [Scene::default(), teapot];
     let sizes = [(1, 1), (3, 70), (97, 33), (160, 120), (321, 64)];
-    for isa in InstructionSet::available() {
+    for isa in Cpu::available().map(Cpu::isa) {
         for scene in &scenes {
             for &(w, h) in &sizes {
                 for shading in [

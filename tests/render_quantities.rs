@@ -7,7 +7,7 @@
 //! silhouette (a pixel whose neighbours all hit the sphere).
 
 use glam::Vec3;
-use lightlab::render::{Camera, Channel, InstructionSet, Renderer, View};
+use lightlab::render::{Camera, Channel, Cpu, Renderer, View};
 use lightlab::scene::ShadingModel;
 use lightlab::{RenderOptions, Scene};
 
@@ -159,7 +159,7 @@ fn quantity_channels_are_the_same_bits_on_every_instruction_set() {
     for name in ["normal", "ndotl", "attenuation", "spot", "depth"] {
         for shading in ShadingModel::ALL {
             let mut pictures = Vec::new();
-            for isa in InstructionSet::available() {
+            for isa in Cpu::available().map(Cpu::isa) {
                 let mut r = Renderer::new();
                 r.set_instruction_set(isa);
                 r.set_view(View {

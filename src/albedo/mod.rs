@@ -24,9 +24,9 @@ use rayon::prelude::*;
 use serde::Serialize;
 
 use crate::error::Result;
-use crate::lanes::{Backend, InstructionSet, Native, V8};
+use crate::lanes::{Backend, Cpu, OnLanes, V8};
 use crate::lighting::{
-    constants, light_terms, Model, PreparedLight, PreparedMaterial, TermConstants, Visit,
+    constants, light_terms, with_model, Model, PreparedLight, PreparedMaterial, TermConstants,
 };
 use crate::lobe::LobeParams;
 use crate::scene::{Colour, Falloff, LightSource, LightType, LightingModel};
@@ -132,12 +132,12 @@ impl AlbedoCurve {
 /// ρ(θi) of `model` with the coefficients of `params` (its incidence and ka
 /// are not used: ka is 0), at incidence `degrees`.
 pub fn albedo(model: LightingModel, params: &LobeParams, degrees: f32) -> f32 {
-    albedo_on(InstructionSet::detect(), model, params, degrees)
+    albedo_on(Cpu::detect(), model, params, degrees)
 }
 
-/// [`albedo`] with the samples evaluated on the lanes of `isa` (which the
-/// CPU must have; every instruction set gives the same bits).
-fn albedo_on(isa: InstructionSet, model: LightingModel, params: &LobeParams, degrees: f32) -> f32 {
+/// [`albedo`] with the samples evaluated on `cpu`'s lanes (every
+/// instruction set gives the same bits).
+fn albedo_on(cpu: Cpu, model: LightingModel, params: &LobeParams, degrees: f32) -> f32 {
     let t = degrees.to_radians();
     let l = Vec3::new(-t.sin(), t.cos(), 0.0);
     let light = PreparedLight::new(&LightSource {
@@ -152,12 +152,12 @@ fn albedo_on(isa: InstructionSet, model: LightingModel, params: &LobeParams, deg
     let white = LobeParams { ka: 0.0, ..*params };
     let material = PreparedMaterial::new(&white.material(), model);
     let k = constants(model, &material, &light);
-    let sum = model.visit(Hemisphere {
-        isa,
+    let sum = with_model!(model, model => cpu.run8(Hemisphere {
+        model,
         material: &material,
         light: &light,
         k: &k,
-    });
+    }));
     // Both halves of the hemisphere.
     let integral = 2.0 * sum * DMU * DPHI;
     (integral / (std::f64::consts::PI * (t as f64).cos())) as f32
@@ -167,37 +167,21 @@ fn albedo_on(isa: InstructionSet, model: LightingModel, params: &LobeParams, deg
 const DMU: f64 = 1.0 / MU_STEPS as f64;
 const DPHI: f64 = std::f64::consts::PI / PHI_STEPS as f64;
 
-/// What the samples of one [`albedo`] share: the light, the material and
-/// the light's term constants on it, for the model's [`Visit`].
-struct Hemisphere<'a> {
-    isa: InstructionSet,
+/// What the samples of one [`albedo`] share: the model, the light, the
+/// material and the light's term constants on it, as a job on the lanes.
+struct Hemisphere<'a, M> {
+    model: &'a M,
     material: &'a PreparedMaterial,
     light: &'a PreparedLight,
     k: &'a TermConstants,
 }
 
-impl Visit for Hemisphere<'_> {
+impl<M: Model> OnLanes for Hemisphere<'_, M> {
     type Output = f64;
-    fn visit<M: Model>(self) -> f64 {
-        match self.isa {
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: the CPU has AVX2 (the caller's instruction set, detected).
-            InstructionSet::Avx2 | InstructionSet::Avx512 => unsafe { sum_avx2::<M>(self) },
-            #[cfg(not(target_arch = "x86_64"))]
-            InstructionSet::Avx2 | InstructionSet::Avx512 => sum_with::<M, Native>(self),
-            InstructionSet::Baseline => sum_with::<M, Native>(self),
-        }
+    #[inline(always)]
+    fn run<B: Backend, W: Backend>(self) -> f64 {
+        sum_with::<M, B>(self)
     }
-}
-
-/// [`sum_with`] compiled for AVX2, on [`crate::lanes::Avx`] lanes.
-///
-/// # Safety
-/// The CPU must have AVX2, BMI1, BMI2, LZCNT and POPCNT.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt")]
-unsafe fn sum_avx2<M: Model>(h: Hemisphere<'_>) -> f64 {
-    sum_with::<M, crate::lanes::Avx>(h)
 }
 
 /// Σ c̄(V) · μ over the samples of half the hemisphere, c̄ the mean of the
@@ -206,7 +190,7 @@ unsafe fn sum_avx2<M: Model>(h: Hemisphere<'_>) -> f64 {
 /// in the order of φ (a last, partial register is filled up with copies of
 /// its last sample, which are not added).
 #[inline(always)]
-fn sum_with<M: Model, B: Backend>(h: Hemisphere<'_>) -> f64 {
+fn sum_with<M: Model, B: Backend>(h: Hemisphere<'_, M>) -> f64 {
     let phis: Vec<(f64, f64)> = (0..PHI_STEPS)
         .map(|j| {
             let phi = (j as f64 + 0.5) * DPHI;
@@ -223,7 +207,7 @@ fn sum_with<M: Model, B: Backend>(h: Hemisphere<'_>) -> f64 {
                 let (cos, sin) = phis[l.min(phis.len() - 1)];
                 Vec3::new((s * cos) as f32, mu as f32, (s * sin) as f32)
             });
-            let c = light_terms::<M, B>(h.material, h.light, h.k, p, n, v).sum();
+            let c = light_terms::<M, B>(h.model, h.material, h.light, h.k, p, n, v).sum();
             for l in 0..phis.len() {
                 let c = c.lane(l);
                 sum += (c.x + c.y + c.z) as f64 / 3.0 * mu;
@@ -261,19 +245,16 @@ mod tests {
     #[test]
     fn every_instruction_set_gives_the_same_albedo() {
         let params = LobeParams::default();
-        let isas: Vec<InstructionSet> = InstructionSet::ALL
-            .into_iter()
-            .filter(|&i| i <= InstructionSet::detect())
-            .collect();
+        let cpus: Vec<Cpu> = Cpu::available().collect();
         for model in LightingModel::ALL {
             for deg in [0.0, 30.0, 60.0, 85.0] {
-                let base = albedo_on(InstructionSet::Baseline, model, &params, deg);
-                for &isa in &isas {
-                    let a = albedo_on(isa, model, &params, deg);
+                let base = albedo_on(Cpu::baseline(), model, &params, deg);
+                for &cpu in &cpus {
+                    let a = albedo_on(cpu, model, &params, deg);
                     assert_eq!(
                         a.to_bits(),
                         base.to_bits(),
-                        "{model:?} at {deg}° on {isa:?}"
+                        "{model:?} at {deg}° on {cpu:?}"
                     );
                 }
             }

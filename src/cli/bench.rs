@@ -94,7 +94,7 @@ pub fn run(args: BenchArgs) -> i32 {
             case,
             10,
             args.frames,
-            args.isa.unwrap_or(InstructionSet::detect()),
+            args.isa.unwrap_or(lightlab::render::Cpu::detect().isa()),
         ) {
             Ok(m) => {
                 if !args.json {

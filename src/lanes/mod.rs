@@ -7,8 +7,10 @@
 //! - [`Sse`] (`sse.rs`): two 128-bit registers, every x86-64;
 //! - [`Portable`] (`portable.rs`): arrays and lane loops, other architectures.
 //!
-//! Which one runs is decided at run time ([`InstructionSet::detect`]); the
-//! trait and the macro that implements it for each are in `backend.rs`.
+//! Which one runs is decided at run time: a [`Cpu`] is the proof that this
+//! CPU has an instruction set, and [`Cpu::run`] is the one place code
+//! compiled for one is entered (`cpu.rs`). The trait and the macro that
+//! implements it for each backend are in `backend.rs`.
 //!
 //! Every operation is the same IEEE operation per lane as its scalar
 //! counterpart (no fused multiply-add), so a lane holds bit for bit what the
@@ -101,59 +103,6 @@ pub fn normalize_or_zero(v: Vec3) -> Vec3 {
     }
 }
 
-/// The instruction sets the renderer's lanes can be compiled for, narrowest
-/// first. Every one computes the same bits; wider ones are faster.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
-pub enum InstructionSet {
-    /// The architecture's baseline: SSE2 on x86-64, arrays elsewhere.
-    Baseline,
-    /// AVX2 (x86-64): one 256-bit register per eight lanes.
-    Avx2,
-    /// AVX-512 (x86-64: F, VL, BW, DQ): the same 256-bit lanes, compiled with
-    /// the AVX-512 encodings (mask registers, broadcast operands, 32 vector
-    /// registers).
-    Avx512,
-}
-
-impl InstructionSet {
-    /// Every instruction set, narrowest first.
-    pub const ALL: [InstructionSet; 3] = [
-        InstructionSet::Baseline,
-        InstructionSet::Avx2,
-        InstructionSet::Avx512,
-    ];
-
-    /// The widest instruction set this CPU has, detected at run time.
-    pub fn detect() -> InstructionSet {
-        #[cfg(target_arch = "x86_64")]
-        {
-            use std::arch::is_x86_feature_detected as has;
-            if has!("avx2") && has!("bmi1") && has!("bmi2") && has!("lzcnt") && has!("popcnt") {
-                if has!("avx512f") && has!("avx512vl") && has!("avx512bw") && has!("avx512dq") {
-                    return InstructionSet::Avx512;
-                }
-                return InstructionSet::Avx2;
-            }
-        }
-        InstructionSet::Baseline
-    }
-
-    /// The instruction sets this CPU can run, narrowest first.
-    pub fn available() -> impl Iterator<Item = InstructionSet> {
-        let best = Self::detect();
-        Self::ALL.into_iter().filter(move |&i| i <= best)
-    }
-
-    /// Its lower-case name: `baseline`, `avx2` or `avx512`.
-    pub fn name(self) -> &'static str {
-        match self {
-            InstructionSet::Baseline => "baseline",
-            InstructionSet::Avx2 => "avx2",
-            InstructionSet::Avx512 => "avx512",
-        }
-    }
-}
-
 /// Runs the generic test function `$f::<B>()` on each backend `B` this
 /// CPU can run: the portable and native ones, then AVX2 and AVX-512 (each
 /// inside a function compiled for it) where the CPU has them.
@@ -164,7 +113,7 @@ macro_rules! on_every_backend {
         $f::<$crate::lanes::Portable>();
         #[cfg(target_arch = "x86_64")]
         {
-            use $crate::lanes::{Avx, Avx512Wide, InstructionSet};
+            use $crate::lanes::{Avx, Avx512Wide, Cpu, InstructionSet};
             #[target_feature(enable = "avx2")]
             unsafe fn on_avx() {
                 $f::<Avx>();
@@ -174,7 +123,7 @@ macro_rules! on_every_backend {
                 $f::<Avx>();
                 $f::<Avx512Wide>();
             }
-            let isa = InstructionSet::detect();
+            let isa = Cpu::detect().isa();
             if isa >= InstructionSet::Avx2 {
                 // SAFETY: the CPU has AVX2.
                 unsafe { on_avx() };
@@ -190,6 +139,7 @@ macro_rules! on_every_backend {
 pub(crate) use on_every_backend;
 
 mod backend;
+mod cpu;
 mod math;
 mod values;
 
@@ -211,6 +161,8 @@ use backend::{resolve_lanes, store_block_lanes, store_colours_at_lanes};
 #[cfg(target_arch = "x86_64")]
 pub use backend::{Avx, Avx512Wide, Sse};
 pub use backend::{Backend, BlockOut, Scalar};
+pub(crate) use cpu::OnLanes;
+pub use cpu::{Cpu, InstructionSet};
 pub use values::{store_block, F8, M8, V8};
 
 /// The backend every CPU of this architecture has (what the scalar

@@ -17,8 +17,8 @@ pub mod terms;
 
 pub use light::{LightSample, PreparedLight};
 pub use material::PreparedMaterial;
+pub(crate) use models::{with_model, Model};
 pub use models::{Descriptor, LightingModel};
-pub(crate) use models::{Model, Visit};
 pub use params::{Param, ParamKind, ParamSpec};
 #[cfg(test)]
 pub(crate) use shade::shade_with;

@@ -8,23 +8,27 @@
 use glam::Vec3;
 
 use super::light::{sample_lanes, LightSample, PreparedLight};
-use super::models::{LightingModel, Model, Steps, Visit, Worked};
+use super::models::{with_model, LightingModel, Model, Steps, Worked};
 use super::terms::{view_vector, LightTerms, Local, TermConstants, Terms};
 use super::PreparedMaterial;
 use crate::lanes::{clamp01, Backend, Scalar, M8, V8};
 use crate::scene::LightType;
 
-/// The constants of `light`'s terms on material `m` under model `M`. An
+/// The constants of `light`'s terms on material `m` under `model`. An
 /// ambient light adds ka · I · Cb ⊙ Cl in every model.
 #[inline]
-pub(crate) fn constants_of<M: Model>(m: &PreparedMaterial, light: &PreparedLight) -> TermConstants {
+pub(crate) fn constants_of<M: Model>(
+    model: &M,
+    m: &PreparedMaterial,
+    light: &PreparedLight,
+) -> TermConstants {
     if light.kind == LightType::Ambient {
         return TermConstants {
             ambient: m.base * light.radiance * m.ka,
             ..Default::default()
         };
     }
-    M::constants(m, light.radiance)
+    model.constants(m, light.radiance)
 }
 
 /// [`constants_of`] for a model known at run time.
@@ -33,14 +37,7 @@ pub fn constants(
     m: &PreparedMaterial,
     light: &PreparedLight,
 ) -> TermConstants {
-    struct Constants<'a>(&'a PreparedMaterial, &'a PreparedLight);
-    impl Visit for Constants<'_> {
-        type Output = TermConstants;
-        fn visit<M: Model>(self) -> TermConstants {
-            constants_of::<M>(self.0, self.1)
-        }
-    }
-    model.visit(Constants(m, light))
+    with_model!(model, model => constants_of(model, m, light))
 }
 
 /// What the models read of a non-ambient light at the lanes' points `p`
@@ -60,9 +57,10 @@ fn local<B: Backend>(light: &PreparedLight, p: V8<B>, n: V8<B>, v: V8<B>) -> (Lo
 }
 
 /// One light's terms at the lanes' points `p` with unit normals `n` and
-/// unit view vectors `v`, under model `M`; `k` is [`constants_of`].
+/// unit view vectors `v`, under `model`; `k` is [`constants_of`].
 #[inline(always)]
 pub(crate) fn light_terms<M: Model, B: Backend>(
+    model: &M,
     m: &PreparedMaterial,
     light: &PreparedLight,
     k: &TermConstants,
@@ -77,7 +75,7 @@ pub(crate) fn light_terms<M: Model, B: Backend>(
         };
     }
     let (x, defined) = local(light, p, n, v);
-    let mut t = M::terms(&x, m, k);
+    let mut t = model.terms(&x, m, k);
     // No specular constant (ks = 0, or a channel without it): no specular
     // term, exactly, as `light_sum` leaves it out.
     if k.specular == Vec3::ZERO {
@@ -86,10 +84,14 @@ pub(crate) fn light_terms<M: Model, B: Backend>(
     Terms::select(defined, t)
 }
 
-/// The clamped colour at the lanes' points under model `M`: the sum of
+/// The clamped colour at the lanes' points under `model`: the sum of
 /// every light's [`light_terms`]; `constants[k]` belong to `lights[k]`.
+/// Without `specular` the specular term is left out (see [`light_sum`]).
 #[inline(always)]
-pub(crate) fn shade8<M: Model, B: Backend, const SPECULAR: bool>(
+#[allow(clippy::too_many_arguments)]
+pub(crate) fn shade8<M: Model, B: Backend>(
+    model: &M,
+    specular: bool,
     m: &PreparedMaterial,
     lights: &[PreparedLight],
     constants: &[TermConstants],
@@ -100,7 +102,7 @@ pub(crate) fn shade8<M: Model, B: Backend, const SPECULAR: bool>(
     let v = (V8::splat(eye) - p).normalize_or_zero();
     let mut sum = V8::splat(Vec3::ZERO);
     for (light, k) in lights.iter().zip(constants) {
-        sum = sum + light_sum::<M, B, SPECULAR>(m, light, k, p, n, v);
+        sum = sum + light_sum::<M, B>(model, specular, m, light, k, p, n, v);
     }
     sum.clamp01()
 }
@@ -108,12 +110,15 @@ pub(crate) fn shade8<M: Model, B: Backend, const SPECULAR: bool>(
 /// [`light_terms`]' sum, with the lanes where the light is undefined set
 /// to zero once, on the sum, rather than on each term: the same bits
 /// (where it is defined the terms are summed in the same order; elsewhere
-/// both give +0), three selects instead of nine. Without `SPECULAR` (no light
+/// both give +0), three selects instead of nine. Without `specular` (no light
 /// has a specular constant on this surface: ks = 0, as on the room's
 /// walls) the specular term is not computed at all; with it, a light
 /// without a specular constant adds none, as in [`light_terms`].
 #[inline(always)]
-fn light_sum<M: Model, B: Backend, const SPECULAR: bool>(
+#[allow(clippy::too_many_arguments)]
+fn light_sum<M: Model, B: Backend>(
+    model: &M,
+    specular: bool,
     m: &PreparedMaterial,
     light: &PreparedLight,
     k: &TermConstants,
@@ -129,8 +134,8 @@ fn light_sum<M: Model, B: Backend, const SPECULAR: bool>(
         .sum();
     }
     let (x, defined) = local(light, p, n, v);
-    let t = M::terms(&x, m, k);
-    let sum = if SPECULAR && k.specular != Vec3::ZERO {
+    let t = model.terms(&x, m, k);
+    let sum = if specular && k.specular != Vec3::ZERO {
         t.sum()
     } else {
         t.ambient + t.diffuse
@@ -165,36 +170,16 @@ fn one_light(
     n: Vec3,
     v: Vec3,
 ) -> LightTerms {
-    struct One<'a> {
-        m: &'a PreparedMaterial,
-        light: &'a PreparedLight,
-        k: &'a TermConstants,
-        p: Vec3,
-        n: Vec3,
-        v: Vec3,
-    }
-    impl Visit for One<'_> {
-        type Output = LightTerms;
-        fn visit<M: Model>(self) -> LightTerms {
-            light_terms::<M, Scalar>(
-                self.m,
-                self.light,
-                self.k,
-                V8::splat(self.p),
-                V8::splat(self.n),
-                V8::splat(self.v),
-            )
-            .to_scalar()
-        }
-    }
-    model.visit(One {
+    with_model!(model, model => light_terms::<_, Scalar>(
+        model,
         m,
         light,
         k,
-        p,
-        n,
-        v,
-    })
+        V8::splat(p),
+        V8::splat(n),
+        V8::splat(v),
+    )
+    .to_scalar())
 }
 
 /// [`shade`] with each light's term constants given (`constants[k]`
@@ -212,36 +197,17 @@ pub(crate) fn shade_with(
     p: Vec3,
     n: Vec3,
 ) -> Vec3 {
-    struct With<'a> {
-        m: &'a PreparedMaterial,
-        lights: &'a [PreparedLight],
-        constants: &'a [TermConstants],
-        eye: Vec3,
-        p: Vec3,
-        n: Vec3,
-    }
-    impl Visit for With<'_> {
-        type Output = Vec3;
-        fn visit<M: Model>(self) -> Vec3 {
-            shade8::<M, Scalar, true>(
-                self.m,
-                self.lights,
-                self.constants,
-                self.eye,
-                V8::splat(self.p),
-                V8::splat(self.n),
-            )
-            .lane(0)
-        }
-    }
-    model.visit(With {
+    with_model!(model, model => shade8::<_, Scalar>(
+        model,
+        true,
         m,
         lights,
         constants,
         eye,
-        p,
-        n,
-    })
+        V8::splat(p),
+        V8::splat(n),
+    )
+    .lane(0))
 }
 
 /// Receives every light's terms as [`shade_traced`] computes them.
@@ -281,38 +247,18 @@ pub fn shade_traced<T: Trace>(
     n: Vec3,
     trace: &mut T,
 ) -> Vec3 {
-    struct Traced<'a, T> {
-        m: &'a PreparedMaterial,
-        lights: &'a [PreparedLight],
-        eye: Vec3,
-        p: Vec3,
-        n: Vec3,
-        trace: &'a mut T,
-    }
-    impl<T: Trace> Visit for Traced<'_, T> {
-        type Output = Vec3;
-        fn visit<M: Model>(self) -> Vec3 {
-            let v = view_vector(self.eye, self.p);
-            let mut sum = V8::<Scalar>::splat(Vec3::ZERO);
-            for (i, light) in self.lights.iter().enumerate() {
-                let k = constants_of::<M>(self.m, light);
-                let (p, n, v) = (V8::splat(self.p), V8::splat(self.n), V8::splat(v));
-                let terms = light_terms::<M, Scalar>(self.m, light, &k, p, n, v);
-                self.trace
-                    .light(i, &terms.to_scalar(), light.sample(self.p).as_ref());
-                sum = sum + terms.sum();
-            }
-            let sum = sum.lane(0);
-            Vec3::new(clamp01(sum.x), clamp01(sum.y), clamp01(sum.z))
+    with_model!(model, model => {
+        let v = view_vector(eye, p);
+        let mut sum = V8::<Scalar>::splat(Vec3::ZERO);
+        for (i, light) in lights.iter().enumerate() {
+            let k = constants_of(model, m, light);
+            let (pl, nl, vl) = (V8::splat(p), V8::splat(n), V8::splat(v));
+            let terms = light_terms::<_, Scalar>(model, m, light, &k, pl, nl, vl);
+            trace.light(i, &terms.to_scalar(), light.sample(p).as_ref());
+            sum = sum + terms.sum();
         }
-    }
-    model.visit(Traced {
-        m,
-        lights,
-        eye,
-        p,
-        n,
-        trace,
+        let sum = sum.lane(0);
+        Vec3::new(clamp01(sum.x), clamp01(sum.y), clamp01(sum.z))
     })
 }
 
@@ -334,19 +280,13 @@ pub fn worked_steps(
         nl: V8::<Scalar>::splat(n).dot(V8::splat(s.l)),
         scale: crate::lanes::F8::splat(s.scale),
     };
-    struct Explain<'a>(Worked<'a>);
-    impl Visit for Explain<'_> {
-        type Output = Steps;
-        fn visit<M: Model>(self) -> Steps {
-            M::explain(&self.0)
-        }
-    }
-    Some(model.visit(Explain(Worked {
+    let w = Worked {
         x: &x,
         m,
         i: s.i,
         cl: light.colour,
-    })))
+    };
+    Some(with_model!(model, model => model.explain(&w)))
 }
 
 #[cfg(test)]
@@ -408,42 +348,37 @@ mod tests {
         }
     }
 
-    /// shade8 on backend `B` for every model, each lane against the scalar shade.
-    struct Check<B>(std::marker::PhantomData<B>);
-    impl<B: Backend> Visit for Check<B> {
-        type Output = ();
-        #[inline(always)]
-        fn visit<M: Model>(self) {
-            let (lights, mat, eye, p, n) = fixture();
-            let model = LightingModel::ALL
-                .iter()
-                .copied()
-                .find(|m| m.descriptor() == &M::DESCRIPTOR)
-                .unwrap();
-            let m = PreparedMaterial::new(&mat, model);
-            let (pl, nl) = (lanes::<B>(&p), lanes::<B>(&n));
-            let k: Vec<_> = lights.iter().map(|l| constants_of::<M>(&m, l)).collect();
-            let c = shade8::<M, B, true>(&m, &lights, &k, eye, pl, nl);
-            for i in 0..B::LANES {
-                let want = shade(model, &m, &lights, eye, p[i % 8], n[i % 8]);
-                assert_eq!(c.lane(i), want, "{model:?} lane {i}");
-            }
-            // With ks = 0 the lanes leave the specular term out and give
-            // the same bits as the scalar shade.
-            let dull = PreparedMaterial::new(&Material { ks: 0.0, ..mat }, model);
-            let k: Vec<_> = lights.iter().map(|l| constants_of::<M>(&dull, l)).collect();
-            let c = shade8::<M, B, false>(&dull, &lights, &k, eye, pl, nl);
-            for i in 0..B::LANES {
-                let want = shade(model, &dull, &lights, eye, p[i % 8], n[i % 8]);
-                assert_eq!(c.lane(i), want, "{model:?} with ks = 0, lane {i}");
-            }
+    /// shade8 on backend `B` under `model` (the value `lighting` names),
+    /// each lane against the scalar shade.
+    #[inline(always)]
+    fn check_model<M: Model, B: Backend>(model: &M, lighting: LightingModel) {
+        let (lights, mat, eye, p, n) = fixture();
+        let m = PreparedMaterial::new(&mat, lighting);
+        let (pl, nl) = (lanes::<B>(&p), lanes::<B>(&n));
+        let k: Vec<_> = lights.iter().map(|l| constants_of(model, &m, l)).collect();
+        let c = shade8::<M, B>(model, true, &m, &lights, &k, eye, pl, nl);
+        for i in 0..B::LANES {
+            let want = shade(lighting, &m, &lights, eye, p[i % 8], n[i % 8]);
+            assert_eq!(c.lane(i), want, "{lighting:?} lane {i}");
+        }
+        // With ks = 0 the lanes leave the specular term out and give
+        // the same bits as the scalar shade.
+        let dull = PreparedMaterial::new(&Material { ks: 0.0, ..mat }, lighting);
+        let k: Vec<_> = lights
+            .iter()
+            .map(|l| constants_of(model, &dull, l))
+            .collect();
+        let c = shade8::<M, B>(model, false, &dull, &lights, &k, eye, pl, nl);
+        for i in 0..B::LANES {
+            let want = shade(lighting, &dull, &lights, eye, p[i % 8], n[i % 8]);
+            assert_eq!(c.lane(i), want, "{lighting:?} with ks = 0, lane {i}");
         }
     }
 
     #[inline(always)]
     fn check<B: Backend>() {
-        for model in LightingModel::ALL {
-            model.visit(Check::<B>(std::marker::PhantomData));
+        for lighting in LightingModel::ALL {
+            with_model!(lighting, model => check_model::<_, B>(model, lighting));
         }
     }
 
@@ -471,12 +406,12 @@ mod tests {
     #[cfg(target_arch = "x86_64")]
     #[test]
     fn every_avx512_lane_equals_the_scalar_shade() {
-        use crate::lanes::InstructionSet;
+        use crate::lanes::{Cpu, InstructionSet};
         #[target_feature(enable = "avx2,avx512f,avx512vl,avx512bw,avx512dq")]
         unsafe fn on_avx512() {
             check::<crate::lanes::Avx512Wide>();
         }
-        if InstructionSet::detect() == InstructionSet::Avx512 {
+        if Cpu::detect().isa() == InstructionSet::Avx512 {
             // SAFETY: the CPU has AVX-512 F/VL/BW/DQ.
             unsafe { on_avx512() };
         } else {

@@ -10,17 +10,17 @@
 
 use glam::Vec3;
 
-use crate::lanes::{Backend, InstructionSet, V8};
-use crate::lighting::{shade8, Model, PreparedLight, PreparedMaterial, TermConstants, Visit};
+use crate::lanes::{Backend, Cpu, OnLanes, V8};
+use crate::lighting::{shade8, with_model, Model, PreparedLight, PreparedMaterial, TermConstants};
 use crate::scene::LightingModel;
 
 /// Lights the points `positions[i]` with unit normals `normals[i]` into
 /// `out[i]`: the clamped colour under `model` on material `m`, light j
-/// with the term constants `k[j]`, seen from `eye`, on the lanes of `isa`
-/// (which the CPU must have). The three slices have the same length.
+/// with the term constants `k[j]`, seen from `eye`, on `cpu`'s lanes. The
+/// three slices have the same length.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn light_points(
-    isa: InstructionSet,
+    cpu: Cpu,
     model: LightingModel,
     m: &PreparedMaterial,
     lights: &[PreparedLight],
@@ -31,8 +31,8 @@ pub(crate) fn light_points(
     out: &mut [Vec3],
 ) {
     assert!(positions.len() == out.len() && normals.len() == out.len());
-    let points = Points {
-        isa,
+    with_model!(model, model => cpu.run8(Points {
+        model,
         m,
         lights,
         k,
@@ -40,13 +40,12 @@ pub(crate) fn light_points(
         positions,
         normals,
         out,
-    };
-    model.visit(points);
+    }))
 }
 
-/// What [`light_points`] lights, for the model's [`Visit`].
-struct Points<'a> {
-    isa: InstructionSet,
+/// What [`light_points`] lights, as a job on the lanes.
+struct Points<'a, M> {
+    model: &'a M,
     m: &'a PreparedMaterial,
     lights: &'a [PreparedLight],
     k: &'a [TermConstants],
@@ -56,55 +55,33 @@ struct Points<'a> {
     out: &'a mut [Vec3],
 }
 
-impl Visit for Points<'_> {
+impl<M: Model> OnLanes for Points<'_, M> {
     type Output = ();
-    fn visit<M: Model>(self) {
-        match self.isa {
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: the CPU has AVX2 (the caller's instruction set, detected).
-            InstructionSet::Avx2 | InstructionSet::Avx512 => unsafe { light_avx2::<M>(self) },
-            #[cfg(not(target_arch = "x86_64"))]
-            InstructionSet::Avx2 | InstructionSet::Avx512 => {
-                light_with::<M, crate::lanes::Native>(self)
+
+    /// The points lit `B::LANES` at a time (the last register filled up
+    /// with copies of the last point, whose colours are not kept).
+    #[inline(always)]
+    fn run<B: Backend, W: Backend>(self) {
+        let Points {
+            model,
+            m,
+            lights,
+            k,
+            eye,
+            positions,
+            normals,
+            out,
+        } = self;
+        let n = B::LANES;
+        for ((p, nn), o) in positions
+            .chunks(n)
+            .zip(normals.chunks(n))
+            .zip(out.chunks_mut(n))
+        {
+            let c = shade8::<M, B>(model, true, m, lights, k, eye, lanes_of(p), lanes_of(nn));
+            for (i, o) in o.iter_mut().enumerate() {
+                *o = c.lane(i);
             }
-            InstructionSet::Baseline => light_with::<M, crate::lanes::Native>(self),
-        }
-    }
-}
-
-/// [`light_with`] compiled for AVX2, on [`crate::lanes::Avx`] lanes.
-///
-/// # Safety
-/// The CPU must have AVX2, BMI1, BMI2, LZCNT and POPCNT.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt")]
-unsafe fn light_avx2<M: Model>(points: Points<'_>) {
-    light_with::<M, crate::lanes::Avx>(points)
-}
-
-/// The points lit `B::LANES` at a time (the last register filled up with
-/// copies of the last point, whose colours are not kept).
-#[inline(always)]
-fn light_with<M: Model, B: Backend>(points: Points<'_>) {
-    let Points {
-        m,
-        lights,
-        k,
-        eye,
-        positions,
-        normals,
-        out,
-        ..
-    } = points;
-    let n = B::LANES;
-    for ((p, nn), o) in positions
-        .chunks(n)
-        .zip(normals.chunks(n))
-        .zip(out.chunks_mut(n))
-    {
-        let c = shade8::<M, B, true>(m, lights, k, eye, lanes_of(p), lanes_of(nn));
-        for (i, o) in o.iter_mut().enumerate() {
-            *o = c.lane(i);
         }
     }
 }

@@ -8,15 +8,17 @@ mod filling;
 pub mod image;
 mod light_ahead;
 pub mod prepare;
-pub mod raster;
+mod raster;
 pub mod renderer;
 mod schedule;
+pub mod setup;
 #[cfg(target_arch = "x86_64")]
 mod setup_avx2;
 pub mod shade;
+mod spans;
 
 pub use crate::geometry::Ray;
-pub use crate::lanes::InstructionSet;
+pub use crate::lanes::{Cpu, InstructionSet};
 pub use camera::Camera;
 pub use channel::{Channel, View};
 pub use image::Image;

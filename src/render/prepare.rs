@@ -14,7 +14,7 @@ use super::light_ahead::light_points;
 use crate::error::Result;
 use crate::geometry::room::{Wall, ROOM_SUBDIVISIONS};
 use crate::geometry::{shapes, Mesh, NormalRule, PolygonKind};
-use crate::lanes::InstructionSet;
+use crate::lanes::Cpu;
 use crate::lighting::{constants, PreparedLight, PreparedMaterial, TermConstants};
 use crate::scene::{LightingModel, Material, Object, Scene, ShadingModel};
 
@@ -466,8 +466,7 @@ pub struct Lighting {
 
 impl Lighting {
     /// Lights the geometry for the given models, keeping the terms `view`
-    /// shows (`docs/MODELS.md#channels`), on the lanes of `isa` (which the
-    /// CPU must have: [`InstructionSet::detect`] or narrower).
+    /// shows (`docs/MODELS.md#channels`), on `cpu`'s lanes.
     pub fn compute(
         &mut self,
         geometry: &Geometry,
@@ -475,7 +474,7 @@ impl Lighting {
         model: LightingModel,
         shading: ShadingModel,
         view: View,
-        isa: InstructionSet,
+        cpu: Cpu,
     ) {
         self.model = model;
         self.shading = shading;
@@ -525,7 +524,7 @@ impl Lighting {
                 }
             } else {
                 let k = &all[s * lights.len()..(s + 1) * lights.len()];
-                light_points(isa, model, &materials[s], lights, k, eye, p, n, out);
+                light_points(cpu, model, &materials[s], lights, k, eye, p, n, out);
             }
         };
         let surfaces = &geometry.surfaces[..];
@@ -646,15 +645,12 @@ mod tests {
         let mut checked = 0;
         for scene in [Scene::default(), full] {
             let geometry = Geometry::build(&scene).unwrap();
-            for isa in InstructionSet::ALL {
-                if isa > InstructionSet::detect() {
-                    continue;
-                }
+            for cpu in Cpu::available() {
                 for model in LightingModel::ALL {
                     for shading in [ShadingModel::Flat, ShadingModel::Gouraud] {
                         for view in views {
                             let mut l = Lighting::default();
-                            l.compute(&geometry, &scene, model, shading, view, isa);
+                            l.compute(&geometry, &scene, model, shading, view, cpu);
                             let (colours, points): (&[Vec3], Vec<(u32, Vec3, Vec3)>) = match shading
                             {
                                 ShadingModel::Flat => (
@@ -701,7 +697,7 @@ mod tests {
                                 assert_eq!(
                                     got.to_array().map(f32::to_bits),
                                     want.to_array().map(f32::to_bits),
-                                    "{isa:?} {model:?} {shading:?} {view:?}: point {i} \
+                                    "{cpu:?} {model:?} {shading:?} {view:?}: point {i} \
                                      of surface {s}, {got} against {want}"
                                 );
                                 checked += 1;

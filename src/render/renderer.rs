@@ -9,15 +9,16 @@ use super::clip::{ClipVertex, MAX_CLIPPED};
 use super::encode::{assemble, Encoder, Segment};
 use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting, Triangle};
-use super::raster::{draw_into_band, setup_triangle, vertices_of, RasterTriangle};
+use super::raster::draw_into_band;
 use super::schedule::{BandPlan, Claims};
+use super::setup::{setup_triangle, vertices_of, RasterTriangle};
 use super::shade::{
     same_unit_normal, FlatShader, Fragment, GouraudShader, PhongShader, QuantityShader,
 };
 use super::RenderOptions;
 use crate::error::{Error, ErrorCode, Result};
-use crate::lanes::{Backend, InstructionSet, MAX_LANES};
-use crate::lighting::{Model, PreparedLight, PreparedMaterial, TermConstants, Visit};
+use crate::lanes::{Backend, Cpu, InstructionSet, OnLanes, MAX_LANES};
+use crate::lighting::{with_model, Model, PreparedLight, PreparedMaterial, TermConstants};
 use crate::scene::{Scene, ShadingModel};
 
 /// Image rows per band: the unit of parallel work in scan conversion.
@@ -147,14 +148,14 @@ impl Renderer {
             // Same shapes: only the materials may have changed.
             self.geometry.update_materials(scene);
         }
-        let isa = self.instruction_set();
+        let cpu = self.cpu();
         self.lighting.compute(
             &self.geometry,
             scene,
             lighting_model,
             shading,
             self.view,
-            isa,
+            cpu,
         );
         let camera = Camera::new(&scene.observer, width, height);
         self.camera = Some(camera);
@@ -208,7 +209,7 @@ impl Renderer {
             .for_each(|(c, chunk)| {
                 let start = c * SETUP_CHUNK;
                 let end = (start + SETUP_CHUNK).min(tris.len());
-                chunk.set_up(isa, &tris[start..end], start, clip, width, height);
+                chunk.set_up(cpu, &tris[start..end], start, clip, width, height);
                 chunk.bin(bands);
             });
         let raster = &self.setup_chunks[..chunks];
@@ -241,7 +242,7 @@ impl Renderer {
             lighting: &self.lighting,
             gamma: self.gamma,
             width,
-            isa,
+            cpu,
         };
         let band_bytes = 3 * (BAND_ROWS * width) as usize;
         let order = self.plan.order();
@@ -278,8 +279,13 @@ impl Renderer {
     /// widest the CPU has unless [`Renderer::set_instruction_set`] chose a
     /// narrower one.
     pub fn instruction_set(&self) -> InstructionSet {
-        let best = InstructionSet::detect();
-        self.isa.map_or(best, |i| i.min(best))
+        self.cpu().isa()
+    }
+
+    /// The CPU's lanes the frame runs on: [`Renderer::instruction_set`].
+    fn cpu(&self) -> Cpu {
+        let best = Cpu::detect();
+        self.isa.map_or(best, |i| best.narrowed(i))
     }
 
     /// Draws with `isa`, or the widest the CPU has if that is narrower.
@@ -394,12 +400,12 @@ struct SetupChunk {
 
 impl SetupChunk {
     /// Sets up `tris`, triangles `first..` of the frame whose clip-space
-    /// vertices are `clip`, as the chunk's drawn triangles, on `isa`'s
+    /// vertices are `clip`, as the chunk's drawn triangles, on `cpu`'s
     /// encodings: the same operations in the same order on each (no fused
     /// multiply-adds), so the same bits.
     fn set_up(
         &mut self,
-        isa: InstructionSet,
+        cpu: Cpu,
         tris: &[Triangle],
         first: usize,
         clip: &[ClipVertex],
@@ -411,10 +417,10 @@ impl SetupChunk {
         // Room for every triangle (clipping rarely adds pieces), reserved
         // once: no growing copies, and only what is written is touched.
         out.reserve(tris.len());
-        match isa {
+        match cpu.isa() {
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: the CPU has AVX2, BMI1/2, LZCNT and POPCNT (detected;
-            // AVX-512 CPUs have them too).
+            // SAFETY: `cpu` proves the CPU has AVX2, BMI1/2, LZCNT and POPCNT
+            // (AVX-512 CPUs have them too); only detection makes a Cpu.
             InstructionSet::Avx2 | InstructionSet::Avx512 => unsafe {
                 set_up_avx2(tris, first, clip, width, height, out)
             },
@@ -576,7 +582,7 @@ struct Frame<'a> {
     lighting: &'a Lighting,
     gamma: bool,
     width: u32,
-    isa: InstructionSet,
+    cpu: Cpu,
 }
 
 /// Runs `draw` on each band's chunk that `claims` hands out, on `workers`
@@ -599,9 +605,8 @@ fn for_each_band<T: Send>(
 }
 
 /// Clears band `b` (`rows` rows) and draws every triangle binned to it
-/// with the frame's shading model, on the lanes of the frame's
-/// [`InstructionSet`] (which the CPU has: [`Renderer::instruction_set`]
-/// never exceeds what it detects), then hands its pixels to `out`.
+/// with the frame's shading model, on the lanes of the frame's [`Cpu`],
+/// then hands its pixels to `out`.
 fn draw_band(
     frame: &Frame<'_>,
     b: usize,
@@ -609,58 +614,32 @@ fn draw_band(
     out: BandTarget<'_>,
     scratch: &mut BandScratch,
 ) -> Result<()> {
-    match frame.isa {
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: the CPU has AVX-512 F/VL/BW/DQ and AVX2 (detected).
-        InstructionSet::Avx512 => unsafe { draw_band_avx512(frame, b, rows, out, scratch) },
-        #[cfg(target_arch = "x86_64")]
-        // SAFETY: the CPU has AVX2, BMI1/2, LZCNT and POPCNT (detected).
-        InstructionSet::Avx2 => unsafe { draw_band_avx2(frame, b, rows, out, scratch) },
-        #[cfg(not(target_arch = "x86_64"))]
-        InstructionSet::Avx2 | InstructionSet::Avx512 => draw_band_with::<
-            crate::lanes::Native,
-            crate::lanes::Native,
-        >(frame, b, rows, out, scratch),
-        InstructionSet::Baseline => draw_band_with::<crate::lanes::Native, crate::lanes::Native>(
-            frame, b, rows, out, scratch,
-        ),
+    frame.cpu.run(Band {
+        frame,
+        b,
+        rows,
+        out,
+        scratch,
+    })
+}
+
+/// One band of a frame, as a job on the lanes: the scan converter on
+/// eight lanes, Phong shading on the widest (sixteen on AVX-512: gathered
+/// pixels shaded sixteen at a time).
+struct Band<'a, 'f> {
+    frame: &'a Frame<'f>,
+    b: usize,
+    rows: u32,
+    out: BandTarget<'a>,
+    scratch: &'a mut BandScratch,
+}
+
+impl OnLanes for Band<'_, '_> {
+    type Output = Result<()>;
+    #[inline(always)]
+    fn run<B: Backend, P: Backend>(self) -> Result<()> {
+        draw_band_with::<B, P>(self.frame, self.b, self.rows, self.out, self.scratch)
     }
-}
-
-/// [`draw_band_with`] compiled for AVX2, on [`crate::lanes::Avx`] lanes.
-///
-/// # Safety
-/// The CPU must have AVX2, BMI1, BMI2, LZCNT and POPCNT.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt")]
-unsafe fn draw_band_avx2(
-    frame: &Frame<'_>,
-    b: usize,
-    rows: u32,
-    out: BandTarget<'_>,
-    scratch: &mut BandScratch,
-) -> Result<()> {
-    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx>(frame, b, rows, out, scratch)
-}
-
-/// [`draw_band_with`] on [`crate::lanes::Avx512`] lanes: the scan converter
-/// on the same eight lanes as AVX2, compiled with AVX-512 encodings (mask
-/// registers, broadcast memory operands, 32 registers), and gathered pixels
-/// shaded sixteen at a time.
-///
-/// # Safety
-/// The CPU must have AVX-512 F, VL, BW and DQ and everything
-/// [`draw_band_avx2`] needs.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt,avx512f,avx512vl,avx512bw,avx512dq")]
-unsafe fn draw_band_avx512(
-    frame: &Frame<'_>,
-    b: usize,
-    rows: u32,
-    out: BandTarget<'_>,
-    scratch: &mut BandScratch,
-) -> Result<()> {
-    draw_band_with::<crate::lanes::Avx, crate::lanes::Avx512Wide>(frame, b, rows, out, scratch)
 }
 
 /// The band loop on lanes of backend `B`, and of `P` for Phong shading.
@@ -721,7 +700,7 @@ fn draw_band_with<B: Backend, P: Backend>(
                         frame,
                         lights: &l.lights,
                     }),
-                    None => l.model.visit(PhongDraw::<P> {
+                    None => with_model!(l.model, model => PhongDraw::<P> {
                         rt,
                         band: BandOut {
                             width,
@@ -738,7 +717,8 @@ fn draw_band_with<B: Backend, P: Backend>(
                         eye: l.eye,
                         buffers: (&mut *depth, &mut *rgb),
                         lanes: std::marker::PhantomData,
-                    }),
+                    }
+                    .draw(model)),
                 }
             }
         }
@@ -769,7 +749,7 @@ struct BandOut {
 }
 
 /// One triangle of a band under Phong shading, drawn with the lighting
-/// model's own lane shader ([`LightingModel::visit`](crate::lighting::LightingModel::visit)).
+/// model's own lane shader.
 struct PhongDraw<'a, P: Backend> {
     rt: &'a RasterTriangle,
     band: BandOut,
@@ -785,10 +765,10 @@ struct PhongDraw<'a, P: Backend> {
     lanes: std::marker::PhantomData<P>,
 }
 
-impl<P: Backend> Visit for PhongDraw<'_, P> {
-    type Output = ();
+impl<P: Backend> PhongDraw<'_, P> {
+    /// Draws the triangle under `model`.
     #[inline(always)]
-    fn visit<M: Model>(self) {
+    fn draw<M: Model>(self, model: &M) {
         let BandOut {
             width,
             y0,
@@ -796,38 +776,22 @@ impl<P: Backend> Visit for PhongDraw<'_, P> {
             gamma,
         } = self.band;
         let (depth, colours) = self.buffers;
-        macro_rules! draw {
-            ($flat:literal, $spec:literal) => {
-                draw_into_band::<P, _>(
-                    self.rt,
-                    &PhongShader::<M, $flat, $spec> {
-                        positions: self.positions,
-                        normals: self.normals,
-                        material: self.material,
-                        lights: self.lights,
-                        constants: self.constants,
-                        eye: self.eye,
-                        model: std::marker::PhantomData,
-                    },
-                    width,
-                    y0,
-                    rows,
-                    depth,
-                    colours,
-                    gamma,
-                )
-            };
-        }
-        let spec = self
+        let specular = self
             .constants
             .iter()
             .any(|k| k.specular != glam::Vec3::ZERO);
-        match (self.flat, spec) {
-            (true, true) => draw!(true, true),
-            (true, false) => draw!(true, false),
-            (false, true) => draw!(false, true),
-            (false, false) => draw!(false, false),
-        }
+        let shader = PhongShader {
+            positions: self.positions,
+            normals: self.normals,
+            material: self.material,
+            lights: self.lights,
+            constants: self.constants,
+            eye: self.eye,
+            model,
+            flat: self.flat,
+            specular,
+        };
+        draw_into_band::<P, _>(self.rt, &shader, width, y0, rows, depth, colours, gamma)
     }
 }
 

@@ -1,7 +1,7 @@
 //! Triangle setup eight triangles at a time, on AVX2.
 //!
 //! [`set_up_groups`] does for eight triangles at once what
-//! [`setup_triangle`](super::raster::setup_triangle) does for one, with the
+//! [`setup_triangle`](super::setup::setup_triangle) does for one, with the
 //! same operations in the same order in every lane: each IEEE operation is
 //! exactly rounded and Rust fuses no multiply-adds, so the triangles it
 //! leaves are the same bits. In lanes:
@@ -30,7 +30,7 @@ use glam::Vec3;
 use super::camera::NEAR;
 use super::clip::{ClipVertex, GUARD};
 use super::prepare::Triangle;
-use super::raster::{
+use super::setup::{
     drawable_area, front_face_box, setup_clipped, vertices_of, RasterTriangle, SUB,
 };
 
@@ -47,7 +47,7 @@ const _: () = assert!(
 
 /// Sets up `tris`, triangles `first..` of the frame whose clip-space
 /// vertices are `clip`, eight at a time, appending their drawn triangles to
-/// `out` in order, as [`setup_triangle`](super::raster::setup_triangle)
+/// `out` in order, as [`setup_triangle`](super::setup::setup_triangle)
 /// would. Returns how many it set up: all but the last `tris.len() % 8`,
 /// which are the caller's.
 #[target_feature(enable = "avx2,bmi1,bmi2,lzcnt,popcnt")]
@@ -301,7 +301,7 @@ fn store_i32(to: &mut [i32; LANES], v: __m256i) {
 mod tests {
     use super::*;
     use crate::lanes::InstructionSet;
-    use crate::render::raster::setup_triangle;
+    use crate::render::setup::setup_triangle;
 
     /// A triangle's every field as bits: NaN or not, −0 or +0, the same.
     fn bits(rt: &RasterTriangle) -> Vec<u64> {
@@ -382,7 +382,7 @@ mod tests {
 
     #[test]
     fn eight_at_a_time_is_the_scalar_setup_bit_for_bit() {
-        if InstructionSet::detect() == InstructionSet::Baseline {
+        if crate::lanes::Cpu::detect().isa() == InstructionSet::Baseline {
             eprintln!("no AVX2 here: nothing to compare");
             return;
         }

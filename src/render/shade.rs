@@ -199,12 +199,14 @@ impl LaneShader for GouraudShader {
 }
 
 /// Phong shading on the lanes: the lighting model `M` (see [`shade8`]) per
-/// pixel; `FLAT` when the triangle's three normals are one
-/// ([`same_unit_normal`]), so the normal needs no interpolation; `SPECULAR`
-/// unless no light has a specular constant on the surface (ks = 0), so
-/// the specular term need not be computed.
+/// pixel. `flat` when the triangle's three normals are one
+/// ([`same_unit_normal`]), so the normal needs no interpolation; `specular`
+/// unless no light has a specular constant on the surface (ks = 0), so the
+/// specular term need not be computed. Both are fields, not type
+/// parameters: a branch per block of lanes costs less than four copies of
+/// the scan converter per model and instruction set.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct PhongShader<'a, M: Model, const FLAT: bool, const SPECULAR: bool> {
+pub(crate) struct PhongShader<'a, M: Model> {
     /// The three vertices' positions.
     pub positions: [Vec3; 3],
     /// The three vertices' normals.
@@ -218,12 +220,14 @@ pub(crate) struct PhongShader<'a, M: Model, const FLAT: bool, const SPECULAR: bo
     /// The observer's position.
     pub eye: Vec3,
     /// The lighting model.
-    pub model: std::marker::PhantomData<M>,
+    pub model: &'a M,
+    /// Whether the three normals are one.
+    pub flat: bool,
+    /// Whether any light has a specular constant on the surface.
+    pub specular: bool,
 }
 
-impl<M: Model, const FLAT: bool, const SPECULAR: bool> LaneShader
-    for PhongShader<'_, M, FLAT, SPECULAR>
-{
+impl<M: Model> LaneShader for PhongShader<'_, M> {
     const NEEDS_BARY: bool = true;
     const GATHER: bool = true;
     // shade8 clamps the sum of the lights.
@@ -231,12 +235,21 @@ impl<M: Model, const FLAT: bool, const SPECULAR: bool> LaneShader
     #[inline(always)]
     fn shade<B: Backend>(&self, b: &[F8<B>; 3]) -> V8<B> {
         let p = interpolate8(&self.positions, b);
-        let n = if FLAT {
+        let n = if self.flat {
             V8::splat(self.normals[0])
         } else {
             interpolate8(&self.normals, b).normalize_or_zero()
         };
-        shade8::<M, B, SPECULAR>(self.material, self.lights, self.constants, self.eye, p, n)
+        shade8::<M, B>(
+            self.model,
+            self.specular,
+            self.material,
+            self.lights,
+            self.constants,
+            self.eye,
+            p,
+            n,
+        )
     }
 }
 

@@ -3,7 +3,7 @@
 
 use glam::Vec3;
 
-use super::phong::{
+use super::base::{
     classic_constants, classic_specular_note, classic_terms, explain_ambient_diffuse, AMBIENT,
     CLASSIC_PARAMS, DIFFUSE,
 };
@@ -45,16 +45,16 @@ impl Model for BlinnPhong {
         ),
     };
 
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         classic_constants(m, radiance)
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         classic_terms(x, m, k, x.n.dot(x.h()))
     }
 
-    fn explain(w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>) -> Steps {
         let mut s = Steps {
             specular_vector: Some("H"),
             ..Default::default()

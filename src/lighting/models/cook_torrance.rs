@@ -5,14 +5,14 @@
 //! D = exp((NH² − 1)/(m²·NH²))/(π·m²·NH⁴), G = min(1, 2·NH·NV/VH, 2·NH·NL/VH),
 //! F = Cs + (1 − Cs)(1 − VH)⁵ (Schlick).
 //!
-//! The Fresnel term [`schlick`] is shared with GGX.
-
 use glam::Vec3;
 
-use super::phong::{ambient_diffuse, classic_constants, explain_ambient_diffuse, AMBIENT, DIFFUSE};
-use super::{num, rgb, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
-use crate::lanes::{Backend, Scalar, F8, V8};
-use crate::lighting::params::Param;
+use super::base::{ambient_diffuse, explain_ambient_diffuse, AMBIENT, DIFFUSE};
+use super::microfacet::{
+    explain_microfacet, microfacet_constants, microfacet_specular, schlick, MICROFACET_PARAMS,
+};
+use super::{Descriptor, Formulas, Group, Model, Steps, Worked};
+use crate::lanes::{Backend, Scalar, F8};
 use crate::lighting::terms::{Local, TermConstants, Terms};
 use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
 use crate::lighting::PreparedMaterial;
@@ -20,32 +20,6 @@ use crate::lighting::PreparedMaterial;
 /// Beckmann microfacets with V-cavity shadowing and Schlick's Fresnel.
 #[derive(Debug, Clone, Copy)]
 pub struct CookTorrance;
-
-/// The parameters of the microfacet models.
-pub(super) const MICROFACET_PARAMS: &[Param] = &[
-    Param::BaseColour,
-    Param::SpecColour,
-    Param::Ka,
-    Param::Kd,
-    Param::Ks,
-    Param::Roughness,
-];
-
-/// The constants of the microfacet models: ka·Cb and kd·Cb ⊙ I ⊙ Cl, and
-/// ks ⊙ I ⊙ Cl for the specular term (Cs enters through F).
-pub(super) fn microfacet_constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
-    TermConstants {
-        specular: radiance * m.ks,
-        ..classic_constants(m, radiance)
-    }
-}
-
-/// Schlick's Fresnel F = Cs + (1 − Cs)(1 − V·H)⁵, per channel.
-#[inline(always)]
-pub fn schlick<B: Backend>(cs: Vec3, vh: F8<B>) -> V8<B> {
-    let f5 = (F8::splat(1.0) - vh).max0().powi(5);
-    V8::splat(cs) + V8::splat(Vec3::ONE - cs).scale(f5)
-}
 
 /// The Beckmann distribution D of width `m` at N·H = `nh`.
 #[inline(always)]
@@ -63,39 +37,6 @@ pub fn v_cavity<B: Backend>(nh: F8<B>, nv: F8<B>, nl: F8<B>, vh: F8<B>) -> F8<B>
     F8::splat(1.0)
         .min(two_nh * nv / vh)
         .min(two_nh * nl / vh)
-}
-
-/// A microfacet highlight ks·π·D·G·F/(4·N·V)·i ⊙ Cl, 0 where N·L ≤ 0 or
-/// N·V ≤ 0.
-#[inline(always)]
-pub(super) fn microfacet_specular<B: Backend>(
-    x: &Local<B>,
-    k: &TermConstants,
-    nv: F8<B>,
-    d_g: F8<B>,
-    f: V8<B>,
-) -> V8<B> {
-    let s = F8::splat(std::f32::consts::PI) * d_g / (F8::splat(4.0) * nv) * x.scale;
-    let highlight = (f * V8::splat(k.specular)).scale(s);
-    V8::select(x.lit_and_seen(nv), highlight, V8::splat(Vec3::ZERO))
-}
-
-/// The worked specular term of a microfacet model with D, G and F.
-pub(super) fn explain_microfacet(w: &Worked<'_>, s: &mut Steps, d: f32, g: f32, f: Vec3) {
-    s.quantity3("F", "Cs + (1 − Cs)(1 − V·H)⁵", f);
-    s.specular = Some(Step::noted(
-        format!(
-            "{} · π · {} · {} · {} / (4 · {}) · {} · {}",
-            num(w.m.ks),
-            num(d),
-            num(g),
-            rgb(f.to_array()),
-            num(w.nv()),
-            w.i_text(),
-            rgb(w.cl.to_array())
-        ),
-        w.unseen_or_unlit(),
-    ));
 }
 
 impl Model for CookTorrance {
@@ -145,12 +86,12 @@ float v_cavity(float nh, float nv, float nl, float vh) {
         ),
     };
 
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         microfacet_constants(m, radiance)
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let (ambient, diffuse) = ambient_diffuse(x, k);
         let h = x.h();
         let (nv, nh, vh) = (x.nv(), x.n.dot(h), x.v.dot(h));
@@ -163,7 +104,7 @@ float v_cavity(float nh, float nv, float nl, float vh) {
         }
     }
 
-    fn explain(w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>) -> Steps {
         let mut s = Steps {
             specular_vector: Some("H"),
             ..Default::default()

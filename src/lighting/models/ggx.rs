@@ -5,10 +5,10 @@
 
 use glam::Vec3;
 
-use super::cook_torrance::{
+use super::microfacet::{
     explain_microfacet, microfacet_constants, microfacet_specular, schlick, MICROFACET_PARAMS,
 };
-use super::phong::{ambient_diffuse, explain_ambient_diffuse, AMBIENT, DIFFUSE};
+use super::base::{ambient_diffuse, explain_ambient_diffuse, AMBIENT, DIFFUSE};
 use super::{Descriptor, Formulas, Group, Model, Steps, Worked};
 use crate::lanes::{Backend, Scalar, F8};
 use crate::lighting::terms::{Local, TermConstants, Terms};
@@ -81,12 +81,12 @@ float smith_g1(float c, float a2) {
         ),
     };
 
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         microfacet_constants(m, radiance)
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let (ambient, diffuse) = ambient_diffuse(x, k);
         let a = m.rough() * m.rough();
         let a2 = a * a;
@@ -101,7 +101,7 @@ float smith_g1(float c, float a2) {
         }
     }
 
-    fn explain(w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>) -> Steps {
         let mut s = Steps {
             specular_vector: Some("H"),
             ..Default::default()

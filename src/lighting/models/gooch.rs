@@ -63,7 +63,7 @@ impl Model for Gooch {
     };
 
     /// k_cool, k_warm and ks·Cs, each ⊙ I ⊙ Cl.
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         let (cool, warm) = tones(m);
         TermConstants {
             ambient: Vec3::ZERO,
@@ -74,7 +74,7 @@ impl Model for Gooch {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let one = F8::splat(1.0);
         let t = (one + x.nl) * F8::splat(0.5);
         let blend = V8::splat(k.diffuse).scale(one - t) + V8::splat(k.warm).scale(t);
@@ -87,7 +87,7 @@ impl Model for Gooch {
         }
     }
 
-    fn explain(w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>) -> Steps {
         let mut s = Steps {
             specular_vector: Some("R"),
             ..Default::default()

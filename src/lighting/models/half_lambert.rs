@@ -45,7 +45,7 @@ impl Model for HalfLambert {
     };
 
     /// Cb ⊙ I ⊙ Cl.
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         TermConstants {
             diffuse: m.base * radiance,
             ..Default::default()
@@ -55,12 +55,12 @@ impl Model for HalfLambert {
     /// The wrap is clamped at 0 before squaring, so with kd > 0.5 the far
     /// side is not lit a second time.
     #[inline(always)]
-    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let wrap = (x.nl * F8::splat(m.kd) + F8::splat(1.0 - m.kd)).max0();
         Terms::diffuse(V8::splat(k.diffuse).scale(wrap * wrap * x.scale))
     }
 
-    fn explain(w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>) -> Steps {
         let kd = w.m.kd;
         let wrap = w.nl() * kd + (1.0 - kd);
         let mut s = Steps::default();

@@ -41,7 +41,7 @@ impl Model for Lambert {
     };
 
     /// Cb ⊙ I ⊙ Cl.
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         TermConstants {
             diffuse: m.base * radiance,
             ..Default::default()
@@ -49,11 +49,11 @@ impl Model for Lambert {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(x: &Local<B>, _: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend>(&self, x: &Local<B>, _: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         Terms::diffuse(V8::splat(k.diffuse).scale(x.nl.max0() * x.scale))
     }
 
-    fn explain(w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>) -> Steps {
         Steps {
             diffuse: Some(Step::noted(
                 format!("max(0, {}) · {} · {}", num(w.nl()), w.i_text(), w.cb_cl()),

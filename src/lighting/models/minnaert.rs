@@ -67,7 +67,7 @@ impl Model for Minnaert {
     };
 
     /// Cb ⊙ I ⊙ Cl.
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         TermConstants {
             diffuse: m.base * radiance,
             ..Default::default()
@@ -75,7 +75,7 @@ impl Model for Minnaert {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let factor = limb_factor(x.nl.max0(), x.nv().max0(), m.minnaert_k);
         let diffuse = V8::splat(k.diffuse).scale(factor * x.scale);
         // Where N·V = 0 and k < 1 the factor is infinite: no light there.
@@ -83,7 +83,7 @@ impl Model for Minnaert {
         Terms::select(x.lit().and(finite), Terms::diffuse(diffuse))
     }
 
-    fn explain(w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>) -> Steps {
         let k = w.m.minnaert_k;
         let mut s = Steps::default();
         s.quantity("k", "minnaert_k", k).quantity("N·V", "N·V", w.nv());

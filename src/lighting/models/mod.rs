@@ -7,12 +7,14 @@
 //! operations. The list at the bottom of this file is the one place the
 //! models are enumerated: it makes the [`LightingModel`] enum, its
 //! [`LightingModel::ALL`] list and the exhaustive dispatch
-//! [`LightingModel::visit`]. Everything else — scene-file names, the CLI,
+//! [`with_model!`]. Everything else — scene-file names, the CLI,
 //! the renderer, `explain`, `compare`, `lobe`, the lab and the docs' tables
 //! — is driven from it.
 //!
 //! Adding a model is a new file here and one line in that list.
 
+mod base;
+mod microfacet;
 mod steps;
 
 pub(crate) use steps::Worked;
@@ -112,37 +114,33 @@ impl Group {
 }
 
 /// A lighting model: its descriptor and its math (crate-internal: its
-/// terms run on the renderer's lanes, which only the crate may touch).
+/// terms run on the renderer's lanes, which only the crate may touch). A
+/// model is a value: [`with_model!`] hands code a `&'static` one of the
+/// model a [`LightingModel`] names, and the work is compiled once per model
+/// with the model's math inlined.
 pub(crate) trait Model: 'static {
     /// Names, parameters and formulas.
     const DESCRIPTOR: Descriptor;
 
-    /// The per-surface, per-light constants of its terms; `radiance` is
-    /// I ⊙ Cl.
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants;
-
-    /// One non-ambient light's terms at the lanes' points.
-    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B>;
-
-    /// The worked numbers of [`Model::terms`] at one point, for `explain`.
-    fn explain(w: &Worked<'_>) -> Steps;
-
     /// [`Model::terms`] as shader code, for `lightlab export`.
     const SHADER: ShaderTerms;
-}
 
-/// Something to do with a model known only at run time: [`LightingModel::visit`]
-/// calls [`Visit::visit`] with the model's type, so the work is compiled
-/// once per model with the model's math inlined.
-pub(crate) trait Visit {
-    /// What the visit gives back.
-    type Output;
-    /// The work, for model `M`.
-    fn visit<M: Model>(self) -> Self::Output;
+    /// The per-surface, per-light constants of its terms; `radiance` is
+    /// I ⊙ Cl.
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants;
+
+    /// One non-ambient light's terms at the lanes' points.
+    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B>;
+
+    /// The worked numbers of [`Model::terms`] at one point, for `explain`.
+    fn explain(&self, w: &Worked<'_>) -> Steps;
 }
 
 macro_rules! lighting_models {
     ($($(#[$doc:meta])* $variant:ident => $module:ident :: $ty:ident,)*) => {
+        lighting_models!(@with ($) $($(#[$doc])* $variant => $module::$ty,)*);
+    };
+    (@with ($d:tt) $($(#[$doc:meta])* $variant:ident => $module:ident :: $ty:ident,)*) => {
         $(mod $module;)*
         $(pub(crate) use $module::$ty;)*
 
@@ -172,15 +170,25 @@ macro_rules! lighting_models {
                     $(LightingModel::$variant => &<$ty as Model>::SHADER,)*
                 }
             }
-
-            /// Runs `v` with this model's type.
-            #[inline(always)]
-            pub(crate) fn visit<V: Visit>(self, v: V) -> V::Output {
-                match self {
-                    $(LightingModel::$variant => v.visit::<$ty>(),)*
-                }
-            }
         }
+
+        /// `with_model!(model, m => expr)`: `expr` with `m` bound to the
+        /// `&'static` [`Model`] value that the [`LightingModel`] `model`
+        /// names — the one dispatch over the models, an exhaustive match
+        /// with one arm per model, each compiled with that model's math
+        /// inlined.
+        macro_rules! with_model {
+            ($d model:expr, $d m:ident => $d body:expr) => {
+                match $d model {
+                    $($crate::lighting::LightingModel::$variant => {
+                        let $d m: &'static $crate::lighting::models::$ty =
+                            &$crate::lighting::models::$ty;
+                        $d body
+                    })*
+                }
+            };
+        }
+        pub(crate) use with_model;
     };
 }
 

@@ -5,7 +5,7 @@
 
 use glam::Vec3;
 
-use super::phong::{
+use super::base::{
     ambient_diffuse, classic_constants, explain_ambient_diffuse, AMBIENT, CLASSIC_PARAMS, DIFFUSE,
 };
 use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
@@ -53,12 +53,12 @@ impl Model for NormalizedBlinnPhong {
         ),
     };
 
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         classic_constants(m, radiance)
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let (ambient, diffuse) = ambient_diffuse(x, k);
         let nh = x.n.dot(x.h());
         let lobe = F8::splat(normalisation(m.alpha)) * power(nh, m.alpha) * x.nl.max0();
@@ -70,7 +70,7 @@ impl Model for NormalizedBlinnPhong {
         }
     }
 
-    fn explain(w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>) -> Steps {
         let mut s = Steps {
             specular_vector: Some("H"),
             ..Default::default()

@@ -95,7 +95,7 @@ float cos_between(vec3 a, vec3 b) {
     };
 
     /// Cb ⊙ I ⊙ Cl.
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         TermConstants {
             diffuse: m.base * radiance,
             ..Default::default()
@@ -103,7 +103,7 @@ float cos_between(vec3 a, vec3 b) {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let (a, b) = a_b(m.roughness);
         let (cos_phi, sin_a, tan_b) = angles(x);
         let factor = F8::splat(a) + F8::splat(b) * cos_phi * sin_a * tan_b;
@@ -112,7 +112,7 @@ float cos_between(vec3 a, vec3 b) {
         Terms::select(x.lit(), Terms::diffuse(diffuse))
     }
 
-    fn explain(w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>) -> Steps {
         let (a, b) = a_b(w.m.roughness);
         let (cos_phi, sin_a, tan_b) = angles::<Scalar>(w.x);
         let (cos_phi, sin_a, tan_b) = (cos_phi.get(0), sin_a.get(0), tan_b.get(0));

@@ -5,7 +5,7 @@
 
 use glam::Vec3;
 
-use super::phong::{classic_constants, AMBIENT};
+use super::base::{classic_constants, AMBIENT};
 use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
 use crate::lanes::{Backend, Scalar, F8, V8};
 use crate::lighting::params::Param;
@@ -68,12 +68,12 @@ impl Model for Toon {
         ),
     };
 
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         classic_constants(m, radiance)
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let ambient = V8::splat(k.ambient).scale(x.scale);
         let diffuse = V8::splat(k.diffuse).scale(band(x.nl, m.bands) * x.scale);
         let nh = x.n.dot(x.h());
@@ -87,7 +87,7 @@ impl Model for Toon {
         }
     }
 
-    fn explain(w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>) -> Steps {
         let mut s = Steps {
             specular_vector: Some("H"),
             ..Default::default()

@@ -5,8 +5,8 @@
 
 use glam::Vec3;
 
-use super::cook_torrance::MICROFACET_PARAMS;
-use super::phong::{
+use super::microfacet::MICROFACET_PARAMS;
+use super::base::{
     ambient_diffuse, classic_constants, explain_ambient_diffuse, AMBIENT, DIFFUSE,
 };
 use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
@@ -63,12 +63,12 @@ impl Model for Ward {
         ),
     };
 
-    fn constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
+    fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         classic_constants(m, radiance)
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let (ambient, diffuse) = ambient_diffuse(x, k);
         let nv = x.nv();
         let nh = x.n.dot(x.h());
@@ -80,7 +80,7 @@ impl Model for Ward {
         }
     }
 
-    fn explain(w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>) -> Steps {
         let mut s = Steps {
             specular_vector: Some("H"),
             ..Default::default()
