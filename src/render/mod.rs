@@ -1,7 +1,9 @@
 //! Rendering: camera, clipping, rasterisation and the shading pipelines.
 
+mod bands;
 pub mod camera;
 pub mod channel;
+mod chunks;
 pub mod clip;
 pub mod encode;
 mod filling;

@@ -67,7 +67,7 @@ fn rasterize_into_band(
 
 /// Scan-converts `tri` into a band and shades the pixels it
 /// wins, `B::LANES` at a time: the forward, early-depth-tested version of
-/// [`rasterize_into_band`] (same coverage, same depth test) that also writes
+/// the tests' `rasterize_into_band` (same coverage, same depth test) that also writes
 /// the 8-bit colour of each visible pixel into `colours` (one word per
 /// pixel, r | g << 8 | b << 16, sRGB-encoded when `gamma`; see
 /// [`Backend::resolve`]). `depth` and `colours` hold
