@@ -3,6 +3,7 @@
 use std::fmt::Write;
 
 use super::{num, rgb, Evaluation, Explanation, LightContribution, Term};
+use crate::lighting::{Param, PreparedValue};
 
 fn v3(v: [f32; 3]) -> String {
     format!("({}, {}, {})", num(v[0]), num(v[1]), num(v[2]))
@@ -176,16 +177,27 @@ pub fn derivation(e: &Explanation) -> String {
         }
     }
     if let Some(m) = &e.material {
-        let _ = writeln!(
-            out,
-            "material: Cb = {}, Cs = {}, ka = {}, kd = {}, ks = {}, alpha = {}",
-            rgb(m.base),
-            rgb(m.spec),
-            num(m.ka),
-            num(m.kd),
-            num(m.ks),
-            m.alpha
-        );
+        // The parameters of the classic models, by their symbols.
+        let classic = [
+            Param::BaseColour,
+            Param::SpecColour,
+            Param::Ka,
+            Param::Kd,
+            Param::Ks,
+            Param::Alpha,
+        ];
+        let values: Vec<String> = classic
+            .iter()
+            .map(|&p| {
+                let value = match m.0.value(p) {
+                    PreparedValue::Colour(c) => rgb(c.to_array()),
+                    PreparedValue::Number(x) => num(x),
+                    PreparedValue::Integer(n) => n.to_string(),
+                };
+                format!("{} = {value}", p.spec().symbol)
+            })
+            .collect();
+        let _ = writeln!(out, "material: {}", values.join(", "));
     }
     for ev in &e.evaluations {
         evaluation_block(&mut out, e, ev);

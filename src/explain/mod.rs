@@ -24,7 +24,8 @@ pub use derivation::derivation;
 pub use overlay::{overlay, overlay_lights, OverlayStyle};
 
 use glam::Vec3;
-use serde::Serialize;
+use serde::ser::SerializeMap;
+use serde::{Serialize, Serializer};
 
 use crate::error::{Error, ErrorCode, Problem, Result};
 use crate::lighting::light::LightSample;
@@ -32,8 +33,8 @@ pub use crate::lighting::models::Quantity;
 pub(crate) use crate::lighting::models::{num, rgb};
 use crate::lighting::models::{Step, Steps};
 use crate::lighting::{
-    half_vector, reflect, shade_traced, view_vector, worked_steps, LightTerms, PreparedLight,
-    PreparedMaterial, Trace,
+    half_vector, reflect, shade_traced, view_vector, worked_steps, LightTerms, Param,
+    PreparedLight, PreparedMaterial, Trace,
 };
 use crate::render::prepare::SurfaceKind;
 use crate::render::shade::{flat_fragment, gouraud_fragment, phong_fragment, to_rgb8};
@@ -172,31 +173,20 @@ pub struct NormalInfo {
     pub n: Option<[f32; 3]>,
 }
 
-/// A material as the lighting models see it (colours in 0..1).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-pub struct MaterialInfo {
-    /// Base colour Cb.
-    pub base: [f32; 3],
-    /// Specular colour Cs.
-    pub spec: [f32; 3],
-    /// Ambient coefficient.
-    pub ka: f32,
-    /// Diffuse coefficient.
-    pub kd: f32,
-    /// Specular coefficient.
-    pub ks: f32,
-    /// Shininess exponent.
-    pub alpha: i32,
-    /// Roughness.
-    pub roughness: f32,
-    /// Minnaert's exponent k.
-    pub minnaert_k: f32,
-    /// Toon's number of bands.
-    pub bands: u32,
-    /// Gooch's cool colour.
-    pub cool: [f32; 3],
-    /// Gooch's warm colour.
-    pub warm: [f32; 3],
+/// A material as the lighting models see it (colours in 0..1): every
+/// parameter of [`Param::ALL`], in that order, under its prepared name
+/// ([`ParamSpec::prepared`](crate::lighting::ParamSpec::prepared)).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MaterialInfo(pub PreparedMaterial);
+
+impl Serialize for MaterialInfo {
+    fn serialize<S: Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        let mut map = s.serialize_map(Some(Param::ALL.len()))?;
+        for p in Param::ALL {
+            map.serialize_entry(p.spec().prepared, &self.0.value(p))?;
+        }
+        map.end()
+    }
 }
 
 /// One evaluation of the lighting model at a point.
@@ -448,19 +438,7 @@ pub fn explain_rendered(
             weight: weights[k],
         })
         .collect();
-    e.material = Some(MaterialInfo {
-        base: m.base.to_array(),
-        spec: m.spec.to_array(),
-        ka: m.ka,
-        kd: m.kd,
-        ks: m.ks,
-        alpha: m.alpha,
-        roughness: m.roughness,
-        minnaert_k: m.minnaert_k,
-        bands: m.bands,
-        cool: m.cool.to_array(),
-        warm: m.warm.to_array(),
-    });
+    e.material = Some(MaterialInfo(*m));
 
     let lights = &l.lights[..];
     let rule = surface.normals.rule().to_string();
@@ -773,5 +751,51 @@ fn worked(formula: Option<&str>, step: Option<Step>, value: Vec3) -> Term {
     match (formula, step) {
         (Some(formula), Some(step)) => term(formula, step.substituted, step.note, value),
         (Some(_), None) | (None, Some(_)) | (None, None) => unused(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{Colour, Material};
+
+    #[test]
+    fn the_material_serialises_under_the_documented_names() {
+        let scene = Material {
+            base_colour: Colour::new(10, 20, 30),
+            spec_colour: Colour::new(40, 50, 60),
+            ka: 0.25,
+            ks: 0.75,
+            alpha: 7,
+            roughness: 0.3,
+            minnaert_k: 1.5,
+            bands: 5,
+            cool_colour: Colour::new(1, 2, 3),
+            warm_colour: Colour::new(4, 5, 6),
+            ..Material::default()
+        };
+        let m = PreparedMaterial::new(&scene, LightingModel::HalfLambert);
+        let got = serde_json::to_string(&MaterialInfo(m)).unwrap();
+        // docs/EXPLAIN_JSON.md#material, in this order, from the fields.
+        fn j(v: &impl Serialize) -> String {
+            serde_json::to_string(v).unwrap()
+        }
+        let want = format!(
+            "{{\"base\":{},\"spec\":{},\"ka\":{},\"kd\":{},\"ks\":{},\"alpha\":{},\
+             \"roughness\":{},\"minnaert_k\":{},\"bands\":{},\"cool\":{},\"warm\":{}}}",
+            j(&m.base.to_array()),
+            j(&m.spec.to_array()),
+            j(&m.ka),
+            j(&m.kd),
+            j(&m.ks),
+            j(&m.alpha),
+            j(&m.roughness),
+            j(&m.minnaert_k),
+            j(&m.bands),
+            j(&m.cool.to_array()),
+            j(&m.warm.to_array()),
+        );
+        assert_eq!(got, want);
+        assert_eq!(m.kd, 0.5, "Half-Lambert's own kd");
     }
 }

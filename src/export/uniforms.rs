@@ -9,7 +9,8 @@
 use glam::{Mat4, Vec3, Vec4};
 
 use super::dialect::{wgsl_type, Language};
-use crate::lighting::{PreparedLight, PreparedMaterial};
+use crate::lighting::params::ParamKind;
+use crate::lighting::{Param, PreparedLight, PreparedMaterial, PreparedValue};
 use crate::render::camera::{Camera, NEAR};
 use crate::scene::{Falloff, LightType};
 
@@ -100,20 +101,39 @@ pub const LIGHT: &[Field] = &[
     ),
 ];
 
-/// The per-object material block (`docs/MODELS.md#parameters`).
-pub const MATERIAL: &[Field] = &[
-    field("base_colour", Kind::Vec3, "base colour Cb, 0..1"),
-    field("ka", Kind::Float, "ambient coefficient"),
-    field("spec_colour", Kind::Vec3, "specular colour Cs, 0..1"),
-    field("kd", Kind::Float, "diffuse coefficient"),
-    field("cool_colour", Kind::Vec3, "Gooch's cool colour, 0..1"),
-    field("ks", Kind::Float, "specular coefficient"),
-    field("warm_colour", Kind::Vec3, "Gooch's warm colour, 0..1"),
-    field("roughness", Kind::Float, "roughness, 0..1"),
-    field("alpha", Kind::Int, "shininess exponent"),
-    field("minnaert_k", Kind::Float, "Minnaert's exponent k"),
-    field("bands", Kind::Int, "Toon's number of bands"),
+/// The per-object material block (`docs/MODELS.md#parameters`): every
+/// parameter under its scene-file key, in an order std140 packs without
+/// gaps (each colour followed by a scalar), with the header comment's words.
+const MATERIAL_LAYOUT: [(Param, &str); Param::ALL.len()] = [
+    (Param::BaseColour, "base colour Cb, 0..1"),
+    (Param::Ka, "ambient coefficient"),
+    (Param::SpecColour, "specular colour Cs, 0..1"),
+    (Param::Kd, "diffuse coefficient"),
+    (Param::CoolColour, "Gooch's cool colour, 0..1"),
+    (Param::Ks, "specular coefficient"),
+    (Param::WarmColour, "Gooch's warm colour, 0..1"),
+    (Param::Roughness, "roughness, 0..1"),
+    (Param::Alpha, "shininess exponent"),
+    (Param::MinnaertK, "Minnaert's exponent k"),
+    (Param::Bands, "Toon's number of bands"),
 ];
+
+/// The material block's members, made from [`MATERIAL_LAYOUT`].
+pub const MATERIAL: &[Field] = &{
+    let mut out = [field("", Kind::Float, ""); MATERIAL_LAYOUT.len()];
+    let mut i = 0;
+    while i < out.len() {
+        let (p, doc) = MATERIAL_LAYOUT[i];
+        let kind = match p.spec().kind {
+            ParamKind::Number => Kind::Float,
+            ParamKind::Integer => Kind::Int,
+            ParamKind::Colour => Kind::Vec3,
+        };
+        out[i] = field(p.key(), kind, doc);
+        i += 1;
+    }
+    out
+};
 
 /// The size in bytes of one [`LIGHT`] in the array (a multiple of 16).
 pub const LIGHT_STRIDE: usize = 64;
@@ -300,21 +320,16 @@ pub fn light_values(l: &PreparedLight) -> Vec<Value> {
     ]
 }
 
-/// A material's values.
+/// A material's values, one per member of [`MATERIAL`].
 pub fn material_values(m: &PreparedMaterial) -> Vec<Value> {
-    vec![
-        Value::Vec3(m.base),
-        Value::Float(m.ka),
-        Value::Vec3(m.spec),
-        Value::Float(m.kd),
-        Value::Vec3(m.cool),
-        Value::Float(m.ks),
-        Value::Vec3(m.warm),
-        Value::Float(m.roughness),
-        Value::Int(m.alpha),
-        Value::Float(m.minnaert_k),
-        Value::Int(m.bands.min(i32::MAX as u32) as i32),
-    ]
+    MATERIAL_LAYOUT
+        .iter()
+        .map(|&(p, _)| match m.value(p) {
+            PreparedValue::Number(x) => Value::Float(x),
+            PreparedValue::Integer(n) => Value::Int(n),
+            PreparedValue::Colour(c) => Value::Vec3(c),
+        })
+        .collect()
 }
 
 /// The frame block's bytes.
@@ -388,6 +403,21 @@ mod tests {
         let (o, end) = offsets(MATERIAL);
         assert_eq!(o, vec![0, 12, 16, 28, 32, 44, 48, 60, 64, 68, 72]);
         assert_eq!(end, 76);
+    }
+
+    #[test]
+    fn the_material_block_holds_every_parameter_once() {
+        for p in Param::ALL {
+            let n = MATERIAL_LAYOUT.iter().filter(|(q, _)| *q == p).count();
+            assert_eq!(n, 1, "{p:?}");
+        }
+        let m = PreparedMaterial::new(
+            &crate::scene::Material::default(),
+            crate::scene::LightingModel::Phong,
+        );
+        for (f, v) in MATERIAL.iter().zip(material_values(&m)) {
+            assert_eq!(f.kind, v.kind(), "{}", f.name);
+        }
     }
 
     #[test]

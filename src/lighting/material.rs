@@ -3,10 +3,33 @@
 //! out, `docs/MODELS.md#parameters`).
 
 use glam::Vec3;
+use serde::{Serialize, Serializer};
 
 use super::models::LightingModel;
 use super::params::Param;
 use crate::scene::Material;
+
+/// A parameter's value as the lighting models read it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PreparedValue {
+    /// A number.
+    Number(f32),
+    /// An integer.
+    Integer(i32),
+    /// A colour, each channel in 0..1.
+    Colour(Vec3),
+}
+
+impl Serialize for PreparedValue {
+    /// A number, an integer, or a colour as `[r, g, b]`.
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match *self {
+            PreparedValue::Number(x) => s.serialize_f32(x),
+            PreparedValue::Integer(n) => s.serialize_i32(n),
+            PreparedValue::Colour(c) => c.to_array().serialize(s),
+        }
+    }
+}
 
 /// A material as the lighting models read it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,6 +75,26 @@ impl PreparedMaterial {
             bands: m.bands,
             cool: m.cool_colour.to_unit(),
             warm: m.warm_colour.to_unit(),
+        }
+    }
+
+    /// The value of parameter `p` (the one place that names each field by
+    /// its parameter).
+    pub fn value(&self, p: Param) -> PreparedValue {
+        let number = PreparedValue::Number;
+        let colour = PreparedValue::Colour;
+        match p {
+            Param::BaseColour => colour(self.base),
+            Param::SpecColour => colour(self.spec),
+            Param::Ka => number(self.ka),
+            Param::Kd => number(self.kd),
+            Param::Ks => number(self.ks),
+            Param::Alpha => PreparedValue::Integer(self.alpha),
+            Param::Roughness => number(self.roughness),
+            Param::MinnaertK => number(self.minnaert_k),
+            Param::Bands => PreparedValue::Integer(self.bands.min(i32::MAX as u32) as i32),
+            Param::CoolColour => colour(self.cool),
+            Param::WarmColour => colour(self.warm),
         }
     }
 

@@ -16,7 +16,7 @@ pub mod tables;
 pub mod terms;
 
 pub use light::{LightSample, PreparedLight};
-pub use material::PreparedMaterial;
+pub use material::{PreparedMaterial, PreparedValue};
 pub(crate) use models::{with_model, Model};
 pub use models::{Descriptor, LightingModel};
 pub use params::{Param, ParamKind, ParamSpec};

@@ -78,6 +78,14 @@ impl ParamValue {
 pub struct ParamSpec {
     /// The scene-file key, e.g. `roughness`.
     pub key: &'static str,
+    /// Its name in the prepared material the lighting models read
+    /// ([`super::PreparedMaterial`]) and in explain's document, e.g. `base`
+    /// for `base_colour`.
+    #[serde(skip)]
+    pub prepared: &'static str,
+    /// What it is, in a few words, e.g. `specular coefficient`.
+    #[serde(skip)]
+    pub name: &'static str,
     /// The symbol the formulas use, e.g. `Cb` or `ka`.
     pub symbol: &'static str,
     /// The kind of value.
@@ -106,6 +114,7 @@ impl ParamSpec {
 
 const fn number(
     key: &'static str,
+    name: &'static str,
     symbol: &'static str,
     min: f32,
     max: f32,
@@ -114,6 +123,8 @@ const fn number(
 ) -> ParamSpec {
     ParamSpec {
         key,
+        prepared: key,
+        name,
         symbol,
         kind: ParamKind::Number,
         min,
@@ -125,6 +136,7 @@ const fn number(
 
 const fn integer(
     key: &'static str,
+    name: &'static str,
     min: u32,
     max: u32,
     default: u32,
@@ -132,6 +144,8 @@ const fn integer(
 ) -> ParamSpec {
     ParamSpec {
         key,
+        prepared: key,
+        name,
         symbol: key,
         kind: ParamKind::Integer,
         min: min as f32,
@@ -143,12 +157,16 @@ const fn integer(
 
 const fn colour(
     key: &'static str,
+    prepared: &'static str,
+    name: &'static str,
     symbol: &'static str,
     default: [u8; 3],
     doc: &'static str,
 ) -> ParamSpec {
     ParamSpec {
         key,
+        prepared,
+        name,
         symbol,
         kind: ParamKind::Colour,
         min: 0.0,
@@ -160,18 +178,23 @@ const fn colour(
 
 const BASE_COLOUR: ParamSpec = colour(
     "base_colour",
+    "base",
+    "base colour Cb",
     "Cb",
     [255, 255, 255],
     "the surface's own colour, lit by the diffuse and ambient terms",
 );
 const SPEC_COLOUR: ParamSpec = colour(
     "spec_colour",
+    "spec",
+    "specular colour Cs",
     "Cs",
     [255, 255, 255],
     "the colour of highlights (the microfacet models' reflectance at normal incidence)",
 );
 const KA: ParamSpec = number(
     "ka",
+    "ambient coefficient",
     "ka",
     0.0,
     1.0,
@@ -180,6 +203,7 @@ const KA: ParamSpec = number(
 );
 const KD: ParamSpec = number(
     "kd",
+    "diffuse coefficient",
     "kd",
     0.5,
     1.0,
@@ -188,6 +212,7 @@ const KD: ParamSpec = number(
 );
 const KS: ParamSpec = number(
     "ks",
+    "specular coefficient",
     "ks",
     0.0,
     1.0,
@@ -196,12 +221,14 @@ const KS: ParamSpec = number(
 );
 const ALPHA: ParamSpec = integer(
     "alpha",
+    "shininess exponent",
     0,
     1000,
     10,
     "the shininess exponent: higher is a smaller, sharper highlight",
 );
 const ROUGHNESS: ParamSpec = number(
+    "roughness",
     "roughness",
     "roughness",
     0.0,
@@ -211,21 +238,33 @@ const ROUGHNESS: ParamSpec = number(
 );
 const MINNAERT_K: ParamSpec = number(
     "minnaert_k",
+    "Minnaert's exponent k",
     "k",
     0.0,
     2.0,
     0.8,
     "Minnaert's exponent: below 1 brightens the rim (velvet, the Moon), 1 is Lambert",
 );
-const BANDS: ParamSpec = integer("bands", 2, 16, 3, "Toon's number of flat diffuse bands");
+const BANDS: ParamSpec = integer(
+    "bands",
+    "Toon's number of bands",
+    2,
+    16,
+    3,
+    "Toon's number of flat diffuse bands",
+);
 const COOL_COLOUR: ParamSpec = colour(
     "cool_colour",
+    "cool",
+    "Gooch's cool colour",
     "cool",
     [0, 0, 102],
     "Gooch's colour for surfaces facing away from the light",
 );
 const WARM_COLOUR: ParamSpec = colour(
     "warm_colour",
+    "warm",
+    "Gooch's warm colour",
     "warm",
     [102, 102, 0],
     "Gooch's colour for surfaces facing the light",

@@ -113,7 +113,15 @@ impl LobeTerms {
 impl Default for LobeParams {
     /// Incidence 45° and every coefficient at its default.
     fn default() -> Self {
-        let m = Material::default();
+        LobeParams::of_material(&Material::default())
+    }
+}
+
+impl LobeParams {
+    /// The coefficients of `material` (its colours left out: a lobe is
+    /// plotted for a white material), incidence 45°, every term, no view.
+    pub fn of_material(material: &Material) -> LobeParams {
+        let m = material;
         LobeParams {
             incidence: 45.0,
             ka: m.ka,
@@ -125,24 +133,6 @@ impl Default for LobeParams {
             bands: m.bands,
             terms: LobeTerms::All,
             view: None,
-        }
-    }
-}
-
-impl LobeParams {
-    /// The coefficients of `material` (its colours left out: a lobe is
-    /// plotted for a white material), every other field at its default.
-    pub fn of_material(material: &Material) -> LobeParams {
-        let m = material;
-        LobeParams {
-            ka: m.ka,
-            kd: m.kd,
-            ks: m.ks,
-            alpha: m.alpha,
-            roughness: m.roughness,
-            minnaert_k: m.minnaert_k,
-            bands: m.bands,
-            ..LobeParams::default()
         }
     }
 
