@@ -206,7 +206,7 @@ pub fn compare_with_overlay(
 ) -> Result<Image> {
     options.check()?;
     let (w, h) = (options.width, options.height);
-    let lay = layout(
+    let mut lay = layout(
         by,
         w,
         h,
@@ -224,7 +224,7 @@ pub fn compare_with_overlay(
         SHEET_BACKGROUND,
     );
     let mut renderer = Renderer::new();
-    for panel in &lay.panels {
+    for panel in &mut lay.panels {
         let opts = RenderOptions {
             lighting: Some(panel.lighting),
             shading: Some(panel.shading),
@@ -235,6 +235,10 @@ pub fn compare_with_overlay(
             light: None,
         });
         renderer.render(scene, &opts)?;
+        // A quantity scaled to fit says so in its label.
+        if let Some(note) = renderer.lighting().quantity.and_then(|q| q.scale_note()) {
+            panel.label = format!("{} {note}", panel.label);
+        }
         let mut img = renderer.image().clone();
         if let Some((x, y)) = overlay_pixel {
             let e = explain_rendered(&renderer, scene, &opts, x, y)?;

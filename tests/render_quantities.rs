@@ -200,3 +200,32 @@ fn flat_shading_gives_a_quantity_one_value_per_polygon() {
     // The front face's normal is +z: (N + 1)/2 = (0.5, 0.5, 1).
     assert_eq!(&px[centre..centre + 3], &[128, 128, 255]);
 }
+
+#[test]
+fn a_sum_over_several_lights_is_divided_by_its_largest_value_at_the_vertices() {
+    // Two directional lights from the same direction: N·L sums to 2·(N·L)⁺,
+    // largest (2, within the tessellation) where N is the direction, so the
+    // channel shows (N·L)⁺ itself rather than a saturated 2·(N·L)⁺.
+    let d = Vec3::new(1.0, 2.0, 2.0).normalize();
+    let dir = |d: Vec3| {
+        format!(
+            r#"{{ "type": "directional", "direction": [{}, {}, {}] }}"#,
+            -d.x, -d.y, -d.z
+        )
+    };
+    let scene = sphere_scene(&format!("{}, {}", dir(d), dir(d)));
+    let px = channel(&scene, ShadingModel::Phong, "ndotl");
+    let one = |p: Vec3| Vec3::splat(((p - CENTRE) / RADIUS).dot(d).max(0.0));
+    assert_agrees("ndotl of two lights", agreement(&scene, &px, one));
+
+    // Two point lights of intensity 60 at one place, inverse-square: the
+    // sum 120/d² is largest at the sphere's nearest point to them, at
+    // d₀ = |light − centre| − r, so the channel shows d₀²/d².
+    let at = Vec3::new(8.0, 9.0, 9.0);
+    let point = r#"{ "type": "point", "position": [8, 9, 9], "intensity": 60, "falloff": "inverse-square" }"#;
+    let scene = sphere_scene(&format!("{point}, {point}"));
+    let px = channel(&scene, ShadingModel::Phong, "attenuation");
+    let d0 = (at - CENTRE).length() - RADIUS;
+    let share = |p: Vec3| Vec3::splat(d0 * d0 / (at - p).length_squared());
+    assert_agrees("attenuation of two lights", agreement(&scene, &px, share));
+}

@@ -77,6 +77,13 @@ pub fn run(args: RenderArgs) -> i32 {
         Err(e) => return super::report(&e),
     };
     let rendered = begun.elapsed();
+    if let Some(note) = renderer.lighting().quantity.and_then(|q| q.scale_note()) {
+        errln!(
+            "the {} channel is shown {note}: its largest value at the scene's vertices \
+             is white (docs/MODELS.md#channels)",
+            channel.name()
+        );
+    }
     if let Err(e) = lightlab::io::write_atomic(&args.output, &png, args.force) {
         return super::report(&e);
     }

@@ -229,13 +229,51 @@ pub struct QuantityFrame {
     pub forward: Vec3,
     /// 1 / the depth of the farthest vertex (0 when there is none).
     pub depth_scale: f32,
+    /// What the quantity is multiplied by before it is clamped: for a sum
+    /// over lights (`ndotl`, `attenuation`, `spot`), 1 / its largest value
+    /// at the scene's vertices where that exceeds 1, so several lights do
+    /// not saturate the picture ([`QuantityFrame::scale_for`]); else 1.
+    pub scale: f32,
+}
+
+impl QuantityFrame {
+    /// The [`QuantityFrame::scale`] of `quantity` over the scene's vertices
+    /// (`positions` with unit `normals`): 1 / the largest channel of the
+    /// unscaled sum where it exceeds 1, else 1. The normal and the depth
+    /// are never scaled (they are in 0..1 by construction).
+    pub fn scale_for(&self, lights: &[PreparedLight], positions: &[Vec3], normals: &[Vec3]) -> f32 {
+        match self.quantity {
+            Quantity::Normal | Quantity::Depth => 1.0,
+            Quantity::NdotL | Quantity::Attenuation | Quantity::Spot => {
+                let largest = positions
+                    .iter()
+                    .zip(normals)
+                    .map(|(&p, &n)| unscaled(self, lights, p, n).max_element())
+                    .fold(1.0f32, f32::max);
+                1.0 / largest
+            }
+        }
+    }
+
+    /// How the picture's values relate to the quantity, for labels: `None`
+    /// when they are the quantity itself, else "÷ 2.41" (the largest value
+    /// at the scene's vertices).
+    pub fn scale_note(&self) -> Option<String> {
+        (self.scale != 1.0).then(|| format!("÷ {}", crate::lighting::models::num(1.0 / self.scale)))
+    }
 }
 
 /// The value of `frame`'s quantity at surface point `p` with unit normal
-/// `n`, each channel clamped to 0..1 like a colour
-/// (`docs/MODELS.md#channels`).
+/// `n`, times the frame's scale and each channel clamped to 0..1 like a
+/// colour (`docs/MODELS.md#channels`).
 #[inline]
 pub fn quantity(frame: &QuantityFrame, lights: &[PreparedLight], p: Vec3, n: Vec3) -> Vec3 {
+    (unscaled(frame, lights, p, n) * frame.scale).clamp(Vec3::ZERO, Vec3::ONE)
+}
+
+/// [`quantity`] before the frame's scale and the clamp.
+#[inline]
+fn unscaled(frame: &QuantityFrame, lights: &[PreparedLight], p: Vec3, n: Vec3) -> Vec3 {
     let lit = || {
         lights
             .iter()
@@ -243,7 +281,7 @@ pub fn quantity(frame: &QuantityFrame, lights: &[PreparedLight], p: Vec3, n: Vec
             .filter(|(k, _)| frame.light.is_none_or(|l| l == *k))
             .filter_map(|(_, light)| light.sample(p).map(|s| (light, s)))
     };
-    let v = match frame.quantity {
+    match frame.quantity {
         Quantity::Normal => (n + Vec3::ONE) * 0.5,
         Quantity::NdotL => Vec3::splat(lit().map(|(_, s)| n.dot(s.l).max(0.0)).sum()),
         Quantity::Attenuation => lit()
@@ -264,6 +302,5 @@ pub fn quantity(frame: &QuantityFrame, lights: &[PreparedLight], p: Vec3, n: Vec
                 .sum(),
         ),
         Quantity::Depth => Vec3::splat((p - frame.eye).dot(frame.forward) * frame.depth_scale),
-    };
-    v.clamp(Vec3::ZERO, Vec3::ONE)
+    }
 }

@@ -503,13 +503,16 @@ impl Lighting {
                 .iter()
                 .map(|&p| camera.to_camera(p).z)
                 .fold(0.0f32, f32::max);
-            QuantityFrame {
+            let mut frame = QuantityFrame {
                 quantity: q,
                 light: view.light,
                 eye: camera.eye,
                 forward: camera.forward,
                 depth_scale: if far > 0.0 { 1.0 / far } else { 0.0 },
-            }
+                scale: 1.0,
+            };
+            frame.scale = frame.scale_for(&self.lights, &geometry.positions, &geometry.normals);
+            frame
         });
         let (lights, eye, materials) = (&self.lights[..], self.eye, &self.materials[..]);
         let all = &self.constants[..];
