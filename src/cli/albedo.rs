@@ -47,6 +47,9 @@ pub fn run(args: AlbedoArgs) -> i32 {
         Ok(c) => c,
         Err(e) => return super::report(&e),
     };
+    if let Err(e) = args.material.read_by(&models) {
+        return super::report(&e);
+    }
     let params = args.material.params(0.0, 0.0);
     let curves = match albedo_curves(&models, &params) {
         Ok(c) => c,

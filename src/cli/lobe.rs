@@ -99,6 +99,9 @@ pub fn run(args: LobeArgs) -> i32 {
         Ok(c) => c,
         Err(e) => return super::report(&e),
     };
+    if let Err(e) = args.material.read_by(&models) {
+        return super::report(&e);
+    }
     let terms = match LobeTerms::from_name(&args.terms) {
         Some(t) => t,
         None => {

@@ -26,6 +26,9 @@ pub struct MaterialFlags {
     pub material: Material,
     /// Every alpha given.
     pub alpha: Vec<u32>,
+    /// The parameters given on the command line (not left at their
+    /// defaults), in [`Param::ALL`]'s order.
+    pub given: Vec<Param>,
 }
 
 /// The flag of parameter `p`; `None` for the parameters that are not flags.
@@ -103,6 +106,7 @@ impl FromArgMatches for MaterialFlags {
         let mut flags = MaterialFlags {
             material: LobeParams::default().material(),
             alpha: Vec::new(),
+            given: Vec::new(),
         };
         flags.update_from_arg_matches(m)?;
         Ok(flags)
@@ -113,6 +117,10 @@ impl FromArgMatches for MaterialFlags {
             let given = values(m, p)?;
             if let Some(&first) = given.first() {
                 self.material.set(p, first);
+            }
+            let typed = m.value_source(p.key()) == Some(clap::parser::ValueSource::CommandLine);
+            if typed && !self.given.contains(&p) {
+                self.given.push(p);
             }
             if p == SEVERAL {
                 self.alpha = given
@@ -171,6 +179,56 @@ impl MaterialFlags {
         }
         Ok(())
     }
+}
+
+impl MaterialFlags {
+    /// Refuses a parameter given on the command line that none of `models`
+    /// reads (INVALID_OPTION: `lobe --lighting ggx --alpha 10,100` would
+    /// draw GGX once and ignore the flag), naming the models that do read it.
+    pub fn read_by(&self, models: &[LightingModel]) -> Result<(), lightlab::Error> {
+        let unread = self
+            .given
+            .iter()
+            .find(|&&p| !models.iter().any(|m| m.descriptor().reads(p)));
+        let Some(&p) = unread else {
+            return Ok(());
+        };
+        let names = |ms: &mut dyn Iterator<Item = &LightingModel>| {
+            ms.map(|m| m.descriptor().name)
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let readers = names(
+            &mut LightingModel::ALL
+                .iter()
+                .filter(|m| m.descriptor().reads(p)),
+        );
+        let flag = format!("--{}", p.key().replace('_', "-"));
+        let value = values_text(self, p).unwrap_or_default();
+        Err(lightlab::Error::one(
+            lightlab::Problem::new(
+                lightlab::ErrorCode::InvalidOption,
+                format!(
+                    "none of the models plotted ({}) reads {}; the models that do: {} \
+                     (docs/MODELS.md#parameters)",
+                    names(&mut models.iter()),
+                    p.key(),
+                    readers
+                ),
+            )
+            .field(flag)
+            .value(value),
+        ))
+    }
+}
+
+/// The value(s) of given parameter `p` as the command line wrote them.
+fn values_text(flags: &MaterialFlags, p: Param) -> Option<String> {
+    if p == SEVERAL {
+        let all: Vec<String> = flags.alpha.iter().map(u32::to_string).collect();
+        return Some(all.join(","));
+    }
+    flags.material.get(p).map(text)
 }
 
 /// The models named by `--lighting` (repeated or comma-separated), each
