@@ -55,10 +55,10 @@ pub fn run(args: AlbedoArgs) -> i32 {
     if let (Some(path), Some(format)) = (&args.output, format) {
         let result = match format {
             Format::Svg => albedo_svg(&curves, width, height)
-                .and_then(|text| lightlab::io::write_atomic(path, text.as_bytes(), args.force)),
-            Format::Png => {
-                albedo_png(&curves, width, height).and_then(|img| img.save_png(path, args.force))
-            }
+                .and_then(|text| output::write(path, text.as_bytes(), args.force)),
+            Format::Png => albedo_png(&curves, width, height)
+                .and_then(|img| img.encode_png())
+                .and_then(|png| output::write(path, &png, args.force)),
         };
         if let Err(e) = result {
             return super::report(&e);

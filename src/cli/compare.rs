@@ -211,7 +211,10 @@ pub fn run(args: CompareArgs) -> i32 {
         Ok(s) => s,
         Err(e) => return super::report(&e),
     };
-    if let Err(e) = sheet.save_png(&args.output, args.force) {
+    if let Err(e) = sheet
+        .encode_png()
+        .and_then(|png| output::write(&args.output, &png, args.force))
+    {
         return super::report(&e);
     }
     outln!(

@@ -78,7 +78,7 @@ pub fn run(args: ExportArgs) -> i32 {
         }
     };
     for (path, text) in files.iter().zip(&texts) {
-        if let Err(e) = lightlab::io::write_atomic(path, text.as_bytes(), args.force) {
+        if let Err(e) = output::write(path, text.as_bytes(), args.force) {
             return super::report(&e);
         }
     }

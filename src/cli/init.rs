@@ -18,7 +18,8 @@ pub struct InitArgs {
 /// Runs `lightlab init`: writes the default scene (docs/SCENE_FORMAT.md#the-default-scene), atomically,
 /// refusing to overwrite an existing file unless `--force`.
 pub fn run(args: InitArgs) -> i32 {
-    match Scene::default().save(&args.scene, args.force) {
+    let text = lightlab::io::scene_to_json(&Scene::default());
+    match super::output::write(&args.scene, text.as_bytes(), args.force) {
         Ok(()) => {
             outln!("wrote the default scene to {}", args.scene.display());
             0

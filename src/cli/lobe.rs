@@ -126,10 +126,12 @@ pub fn run(args: LobeArgs) -> i32 {
     };
     for (path, svg) in &writes {
         let text = |t: lightlab::Result<String>| {
-            t.and_then(|t| lightlab::io::write_atomic(path, t.as_bytes(), args.force))
+            t.and_then(|t| output::write(path, t.as_bytes(), args.force))
         };
-        let png =
-            |i: lightlab::Result<lightlab::Image>| i.and_then(|i| i.save_png(path, args.force));
+        let png = |i: lightlab::Result<lightlab::Image>| {
+            i.and_then(|i| i.encode_png())
+                .and_then(|png| output::write(path, &png, args.force))
+        };
         let result = match (*svg, args.plot) {
             (true, Plot::Polar) => text(lobe_svg(&curves, &params, width, height)),
             (true, Plot::Cartesian) => text(lobe_cartesian_svg(&curves, &params, width, height)),

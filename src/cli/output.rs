@@ -4,6 +4,7 @@
 
 use std::path::Path;
 
+use lightlab::io::atomic::{destination, Refusal};
 use lightlab::{Error, ErrorCode, Problem};
 
 /// A file format a subcommand writes.
@@ -68,25 +69,37 @@ pub fn check(path: &Path, force: bool, formats: &[Format]) -> Result<Format, Err
     }
 }
 
-/// Whether `path` can be written: not a directory, and not an existing
-/// file unless `force` (both INVALID_FILE_NAME).
+/// Whether `path` can be written (see `lightlab::io::atomic::destination`):
+/// nothing there, or a regular file (a symlink's target included) with
+/// `force`; everything else is refused with INVALID_FILE_NAME.
 pub fn writable(path: &Path, force: bool) -> Result<(), Error> {
-    let shown = path.display().to_string();
-    if path.is_dir() {
-        return Err(Problem::new(
-            ErrorCode::InvalidFileName,
-            "the output path is a directory; name a file to write",
-        )
-        .file(shown)
-        .into());
+    match destination(path, force) {
+        Ok(_) => Ok(()),
+        Err(r) => Err(refusal(path, r)),
     }
-    if !force && path.exists() {
-        return Err(Problem::new(
-            ErrorCode::InvalidFileName,
-            "the file exists; lightlab never overwrites a file unless --force is given",
-        )
-        .file(shown)
-        .into());
-    }
-    Ok(())
+}
+
+/// The refusal in the command line's words: `--force` for the library's
+/// `overwrite` argument.
+fn refusal(path: &Path, r: Refusal) -> Error {
+    let rule = match &r {
+        Refusal::Exists => {
+            "the file exists; lightlab never overwrites a file unless --force is given".to_string()
+        }
+        Refusal::Directory
+        | Refusal::NotRegular { .. }
+        | Refusal::Dangling { .. }
+        | Refusal::Unreadable(_) => r.rule(),
+    };
+    Problem::new(ErrorCode::InvalidFileName, rule)
+        .file(path.display().to_string())
+        .into()
+}
+
+/// Writes `bytes` to `path` atomically. What is there is looked at again
+/// first (see [`writable`]), so that a refusal is in the command line's
+/// words unless the path changes in between.
+pub fn write(path: &Path, bytes: &[u8], force: bool) -> Result<(), Error> {
+    writable(path, force)?;
+    lightlab::io::write_atomic(path, bytes, force)
 }

@@ -77,7 +77,7 @@ pub fn run(args: RenderArgs) -> i32 {
         Err(e) => return super::report(&e),
     };
     let rendered = begun.elapsed();
-    if let Err(e) = lightlab::io::write_atomic(&args.output, &png, args.force) {
+    if let Err(e) = output::write(&args.output, &png, args.force) {
         return super::report(&e);
     }
     if args.verbose {

@@ -1,5 +1,13 @@
 //! Atomic file writing (docs/SCENE_FORMAT.md#error-codes): never overwrite without permission, never
-//! leave a half-written file, and leave no temporary file behind.
+//! leave a half-written file, leave no temporary file behind, and replace
+//! nothing but a regular file.
+//!
+//! What is at the destination decides ([`destination`]): nothing, or a
+//! regular file that may be overwritten, is written; a symlink is followed to
+//! its final target, which is written in its own directory (the link stays a
+//! link) when it is a regular file and refused otherwise; a directory, a
+//! device, a FIFO or a socket is refused, so that a rename never puts a file
+//! where one of them was.
 //!
 //! On Linux the data is written to an unnamed file in the destination's
 //! directory (`O_TMPFILE`), which gets a name only once it is complete: a
@@ -33,17 +41,14 @@ pub const PORTABLE_VAR: &str = "LIGHTLAB_TEST_PORTABLE_WRITE";
 /// Writes `bytes` to `path` through a temporary file in the same directory,
 /// so readers see the old file or the whole new one.
 ///
-/// A directory at `path` is always refused (INVALID_FILE_NAME); an existing
-/// `path` is refused with INVALID_FILE_NAME unless `overwrite`. On any
-/// failure the destination is untouched and no temporary file remains.
+/// Only a regular file is ever replaced, and only when `overwrite`: what
+/// else may be at `path` is refused as [`destination`] says, with
+/// INVALID_FILE_NAME. A symlink is followed, and its final target written
+/// in the target's own directory. On any failure the destination is
+/// untouched and no temporary file remains.
 pub fn write_atomic(path: &Path, bytes: &[u8], overwrite: bool) -> Result<()> {
-    let target = Target::new(path);
-    if path.is_dir() {
-        return Err(target.problem("the output path is a directory; name a file to write"));
-    }
-    if path.exists() && !overwrite {
-        return Err(target.exists());
-    }
+    let dest = destination(path, overwrite).map_err(|r| r.into_error(path))?;
+    let target = Target::new(&dest);
     sweep_stale(&target.dir, &target.name);
     #[cfg(target_os = "linux")]
     if std::env::var_os(PORTABLE_VAR).is_none() {
@@ -52,6 +57,149 @@ pub fn write_atomic(path: &Path, bytes: &[u8], overwrite: bool) -> Result<()> {
         }
     }
     write_named(&target, bytes, overwrite)
+}
+
+/// Why a path cannot be written (see [`destination`]).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum Refusal {
+    /// A directory is there (or a symlink's target is one).
+    Directory,
+    /// A regular file is there (or a symlink to one), and overwriting was
+    /// not asked for.
+    Exists,
+    /// Something that is not a regular file is there: `kind` says what
+    /// ("a FIFO"), `link` the symlink's own target when `path` is one.
+    NotRegular {
+        /// What is there, with its article.
+        kind: &'static str,
+        /// Where the symlink at the path points, when it is one.
+        link: Option<PathBuf>,
+    },
+    /// A symlink whose target does not exist.
+    Dangling {
+        /// Where it points.
+        link: PathBuf,
+    },
+    /// The path cannot be looked at.
+    Unreadable(String),
+}
+
+impl Refusal {
+    /// The rule broken, in words (speaking of the `overwrite` argument for
+    /// [`Refusal::Exists`]; a command line gives its own flag instead).
+    pub fn rule(&self) -> String {
+        match self {
+            Refusal::Directory => "the output path is a directory; name a file to write".into(),
+            Refusal::Exists => {
+                "the file exists; it is replaced only when the `overwrite` argument is true".into()
+            }
+            Refusal::NotRegular { kind, link } => {
+                let what = match link {
+                    Some(l) => format!("a symlink to {}, which is {kind}", l.display()),
+                    None => (*kind).to_string(),
+                };
+                format!("the output path is {what}; only a regular file is ever replaced by a write")
+            }
+            Refusal::Dangling { link } => format!(
+                "the output path is a symlink to {}, which does not exist; a symlink is written through only to a regular file",
+                link.display()
+            ),
+            Refusal::Unreadable(why) => format!("cannot look at the output path: {why}"),
+        }
+    }
+
+    /// The refusal as an error about `path` (INVALID_FILE_NAME).
+    pub fn into_error(self, path: &Path) -> Error {
+        Problem::new(ErrorCode::InvalidFileName, self.rule())
+            .file(path.display().to_string())
+            .into()
+    }
+}
+
+/// The file a write of `path` goes to, or why none may: `path` itself when
+/// nothing is there, or a regular file is there and `overwrite`; a
+/// symlink's final target when that is a regular file and `overwrite`.
+/// A directory, a device, a FIFO or a socket (at `path` or at the end of
+/// its symlinks) is always refused, and so is a dangling symlink; an
+/// existing regular file is refused unless `overwrite`.
+pub fn destination(path: &Path, overwrite: bool) -> std::result::Result<PathBuf, Refusal> {
+    let unreadable = |e: std::io::Error| Refusal::Unreadable(e.to_string());
+    let own = match fs::symlink_metadata(path) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(path.to_path_buf()),
+        Err(e) => return Err(unreadable(e)),
+    };
+    let link = if own.file_type().is_symlink() {
+        Some(fs::read_link(path).map_err(unreadable)?)
+    } else {
+        None
+    };
+    let meta = match &link {
+        None => own,
+        Some(l) => match fs::metadata(path) {
+            Ok(m) => m,
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+                return Err(Refusal::Dangling { link: l.clone() })
+            }
+            Err(e) => return Err(unreadable(e)),
+        },
+    };
+    match kind(&meta.file_type()) {
+        Kind::Regular if !overwrite => Err(Refusal::Exists),
+        Kind::Regular => match link {
+            None => Ok(path.to_path_buf()),
+            Some(_) => fs::canonicalize(path).map_err(unreadable),
+        },
+        Kind::Directory => Err(Refusal::Directory),
+        Kind::Other(kind) => Err(Refusal::NotRegular { kind, link }),
+    }
+}
+
+/// What a file is, as far as replacing it goes.
+enum Kind {
+    Regular,
+    Directory,
+    /// Anything else, named with its article ("a FIFO").
+    Other(&'static str),
+}
+
+fn kind(t: &fs::FileType) -> Kind {
+    if t.is_file() {
+        return Kind::Regular;
+    }
+    if t.is_dir() {
+        return Kind::Directory;
+    }
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        let named = [
+            (t.is_char_device(), "a character device"),
+            (t.is_block_device(), "a block device"),
+            (t.is_fifo(), "a FIFO (named pipe)"),
+            (t.is_socket(), "a socket"),
+            (t.is_symlink(), "a symlink"),
+        ];
+        if let Some((_, name)) = named.iter().find(|(is, _)| *is) {
+            return Kind::Other(name);
+        }
+    }
+    Kind::Other("not a regular file")
+}
+
+/// Refuses, just before a temporary file takes its name, a destination
+/// that has meanwhile become something other than a regular file.
+fn still_replaceable(target: &Target) -> Result<()> {
+    match fs::symlink_metadata(target.path) {
+        Ok(m) => match kind(&m.file_type()) {
+            Kind::Regular => Ok(()),
+            Kind::Directory => Err(Refusal::Directory.into_error(target.path)),
+            Kind::Other(kind) => {
+                Err(Refusal::NotRegular { kind, link: None }.into_error(target.path))
+            }
+        },
+        Err(_) => Ok(()),
+    }
 }
 
 /// The destination of a write, and the names around it.
@@ -91,7 +239,7 @@ impl<'p> Target<'p> {
     }
 
     fn exists(&self) -> Error {
-        self.problem("the file exists; lightlab never overwrites a file unless --force is given")
+        Refusal::Exists.into_error(self.path)
     }
 
     fn io(&self, what: &str, e: std::io::Error) -> Error {
@@ -185,6 +333,7 @@ fn write_named(target: &Target, bytes: &[u8], overwrite: bool) -> Result<()> {
         if !overwrite && target.path.exists() {
             return Err(target.exists());
         }
+        still_replaceable(target)?;
         fs::rename(tmp, target.path).map_err(|e| target.io("cannot write the file", e))
     })();
     if result.is_err() {
@@ -205,7 +354,7 @@ mod unnamed {
     use rustix::fs::{linkat, openat, AtFlags, Mode, OFlags, CWD};
     use rustix::io::Errno;
 
-    use super::{pause_if_asked, sync_dir, Target};
+    use super::{pause_if_asked, still_replaceable, sync_dir, Target};
     use crate::error::Result;
 
     /// Writes through an unnamed file; `None` when this system or file
@@ -254,8 +403,11 @@ mod unnamed {
             linked = link(tmp);
         }
         let result = linked
-            .map_err(std::io::Error::from)
-            .and_then(|()| fs::rename(tmp, target.path));
+            .map_err(|e| target.io("cannot write the file", e.into()))
+            .and_then(|()| still_replaceable(target))
+            .and_then(|()| {
+                fs::rename(tmp, target.path).map_err(|e| target.io("cannot write the file", e))
+            });
         match result {
             Ok(()) => {
                 sync_dir(&target.dir);
@@ -263,7 +415,7 @@ mod unnamed {
             }
             Err(e) => {
                 let _ = fs::remove_file(tmp);
-                Err(target.io("cannot write the file", e))
+                Err(e)
             }
         }
     }
