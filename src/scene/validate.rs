@@ -14,6 +14,8 @@
 //!   be normalised).
 //! - positions are checked against the room only when the room's extents are
 //!   themselves valid.
+//! - objects that together would have more triangles than a scene may hold
+//!   (the renderer's limit): INVALID_MESH, field `Object`.
 
 // `!(v > lo)` is deliberate throughout: it is true for NaN, so NaN is refused.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -22,6 +24,7 @@ use glam::Vec3;
 
 use super::model::{LightSource, Material, Object, Observer, Scene};
 use crate::error::{Error, ErrorCode, Problem, Result};
+use crate::geometry::shapes::MAX_SCENE_TRIANGLES;
 use crate::lighting::params::{Param, ParamValue};
 
 /// Largest room extent on any axis.
@@ -85,6 +88,7 @@ pub fn problems(scene: &Scene) -> Vec<Problem> {
     }
     observer(&mut out, &scene.observer, room);
     overlaps(&mut out, scene);
+    triangles(&mut out, scene);
     out
 }
 
@@ -329,6 +333,59 @@ fn observer(out: &mut Vec<Problem>, o: &Observer, room: Option<Vec3>) {
     );
     direction(out, "Observer.direction".into(), o.direction, true);
     range(out, "Observer.fov", o.fov, 0.0, true, Some((180.0, true)));
+}
+
+/// The most objects a refusal of the scene's triangle count names one by one.
+const NAMED_OBJECTS: usize = 4;
+
+/// INVALID_MESH when the objects together would have more triangles than a
+/// scene may ([`MAX_SCENE_TRIANGLES`]): the limit the renderer refuses a
+/// scene by, so that a scene that passes validation is one it draws. Names
+/// the count, the limit, and the objects with the most triangles.
+fn triangles(out: &mut Vec<Problem>, scene: &Scene) {
+    // A detail over its shape's range is its own problem; counted at the
+    // range's end, it adds no second one here.
+    let counts: Vec<(usize, &Object, u64)> = scene
+        .objects
+        .iter()
+        .enumerate()
+        .map(|(i, o)| {
+            let detail = o.effective_detail().min(o.shape.max_detail());
+            (i, o, o.shape.triangle_count(detail))
+        })
+        .collect();
+    let total = counts.iter().map(|c| c.2).fold(0u64, u64::saturating_add);
+    if total <= MAX_SCENE_TRIANGLES {
+        return;
+    }
+    let mut largest = counts.clone();
+    largest.sort_by(|a, b| b.2.cmp(&a.2).then(a.0.cmp(&b.0)));
+    let mut named: Vec<String> = largest
+        .iter()
+        .take(NAMED_OBJECTS)
+        .map(|(i, o, n)| {
+            format!(
+                "Object[{i}], a {} at detail {}: {n}",
+                o.shape.name(),
+                o.effective_detail()
+            )
+        })
+        .collect();
+    if largest.len() > NAMED_OBJECTS {
+        named.push(format!("{} more objects", largest.len() - NAMED_OBJECTS));
+    }
+    out.push(
+        Problem::new(
+            ErrorCode::InvalidMesh,
+            format!(
+                "the objects together would have {total} triangles ({}); at most \
+                 {MAX_SCENE_TRIANGLES} are allowed in one scene: lower their detail",
+                named.join("; ")
+            ),
+        )
+        .field("Object")
+        .value(format!("{total} triangles")),
+    );
 }
 
 fn overlaps(out: &mut Vec<Problem>, scene: &Scene) {
