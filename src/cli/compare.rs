@@ -202,6 +202,12 @@ pub fn run(args: CompareArgs) -> i32 {
         Ok((both, _)) => both,
         Err(e) => return super::report(&e),
     };
+    if let Some(p) = pixel {
+        let panel = (opts.width, opts.height);
+        if let Err(e) = super::explain::pixel_inside(p, panel, "--overlay", "panel") {
+            return super::report(&e);
+        }
+    }
     let scene = match super::scene_arg::load_scene_arg(args.scene.as_deref(), args.defaults) {
         Ok(s) => s,
         Err(code) => return code,

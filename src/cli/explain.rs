@@ -41,6 +41,30 @@ pub fn parse_pixel(text: &str, field: &str) -> Result<(u32, u32), Error> {
     Ok((x, y))
 }
 
+/// Refuses a pixel outside a `width`×`height` picture: COEFFICIENT_TOO_HIGH
+/// (the value is a number over its range) on `field`, naming the value and
+/// the picture's size.
+pub fn pixel_inside(
+    (x, y): (u32, u32),
+    (width, height): (u32, u32),
+    field: &str,
+    what: &str,
+) -> Result<(), Error> {
+    if x < width && y < height {
+        return Ok(());
+    }
+    Err(Error::one(
+        Problem::new(
+            ErrorCode::CoefficientTooHigh,
+            format!(
+                "the pixel must lie in the {width}x{height} {what}: 0 ≤ X < {width}, 0 ≤ Y < {height}"
+            ),
+        )
+        .field(field)
+        .value(format!("{x},{y}")),
+    ))
+}
+
 /// Runs `lightlab explain`.
 pub fn run(args: ExplainArgs) -> i32 {
     // Like `render` (the pixel is explained from a rendered frame): this
@@ -50,7 +74,10 @@ pub fn run(args: ExplainArgs) -> i32 {
         Ok(p) => p,
         Err(e) => return super::report(&e),
     };
-    let opts = match args.models.options() {
+    let opts = match args.models.options().and_then(|o| {
+        pixel_inside((x, y), (o.width, o.height), "--pixel", "picture")?;
+        Ok(o)
+    }) {
         Ok(o) => o,
         Err(e) => return super::report(&e),
     };

@@ -57,6 +57,41 @@ fn addresses(host: &str, port: u16) -> Result<Vec<SocketAddr>, Error> {
     }
 }
 
+/// Why the lab cannot listen, with an honest code: BUSY (exit 1) for a
+/// port another program holds; INVALID_OPTION on `--host` or `--port`
+/// (exit 2) for an address not of this machine or a port this user may not
+/// take; INTERNAL (exit 1) otherwise.
+fn not_listening(args: &ServeArgs, e: &std::io::Error) -> Error {
+    use std::io::ErrorKind;
+    let at = format!("{}:{}", args.host, args.port);
+    let problem = match e.kind() {
+        ErrorKind::AddrInUse => Problem::new(
+            ErrorCode::Busy,
+            format!(
+                "cannot listen on {at}: another program is using the port ({e}); \
+                 choose another with --port, or --port 0 for a free one"
+            ),
+        ),
+        ErrorKind::AddrNotAvailable => Problem::new(
+            ErrorCode::InvalidOption,
+            format!("cannot listen on {at}: not an address of this machine ({e})"),
+        )
+        .field("--host")
+        .value(args.host.as_str()),
+        ErrorKind::PermissionDenied => Problem::new(
+            ErrorCode::InvalidOption,
+            format!(
+                "cannot listen on {at}: this user may not take that port ({e}); \
+                 ports below 1024 usually need privileges"
+            ),
+        )
+        .field("--port")
+        .value(args.port.to_string()),
+        _ => Problem::new(ErrorCode::Internal, format!("cannot listen on {at}: {e}")),
+    };
+    problem.into()
+}
+
 /// Runs `lightlab serve`: prints the page's address and serves until stopped.
 pub fn run(args: ServeArgs) -> i32 {
     let addrs = match addresses(&args.host, args.port) {
@@ -72,10 +107,7 @@ pub fn run(args: ServeArgs) -> i32 {
     let host = args.host.trim_start_matches('[').trim_end_matches(']');
     let mut lab = match Lab::bind(&addrs[..], &scene) {
         Ok(lab) => lab,
-        Err(e) => {
-            errln!("cannot listen on {}:{}: {e}", args.host, args.port);
-            return 1;
-        }
+        Err(e) => return super::report(&not_listening(&args, &e)),
     };
     // A --host given by name is a name the lab answers to, on its port.
     if host.parse::<IpAddr>().is_err() {
