@@ -2,22 +2,17 @@
 //! over its range, a port in use is BUSY, and the library's refusal to
 //! overwrite speaks of its own argument rather than a command-line flag.
 
+mod common;
+
 use std::fs;
 use std::path::PathBuf;
-use std::process::{Command, Output, Stdio};
+use std::process::Output;
 
-const BIN: &str = env!("CARGO_BIN_EXE_lightlab");
+use common::cli::{stderr, Dir};
 
+/// Runs `lightlab ARGS` (commands that write nothing).
 fn run(args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .stdin(Stdio::null())
-        .output()
-        .expect("run lightlab")
-}
-
-fn stderr(out: &Output) -> String {
-    String::from_utf8_lossy(&out.stderr).into_owned()
+    common::cli::run(&std::env::temp_dir(), args)
 }
 
 #[test]
@@ -91,14 +86,12 @@ fn a_port_in_use_is_busy() {
 
 #[test]
 fn the_library_refuses_to_overwrite_in_its_own_words() {
-    let dir = std::env::temp_dir().join(format!("lightlab-refusals-{}", std::process::id()));
-    fs::create_dir_all(&dir).unwrap();
-    let path: PathBuf = dir.join("taken.png");
+    let dir = Dir::new("refusals-library");
+    let path: PathBuf = dir.0.join("taken.png");
     fs::write(&path, b"old").unwrap();
     let image = lightlab::Image::new(2, 2);
     let err = image.save_png(&path, false).unwrap_err();
     let scene = lightlab::Scene::default().save(&path, false).unwrap_err();
-    let _ = fs::remove_dir_all(&dir);
     for e in [err, scene] {
         assert_eq!(e.code(), lightlab::ErrorCode::InvalidFileName);
         let rule = &e.problems[0].rule;

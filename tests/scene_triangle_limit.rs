@@ -3,23 +3,13 @@
 //! under the limit passes both. The counts come from the tessellation
 //! itself (the meshes built), not from a number written down here.
 
-use std::fs;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output, Stdio};
+mod common;
 
+use std::fs;
+
+use common::cli::{run, stderr, Dir};
 use lightlab::geometry::shapes::{unit_shape, MAX_SCENE_TRIANGLES};
 use lightlab::scene::Shape;
-
-const BIN: &str = env!("CARGO_BIN_EXE_lightlab");
-
-fn run(dir: &Path, args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .output()
-        .expect("run lightlab")
-}
 
 /// Triangles in the mesh of `shape` at `detail`, as tessellated.
 fn built(shape: Shape, detail: u32) -> u64 {
@@ -43,14 +33,6 @@ fn scene(cube: u32) -> String {
     )
 }
 
-struct Dir(PathBuf);
-
-impl Drop for Dir {
-    fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.0);
-    }
-}
-
 #[test]
 fn check_refuses_what_render_refuses_and_passes_what_it_draws() {
     let spheres = 2 * built(Shape::Sphere, Shape::Sphere.max_detail());
@@ -64,9 +46,7 @@ fn check_refuses_what_render_refuses_and_passes_what_it_draws() {
     let over_total = spheres + built(Shape::Cube, over);
     assert!(over_total > MAX_SCENE_TRIANGLES);
 
-    let dir = Dir(std::env::temp_dir().join(format!("lightlab-triangles-{}", std::process::id())));
-    let _ = fs::remove_dir_all(&dir.0);
-    fs::create_dir_all(&dir.0).unwrap();
+    let dir = Dir::new("triangles");
     fs::write(dir.0.join("under.json"), scene(under)).unwrap();
     fs::write(dir.0.join("over.json"), scene(over)).unwrap();
 
@@ -75,8 +55,7 @@ fn check_refuses_what_render_refuses_and_passes_what_it_draws() {
         &dir.0,
         &["render", "over.json", "--size", "16x12", "-o", "over.png"],
     );
-    let check_err = String::from_utf8_lossy(&check.stderr).into_owned();
-    let render_err = String::from_utf8_lossy(&render.stderr).into_owned();
+    let (check_err, render_err) = (stderr(&check), stderr(&render));
     assert_eq!(check.status.code(), Some(2), "{check_err}");
     assert_eq!(render.status.code(), Some(2), "{render_err}");
     assert_eq!(check_err, render_err);
@@ -99,21 +78,11 @@ fn check_refuses_what_render_refuses_and_passes_what_it_draws() {
     assert!(!dir.0.join("over.png").exists());
 
     let check = run(&dir.0, &["check", "under.json"]);
-    assert_eq!(
-        check.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&check.stderr)
-    );
+    assert_eq!(check.status.code(), Some(0), "{}", stderr(&check));
     let render = run(
         &dir.0,
         &["render", "under.json", "--size", "16x12", "-o", "under.png"],
     );
-    assert_eq!(
-        render.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&render.stderr)
-    );
+    assert_eq!(render.status.code(), Some(0), "{}", stderr(&render));
     assert!(dir.0.join("under.png").is_file());
 }

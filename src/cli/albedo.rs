@@ -21,7 +21,8 @@ pub struct AlbedoArgs {
     /// Print the curves as JSON: one {"lighting", "incidence", "albedo"} per model and degree.
     #[arg(long)]
     pub json: bool,
-    /// Also draw the curves into this file (.png or .svg).
+    /// Also draw the curves into this file (.png or .svg); - writes the PNG
+    /// to standard output in place of the table.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
     /// Plot size as WIDTHxHEIGHT.
@@ -39,11 +40,23 @@ pub fn run(args: AlbedoArgs) -> i32 {
         .as_ref()
         .map(|p| output::check(p, args.force, &[Format::Png, Format::Svg]))
         .transpose();
+    let to_stdout = args.output.as_deref().is_some_and(output::is_stdout);
+    let json = if to_stdout && args.json {
+        Err(lightlab::Error::one(
+            lightlab::Problem::new(
+                lightlab::ErrorCode::InvalidOption,
+                "-o - writes the plot to standard output, which holds one file; --json prints there too: name a file for the plot",
+            )
+            .field("--json"),
+        ))
+    } else {
+        Ok(())
+    };
     let checked = super::both(
         super::both(models(&args.lighting), plot_size(&args.size)),
-        super::both(out, args.material.single_alpha()),
+        super::both(super::both(out, json), args.material.single_alpha()),
     );
-    let ((models, (width, height)), (format, ())) = match checked {
+    let ((models, (width, height)), ((format, ()), ())) = match checked {
         Ok(c) => c,
         Err(e) => return super::report(&e),
     };
@@ -63,7 +76,10 @@ pub fn run(args: AlbedoArgs) -> i32 {
         if let Err(e) = result {
             return super::report(&e);
         }
-        errln!("wrote {}", path.display());
+        errln!("wrote {}", output::shown(path));
+    }
+    if to_stdout {
+        return 0;
     }
     if args.json {
         let points: Vec<&AlbedoPoint> = curves.iter().flat_map(|c| &c.points).collect();

@@ -30,7 +30,8 @@ pub enum By {
 pub struct CompareArgs {
     /// The scene file; the built-in default scene when left out.
     pub scene: Option<PathBuf>,
-    /// The PNG file to write (named .png, or without an extension).
+    /// The PNG file to write (named .png, or without an extension); - writes
+    /// it to standard output.
     #[arg(short, long, default_value = "compare.png")]
     pub output: PathBuf,
     /// Which models to vary.
@@ -223,11 +224,14 @@ pub fn run(args: CompareArgs) -> i32 {
     {
         return super::report(&e);
     }
-    outln!(
-        "wrote {} ({}x{})",
-        args.output.display(),
-        sheet.width,
-        sheet.height
+    output::announce(
+        &args.output,
+        format_args!(
+            "wrote {} ({}x{})",
+            output::shown(&args.output),
+            sheet.width,
+            sheet.height
+        ),
     );
     0
 }

@@ -7,7 +7,7 @@ use lightlab::export::{Export, Format};
 use lightlab::{Error, ErrorCode, Problem, RenderOptions};
 
 use super::common::{parse_lighting, parse_shading, parse_size};
-use super::output;
+use super::output::{self, STDOUT};
 
 // Arguments of `lightlab export` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
@@ -16,7 +16,8 @@ pub struct ExportArgs {
     pub scene: Option<PathBuf>,
     /// The file to write. Its extension picks the format when --format is
     /// not given: .html, .glsl (writes OUT.vert and OUT.frag), .wgsl, or
-    /// .obj (writes OUT.obj and OUT.mtl).
+    /// .obj (writes OUT.obj and OUT.mtl). - writes to standard output the
+    /// one file of --format html or wgsl.
     #[arg(short, long)]
     pub output: PathBuf,
     /// What to write: html, glsl, wgsl or obj.
@@ -82,8 +83,8 @@ pub fn run(args: ExportArgs) -> i32 {
             return super::report(&e);
         }
     }
-    let names: Vec<String> = files.iter().map(|p| p.display().to_string()).collect();
-    outln!("wrote {}", names.join(", "));
+    let names: Vec<String> = files.iter().map(|p| output::shown(p)).collect();
+    output::announce(&args.output, format_args!("wrote {}", names.join(", ")));
     0
 }
 
@@ -181,11 +182,27 @@ fn outputs(args: &ExportArgs) -> Result<(Format, Vec<PathBuf>), Error> {
         Some((_, Some(_))) => out.with_extension(""),
         _ => out.clone(),
     };
-    let files: Vec<PathBuf> = format
-        .outputs()
-        .iter()
-        .map(|ext| with_added_extension(&base, ext))
-        .collect();
+    let files: Vec<PathBuf> = match (output::is_stdout(out), format.outputs()) {
+        (true, [_]) => vec![out.clone()],
+        (true, several) => {
+            return Err(Error::one(
+                Problem::new(
+                    ErrorCode::InvalidOption,
+                    format!(
+                        "--format {} writes {} files; -o - writes one file to standard output: name the files (-o OUT)",
+                        format.name(),
+                        several.len()
+                    ),
+                )
+                .field("--output")
+                .value(STDOUT),
+            ))
+        }
+        (false, exts) => exts
+            .iter()
+            .map(|ext| with_added_extension(&base, ext))
+            .collect(),
+    };
     let mut problems = Vec::new();
     for f in &files {
         if let Err(e) = output::writable(f, args.force) {

@@ -8,7 +8,7 @@ use lightlab::Scene;
 // Arguments of `lightlab init` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
 pub struct InitArgs {
-    /// The scene file to write.
+    /// The scene file to write; - writes it to standard output.
     pub scene: PathBuf,
     /// Overwrite an existing file.
     #[arg(long)]
@@ -20,6 +20,10 @@ pub struct InitArgs {
 pub fn run(args: InitArgs) -> i32 {
     let text = lightlab::io::scene_to_json(&Scene::default());
     match super::output::write(&args.scene, text.as_bytes(), args.force) {
+        Ok(()) if super::output::is_stdout(&args.scene) => {
+            errln!("wrote the default scene to standard output");
+            0
+        }
         Ok(()) => {
             outln!("wrote the default scene to {}", args.scene.display());
             0

@@ -36,7 +36,8 @@ pub struct LobeArgs {
     #[arg(long, value_enum, default_value = "polar")]
     pub plot: Plot,
     /// The file to write: an SVG when the name ends in .svg, otherwise a PNG
-    /// (named .png, or without an extension).
+    /// (named .png, or without an extension); - writes the PNG to standard
+    /// output.
     #[arg(short, long, default_value = "lobe.png")]
     pub output: PathBuf,
     /// Also write the plot as SVG, next to the PNG with the extension .svg.
@@ -75,6 +76,15 @@ fn outputs(args: &LobeArgs) -> Result<Vec<(PathBuf, bool)>, lightlab::Error> {
             lightlab::Problem::new(
                 lightlab::ErrorCode::InvalidOption,
                 "a 3D lobe is drawn by the renderer as a PNG; --svg draws only the polar and cartesian plots",
+            )
+            .field("--svg"),
+        ));
+    }
+    if args.svg && output::is_stdout(&args.output) {
+        return Err(lightlab::Error::one(
+            lightlab::Problem::new(
+                lightlab::ErrorCode::InvalidOption,
+                "-o - writes the PNG to standard output, which holds one file; --svg needs a file name to write the SVG next to",
             )
             .field("--svg"),
         ));
@@ -143,7 +153,7 @@ pub fn run(args: LobeArgs) -> i32 {
         if let Err(e) = result {
             return super::report(&e);
         }
-        outln!("wrote {}", path.display());
+        output::announce(path, format_args!("wrote {}", output::shown(path)));
     }
     0
 }

@@ -14,7 +14,8 @@ use super::output::{self, Format};
 pub struct RenderArgs {
     /// The scene file; the built-in default scene when left out.
     pub scene: Option<PathBuf>,
-    /// The PNG file to write (named .png, or without an extension).
+    /// The PNG file to write (named .png, or without an extension); - writes
+    /// it to standard output.
     #[arg(short, long, default_value = "lightlab.png")]
     pub output: PathBuf,
     #[command(flatten)]
@@ -101,7 +102,10 @@ pub fn run(args: RenderArgs) -> i32 {
             ms(written),
         );
     }
-    outln!("wrote {}", args.output.display());
+    output::announce(
+        &args.output,
+        format_args!("wrote {}", output::shown(&args.output)),
+    );
     // The process ends now: its memory goes back with it, without freeing
     // the renderer's buffers one by one first.
     std::mem::forget(renderer);

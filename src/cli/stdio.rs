@@ -53,12 +53,26 @@ pub fn write(args: fmt::Arguments<'_>) {
     // The newline of `outln!` flushes the line; a partial line waits for
     // the next one, or for the end of the process.
     if let Err(e) = out.write_fmt(args) {
-        if e.kind() == ErrorKind::BrokenPipe {
-            std::process::exit(0);
-        }
-        errln!("lightlab: cannot write to standard output: {e}");
-        std::process::exit(1);
+        failed(e);
     }
+}
+
+/// Writes `bytes` (a file's contents, for `-o -`) to standard output and
+/// flushes it, or ends the process as the module says.
+pub fn write_bytes(bytes: &[u8]) {
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_all(bytes).and_then(|()| out.flush()) {
+        failed(e);
+    }
+}
+
+/// Ends the process after a failure to write standard output.
+fn failed(e: std::io::Error) -> ! {
+    if e.kind() == ErrorKind::BrokenPipe {
+        std::process::exit(0);
+    }
+    errln!("lightlab: cannot write to standard output: {e}");
+    std::process::exit(1);
 }
 
 /// Writes `args` to standard error, if it can be written.

@@ -1,7 +1,10 @@
 //! Independent oracles for the render tests: the docs/MODELS.md#camera camera, ray casts
 //! against ideal shapes and the docs/MODELS.md#lights/docs/MODELS.md#lighting-models formulas, all re-derived here in
-//! f64 from the formulas of docs/MODELS.md (no lightlab code is used to compute expectations).
+//! f64 from the formulas of docs/MODELS.md (no lightlab code is used to compute expectations); and [`cli`], running
+//! the binary.
 #![allow(dead_code)]
+
+pub mod cli;
 
 use lightlab::scene::{Falloff, LightType, LightingModel, Material, Observer};
 
