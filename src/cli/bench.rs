@@ -43,17 +43,23 @@ fn parse_isa(s: &str) -> Result<InstructionSet, String> {
         .ok_or_else(|| format!("{s:?} is not one of baseline, avx2, avx512"))
 }
 
-/// Runs `lightlab bench`.
+/// Runs `lightlab bench`: on rayon's global pool, or on a pool of
+/// `--threads` workers.
 pub fn run(args: BenchArgs) -> i32 {
-    if let Some(n) = args.threads {
-        if let Err(e) = rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build_global()
-        {
-            errln!("cannot set {n} threads: {e}");
-            return 1;
+    let Some(n) = args.threads else {
+        return measure(&args);
+    };
+    match super::pool::builder().num_threads(n).build() {
+        Ok(pool) => pool.install(|| measure(&args)),
+        Err(e) => {
+            errln!("cannot start {n} threads: {e}");
+            1
         }
     }
+}
+
+/// Measures the cases `args` asks for and prints them.
+fn measure(args: &BenchArgs) -> i32 {
     let mut cases = target_cases();
     if args.scaling {
         cases.extend(scaling_cases());

@@ -68,8 +68,14 @@ pub enum Command {
     Lobe(lobe::LobeArgs),
 }
 
-/// Parses the arguments, runs the subcommand and returns the exit code.
+/// Parses the arguments, runs the subcommand and returns the exit code, on
+/// threads with the stack the command needs ([`pool::with_work_stack`]).
 pub fn main() -> i32 {
+    pool::with_work_stack(run)
+}
+
+/// Parses the arguments, runs the subcommand and returns the exit code.
+fn run() -> i32 {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         Err(e) => {

@@ -23,6 +23,56 @@
 
 use rayon::{ThreadBuilder, ThreadPool, ThreadPoolBuildError, ThreadPoolBuilder};
 
+/// The stack of every thread a command works on (the command's own and
+/// every worker's) in a build with debug assertions: the dev profile of
+/// `cargo build` and `cargo run`, and the test profile. Not optimised, the
+/// band-drawing functions keep the locals of every lighting model they
+/// inline in one frame of several megabytes, past the 8 MiB of a main
+/// thread and the 2 MiB of a spawned one. This is address space reserved,
+/// not memory used: only the pages a frame touches are ever mapped. `None`
+/// (the system's defaults) in a release build, whose frames are small.
+pub fn work_stack() -> Option<usize> {
+    cfg!(debug_assertions).then_some(256 << 20)
+}
+
+/// Runs `command` where its threads have the stack of [`work_stack`]: on a
+/// thread of its own started with that stack, rayon's global pool built
+/// with it first; or on the calling thread, as it is, where no stack is
+/// asked for. Returns the command's exit code (101, Rust's, for a panic,
+/// which has been reported).
+pub fn with_work_stack(command: fn() -> i32) -> i32 {
+    let Some(size) = work_stack() else {
+        return command();
+    };
+    // The global pool (the lab's frames, albedo's curves) starts its
+    // threads with this stack; nothing has built it yet.
+    if let Err(e) = builder().build_global() {
+        errln!("lightlab: cannot start the worker threads: {e}");
+        return 1;
+    }
+    let thread = std::thread::Builder::new()
+        .name("lightlab".into())
+        .stack_size(size)
+        .spawn(command);
+    match thread.map(std::thread::JoinHandle::join) {
+        Ok(Ok(code)) => code,
+        Ok(Err(_)) => 101,
+        Err(e) => {
+            errln!("lightlab: cannot start the command's thread: {e}");
+            1
+        }
+    }
+}
+
+/// A pool builder whose threads have the stack of [`work_stack`].
+pub fn builder() -> ThreadPoolBuilder {
+    let builder = ThreadPoolBuilder::new();
+    match work_stack() {
+        Some(size) => builder.stack_size(size),
+        None => builder,
+    }
+}
+
 /// A pool whose workers are the calling thread and threads started for
 /// it, `RAYON_NUM_THREADS` of them where that is set, else one per core
 /// this process may run on, each held to a core of its own while there are cores
@@ -30,7 +80,7 @@ use rayon::{ThreadBuilder, ThreadPool, ThreadPoolBuildError, ThreadPoolBuilder};
 /// the pool lives.
 pub fn one_thread_per_core() -> Result<ThreadPool, ThreadPoolBuildError> {
     let cores = Cores::allowed();
-    let mut builder = ThreadPoolBuilder::new().use_current_thread();
+    let mut builder = builder().use_current_thread();
     // One thread per allowed core, counted from the affinity already read:
     // rayon's own count (`available_parallelism`) reads the cgroup's CPU
     // quota from three files first, 0.08-0.16 ms of a 7 ms command on a
