@@ -24,12 +24,24 @@ impl Case {
     /// `"scene shading lighting WIDTHxHEIGHT"`, e.g.
     /// `"default phong blinn-phong 1280x720"`.
     pub fn label(&self) -> String {
-        let shading = self.options.shading.map(|s| s.name()).unwrap_or("scene");
-        let lighting = self.options.lighting.map(|l| l.name()).unwrap_or("scene");
         format!(
             "{} {} {} {}x{}",
-            self.name, shading, lighting, self.options.width, self.options.height
+            self.name,
+            self.shading().name(),
+            self.lighting().name(),
+            self.options.width,
+            self.options.height
         )
+    }
+
+    /// The shading model rendered: the options', else the scene's.
+    pub fn shading(&self) -> ShadingModel {
+        self.options.shading.unwrap_or(self.scene.shading)
+    }
+
+    /// The lighting model rendered: the options', else the scene's.
+    pub fn lighting(&self) -> LightingModel {
+        self.options.lighting.unwrap_or(self.scene.lighting)
     }
 }
 
@@ -207,8 +219,8 @@ pub fn measure_with(
     let stats = r.stats();
     Ok(Measurement {
         scene: case.name.clone(),
-        shading: o.shading.unwrap_or(case.scene.shading).name().to_string(),
-        lighting: o.lighting.unwrap_or(case.scene.lighting).name().to_string(),
+        shading: case.shading().name().to_string(),
+        lighting: case.lighting().name().to_string(),
         width: o.width,
         height: o.height,
         triangles: stats.triangles,

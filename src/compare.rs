@@ -242,38 +242,61 @@ pub fn compare_with_overlay(
         }
         sheet.blit(&img, panel.x, panel.y);
     }
-    // One text style for the whole sheet: one line at scale 2 when every
-    // label fits, else one line at scale 1, else two lines at scale 1.
-    let room = w.saturating_sub(8);
-    let all_fit = |s: u32| {
-        lay.panels
-            .iter()
-            .all(|p| fitting_scale(&p.label, room, s) == Some(s))
-    };
-    let (scale, split) = if all_fit(2) {
-        (2, false)
-    } else {
-        (1, !all_fit(1))
-    };
-    for panel in &lay.panels {
-        draw_label(&mut sheet, panel, w, scale, split);
+    let style = label_style(&lay.panels, w);
+    for (panel, lines) in lay.panels.iter().zip(&style.lines) {
+        draw_label(&mut sheet, panel, w, style.scale, lines);
     }
     Ok(sheet)
 }
 
-/// The label strip: the model names on one line at `scale`, or (`split`)
-/// on two lines at scale 1, split at the comma; cut to fit if even that is
-/// too wide.
-fn draw_label(sheet: &mut Image, panel: &Panel, width: u32, scale: u32, split: bool) {
+/// How a sheet's labels are drawn: one text style for the whole sheet.
+#[derive(Debug, Clone, PartialEq, Eq)]
+struct LabelStyle {
+    /// The text's scale: 2 when every label fits on one line at 2, else 1.
+    scale: u32,
+    /// Each panel's label in lines: one line when every label fits on one
+    /// at scale 1, else each part of a label (the lighting and the shading
+    /// model) wrapped on lines of its own at word breaks
+    /// ([`crate::text::wrap`]).
+    lines: Vec<Vec<String>>,
+}
+
+/// The label style of `panels`, each `width` pixels wide: the text keeps 4
+/// pixels from either side of the strip.
+fn label_style(panels: &[Panel], width: u32) -> LabelStyle {
     let room = width.saturating_sub(8);
-    let cut = |t: &str| -> String { t.chars().take((room / GLYPH) as usize).collect() };
-    let (lines, scale): (Vec<String>, u32) = match (split, panel.label.split_once(", ")) {
-        (true, Some((a, b))) => (vec![cut(a), cut(b)], 1),
-        _ => match fitting_scale(&panel.label, room, scale) {
-            Some(s) => (vec![panel.label.clone()], s),
-            None => (vec![cut(&panel.label)], 1),
-        },
+    let all_fit = |s: u32| {
+        panels
+            .iter()
+            .all(|p| fitting_scale(&p.label, room, s) == Some(s))
     };
+    let one_line = |scale| LabelStyle {
+        scale,
+        lines: panels.iter().map(|p| vec![p.label.clone()]).collect(),
+    };
+    if all_fit(2) {
+        return one_line(2);
+    }
+    if all_fit(1) {
+        return one_line(1);
+    }
+    let chars = (room / GLYPH) as usize;
+    let lines = panels
+        .iter()
+        .map(|p| {
+            p.label
+                .split(", ")
+                .flat_map(|part| crate::text::wrap(part, chars))
+                .collect()
+        })
+        .collect();
+    LabelStyle { scale: 1, lines }
+}
+
+/// The label strip: `lines` at `scale`, each centred, the lines spaced
+/// evenly down the strip (2 pixels apart where there is room, closer for
+/// three lines at scale 1).
+fn draw_label(sheet: &mut Image, panel: &Panel, width: u32, scale: u32, lines: &[String]) {
     // Draw into a strip-sized image first, so nothing spills out.
     let mut strip = Image::new(width, LABEL_HEIGHT);
     fill_rect(
@@ -284,10 +307,12 @@ fn draw_label(sheet: &mut Image, panel: &Panel, width: u32, scale: u32, split: b
         LABEL_HEIGHT as i64,
         LABEL_BACKGROUND,
     );
-    let line_h = GLYPH * scale + 2;
-    let total = line_h * lines.len() as u32 - 2;
+    let count = lines.len().max(1) as u32;
+    let line_h = (GLYPH * scale + 2).min(LABEL_HEIGHT / count);
+    let gap = line_h.saturating_sub(GLYPH * scale);
+    let total = line_h * count - gap;
     let mut y = (LABEL_HEIGHT.saturating_sub(total) / 2) as i64;
-    for line in &lines {
+    for line in lines {
         let x = (width.saturating_sub(text_width(line, scale)) / 2) as i64;
         draw_text(&mut strip, x, y, line, scale, LABEL_TEXT);
         y += line_h as i64;

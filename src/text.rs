@@ -56,9 +56,71 @@ pub fn fitting_scale(text: &str, width: u32, max_scale: u32) -> Option<u32> {
         .find(|&s| text_width(text, s) <= width)
 }
 
+/// `text` in lines of at most `width` characters: broken at spaces, and
+/// after a hyphen inside a word too long for a line; a piece with neither
+/// that is still too long is cut into lines of `width`. Nothing is left
+/// out: the lines joined by spaces (or with nothing after a hyphen) are
+/// `text` with its runs of spaces made single.
+pub fn wrap(text: &str, width: usize) -> Vec<String> {
+    let width = width.max(1);
+    // (piece, whether a space comes before it)
+    let mut pieces: Vec<(String, bool)> = Vec::new();
+    for word in text.split_whitespace() {
+        let mut spaced = true;
+        let parts: Vec<&str> = if word.chars().count() > width {
+            word.split_inclusive('-').collect()
+        } else {
+            vec![word]
+        };
+        for part in parts {
+            let chars: Vec<char> = part.chars().collect();
+            for chunk in chars.chunks(width) {
+                pieces.push((chunk.iter().collect(), spaced));
+                spaced = false;
+            }
+        }
+    }
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::new();
+    for (piece, spaced) in pieces {
+        let gap = usize::from(spaced && !line.is_empty());
+        if !line.is_empty() && line.chars().count() + gap + piece.chars().count() > width {
+            lines.push(std::mem::take(&mut line));
+        } else if gap == 1 {
+            line.push(' ');
+        }
+        line.push_str(&piece);
+    }
+    if !line.is_empty() || lines.is_empty() {
+        lines.push(line);
+    }
+    lines
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn wrapping_breaks_at_spaces_then_hyphens_and_loses_nothing() {
+        assert_eq!(
+            wrap("Normalized Blinn-Phong", 12),
+            ["Normalized", "Blinn-Phong"]
+        );
+        assert_eq!(wrap("Cook-Torrance", 12), ["Cook-", "Torrance"]);
+        assert_eq!(
+            wrap("Normalized-Blinn-Phong", 19),
+            ["Normalized-Blinn-", "Phong"]
+        );
+        assert_eq!(wrap("Half-Lambert", 12), ["Half-Lambert"]);
+        assert_eq!(
+            wrap("Normalized Blinn-Phong, Gouraud", 19),
+            ["Normalized", "Blinn-Phong,", "Gouraud"]
+        );
+        assert_eq!(wrap("Lambert, Flat", 19), ["Lambert, Flat"]);
+        assert_eq!(wrap("abcdefgh", 3), ["abc", "def", "gh"]);
+        assert_eq!(wrap("", 5), [""]);
+    }
 
     #[test]
     fn letters_have_ink_and_space_has_none() {

@@ -134,3 +134,46 @@ fn json_has_one_entry_per_model_and_degree() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--roughness"));
 }
+
+/// The table's header, column by column: every model's whole title, read
+/// down its column (lines joined by a space, or by nothing after a hyphen),
+/// over a column as wide as its numbers.
+#[test]
+fn the_table_names_every_model_in_full() {
+    let out = common::cli::run(&std::env::temp_dir(), &["albedo"]);
+    assert!(out.status.success(), "{}", common::cli::stderr(&out));
+    let text = String::from_utf8_lossy(&out.stdout);
+    let lines: Vec<&str> = text.lines().skip(1).collect();
+    // The header ends on the line that starts with θi; the first row of
+    // numbers, at 0°, follows it.
+    let last = lines
+        .iter()
+        .position(|l| l.trim_start().starts_with("θi"))
+        .unwrap();
+    let zero: Vec<char> = lines[last + 1].chars().collect();
+    // Where each number of the 0° row ends: the right edge of its column.
+    let ends: Vec<usize> = (1..zero.len())
+        .filter(|&i| zero[i - 1] != ' ' && (i == zero.len() || zero[i] == ' '))
+        .chain([zero.len()])
+        .skip(1)
+        .collect();
+    assert_eq!(ends.len(), LightingModel::ALL.len(), "{}", lines[last + 1]);
+    for (model, &end) in LightingModel::ALL.iter().zip(&ends) {
+        let mut title = String::new();
+        for line in &lines[..=last] {
+            let chars: Vec<char> = line.chars().collect();
+            let cell: String = chars[end.saturating_sub(12).min(chars.len())..end.min(chars.len())]
+                .iter()
+                .collect();
+            let cell = cell.trim();
+            if cell.is_empty() || cell == "θi" {
+                continue;
+            }
+            if !(title.is_empty() || title.ends_with('-')) {
+                title.push(' ');
+            }
+            title.push_str(cell);
+        }
+        assert_eq!(title, model.title(), "{text}");
+    }
+}

@@ -115,3 +115,47 @@ fn the_table_names_every_column() {
         "{row}"
     );
 }
+
+/// Where each whitespace-separated field of `line` starts and ends.
+fn fields(line: &str) -> Vec<(usize, usize, &str)> {
+    let mut out = Vec::new();
+    let mut start = None;
+    for (i, c) in line.char_indices().chain([(line.len(), ' ')]) {
+        match (c == ' ', start) {
+            (false, None) => start = Some(i),
+            (true, Some(s)) => {
+                out.push((s, i, &line[s..i]));
+                start = None;
+            }
+            (false, Some(_)) | (true, None) => {}
+        }
+    }
+    out
+}
+
+#[test]
+fn the_columns_hold_the_longest_names_in_line() {
+    // The longest lighting model's name, 22 characters.
+    let o = bench(&[
+        "--frames",
+        "1",
+        "--only",
+        "default phong normalized-blinn-phong",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8_lossy(&o.stdout);
+    let mut lines = out.lines();
+    let head = fields(lines.next().unwrap());
+    let rows: Vec<&str> = lines.collect();
+    assert!(!rows.is_empty());
+    for row in rows {
+        let row = fields(row);
+        assert_eq!(row[2].2, "normalized-blinn-phong", "{row:?}");
+        // scene, shading and lighting start under their headers; size ends
+        // under its header (it is right-aligned).
+        for k in 0..3 {
+            assert_eq!(row[k].0, head[k].0, "{:?} under {:?}", row[k], head[k]);
+        }
+        assert_eq!(row[3].1, head[3].1, "{:?} under {:?}", row[3], head[3]);
+    }
+}

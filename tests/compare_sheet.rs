@@ -257,3 +257,44 @@ fn the_command_names_the_sheet_size_and_the_largest_panel() {
     assert!(!dir.join("sheet.png").exists());
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Whether `word`, drawn at scale 1 in the label colours, appears in
+/// `strip` pixel for pixel.
+fn shows(strip: &Image, word: &str) -> bool {
+    use lightlab::compare::LABEL_TEXT;
+    let (w, h) = (lightlab::text::text_width(word, 1), lightlab::text::GLYPH);
+    let mut drawn = Image::new(w, h);
+    for y in 0..h {
+        for x in 0..w {
+            drawn.set_pixel(x, y, LABEL_BACKGROUND);
+        }
+    }
+    lightlab::text::draw_text(&mut drawn, 0, 0, word, 1, LABEL_TEXT);
+    (0..=strip.height.saturating_sub(h))
+        .any(|y| (0..=strip.width.saturating_sub(w)).any(|x| crop(strip, x, y, w, h) == drawn))
+}
+
+/// Panels too narrow for a label on one line (160 pixels: 19 characters)
+/// show every word of it, the longest model names included, on lines of
+/// their own.
+#[test]
+fn narrow_panels_show_every_word_of_their_labels() {
+    let (w, h) = (160, 120);
+    let scene = Scene::default();
+    for by in [CompareBy::Both, CompareBy::Lighting] {
+        let sheet = compare(&scene, &RenderOptions::sized(w, h), by).unwrap();
+        let lay = lightlab::compare::layout(by, w, h, scene.lighting, scene.shading);
+        for panel in &lay.panels {
+            let strip = crop(&sheet, panel.x, panel.label_y, w, LABEL_HEIGHT);
+            // The words of its models' names, split after hyphens too
+            // (where a long name may be broken).
+            let words = panel
+                .label
+                .split(", ")
+                .flat_map(|part| part.split_whitespace().flat_map(|w| w.split_inclusive('-')));
+            for word in words {
+                assert!(shows(&strip, word), "{by:?}: {word:?} of {:?}", panel.label);
+            }
+        }
+    }
+}

@@ -94,15 +94,28 @@ pub fn run(args: AlbedoArgs) -> i32 {
         outln!(
             "directional albedo ρ(θi) (docs/MODELS.md#directional-albedo): white material, ka = 0"
         );
-        out!("{:>6}", "θi");
-        for c in &curves {
-            out!(" {:>12}", shorten(c.model.title()));
+        // Each model's title over as many header lines as its column needs.
+        let titles: Vec<Vec<String>> = curves
+            .iter()
+            .map(|c| lightlab::text::wrap(c.model.title(), COLUMN))
+            .collect();
+        let rows = titles.iter().map(Vec::len).max().unwrap_or(1);
+        for row in 0..rows {
+            let last = row + 1 == rows;
+            out!("{:>6}", if last { "θi" } else { "" });
+            for lines in &titles {
+                // Titles end on the last header line, over their numbers.
+                let line = (row + lines.len())
+                    .checked_sub(rows)
+                    .and_then(|k| lines.get(k));
+                out!(" {:>COLUMN$}", line.map_or("", String::as_str));
+            }
+            outln!();
         }
-        outln!();
         for deg in (0..=85).step_by(5).chain([89]) {
             out!("{:>5}°", deg);
             for c in &curves {
-                out!(" {:>12.4}", c.points[deg as usize].albedo);
+                out!(" {:>COLUMN$.4}", c.points[deg as usize].albedo);
             }
             outln!();
         }
@@ -113,7 +126,5 @@ pub fn run(args: AlbedoArgs) -> i32 {
     0
 }
 
-/// A model's title cut to a column's width.
-fn shorten(title: &str) -> String {
-    title.chars().take(12).collect()
-}
+/// The width of a model's column in the table.
+const COLUMN: usize = 12;

@@ -1,7 +1,7 @@
 //! `lightlab bench`: the speed-target scenes, measured in-process.
 
 use clap::Args;
-use lightlab::bench::{measure_with, scaling_cases, target_cases, Measurement};
+use lightlab::bench::{measure_with, scaling_cases, target_cases, Case, Measurement};
 use lightlab::render::InstructionSet;
 
 // Arguments of `lightlab bench` (a plain comment: see `Command`).
@@ -80,9 +80,23 @@ fn measure(args: &BenchArgs) -> i32 {
         }
     }
     let mut results: Vec<Measurement> = Vec::new();
+    // Each name column as wide as its header or its longest entry.
+    let width = |header: &str, entry: &dyn Fn(&Case) -> String| {
+        cases
+            .iter()
+            .map(|c| entry(c).chars().count())
+            .chain([header.chars().count()])
+            .max()
+            .unwrap_or(0)
+    };
+    let (ws, wh, wl) = (
+        width("scene", &|c| c.name.clone()),
+        width("shading", &|c| c.shading().name().to_string()),
+        width("lighting", &|c| c.lighting().name().to_string()),
+    );
     if !args.json {
         outln!(
-            "{:<12} {:<8} {:<12} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>3} lanes",
+            "{:<ws$} {:<wh$} {:<wl$} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>3} lanes",
             "scene",
             "shading",
             "lighting",
@@ -105,7 +119,7 @@ fn measure(args: &BenchArgs) -> i32 {
             Ok(m) => {
                 if !args.json {
                     outln!(
-                        "{:<12} {:<8} {:<12} {:>9} {:>9} {:>7.2}ms {:>7.2}ms {:>9.1} {:>8.1} {:>3} {}",
+                        "{:<ws$} {:<wh$} {:<wl$} {:>9} {:>9} {:>7.2}ms {:>7.2}ms {:>9.1} {:>8.1} {:>3} {}",
                         m.scene,
                         m.shading,
                         m.lighting,
