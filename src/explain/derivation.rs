@@ -77,7 +77,12 @@ fn light_block(out: &mut String, c: &LightContribution) {
             [r, g, b] => rgb([r, g, b]),
             _ => String::new(),
         };
-        let _ = writeln!(out, "      {} = {}   = {value}", q.name, q.formula);
+        // A quantity named by its own formula (N·V) is said once.
+        if q.name == q.formula {
+            let _ = writeln!(out, "      {} = {value}", q.name);
+        } else {
+            let _ = writeln!(out, "      {} = {}   = {value}", q.name, q.formula);
+        }
     }
     term_line(out, "ambient", &c.terms.ambient);
     term_line(out, "diffuse", &c.terms.diffuse);
