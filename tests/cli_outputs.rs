@@ -361,11 +361,11 @@ fn a_second_output_beside_a_dash_is_refused() {
         (&["albedo", "--json", "-o", "-"], "INVALID_OPTION --json"),
         (
             &["export", "--format", "glsl", "-o", "-"],
-            "INVALID_OPTION --output = -: --format glsl writes 2 files",
+            "INVALID_OPTION --output = -: --format glsl writes 2 files; standard output holds one",
         ),
         (
             &["export", "--format", "obj", "-o", "-"],
-            "INVALID_OPTION --output = -: --format obj writes 2 files",
+            "INVALID_OPTION --output = -: --format obj writes 2 files; standard output holds one",
         ),
     ];
     for (args, expected) in cases {

@@ -34,7 +34,7 @@ fn every_command_works_with_tiny_default_stacks() {
         &["bench", "--frames", "1", "--only", "default flat"],
     ];
     for args in commands {
-        let out = Command::new("sh")
+        let out = Command::new("/bin/sh")
             .arg("-c")
             .arg(format!("ulimit -s {MAIN} && exec \"$0\" \"$@\""))
             .arg(BIN)

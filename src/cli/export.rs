@@ -7,7 +7,7 @@ use lightlab::export::{Export, Format};
 use lightlab::{Error, ErrorCode, Problem, RenderOptions};
 
 use super::common::{parse_lighting, parse_shading, parse_size};
-use super::output::{self, STDOUT};
+use super::output;
 
 // Arguments of `lightlab export` (a plain comment: see `Command`).
 #[derive(Args, Debug)]
@@ -189,13 +189,13 @@ fn outputs(args: &ExportArgs) -> Result<(Format, Vec<PathBuf>), Error> {
                 Problem::new(
                     ErrorCode::InvalidOption,
                     format!(
-                        "--format {} writes {} files; -o - writes one file to standard output: name the files (-o OUT)",
+                        "--format {} writes {} files; standard output holds one: name the files (-o OUT)",
                         format.name(),
                         several.len()
                     ),
                 )
                 .field("--output")
-                .value(STDOUT),
+                .value(out.display().to_string()),
             ))
         }
         (false, exts) => exts
