@@ -20,12 +20,15 @@ pub struct InitArgs {
 pub fn run(args: InitArgs) -> i32 {
     let text = lightlab::io::scene_to_json(&Scene::default());
     match super::output::write(&args.scene, text.as_bytes(), args.force) {
-        Ok(()) if super::output::is_stdout(&args.scene) => {
-            errln!("wrote the default scene to standard output");
-            0
-        }
         Ok(()) => {
-            outln!("wrote the default scene to {}", args.scene.display());
+            let shown = super::output::shown(&args.scene);
+            // "to standard output" for -, else the path.
+            let to = if args.scene.as_os_str() == super::output::STDOUT {
+                shown
+            } else {
+                format!("to {shown}")
+            };
+            super::output::announce(&args.scene, format_args!("wrote the default scene {to}"));
             0
         }
         Err(e) => super::report(&e),
