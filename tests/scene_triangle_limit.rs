@@ -61,7 +61,7 @@ fn check_refuses_what_render_refuses_and_passes_what_it_draws() {
     assert_eq!(check_err, render_err);
     assert!(check_err.contains("INVALID_MESH"), "{check_err}");
     for words in [
-        format!("Object = {over_total} triangles"),
+        format!("would have {over_total} triangles"),
         format!("at most {MAX_SCENE_TRIANGLES}"),
         format!(
             "Object[0], a sphere at detail {}",
