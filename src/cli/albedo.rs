@@ -21,7 +21,8 @@ pub struct AlbedoArgs {
     /// Print the curves as JSON: one {"lighting", "incidence", "albedo"} per model and degree.
     #[arg(long)]
     pub json: bool,
-    /// Also draw the curves into this file (.png or .svg).
+    /// Also draw the curves into this file (.png or .svg); - writes the PNG
+    /// to standard output in place of the table.
     #[arg(short, long)]
     pub output: Option<PathBuf>,
     /// Plot size as WIDTHxHEIGHT.
@@ -39,11 +40,23 @@ pub fn run(args: AlbedoArgs) -> i32 {
         .as_ref()
         .map(|p| output::check(p, args.force, &[Format::Png, Format::Svg]))
         .transpose();
+    let to_stdout = args.output.as_deref().is_some_and(output::is_stdout);
+    let json = if to_stdout && args.json {
+        Err(lightlab::Error::one(
+            lightlab::Problem::new(
+                lightlab::ErrorCode::InvalidOption,
+                "-o - writes the plot to standard output, which holds one file; --json prints there too: name a file for the plot",
+            )
+            .field("--json"),
+        ))
+    } else {
+        Ok(())
+    };
     let checked = super::both(
         super::both(models(&args.lighting), plot_size(&args.size)),
-        super::both(out, args.material.single_alpha()),
+        super::both(super::both(out, json), args.material.single_alpha()),
     );
-    let ((models, (width, height)), (format, ())) = match checked {
+    let ((models, (width, height)), ((format, ()), ())) = match checked {
         Ok(c) => c,
         Err(e) => return super::report(&e),
     };
@@ -58,15 +71,18 @@ pub fn run(args: AlbedoArgs) -> i32 {
     if let (Some(path), Some(format)) = (&args.output, format) {
         let result = match format {
             Format::Svg => albedo_svg(&curves, width, height)
-                .and_then(|text| lightlab::io::write_atomic(path, text.as_bytes(), args.force)),
-            Format::Png => {
-                albedo_png(&curves, width, height).and_then(|img| img.save_png(path, args.force))
-            }
+                .and_then(|text| output::write(path, text.as_bytes(), args.force)),
+            Format::Png => albedo_png(&curves, width, height)
+                .and_then(|img| img.encode_png())
+                .and_then(|png| output::write(path, &png, args.force)),
         };
         if let Err(e) = result {
             return super::report(&e);
         }
-        errln!("wrote {}", path.display());
+        errln!("wrote {}", output::shown(path));
+    }
+    if to_stdout {
+        return 0;
     }
     if args.json {
         let points: Vec<&AlbedoPoint> = curves.iter().flat_map(|c| &c.points).collect();
@@ -81,15 +97,28 @@ pub fn run(args: AlbedoArgs) -> i32 {
         outln!(
             "directional albedo ρ(θi) (docs/MODELS.md#directional-albedo): white material, ka = 0"
         );
-        out!("{:>6}", "θi");
-        for c in &curves {
-            out!(" {:>12}", shorten(c.model.title()));
+        // Each model's title over as many header lines as its column needs.
+        let titles: Vec<Vec<String>> = curves
+            .iter()
+            .map(|c| lightlab::text::wrap(c.model.title(), COLUMN))
+            .collect();
+        let rows = titles.iter().map(Vec::len).max().unwrap_or(1);
+        for row in 0..rows {
+            let last = row + 1 == rows;
+            out!("{:>6}", if last { "θi" } else { "" });
+            for lines in &titles {
+                // Titles end on the last header line, over their numbers.
+                let line = (row + lines.len())
+                    .checked_sub(rows)
+                    .and_then(|k| lines.get(k));
+                out!(" {:>COLUMN$}", line.map_or("", String::as_str));
+            }
+            outln!();
         }
-        outln!();
         for deg in (0..=85).step_by(5).chain([89]) {
             out!("{:>5}°", deg);
             for c in &curves {
-                out!(" {:>12.4}", c.points[deg as usize].albedo);
+                out!(" {:>COLUMN$.4}", c.points[deg as usize].albedo);
             }
             outln!();
         }
@@ -100,7 +129,5 @@ pub fn run(args: AlbedoArgs) -> i32 {
     0
 }
 
-/// A model's title cut to a column's width.
-fn shorten(title: &str) -> String {
-    title.chars().take(12).collect()
-}
+/// The width of a model's column in the table.
+const COLUMN: usize = 12;

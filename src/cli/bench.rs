@@ -1,7 +1,7 @@
 //! `lightlab bench`: the speed-target scenes, measured in-process.
 
 use clap::Args;
-use lightlab::bench::{measure_with, scaling_cases, target_cases, Measurement};
+use lightlab::bench::{measure_with, scaling_cases, target_cases, Case, Measurement};
 use lightlab::render::InstructionSet;
 
 // Arguments of `lightlab bench` (a plain comment: see `Command`).
@@ -43,17 +43,23 @@ fn parse_isa(s: &str) -> Result<InstructionSet, String> {
         .ok_or_else(|| format!("{s:?} is not one of baseline, avx2, avx512"))
 }
 
-/// Runs `lightlab bench`.
+/// Runs `lightlab bench`: on rayon's global pool, or on a pool of
+/// `--threads` workers.
 pub fn run(args: BenchArgs) -> i32 {
-    if let Some(n) = args.threads {
-        if let Err(e) = rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build_global()
-        {
-            errln!("cannot set {n} threads: {e}");
-            return 1;
+    let Some(n) = args.threads else {
+        return measure(&args);
+    };
+    match super::pool::builder().num_threads(n).build() {
+        Ok(pool) => pool.install(|| measure(&args)),
+        Err(e) => {
+            errln!("cannot start {n} threads: {e}");
+            1
         }
     }
+}
+
+/// Measures the cases `args` asks for and prints them.
+fn measure(args: &BenchArgs) -> i32 {
     let mut cases = target_cases();
     if args.scaling {
         cases.extend(scaling_cases());
@@ -74,9 +80,23 @@ pub fn run(args: BenchArgs) -> i32 {
         }
     }
     let mut results: Vec<Measurement> = Vec::new();
+    // Each name column as wide as its header or its longest entry.
+    let width = |header: &str, entry: &dyn Fn(&Case) -> String| {
+        cases
+            .iter()
+            .map(|c| entry(c).chars().count())
+            .chain([header.chars().count()])
+            .max()
+            .unwrap_or(0)
+    };
+    let (ws, wh, wl) = (
+        width("scene", &|c| c.name.clone()),
+        width("shading", &|c| c.shading().name().to_string()),
+        width("lighting", &|c| c.lighting().name().to_string()),
+    );
     if !args.json {
         outln!(
-            "{:<12} {:<8} {:<12} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>3} lanes",
+            "{:<ws$} {:<wh$} {:<wl$} {:>9} {:>9} {:>9} {:>9} {:>9} {:>8} {:>3} lanes",
             "scene",
             "shading",
             "lighting",
@@ -99,7 +119,7 @@ pub fn run(args: BenchArgs) -> i32 {
             Ok(m) => {
                 if !args.json {
                     outln!(
-                        "{:<12} {:<8} {:<12} {:>9} {:>9} {:>7.2}ms {:>7.2}ms {:>9.1} {:>8.1} {:>3} {}",
+                        "{:<ws$} {:<wh$} {:<wl$} {:>9} {:>9} {:>7.2}ms {:>7.2}ms {:>9.1} {:>8.1} {:>3} {}",
                         m.scene,
                         m.shading,
                         m.lighting,

@@ -30,7 +30,8 @@ pub enum By {
 pub struct CompareArgs {
     /// The scene file; the built-in default scene when left out.
     pub scene: Option<PathBuf>,
-    /// The PNG file to write (named .png, or without an extension).
+    /// The PNG file to write (named .png, or without an extension); - writes
+    /// it to standard output.
     #[arg(short, long, default_value = "compare.png")]
     pub output: PathBuf,
     /// Which models to vary.
@@ -202,6 +203,12 @@ pub fn run(args: CompareArgs) -> i32 {
         Ok((both, _)) => both,
         Err(e) => return super::report(&e),
     };
+    if let Some(p) = pixel {
+        let panel = (opts.width, opts.height);
+        if let Err(e) = super::explain::pixel_inside(p, panel, "--overlay", "panel") {
+            return super::report(&e);
+        }
+    }
     let scene = match super::scene_arg::load_scene_arg(args.scene.as_deref(), args.defaults) {
         Ok(s) => s,
         Err(code) => return code,
@@ -211,14 +218,20 @@ pub fn run(args: CompareArgs) -> i32 {
         Ok(s) => s,
         Err(e) => return super::report(&e),
     };
-    if let Err(e) = sheet.save_png(&args.output, args.force) {
+    if let Err(e) = sheet
+        .encode_png()
+        .and_then(|png| output::write(&args.output, &png, args.force))
+    {
         return super::report(&e);
     }
-    outln!(
-        "wrote {} ({}x{})",
-        args.output.display(),
-        sheet.width,
-        sheet.height
+    output::announce(
+        &args.output,
+        format_args!(
+            "wrote {} ({}x{})",
+            output::shown(&args.output),
+            sheet.width,
+            sheet.height
+        ),
     );
     0
 }
