@@ -166,7 +166,8 @@ impl Steps {
 }
 
 /// Formats a scalar for the substituted formulas: short, exact enough to
-/// follow by hand.
+/// follow by hand; below 10⁻³ or from 10⁶ up, in scientific notation with
+/// four figures after the point (`3.0000e38`, not 39 digits).
 pub fn num(x: f32) -> String {
     if x == 0.0 {
         return "0".into();
@@ -176,6 +177,9 @@ pub fn num(x: f32) -> String {
     }
     if x.abs() < 1e-3 {
         return format!("{x:.3e}");
+    }
+    if x.abs() >= 1e6 {
+        return format!("{x:.4e}");
     }
     let s = format!("{x:.4}");
     s.trim_end_matches('0').trim_end_matches('.').to_string()
@@ -201,6 +205,9 @@ mod tests {
         assert_eq!(num(0.0), "0");
         assert_eq!(num(0.123456), "0.1235");
         assert_eq!(num(2e-5), "2.000e-5");
+        assert_eq!(num(3e38), "3.0000e38");
+        assert_eq!(num(-1234567.0), "-1.2346e6");
+        assert_eq!(num(999999.0), "999999");
         assert_eq!(rgb([0.5, 0.5, 0.5]), "0.5");
         assert_eq!(rgb([1.0, 0.5, 0.0]), "(1, 0.5, 0)");
     }
