@@ -8,8 +8,7 @@ use std::fmt;
 macro_rules! error_codes {
     ($($variant:ident => $name:literal),* $(,)?) => {
         /// The stable error codes: those of the scene format
-        /// (docs/SCENE_FORMAT.md#error-codes, named after the seed's
-        /// exceptions), with INVALID_FALLOFF and INVALID_OPTION added, then
+        /// (docs/SCENE_FORMAT.md#error-codes), with INVALID_FALLOFF and INVALID_OPTION added, then
         /// those of the lab's HTTP answers.
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
         pub enum ErrorCode {

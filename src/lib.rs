@@ -1,8 +1,12 @@
 //! # lightlab
 //!
-//! The classic local-illumination lighting models (Lambert, Half-Lambert,
-//! Phong, Blinn-Phong) and shading models (Flat, Gouraud, Phong), rendered by
-//! lightlab's own software rasteriser.
+//! Local-illumination lighting models and shading models (Flat, Gouraud,
+//! Phong), rendered by lightlab's own software rasteriser. The lighting
+//! models run from the classic Lambert and Phong through rough diffuse and
+//! microfacet models to stylised ones; [`LightingModel::ALL`] lists them and
+//! `docs/MODELS.md` gives each one's formulas.
+//!
+//! [`LightingModel::ALL`]: lighting::LightingModel::ALL
 //!
 //! ```no_run
 //! use lightlab::{render, RenderOptions, Scene};

@@ -272,7 +272,7 @@ fn cube_smooth_normals() {
 }
 
 #[test]
-fn entries_are_the_seed_point_normal_pairs() {
+fn entries_are_the_point_normal_pairs() {
     let m = tessellate(&object(Shape::Cube, 1)).unwrap();
     let flat = NormalMap::new(&m, ShadingModel::Flat).entries();
     assert_eq!(flat.len(), 24, "4 corners × 6 faces");
@@ -360,7 +360,7 @@ fn teapot_poles_and_every_polygon_give_finite_normals() {
                 pole_polygons >= 8,
                 "detail {detail}: {pole_polygons} pole polygons"
             );
-            // The seed's getNormal at the poles themselves.
+            // The normal at the poles themselves.
             if model != ShadingModel::Flat {
                 // The poles are the highest and lowest vertices (the axis is
                 // not at x = 0: the teapot is centred on its bounding box).

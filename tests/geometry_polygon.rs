@@ -1,4 +1,4 @@
-//! The seed's Polygon (docs/MODELS.md#normals-and-shading) on hand-built polygons: its errors, points,
+//! Polygons (docs/MODELS.md#normals-and-shading) on hand-built polygons: its errors, points,
 //! edges, bounds and surface normal, against values worked out by hand.
 
 use glam::Vec3;
@@ -101,13 +101,13 @@ fn non_finite_points_are_invalid_mesh() {
 }
 
 #[test]
-fn seed_bounds_constructor_counts_pairs() {
+fn bounds_constructor_counts_pairs() {
     use PolygonKind::*;
     let tri = right_triangle();
     let quad = floor_square();
     let tb = tri.bounds();
     let qb = quad.bounds();
-    // The seed: a triangle has 6 (point, vector) bounds, a quad 8.
+    // A triangle has 6 (point, vector) bounds, a quad 8.
     assert_eq!(tb.len(), 6);
     assert_eq!(qb.len(), 8);
     assert_eq!(Polygon::from_bounds(Triangle, &tb).unwrap(), tri);
@@ -224,7 +224,7 @@ fn mesh_errors() {
         ErrorCode::PolygonShapesMismatch,
         "quads then a triangle",
     );
-    // From raw corner lists every seed error is reachable.
+    // From raw corner lists every polygon error is reachable.
     let t = tri.points().to_vec();
     let q = quad.points().to_vec();
     assert_code(Mesh::from_polygons(&[]), ErrorCode::InvalidMesh, "no lists");
@@ -312,7 +312,7 @@ fn quad_points_edges_and_split() {
     assert_eq!(q.points(), &p);
     assert_eq!(q.edges().len(), 4);
     assert_eq!(q.edges()[3], (p[3], p[0]), "the last edge closes the loop");
-    // A quad corner has exactly two edges (the seed's "at most two per vertex").
+    // A quad corner has exactly two edges (at most two per vertex).
     for (i, &c) in p.iter().enumerate() {
         let e = q.edges_at(c);
         assert_eq!(e, vec![p[(i + 1) % 4] - c, p[(i + 3) % 4] - c]);

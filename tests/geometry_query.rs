@@ -1,4 +1,4 @@
-//! The seed's Mesh queries (docs/MODELS.md#normals-and-shading): surfaces, edges, vertices, polygons at
+//! Mesh queries (docs/MODELS.md#normals-and-shading): surfaces, edges, vertices, polygons at
 //! a vertex, polygon and point membership, and `intersect(ray)` checked
 //! against analytic ray–sphere and ray–box intersections (computed here in
 //! f64, independently of the mesh code).

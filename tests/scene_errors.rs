@@ -236,7 +236,7 @@ fn empty_and_whitespace_only_files_are_file_empty() {
 // ------------------------------------------------------------ PARSE_ERROR
 
 #[test]
-fn seed_missing_data_file_is_parse_error_at_its_line_and_column() {
+fn missing_data_file_is_parse_error_at_its_line_and_column() {
     let text = data("valid-MissingData.json");
     let err = refuse(&text);
     assert_eq!(err.problems.len(), 1, "{err}");
@@ -256,6 +256,62 @@ fn seed_missing_data_file_is_parse_error_at_its_line_and_column() {
     let err = load_refused(&path);
     assert_eq!(err.code(), ErrorCode::ParseError);
     assert_eq!(err.problems[0].line, Some(36));
+}
+
+/// JSON forbids raw control characters inside strings and knows four
+/// whitespace characters: each case is refused at the character itself,
+/// naming the rule.
+#[test]
+fn control_characters_in_strings_and_foreign_whitespace_are_refused_where_they_are() {
+    let cases: [(String, &str, &str); 6] = [
+        (
+            with_object("\"normals\": \"wel\tded\""),
+            "\tded",
+            "a tab inside a string",
+        ),
+        (
+            scene_with(OBJ, LIGHT, OBS).replace("\"Phong\"", "\"Pho\nng\""),
+            "\nng",
+            "a line break inside a string",
+        ),
+        (
+            scene_with(OBJ, LIGHT, OBS).replace("\"Phong\"", "'Pho\rng'"),
+            "\rng",
+            "a line break inside a string",
+        ),
+        (
+            scene_with(OBJ, LIGHT, OBS).replace("\"Gouraud\"", "\"Gour\u{1}aud\""),
+            "\u{1}aud",
+            "the control character U+0001 inside a string",
+        ),
+        (
+            scene_with(OBJ, LIGHT, OBS).replace(",\n  \"Object\"", ",\u{c}\n  \"Object\""),
+            "\u{c}\n  \"Object\"",
+            "a form feed (U+000C) between values",
+        ),
+        (
+            scene_with(OBJ, LIGHT, OBS).replace("\"Width\": 10", "\"Width\":\u{a0}10"),
+            "\u{a0}10",
+            "a no-break space (U+00A0) between values",
+        ),
+    ];
+    for (text, needle, rule) in cases {
+        let err = refuse(&text);
+        assert_eq!(err.problems.len(), 1, "{text:?}: {err}");
+        let p = &err.problems[0];
+        assert_eq!(p.code, ErrorCode::ParseError, "{text:?}: {p}");
+        assert_eq!(pos(p), Some(at(&text, needle)), "{text:?}: {p}");
+        assert!(p.rule.contains(rule), "{text:?}: {}", p.rule);
+        assert!(p.file.as_deref() == Some("s.json"), "{p}");
+    }
+    // The escaped forms, and any text in comments, are fine.
+    for text in [
+        with_object("\"normals\": \"welded\" /* a\ttab, a\u{c}form feed */"),
+        scene_with(OBJ, LIGHT, OBS).replace("\"Phong\"", "\"Pho\\u006eg\""),
+        scene_with(OBJ, LIGHT, OBS).replace(",\n", ",\r\n\t// \u{c}\n"),
+    ] {
+        parse_scene(&text, None, Missing::Refuse).unwrap_or_else(|e| panic!("{text:?}: {e}"));
+    }
 }
 
 #[test]
@@ -375,7 +431,7 @@ fn trailing_commas_and_comments_are_accepted() {
     let s = accept(text);
     assert_eq!(s.objects[0].material.base_colour.to_array(), [10, 20, 30]);
     assert_eq!(s.shading, lightlab::scene::ShadingModel::Flat);
-    // The seed's example (trailing commas) loads.
+    // tests/data/valid-AllInputs.json (trailing commas) loads.
     let s = accept(&data("valid-AllInputs.json"));
     assert_eq!((s.width, s.height, s.depth), (50.0, 50.0, 50.0));
 }

@@ -4,40 +4,37 @@
 //! (duplicate keys, wrong types, deep nesting).
 
 use std::fmt::Write;
+use std::sync::OnceLock;
 
 use arbitrary::Arbitrary;
-use lightlab::io::{LIGHT_KEYS, OBJECT_KEYS, OBSERVER_KEYS, TOP_KEYS};
+use lightlab::scene::Shape;
+use lightlab::io::{self, LIGHT_KEYS, OBJECT_KEYS, OBSERVER_KEYS, TOP_KEYS};
+use lightlab::lighting::LightingModel;
+use lightlab::scene::ShadingModel;
 
-/// Names the format knows (shapes, light types, falloffs, models) and a few
-/// near misses.
-const NAMES: &[&str] = &[
-    "sphere",
-    "cube",
-    "torus",
-    "teapot",
-    "point",
-    "spotlight",
-    "spot",
-    "directional",
-    "ambient",
-    "inverse-square",
-    "inverse-linear",
-    "none",
-    "Lambert",
-    "Diffuse",
-    "Lambertian",
-    "Half-Lambert",
-    "Mod-Lambert",
-    "Diffuse-Wrap",
-    "Phong",
-    "Blinn-Phong",
-    "Flat",
-    "Gouraud",
-    "sphre",
-    "BLINN_PHONG",
-    " half lambert ",
-    "",
-];
+/// Near misses of the format's names: a typo, a separator and case the
+/// reader forgives, an empty name.
+const NEAR_MISSES: &[&str] = &["sphre", "spot", "BLINN_PHONG", " half lambert ", "Diffuse", ""];
+
+/// Names the format knows, taken from the library's own lists so that a
+/// model, shape or light type added there is fuzzed too: shapes, light
+/// types, falloffs, normal rules, shading models, every lighting model's
+/// names and aliases (and its lower-case key), then [`NEAR_MISSES`].
+fn names() -> &'static [&'static str] {
+    static NAMES: OnceLock<Vec<&'static str>> = OnceLock::new();
+    NAMES.get_or_init(|| {
+        let mut names: Vec<&'static str> = Vec::new();
+        names.extend(Shape::ALL.map(Shape::name));
+        names.extend(io::names::LIGHT_TYPE_NAMES);
+        names.extend(io::names::FALLOFF_NAMES);
+        names.extend(io::names::NORMALS_NAMES);
+        names.extend(ShadingModel::ALL.map(ShadingModel::title));
+        names.extend(LightingModel::names());
+        names.extend(LightingModel::ALL.map(LightingModel::name));
+        names.extend(NEAR_MISSES);
+        names
+    })
+}
 
 /// Numbers written as text: the rules' bounds and the JSON grammar's edges.
 const NUMBER_TEXTS: &[&str] = &[
@@ -240,7 +237,7 @@ impl Writer {
             Node::Float(_) => self.out.push_str("-1e309"),
             Node::Number(i) => self.out.push_str(pick(NUMBER_TEXTS, *i)),
             Node::Name(i) => {
-                let name = pick(NAMES, *i);
+                let name = pick(names(), *i);
                 self.string(name);
             }
             Node::Text(s) => self.string(s),

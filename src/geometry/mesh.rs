@@ -27,7 +27,7 @@ impl PolygonKind {
         }
     }
 
-    /// The seed's name of the kind: `triangle` or `quad`.
+    /// The kind's name: `triangle` or `quad`.
     pub fn name(self) -> &'static str {
         match self {
             PolygonKind::Triangle => "triangle",
@@ -35,8 +35,7 @@ impl PolygonKind {
         }
     }
 
-    /// The kind named `name` (`triangle` or `quad`, case-insensitive, as the
-    /// seed's Polygon constructor takes it).
+    /// The kind named `name` (`triangle` or `quad`, case-insensitive).
     ///
     /// Errors: INVALID_SHAPE for any other name.
     pub fn from_name(name: &str) -> Result<PolygonKind> {

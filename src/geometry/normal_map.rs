@@ -1,4 +1,4 @@
-//! The seed's NormalMap (docs/MODELS.md#normals-and-shading): the normals a shading model lights a
+//! A mesh's normal map (docs/MODELS.md#normals-and-shading): the normals a shading model lights a
 //! mesh with, computed once.
 //!
 //! - Flat: every point of polygon i has its surface normal.
@@ -99,7 +99,7 @@ impl<'a> NormalMap<'a> {
         }
     }
 
-    /// The seed's NormalMap as a set of (point, normal) pairs. Flat: every
+    /// The normal map as a set of (point, normal) pairs. Flat: every
     /// corner of every polygon with that polygon's surface normal (a welded
     /// position appears once per polygon at it; degenerate polygons, which
     /// carry no normal, are left out). Gouraud and Phong: every welded
@@ -126,7 +126,7 @@ impl<'a> NormalMap<'a> {
         }
     }
 
-    /// The seed's `getNormal(p)`: the normal at the point of the mesh
+    /// The normal at the point of the mesh
     /// nearest `point`, with the polygon it lies on; `None` for a mesh
     /// without polygons.
     pub fn normal_near(&self, point: Vec3) -> Option<(usize, Vec3)> {

@@ -1,4 +1,4 @@
-//! The seed's Polygon (docs/MODELS.md#normals-and-shading): a triangle or a quad given by its corners,
+//! A polygon (docs/MODELS.md#normals-and-shading): a triangle or a quad given by its corners,
 //! counter-clockwise seen from the side its normal points to.
 
 use glam::Vec3;
@@ -28,7 +28,7 @@ impl Polygon {
         Polygon::with_kind(kind, points)
     }
 
-    /// A polygon of a stated kind, as the seed's constructor takes it.
+    /// A polygon of a stated kind.
     ///
     /// Errors: TOO_FEW_POINTS / TOO_MANY_POINTS when the number of points
     /// does not match the kind, INVALID_MESH for a point that is not finite.
@@ -48,9 +48,8 @@ impl Polygon {
         })
     }
 
-    /// A polygon from the seed's bounds: (corner, edge vector) pairs, two
-    /// per corner — 6 for a triangle, 8 for a quad (the seed's constructor
-    /// `Polygon(t, (p, v)ⁿ)`). The corners are taken in the order they first
+    /// A polygon from its bounds: (corner, edge vector) pairs, two
+    /// per corner — 6 for a triangle, 8 for a quad. The corners are taken in the order they first
     /// appear; each corner's two vectors must lead to its neighbours in that
     /// order (next and previous, either way round), as [`Polygon::bounds`]
     /// gives them, so `from_bounds(kind, &p.bounds())` rebuilds `p`.
@@ -146,12 +145,12 @@ impl Polygon {
         Polygon { kind, points }
     }
 
-    /// Triangle or quad (the seed's `.shape`).
+    /// Triangle or quad.
     pub fn kind(&self) -> PolygonKind {
         self.kind
     }
 
-    /// The corners, in winding order (the seed's `getPoints`).
+    /// The corners, in winding order.
     pub fn points(&self) -> &[Vec3] {
         &self.points
     }
@@ -166,8 +165,7 @@ impl Polygon {
     }
 
     /// The edge vectors leaving corner `p` towards its two neighbours (next
-    /// corner first, then previous), or none when `p` is not a corner (the
-    /// seed's `getEdges`). A corner repeated in a degenerate polygon gives
+    /// corner first, then previous), or none when `p` is not a corner. A corner repeated in a degenerate polygon gives
     /// the edges of its first occurrence.
     pub fn edges_at(&self, p: Vec3) -> Vec<Vec3> {
         let n = self.points.len();
@@ -180,7 +178,7 @@ impl Polygon {
         }
     }
 
-    /// The seed's `.bounds`: every corner paired with each of its two edge
+    /// Its bounds: every corner paired with each of its two edge
     /// vectors (towards the next corner, then the previous), corners in
     /// winding order — 6 pairs for a triangle, 8 for a quad.
     pub fn bounds(&self) -> Vec<(Vec3, Vec3)> {

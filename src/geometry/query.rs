@@ -1,4 +1,4 @@
-//! The seed's Mesh access programs (docs/MODELS.md#normals-and-shading last paragraph): polygons,
+//! Questions asked of a mesh (docs/MODELS.md#normals-and-shading): polygons,
 //! edges, vertices, polygons at a vertex, membership of a polygon or a
 //! point, and ray intersection.
 //!
@@ -59,7 +59,7 @@ fn spread(corners: [usize; 3], bary: Vec3) -> [f32; 4] {
 }
 
 impl Mesh {
-    /// The seed's Mesh constructor: a mesh from polygons, welding equal
+    /// A mesh from polygons, welding equal
     /// positions.
     ///
     /// Errors: INVALID_MESH for no polygons, POLYGON_SHAPES_MISMATCH when
@@ -95,17 +95,17 @@ impl Mesh {
         Polygon::unchecked(self.kind, pts)
     }
 
-    /// All polygons (the seed's `.Surfaces`).
+    /// All polygons.
     pub fn surfaces(&self) -> Vec<Polygon> {
         (0..self.polygon_count()).map(|i| self.polygon(i)).collect()
     }
 
-    /// The unique welded vertex positions (the seed's `.Vertices`).
+    /// The unique welded vertex positions.
     pub fn vertices(&self) -> &[Vec3] {
         &self.positions
     }
 
-    /// The unique undirected edges (the seed's `.Edges`) as sorted pairs of
+    /// The unique undirected edges as sorted pairs of
     /// position indices `[a, b]` with `a < b`, in ascending order. Edges
     /// collapsed to a point (a degenerate polygon's) are left out.
     pub fn edges(&self) -> Vec<[u32; 2]> {
@@ -118,8 +118,8 @@ impl Mesh {
         v
     }
 
-    /// The unique undirected edges as their two end positions (the seed's
-    /// `.Edges` as vectors: `end − start` is the edge vector), in the order
+    /// The unique undirected edges as their two end positions
+    /// (`end − start` is the edge vector), in the order
     /// of [`Mesh::edges`].
     pub fn edge_segments(&self) -> Vec<(Vec3, Vec3)> {
         self.edges()
@@ -180,14 +180,12 @@ impl Mesh {
             .collect()
     }
 
-    /// How many polygons have `position` as a corner (the seed's
-    /// `numPoly`); 0 when it is not a vertex of the mesh.
+    /// How many polygons have `position` as a corner; 0 when it is not a vertex of the mesh.
     pub fn polygons_at(&self, position: Vec3) -> usize {
         self.polygons_sharing(position).len()
     }
 
-    /// Whether `polygon` is one of the mesh's polygons (the seed's
-    /// `isInMesh`): the same kind and the same corners in the same cyclic
+    /// Whether `polygon` is one of the mesh's polygons: the same kind and the same corners in the same cyclic
     /// order, starting at any corner. A reversed polygon (facing the other
     /// way) is not the same polygon.
     pub fn contains_polygon(&self, polygon: &Polygon) -> bool {
@@ -229,8 +227,7 @@ impl Mesh {
             .fold(f32::INFINITY, f32::min)
     }
 
-    /// Whether `point` lies on the mesh, within `tolerance` of some polygon
-    /// (the seed's `pointsOnMesh`).
+    /// Whether `point` lies on the mesh, within `tolerance` of some polygon.
     pub fn contains_point(&self, point: Vec3, tolerance: f32) -> bool {
         (0..self.polygon_count()).any(|i| self.distance_to_polygon(i, point) <= tolerance)
     }
@@ -252,7 +249,7 @@ impl Mesh {
         best.1
     }
 
-    /// The seed's `intersects` in its own terms: the first polygon the ray
+    /// The first polygon the ray
     /// hits and the point where it hits it (see [`Mesh::intersect`] for the
     /// rules and for the hit's details).
     pub fn first_polygon_hit(&self, ray: &Ray) -> Option<(Polygon, Vec3)> {
@@ -260,7 +257,7 @@ impl Mesh {
             .map(|h| (self.polygon(h.polygon), h.point))
     }
 
-    /// The first polygon the ray hits (the seed's `intersects`): smallest
+    /// The first polygon the ray hits: smallest
     /// `t` above [`RAY_T_MIN`], either side of the polygon. Möller–Trumbore
     /// on each polygon's triangles (quads split as [`QUAD_SPLIT`]);
     /// degenerate triangles are never hit.

@@ -46,6 +46,9 @@ impl<'t> Ctx<'t> {
             Some(at) if !text[at..].starts_with('{') => return Err(self.not_a_scene(at)),
             Some(_) => {}
         }
+        if let Some((at, rule)) = stray_character(text) {
+            return Err(self.parse_error(at, format!("malformed JSON: {rule}")));
+        }
         if let Some(at) = too_deep(text) {
             return Err(self.parse_error(
                 at,
@@ -229,6 +232,109 @@ fn first_token(text: &str) -> Option<usize> {
             return Some(at);
         }
     }
+}
+
+/// The byte offset of the first character JSON does not allow where it
+/// stands, and the rule it breaks, skipping comments the way the JSON
+/// scanner does:
+/// - inside a string that is closed, a control character (U+0000 to
+///   U+001F: a raw tab or line break), which JSON writes as an escape
+///   (`\t`, `\n`, `\u000c`);
+/// - between tokens, whitespace other than JSON's four (space, tab, line
+///   feed, carriage return), such as a form feed or a no-break space.
+fn stray_character(text: &str) -> Option<(usize, String)> {
+    let mut chars = text.char_indices().peekable();
+    while let Some((i, c)) = chars.next() {
+        match c {
+            '"' | '\'' => {
+                while let Some((j, d)) = chars.next() {
+                    match d {
+                        '\\' => {
+                            chars.next();
+                        }
+                        _ if d == c => break,
+                        // An unclosed string runs to the end of the text.
+                        '\u{0}'..='\u{1f}' if !closes(chars.clone(), c) => return None,
+                        '\u{0}'..='\u{1f}' => {
+                            let what = match d {
+                                '\t' => "a tab".to_string(),
+                                '\n' | '\r' => "a line break".to_string(),
+                                _ => format!("the control character U+{:04X}", u32::from(d)),
+                            };
+                            let escape = match d {
+                                '\t' => "\\t".to_string(),
+                                '\n' => "\\n".to_string(),
+                                '\r' => "\\r".to_string(),
+                                _ => format!("\\u{:04x}", u32::from(d)),
+                            };
+                            let unclosed = if matches!(d, '\n' | '\r') {
+                                " (or the string's closing quote is missing)"
+                            } else {
+                                ""
+                            };
+                            return Some((
+                                j,
+                                format!(
+                                    "{what} inside a string; JSON strings hold no control \
+                                     characters: write it as `{escape}`{unclosed}"
+                                ),
+                            ));
+                        }
+                        _ => {}
+                    }
+                }
+            }
+            '/' if chars.peek().map(|&(_, d)| d) == Some('/') => {
+                for (_, d) in chars.by_ref() {
+                    if d == '\n' {
+                        break;
+                    }
+                }
+            }
+            '/' if chars.peek().map(|&(_, d)| d) == Some('*') => {
+                chars.next();
+                let mut star = false;
+                for (_, d) in chars.by_ref() {
+                    if star && d == '/' {
+                        break;
+                    }
+                    star = d == '*';
+                }
+            }
+            ' ' | '\t' | '\n' | '\r' => {}
+            _ if c.is_whitespace() || c.is_control() => {
+                let what = match c {
+                    '\u{c}' => "a form feed (U+000C)".to_string(),
+                    '\u{b}' => "a vertical tab (U+000B)".to_string(),
+                    '\u{a0}' => "a no-break space (U+00A0)".to_string(),
+                    _ => format!("the character U+{:04X}", u32::from(c)),
+                };
+                return Some((
+                    i,
+                    format!(
+                        "{what} between values; JSON's whitespace is only spaces, tabs, \
+                         line feeds and carriage returns"
+                    ),
+                ));
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+/// Whether the string whose rest `chars` holds is closed by `quote`; an
+/// unclosed string is left to the JSON parser, which reports it at its
+/// opening quote.
+fn closes(mut chars: impl Iterator<Item = (usize, char)>, quote: char) -> bool {
+    while let Some((_, d)) = chars.next() {
+        if d == '\\' {
+            chars.next();
+        } else if d == quote {
+            return true;
+        }
+    }
+    false
 }
 
 /// The byte offset of the first bracket nested deeper than [`MAX_DEPTH`],

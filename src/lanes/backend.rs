@@ -8,7 +8,7 @@
 use super::{avx, avx512 as zmm, sse};
 use super::{portable, scalar};
 
-/// How eight lanes are held and computed: one implementation per
+/// How [`Backend::LANES`] lanes are held and computed: one implementation per
 /// instruction set. Every function is one lane-wise IEEE operation (or a
 /// bit operation on masks).
 pub trait Backend: Copy + Clone + std::fmt::Debug + 'static {

@@ -10,11 +10,12 @@ use glam::Vec3;
 
 use super::{Backend, BlockOut, Native};
 
-/// Eight f32 lanes in the registers of backend `B`.
+/// [`Backend::LANES`] f32 lanes (8, or 16 for [`super::Avx512Wide`]) in the
+/// registers of backend `B`; the name keeps the width of the first backends.
 #[derive(Debug, Clone, Copy)]
 pub struct F8<B: Backend = Native>(B::F);
 
-/// Eight lane masks (all bits set = true) of backend `B`.
+/// [`Backend::LANES`] lane masks (all bits set = true) of backend `B`.
 #[derive(Debug, Clone, Copy)]
 pub struct M8<B: Backend = Native>(B::M);
 
@@ -337,7 +338,7 @@ impl<B: Backend> M8<B> {
     }
 }
 
-/// Eight 3-vectors, one per lane (structure of arrays).
+/// [`Backend::LANES`] 3-vectors, one per lane (structure of arrays).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct V8<B: Backend = Native> {
     /// x of every lane.

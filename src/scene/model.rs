@@ -1,4 +1,4 @@
-//! The scene model: plain data types mirroring the seed's modules
+//! The scene model: plain data types, one per part of a scene file
 //! (Colour, Material, Object, LightSource, Observer, Scene).
 //!
 //! Every value here has already been validated (docs/SCENE_FORMAT.md); constructing one
