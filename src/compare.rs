@@ -15,8 +15,8 @@
 //!
 //! The model not varied is the one `options` overrides or the scene's own.
 
+use crate::draw::fill_rect;
 use crate::error::Result;
-use crate::explain::draw::fill_rect;
 use crate::explain::{explain_rendered, overlay};
 use crate::render::{Channel, Image, RenderOptions, Renderer, View};
 use crate::scene::{LightingModel, Scene, ShadingModel};

@@ -19,6 +19,7 @@
 pub mod albedo;
 pub mod bench;
 pub mod compare;
+pub mod draw;
 pub mod error;
 pub mod explain;
 pub mod export;

@@ -39,7 +39,7 @@ pub fn draw_text(img: &mut Image, x: i64, y: i64, text: &str, scale: u32, c: [u8
                 if bits & (1 << col) != 0 {
                     let px = cx + col * s;
                     let py = y + row as i64 * s;
-                    crate::explain::draw::fill_rect(img, px, py, s, s, c);
+                    crate::draw::fill_rect(img, px, py, s, s, c);
                 }
             }
         }

@@ -5,8 +5,8 @@
 use std::fmt::Write;
 
 use super::AlbedoCurve;
+use crate::draw::{fill_rect, line, Pen};
 use crate::error::Result;
-use crate::explain::draw::{fill_rect, line, Pen};
 use crate::lighting::models::num;
 use crate::lobe::{check_plot_size, model_colour, nice_scale};
 use crate::render::Image;

@@ -17,7 +17,6 @@
 //! `docs/EXPLAIN_JSON.md`; its `final` colour equals the rendered pixel.
 
 mod derivation;
-pub mod draw;
 mod overlay;
 
 pub use derivation::derivation;

@@ -2,8 +2,8 @@
 
 use glam::{Vec2, Vec3};
 
-use super::draw::{arrow, circle, disc, line, Pen};
 use super::Explanation;
+use crate::draw::{arrow, circle, disc, line, Pen};
 use crate::render::{Camera, Image};
 use crate::scene::{LightType, Scene};
 use crate::text::draw_text;

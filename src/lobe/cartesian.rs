@@ -10,8 +10,8 @@ use super::plot::{
     MARGIN, TEXT, VIEW,
 };
 use super::{check_plot_size, label_scale, LobeCurve, LobeParams, LobePoint};
+use crate::draw::{line, Pen};
 use crate::error::Result;
-use crate::explain::draw::{line, Pen};
 use crate::lighting::models::num;
 use crate::render::Image;
 use crate::text::{draw_text, text_width};

@@ -11,8 +11,8 @@
 use std::fmt::Write;
 
 use super::{LobeCurve, LobeParams, LobePoint};
+use crate::draw::{arrow, fill_rect, line, Pen};
 use crate::error::{Error, ErrorCode, Result};
-use crate::explain::draw::{arrow, fill_rect, line, Pen};
 use crate::lighting::models::num;
 use crate::lighting::params::{Param, ParamValue};
 use crate::render::{check_size, Image};

@@ -12,8 +12,8 @@ use glam::Vec3;
 
 use super::plot::{blank_plot, draw_title, title, LIGHT, MARGIN, VIEW};
 use super::{intensity_towards, LobeCurve, LobeParams};
+use crate::draw::{arrow, line, Pen};
 use crate::error::Result;
-use crate::explain::draw::{arrow, line, Pen};
 use crate::geometry::{Mesh, NormalRule, PolygonKind};
 use crate::lighting::models::num;
 use crate::render::{Camera, Image, RenderOptions, Renderer};
