@@ -35,11 +35,12 @@ use glam::Vec3;
 use rayon::prelude::*;
 
 use lightlab::bench::{classic_cases, Case};
+use lightlab::lighting::{Falloff, LightType};
 use lightlab::lighting::{LightingModel, PreparedLight, PreparedMaterial};
 use lightlab::render::camera::NEAR;
 use lightlab::render::prepare::Geometry;
 use lightlab::render::{Camera, Image, Renderer};
-use lightlab::scene::{Falloff, LightType, ShadingModel};
+use lightlab::scene::ShadingModel;
 
 /// Frames measured per case for the table (after [`WARMUP`] frames).
 const FRAMES: usize = 50;

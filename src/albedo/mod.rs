@@ -28,8 +28,9 @@ use crate::lanes::{Backend, Cpu, OnLanes, V8};
 use crate::lighting::{
     constants, light_terms, with_model, Model, PreparedLight, PreparedMaterial, TermConstants,
 };
+use crate::lighting::{Falloff, LightType};
 use crate::lobe::LobeParams;
-use crate::scene::{Colour, Falloff, LightSource, LightType, LightingModel};
+use crate::scene::{Colour, LightSource, LightingModel};
 
 /// Samples in μ = cos θv.
 pub const MU_STEPS: usize = 128;

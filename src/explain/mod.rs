@@ -34,10 +34,11 @@ use crate::lighting::{
     half_vector, reflect, shade_traced, view_vector, worked_steps, LightTerms, PreparedLight,
     PreparedMaterial, Trace,
 };
+use crate::lighting::{Falloff, LightType};
 use crate::render::prepare::SurfaceKind;
 use crate::render::shade::{flat_fragment, gouraud_fragment, phong_fragment, to_rgb8};
 use crate::render::{RenderOptions, Renderer};
-use crate::scene::{Falloff, LightType, LightingModel, Scene, ShadingModel};
+use crate::scene::{LightingModel, Scene, ShadingModel};
 
 /// The version of the JSON document; bumped only on incompatible changes.
 pub const FORMAT_VERSION: u32 = 1;

@@ -4,8 +4,9 @@ use glam::{Vec2, Vec3};
 
 use super::Explanation;
 use crate::draw::{arrow, circle, disc, line, Pen};
+use crate::lighting::LightType;
 use crate::render::{Camera, Image};
-use crate::scene::{LightType, Scene};
+use crate::scene::Scene;
 use crate::text::draw_text;
 
 /// The colours of the overlay, so a legend can match them.

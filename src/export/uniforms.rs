@@ -9,9 +9,9 @@
 use glam::{Mat4, Vec3, Vec4};
 
 use super::dialect::{wgsl_type, Language};
+use crate::lighting::{Falloff, LightType};
 use crate::lighting::{PreparedLight, PreparedMaterial};
 use crate::render::camera::{Camera, NEAR};
-use crate::scene::{Falloff, LightType};
 
 /// A uniform's type.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

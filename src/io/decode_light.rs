@@ -14,7 +14,7 @@ use crate::scene::{defaults, LightSource};
 
 impl Ctx<'_> {
     pub(super) fn light(&mut self, v: &Value, i: usize, room: Vec3) -> LightSource {
-        use crate::scene::LightType;
+        use crate::lighting::LightType;
         let path = format!("LightSource[{i}]");
         let mut placeholder = defaults::light(LightType::Point, room);
         placeholder.position = Vec3::NAN;

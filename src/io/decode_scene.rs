@@ -70,14 +70,14 @@ impl Ctx<'_> {
             },
         };
         let lights = match f.get("LightSource") {
-            None => vec![defaults::light(crate::scene::LightType::Point, base)],
+            None => vec![defaults::light(crate::lighting::LightType::Point, base)],
             Some(v) => match self.entries(v, "LightSource", MAX_LIGHTS) {
                 Some(list) => list
                     .into_iter()
                     .enumerate()
                     .map(|(i, e)| self.light(e, i, base))
                     .collect(),
-                None => vec![defaults::light(crate::scene::LightType::Point, base)],
+                None => vec![defaults::light(crate::lighting::LightType::Point, base)],
             },
         };
         let observer = match f.get("Observer") {

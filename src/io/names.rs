@@ -3,7 +3,8 @@
 
 use crate::error::{Error, ErrorCode, Problem};
 use crate::geometry::NormalRule;
-use crate::scene::{Falloff, LightType, LightingModel, ShadingModel, Shape};
+use crate::lighting::{Falloff, LightType};
+use crate::scene::{LightingModel, ShadingModel, Shape};
 
 /// A name folded for comparison: lower case, without '-', '_' and spaces.
 pub fn fold(name: &str) -> String {

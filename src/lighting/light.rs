@@ -1,9 +1,80 @@
 //! Light intensity at a point, i(p), and the light vector L (docs/MODELS.md#lights).
 
 use glam::Vec3;
+use serde::{Deserialize, Serialize};
 
 use crate::lanes::{clamp01, rsqrt, Backend, Scalar, F8, M8, V8};
-use crate::scene::{Falloff, LightSource, LightType};
+use crate::scene::LightSource;
+
+/// The kinds of light (docs/MODELS.md#lights).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum LightType {
+    /// A point light at `position`.
+    Point,
+    /// A spotlight at `position` shining along `direction` in a cone of `angle`.
+    Spotlight,
+    /// A light at infinity travelling along `direction`.
+    Directional,
+    /// A light from everywhere, with no direction.
+    Ambient,
+}
+
+impl LightType {
+    /// All light types, in the order the docs list them.
+    pub const ALL: [LightType; 4] = [
+        LightType::Point,
+        LightType::Spotlight,
+        LightType::Directional,
+        LightType::Ambient,
+    ];
+
+    /// The canonical name used in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            LightType::Point => "point",
+            LightType::Spotlight => "spotlight",
+            LightType::Directional => "directional",
+            LightType::Ambient => "ambient",
+        }
+    }
+
+    /// Whether the light has a position that matters (point, spotlight).
+    pub fn is_positional(self) -> bool {
+        matches!(self, LightType::Point | LightType::Spotlight)
+    }
+
+    /// Whether the light has a direction that matters (spotlight, directional).
+    pub fn is_directed(self) -> bool {
+        matches!(self, LightType::Spotlight | LightType::Directional)
+    }
+}
+
+/// How a point or spot light's intensity falls off with distance (docs/MODELS.md#lights).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+pub enum Falloff {
+    /// i = I / d².
+    #[default]
+    #[serde(rename = "inverse-square")]
+    InverseSquare,
+    /// i = I / d.
+    #[serde(rename = "inverse-linear")]
+    InverseLinear,
+    /// i = I.
+    #[serde(rename = "none")]
+    None,
+}
+
+impl Falloff {
+    /// The canonical name used in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            Falloff::InverseSquare => "inverse-square",
+            Falloff::InverseLinear => "inverse-linear",
+            Falloff::None => "none",
+        }
+    }
+}
 
 /// A light made ready for evaluation: directions normalised, colours as
 /// 0..1, cone cosines precomputed. Built once per frame.

@@ -15,7 +15,7 @@ pub mod shader;
 pub mod tables;
 pub mod terms;
 
-pub use light::{LightSample, PreparedLight};
+pub use light::{Falloff, LightSample, LightType, PreparedLight};
 pub use material::PreparedMaterial;
 pub(crate) use models::{with_model, Model};
 pub use models::{Descriptor, LightingModel};

@@ -12,7 +12,7 @@ use super::models::{with_model, LightingModel, Model, Steps, Worked};
 use super::terms::{view_vector, LightTerms, Local, TermConstants, Terms};
 use super::PreparedMaterial;
 use crate::lanes::{clamp01, Backend, Scalar, M8, V8};
-use crate::scene::LightType;
+use crate::lighting::LightType;
 
 /// The constants of `light`'s terms on material `m` under `model`. An
 /// ambient light adds ka · I · Cb ⊙ Cl in every model.

@@ -30,7 +30,8 @@ use glam::Vec3;
 
 use crate::error::{Error, ErrorCode, Problem, Result};
 use crate::lighting::{evaluate, PreparedLight, PreparedMaterial};
-use crate::scene::{validate, Colour, Falloff, LightSource, LightType, LightingModel, Material};
+use crate::lighting::{Falloff, LightType};
+use crate::scene::{validate, Colour, LightSource, LightingModel, Material};
 
 /// The parameters of a lobe plot: the incidence and the material's
 /// coefficients (the colours are white; `docs/MODELS.md#parameters`).

@@ -16,10 +16,9 @@ use crate::draw::{arrow, line, Pen};
 use crate::error::Result;
 use crate::geometry::{Mesh, NormalRule, PolygonKind};
 use crate::lighting::models::num;
+use crate::lighting::{Falloff, LightType};
 use crate::render::{Camera, Image, RenderOptions, Renderer};
-use crate::scene::{
-    Colour, Falloff, LightSource, LightType, LightingModel, Material, Observer, Scene, ShadingModel,
-};
+use crate::scene::{Colour, LightSource, LightingModel, Material, Observer, Scene, ShadingModel};
 use crate::text::draw_text;
 
 /// Rings of the mesh from the normal (θ = 0) to the horizon (θ = 90°).

@@ -22,8 +22,8 @@ use glam::Vec3;
 
 use crate::error::{Error, ErrorCode, Problem, Result};
 use crate::lighting::light::attenuation;
+use crate::lighting::LightType;
 use crate::lighting::{PreparedLight, TermConstants};
-use crate::scene::LightType;
 
 /// Which terms a channel keeps.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -13,6 +13,9 @@ use serde::{Deserialize, Serialize};
 use crate::lighting::params::ParamValue;
 pub use crate::lighting::LightingModel;
 use crate::lighting::Param;
+// The kinds of light and their falloff belong to the lighting models; a
+// scene names them here too.
+pub use crate::lighting::{Falloff, LightType};
 
 /// An 8-bit-per-channel colour as written in scene files (docs/MODELS.md#conventions).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -259,76 +262,6 @@ impl Object {
     /// The detail actually used: the explicit one or the shape's default.
     pub fn effective_detail(&self) -> u32 {
         self.detail.unwrap_or_else(|| self.shape.default_detail())
-    }
-}
-
-/// The kinds of light (docs/MODELS.md#lights).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum LightType {
-    /// A point light at `position`.
-    Point,
-    /// A spotlight at `position` shining along `direction` in a cone of `angle`.
-    Spotlight,
-    /// A light at infinity travelling along `direction`.
-    Directional,
-    /// A light from everywhere, with no direction.
-    Ambient,
-}
-
-impl LightType {
-    /// All light types, in the order the docs list them.
-    pub const ALL: [LightType; 4] = [
-        LightType::Point,
-        LightType::Spotlight,
-        LightType::Directional,
-        LightType::Ambient,
-    ];
-
-    /// The canonical name used in scene files.
-    pub fn name(self) -> &'static str {
-        match self {
-            LightType::Point => "point",
-            LightType::Spotlight => "spotlight",
-            LightType::Directional => "directional",
-            LightType::Ambient => "ambient",
-        }
-    }
-
-    /// Whether the light has a position that matters (point, spotlight).
-    pub fn is_positional(self) -> bool {
-        matches!(self, LightType::Point | LightType::Spotlight)
-    }
-
-    /// Whether the light has a direction that matters (spotlight, directional).
-    pub fn is_directed(self) -> bool {
-        matches!(self, LightType::Spotlight | LightType::Directional)
-    }
-}
-
-/// How a point or spot light's intensity falls off with distance (docs/MODELS.md#lights).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
-pub enum Falloff {
-    /// i = I / d².
-    #[default]
-    #[serde(rename = "inverse-square")]
-    InverseSquare,
-    /// i = I / d.
-    #[serde(rename = "inverse-linear")]
-    InverseLinear,
-    /// i = I.
-    #[serde(rename = "none")]
-    None,
-}
-
-impl Falloff {
-    /// The canonical name used in scene files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Falloff::InverseSquare => "inverse-square",
-            Falloff::InverseLinear => "inverse-linear",
-            Falloff::None => "none",
-        }
     }
 }
 

@@ -15,10 +15,11 @@ use std::process::ExitCode;
 use serde_json::{json, Value};
 
 use lightlab::bench::target_cases;
+use lightlab::lighting::{Falloff, LightType};
 use lightlab::lighting::{PreparedLight, PreparedMaterial};
 use lightlab::render::camera::{Camera, NEAR};
 use lightlab::render::prepare::Geometry;
-use lightlab::scene::{Falloff, LightType, LightingModel};
+use lightlab::scene::LightingModel;
 
 fn v3(v: glam::Vec3) -> Value {
     json!([v.x, v.y, v.z])
