@@ -6,8 +6,9 @@ use std::time::Instant;
 use serde::Serialize;
 
 use crate::error::Result;
+use crate::geometry::Shape;
 use crate::render::{InstructionSet, RenderOptions, Renderer};
-use crate::scene::{LightingModel, Scene, ShadingModel, Shape};
+use crate::scene::{LightingModel, Scene, ShadingModel};
 
 /// One benchmark case: a named scene rendered at a size with given models.
 #[derive(Debug, Clone)]

@@ -2,20 +2,11 @@
 
 use glam::Vec3;
 use lightlab::geometry::shapes::unit_shape;
-use lightlab::geometry::{tessellate, PolygonKind};
-use lightlab::scene::{Material, Object, Shape};
+use lightlab::geometry::{tessellate, PolygonKind, Shape};
 use std::collections::HashMap;
 
 fn cube(detail: u32, position: Vec3, size: f32) -> lightlab::geometry::Mesh {
-    tessellate(&Object {
-        shape: Shape::Cube,
-        position,
-        size,
-        material: Material::default(),
-        detail: Some(detail),
-        normals: Default::default(),
-    })
-    .unwrap()
+    tessellate(Shape::Cube, detail, position, size).unwrap()
 }
 
 #[test]

@@ -4,7 +4,6 @@
 //! inside a polygon. Expected values are worked out by hand.
 
 use glam::Vec3;
-use lightlab::geometry::shapes::tessellate;
 use lightlab::geometry::{Mesh, NormalMap, Polygon};
 use lightlab::scene::{Material, Object, ShadingModel, Shape};
 
@@ -176,7 +175,7 @@ fn degenerate_polygons_add_nothing_and_never_give_nan() {
 #[test]
 fn flat_gives_the_face_normal() {
     // The cube: each polygon's normal is its face's axis, wherever asked.
-    let m = tessellate(&object(Shape::Cube, 3)).unwrap();
+    let m = object(Shape::Cube, 3).tessellate().unwrap();
     let nm = NormalMap::new(&m, ShadingModel::Flat);
     for i in 0..m.polygon_count() {
         let c = m.centroid(i);
@@ -193,7 +192,7 @@ fn flat_gives_the_face_normal() {
     }
     // The sphere's triangles: the normalised cross product of two edges,
     // computed here in f64.
-    let m = tessellate(&object(Shape::Sphere, 16)).unwrap();
+    let m = object(Shape::Sphere, 16).tessellate().unwrap();
     let nm = NormalMap::new(&m, ShadingModel::Flat);
     for i in 0..m.polygon_count() {
         let p: Vec<[f64; 3]> = m
@@ -222,7 +221,7 @@ fn cube_smooth_normals() {
     let k = 1.0 / 3f32.sqrt();
     let h = 1.0 / 2f32.sqrt();
     for detail in [1u32, 2, 3] {
-        let m = tessellate(&object(Shape::Cube, detail)).unwrap();
+        let m = object(Shape::Cube, detail).tessellate().unwrap();
         for model in SMOOTH {
             let nm = NormalMap::new(&m, model);
             for (j, &p) in m.vertices().iter().enumerate() {
@@ -257,7 +256,7 @@ fn cube_smooth_normals() {
     }
     // Detail 1, Phong: the face centre interpolates four diagonals to the
     // face normal; an edge's midpoint, two diagonals to (1,0,1)/√2.
-    let m = tessellate(&object(Shape::Cube, 1)).unwrap();
+    let m = object(Shape::Cube, 1).tessellate().unwrap();
     let nm = NormalMap::new(&m, ShadingModel::Phong);
     let (top, n) = nm.normal_near(v(0., 1.5, 0.)).unwrap();
     assert_eq!(m.surface_normal(top), Vec3::Y);
@@ -273,7 +272,7 @@ fn cube_smooth_normals() {
 
 #[test]
 fn entries_are_the_point_normal_pairs() {
-    let m = tessellate(&object(Shape::Cube, 1)).unwrap();
+    let m = object(Shape::Cube, 1).tessellate().unwrap();
     let flat = NormalMap::new(&m, ShadingModel::Flat).entries();
     assert_eq!(flat.len(), 24, "4 corners × 6 faces");
     for (p, n) in &flat {
@@ -292,7 +291,7 @@ fn entries_are_the_point_normal_pairs() {
 
 #[test]
 fn sphere_smooth_normals_are_radial_and_poles_exact() {
-    let m = tessellate(&object(Shape::Sphere, 64)).unwrap();
+    let m = object(Shape::Sphere, 64).tessellate().unwrap();
     for model in SMOOTH {
         let nm = NormalMap::new(&m, model);
         for (j, &p) in m.vertices().iter().enumerate() {
@@ -315,7 +314,7 @@ fn sphere_smooth_normals_are_radial_and_poles_exact() {
 #[test]
 fn teapot_poles_and_every_polygon_give_finite_normals() {
     for detail in [1u32, 2, 8] {
-        let m = tessellate(&object(Shape::Teapot, detail)).unwrap();
+        let m = object(Shape::Teapot, detail).tessellate().unwrap();
         let (lo, hi) = m
             .vertices()
             .iter()

@@ -4,7 +4,6 @@
 //! f64, independently of the mesh code).
 
 use glam::Vec3;
-use lightlab::geometry::shapes::tessellate;
 use lightlab::geometry::{Mesh, Polygon, PolygonKind, Ray, RAY_T_MIN};
 use lightlab::scene::{Material, Object, Shape};
 use lightlab::ErrorCode;
@@ -232,7 +231,9 @@ fn hand_tetrahedron_and_octahedron_counts() {
 #[test]
 fn tessellated_cube_and_sphere_counts() {
     for d in [1u32, 2, 3, 5] {
-        let m = tessellate(&object(Shape::Cube, Vec3::ZERO, 1.0, d)).unwrap();
+        let m = object(Shape::Cube, Vec3::ZERO, 1.0, d)
+            .tessellate()
+            .unwrap();
         let n = d as usize;
         // V = 6n² + 2 (Euler with F = 6n², E = 12n²).
         assert_eq!(m.vertices().len(), 6 * n * n + 2, "detail {d}");
@@ -248,7 +249,9 @@ fn tessellated_cube_and_sphere_counts() {
         }
     }
     let (segments, rings) = (12usize, 6usize);
-    let m = tessellate(&object(Shape::Sphere, Vec3::ZERO, 1.0, segments as u32)).unwrap();
+    let m = object(Shape::Sphere, Vec3::ZERO, 1.0, segments as u32)
+        .tessellate()
+        .unwrap();
     assert_eq!(m.vertices().len(), segments * (rings - 1) + 2);
     // Each pole is a fan of `segments` triangles. A vertex of the ring next
     // to a pole has 2 fan triangles and 3 of the quad row below it (split
@@ -396,7 +399,9 @@ fn intersect_agrees_with_the_analytic_sphere() {
         (v(5., 4., 6.), 1.5, 64, 2),
         (v(2., 8., 3.), 0.25, 9, 3),
     ] {
-        let m = tessellate(&object(Shape::Sphere, centre, size, detail)).unwrap();
+        let m = object(Shape::Sphere, centre, size, detail)
+            .tessellate()
+            .unwrap();
         let (c, r) = (d3(centre), size as f64);
         // The premise of the bound: every corner is on the ideal sphere.
         for &p in m.vertices() {
@@ -527,7 +532,9 @@ fn intersect_agrees_with_the_analytic_box() {
         (v(0., 0., 0.), 1.0f32, 1u32, 11u64),
         (v(3., 2., 7.), 0.75, 4, 12),
     ] {
-        let m = tessellate(&object(Shape::Cube, centre, size, detail)).unwrap();
+        let m = object(Shape::Cube, centre, size, detail)
+            .tessellate()
+            .unwrap();
         let (c, s) = (d3(centre), size as f64);
         let tol = 2e-5 * (1.0 + c.iter().fold(s, |a, x| a.max(x.abs())));
         let mut rng = Rng(seed);

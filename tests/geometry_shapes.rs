@@ -2,27 +2,15 @@
 //! exact radii, finite normals, detail limits.
 
 use glam::Vec3;
-use lightlab::geometry::{tessellate, Mesh, PolygonKind};
-use lightlab::scene::{Material, Object, Shape};
+use lightlab::geometry::{tessellate, Mesh, PolygonKind, Shape};
 use lightlab::ErrorCode;
 use std::collections::HashMap;
 
 const POS: Vec3 = Vec3::new(4.0, 3.0, 6.5);
 const SIZE: f32 = 1.7;
 
-fn object(shape: Shape, detail: u32) -> Object {
-    Object {
-        shape,
-        position: POS,
-        size: SIZE,
-        material: Material::default(),
-        detail: Some(detail),
-        normals: Default::default(),
-    }
-}
-
 fn mesh(shape: Shape, detail: u32) -> Mesh {
-    tessellate(&object(shape, detail)).unwrap()
+    tessellate(shape, detail, POS, SIZE).unwrap()
 }
 
 /// Undirected edge → number of polygons using it (degenerate edges left out).
@@ -254,11 +242,11 @@ fn no_nan_at_the_largest_details() {
 #[test]
 fn detail_limits_are_errors() {
     for shape in [Shape::Sphere, Shape::Torus] {
-        let e = tessellate(&object(shape, 2)).unwrap_err();
+        let e = tessellate(shape, 2, POS, SIZE).unwrap_err();
         assert_eq!(e.code(), ErrorCode::InvalidMesh);
         assert!(e.to_string().contains("at least 3"), "{e}");
     }
-    let e = tessellate(&object(Shape::Cube, 0)).unwrap_err();
+    let e = tessellate(Shape::Cube, 0, POS, SIZE).unwrap_err();
     assert_eq!(e.code(), ErrorCode::InvalidMesh);
     for shape in Shape::ALL {
         // The first detail over 2 million triangles, and an absurd one.
@@ -266,7 +254,7 @@ fn detail_limits_are_errors() {
             .find(|&d| shape.triangle_count(d) > 2_000_000)
             .unwrap();
         for d in [over, u32::MAX / 2] {
-            let e = tessellate(&object(shape, d)).unwrap_err();
+            let e = tessellate(shape, d, POS, SIZE).unwrap_err();
             assert_eq!(e.code(), ErrorCode::InvalidMesh, "{} at {d}", shape.name());
             assert!(e.to_string().contains("2000000"), "{e}");
         }
@@ -276,9 +264,9 @@ fn detail_limits_are_errors() {
 #[test]
 fn default_detail_is_used_when_none() {
     for shape in Shape::ALL {
-        let mut o = object(shape, 1);
-        o.detail = None;
-        let m = tessellate(&o).unwrap();
+        let o = lightlab::scene::defaults::object(shape, Vec3::splat(10.0));
+        assert_eq!(o.detail, None);
+        let m = o.tessellate().unwrap();
         assert_eq!(
             m.triangle_count() as u64,
             shape.triangle_count(shape.default_detail())

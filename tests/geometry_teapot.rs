@@ -2,8 +2,7 @@
 
 use glam::Vec3;
 use lightlab::geometry::shapes::teapot::{patches, raw_teapot, unit_teapot, PATCH_COUNT};
-use lightlab::geometry::{tessellate, Mesh};
-use lightlab::scene::{Material, Object, Shape};
+use lightlab::geometry::{tessellate, Mesh, Shape};
 use std::collections::{HashMap, HashSet};
 
 fn bounds(m: &Mesh) -> (Vec3, Vec3) {
@@ -39,15 +38,7 @@ fn scaled_centred_and_y_up() {
     let position = Vec3::new(2.0, 1.0, 7.0);
     let size = 0.8;
     for d in [1, 2, 5, 8, 11] {
-        let m = tessellate(&Object {
-            shape: Shape::Teapot,
-            position,
-            size,
-            material: Material::default(),
-            detail: Some(d),
-            normals: Default::default(),
-        })
-        .unwrap();
+        let m = tessellate(Shape::Teapot, d, position, size).unwrap();
         let (lo, hi) = bounds(&m);
         let ext = hi - lo;
         // Largest extent 2s, along x (spout tip to handle).

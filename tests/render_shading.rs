@@ -5,7 +5,7 @@ mod common;
 
 use common::*;
 use glam::Vec3;
-use lightlab::geometry::shapes::tessellate;
+use lightlab::geometry::Shape;
 use lightlab::scene::*;
 use lightlab::{render, RenderOptions};
 
@@ -123,7 +123,7 @@ fn gouraud_pixels_at_projected_vertices_equal_the_formula_at_the_vertex() {
     let o = &s.objects[0];
     let lights: Vec<L> = s.lights.iter().map(L::of).collect();
     // docs/MODELS.md#normals-and-shading vertex normals, recomputed in f64 from the mesh's polygons.
-    let mesh = tessellate(o).unwrap();
+    let mesh = o.tessellate().unwrap();
     let n_poly = mesh.indices.len() / 3;
     let mut sums = vec![[0.0f64; 3]; mesh.positions.len()];
     for k in 0..n_poly {

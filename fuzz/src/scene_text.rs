@@ -7,7 +7,7 @@ use std::fmt::Write;
 use std::sync::OnceLock;
 
 use arbitrary::Arbitrary;
-use lightlab::scene::Shape;
+use lightlab::geometry::Shape;
 use lightlab::io::{self, LIGHT_KEYS, OBJECT_KEYS, OBSERVER_KEYS, TOP_KEYS};
 use lightlab::lighting::LightingModel;
 use lightlab::scene::ShadingModel;

@@ -4,54 +4,10 @@
 use glam::Vec3;
 use rayon::prelude::*;
 
-use super::polygon::surface_normal_of;
+use super::polygon::{surface_normal_of, PolygonKind};
 use super::weld::weld;
 use crate::error::{Error, ErrorCode, Result};
 use crate::lanes::{Backend, Native, F8, V8};
-
-/// Whether a mesh's polygons are triangles or quads (never mixed, docs/MODELS.md#normals-and-shading).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum PolygonKind {
-    /// Three points per polygon.
-    Triangle,
-    /// Four points per polygon.
-    Quad,
-}
-
-impl PolygonKind {
-    /// Points per polygon: 3 or 4.
-    pub fn arity(self) -> usize {
-        match self {
-            PolygonKind::Triangle => 3,
-            PolygonKind::Quad => 4,
-        }
-    }
-
-    /// The kind's name: `triangle` or `quad`.
-    pub fn name(self) -> &'static str {
-        match self {
-            PolygonKind::Triangle => "triangle",
-            PolygonKind::Quad => "quad",
-        }
-    }
-
-    /// The kind named `name` (`triangle` or `quad`, case-insensitive).
-    ///
-    /// Errors: INVALID_SHAPE for any other name.
-    pub fn from_name(name: &str) -> Result<PolygonKind> {
-        match name.trim().to_ascii_lowercase().as_str() {
-            "triangle" => Ok(PolygonKind::Triangle),
-            "quad" => Ok(PolygonKind::Quad),
-            _ => Err(Error::one(
-                crate::error::Problem::new(
-                    ErrorCode::InvalidShape,
-                    "a polygon is a triangle or a quad",
-                )
-                .value(name),
-            )),
-        }
-    }
-}
 
 /// The fewest polygons or vertices a core is given when a mesh's
 /// per-polygon or per-vertex work is shared out.
@@ -309,7 +265,7 @@ fn kind_of(points: usize, polygon: usize) -> Result<PolygonKind> {
 mod tests {
     use super::*;
     use crate::geometry::shapes::unit_shape;
-    use crate::scene::Shape;
+    use crate::geometry::shapes::Shape;
 
     fn bits(v: &[Vec3]) -> Vec<[u32; 3]> {
         v.iter().map(|p| p.to_array().map(f32::to_bits)).collect()

@@ -12,11 +12,11 @@ pub mod room;
 pub mod shapes;
 mod weld;
 
-pub use mesh::{Mesh, PolygonKind};
+pub use mesh::Mesh;
 pub use normal_map::NormalMap;
 pub use normal_rule::NormalRule;
-pub use polygon::Polygon;
+pub use polygon::{Polygon, PolygonKind};
 pub use query::{triangle_corners, Hit, QUAD_SPLIT, RAY_T_MIN};
 pub use ray::Ray;
 pub use room::{room_meshes, Wall, ROOM_SUBDIVISIONS};
-pub use shapes::tessellate;
+pub use shapes::{tessellate, Shape};

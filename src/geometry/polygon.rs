@@ -4,7 +4,50 @@
 use glam::Vec3;
 
 use crate::error::{Error, ErrorCode, Result};
-use crate::geometry::mesh::PolygonKind;
+
+/// Whether a mesh's polygons are triangles or quads (never mixed, docs/MODELS.md#normals-and-shading).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum PolygonKind {
+    /// Three points per polygon.
+    Triangle,
+    /// Four points per polygon.
+    Quad,
+}
+
+impl PolygonKind {
+    /// Points per polygon: 3 or 4.
+    pub fn arity(self) -> usize {
+        match self {
+            PolygonKind::Triangle => 3,
+            PolygonKind::Quad => 4,
+        }
+    }
+
+    /// The kind's name: `triangle` or `quad`.
+    pub fn name(self) -> &'static str {
+        match self {
+            PolygonKind::Triangle => "triangle",
+            PolygonKind::Quad => "quad",
+        }
+    }
+
+    /// The kind named `name` (`triangle` or `quad`, case-insensitive).
+    ///
+    /// Errors: INVALID_SHAPE for any other name.
+    pub fn from_name(name: &str) -> Result<PolygonKind> {
+        match name.trim().to_ascii_lowercase().as_str() {
+            "triangle" => Ok(PolygonKind::Triangle),
+            "quad" => Ok(PolygonKind::Quad),
+            _ => Err(Error::one(
+                crate::error::Problem::new(
+                    ErrorCode::InvalidShape,
+                    "a polygon is a triangle or a quad",
+                )
+                .value(name),
+            )),
+        }
+    }
+}
 
 /// A triangle or a quad: its corners, in order (counter-clockwise seen from
 /// outside the shape it belongs to).

@@ -10,8 +10,8 @@ use glam::Vec3;
 use std::collections::HashSet;
 
 use crate::error::{Error, ErrorCode, Result};
-use crate::geometry::mesh::{Mesh, PolygonKind};
-use crate::geometry::polygon::{closest_on_triangle, Polygon};
+use crate::geometry::mesh::Mesh;
+use crate::geometry::polygon::{closest_on_triangle, Polygon, PolygonKind};
 use crate::geometry::ray::Ray;
 
 /// How a quad (0, 1, 2, 3) is split into two triangles, as corner numbers:

@@ -8,7 +8,8 @@
 use glam::Vec3;
 
 use crate::geometry::grid::box_face;
-use crate::geometry::mesh::{Mesh, PolygonKind};
+use crate::geometry::mesh::Mesh;
+use crate::geometry::polygon::PolygonKind;
 
 /// Default subdivisions of each room surface: fine enough that a spotlight's
 /// disc on the floor shows under Gouraud shading.

@@ -9,8 +9,9 @@ use super::names;
 use super::problems::Ctx;
 use super::values::suggested;
 use crate::error::ErrorCode;
+use crate::geometry::Shape;
 use crate::lighting::params::{Param, ParamKind, ParamValue};
-use crate::scene::{defaults, Object, Shape};
+use crate::scene::{defaults, Object};
 
 impl Ctx<'_> {
     pub(super) fn object(&mut self, v: &Value, i: usize, room: Vec3) -> Object {

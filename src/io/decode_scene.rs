@@ -9,8 +9,9 @@ use super::names;
 use super::problems::Ctx;
 use super::Missing;
 use crate::error::{ErrorCode, Problem};
+use crate::geometry::Shape;
 use crate::scene::validate::{self, MAX_LIGHTS, MAX_OBJECTS};
-use crate::scene::{defaults, LightingModel, Scene, Shape};
+use crate::scene::{defaults, LightingModel, Scene};
 
 impl Ctx<'_> {
     pub(super) fn scene(&mut self, root: &ast::Object, missing: Missing) -> Scene {

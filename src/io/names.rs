@@ -3,8 +3,9 @@
 
 use crate::error::{Error, ErrorCode, Problem};
 use crate::geometry::NormalRule;
+use crate::geometry::Shape;
 use crate::lighting::{Falloff, LightType};
-use crate::scene::{LightingModel, ShadingModel, Shape};
+use crate::scene::{LightingModel, ShadingModel};
 
 /// A name folded for comparison: lower case, without '-', '_' and spaces.
 pub fn fold(name: &str) -> String {

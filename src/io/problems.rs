@@ -4,10 +4,8 @@
 
 use std::collections::HashMap;
 
-use jsonc_parser::ast::Value;
-use jsonc_parser::common::{Range, Ranged};
+use jsonc_parser::common::Range;
 
-use super::jsonc::kind_of;
 use super::paths::{parent, related};
 use super::source::Source;
 use crate::error::{Error, ErrorCode, Problem, Result};
@@ -104,18 +102,6 @@ impl<'t> Ctx<'t> {
         }
         self.push(p, Some(at.start));
         self.errored.push(field.to_string());
-    }
-
-    /// TYPE_MISMATCH: `v` is not `want`.
-    pub(super) fn mismatch(&mut self, v: &Value, path: &str, want: &str) {
-        let value = self.src(v.range());
-        self.report(
-            ErrorCode::TypeMismatch,
-            v.range(),
-            path,
-            Some(value),
-            format!("expected {want}, not {}", kind_of(v)),
-        );
     }
 
     /// Runs the value rules, places their problems in the text, and returns

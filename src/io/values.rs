@@ -8,12 +8,25 @@ use glam::Vec3;
 use jsonc_parser::ast::Value;
 use jsonc_parser::common::Ranged;
 
+use super::jsonc::kind_of;
 use super::names;
 use super::problems::Ctx;
 use crate::error::{ErrorCode, Problem};
 use crate::scene::Colour;
 
 impl Ctx<'_> {
+    /// TYPE_MISMATCH: `v` is not `want`.
+    pub(super) fn mismatch(&mut self, v: &Value, path: &str, want: &str) {
+        let value = self.src(v.range());
+        self.report(
+            ErrorCode::TypeMismatch,
+            v.range(),
+            path,
+            Some(value),
+            format!("expected {want}, not {}", kind_of(v)),
+        );
+    }
+
     /// A number's text, or a TYPE_MISMATCH.
     pub(super) fn number<'a>(&mut self, v: &Value<'a>, path: &str) -> Option<&'a str> {
         match v {

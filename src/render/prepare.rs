@@ -86,7 +86,7 @@ pub struct Geometry {
 
 /// What of an object its tessellation depends on: shape, detail, position,
 /// size (as bits) and the normal rule.
-type ObjectKey = (crate::scene::Shape, u32, [u32; 3], u32, NormalRule);
+type ObjectKey = (crate::geometry::Shape, u32, [u32; 3], u32, NormalRule);
 
 /// The key deciding whether [`Geometry`] can be reused.
 #[derive(Debug, Clone, PartialEq)]
@@ -135,7 +135,12 @@ impl GeometryKey {
 impl Geometry {
     /// Tessellates every object and the room.
     pub fn build(scene: &Scene) -> Result<Geometry> {
-        shapes::check_scene_triangles(&scene.objects)?;
+        shapes::check_scene_triangles(
+            scene
+                .objects
+                .iter()
+                .map(|o| (o.shape, o.effective_detail())),
+        )?;
         // Every object and wall is tessellated at once, on all cores.
         let walls: &[Wall] = if scene.room { &Wall::ALL } else { &[] };
         let kinds: Vec<SurfaceKind> = (0..scene.objects.len())
@@ -149,7 +154,7 @@ impl Geometry {
                 let (mesh, rule, material) = match kind {
                     SurfaceKind::Object(i) => {
                         let o = &scene.objects[i];
-                        (shapes::tessellate(o)?, o.normals, o.material)
+                        (o.tessellate()?, o.normals, o.material)
                     }
                     SurfaceKind::Room(wall) => (
                         wall.mesh(scene.room_size(), ROOM_SUBDIVISIONS),

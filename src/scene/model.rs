@@ -10,11 +10,16 @@
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
+use crate::error::Result;
+use crate::geometry::Mesh;
 use crate::lighting::params::ParamValue;
 pub use crate::lighting::LightingModel;
 use crate::lighting::Param;
 // The kinds of light and their falloff belong to the lighting models; a
 // scene names them here too.
+/// The shapes an object can have belong to the geometry; a scene names them
+/// here too.
+pub use crate::geometry::Shape;
 pub use crate::lighting::{Falloff, LightType};
 
 /// An 8-bit-per-channel colour as written in scene files (docs/MODELS.md#conventions).
@@ -167,80 +172,6 @@ impl From<[u8; 3]> for Colour {
     }
 }
 
-/// The shapes an object can have (docs/SCENE_FORMAT.md).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Shape {
-    /// A sphere of radius `size`.
-    Sphere,
-    /// An axis-aligned cube of edge `2·size`.
-    Cube,
-    /// A torus lying flat (axis +y), tube radius size/3, ring radius 2·size/3.
-    Torus,
-    /// The Newell teapot scaled so its largest extent is `2·size`.
-    Teapot,
-}
-
-impl Shape {
-    /// All shapes, in the order the docs list them.
-    pub const ALL: [Shape; 4] = [Shape::Sphere, Shape::Cube, Shape::Torus, Shape::Teapot];
-
-    /// The canonical lower-case name used in scene files.
-    pub fn name(self) -> &'static str {
-        match self {
-            Shape::Sphere => "sphere",
-            Shape::Cube => "cube",
-            Shape::Torus => "torus",
-            Shape::Teapot => "teapot",
-        }
-    }
-
-    /// The smallest `detail` accepted.
-    pub fn min_detail(self) -> u32 {
-        match self {
-            Shape::Sphere | Shape::Torus => 3,
-            Shape::Cube | Shape::Teapot => 1,
-        }
-    }
-
-    /// The largest `detail` accepted: no shape exceeds 2 million triangles (docs/SCENE_FORMAT.md).
-    pub fn max_detail(self) -> u32 {
-        match self {
-            Shape::Sphere | Shape::Torus => 1400,
-            Shape::Cube => 400,
-            Shape::Teapot => 176,
-        }
-    }
-
-    /// Triangles in the shape's mesh at `detail` (quads count as two):
-    /// - sphere: `detail` segments around, rings = max(2, detail/2),
-    ///   2·segments·(rings − 1) triangles (the pole rows are fans);
-    /// - cube: each face a `detail`×`detail` grid of quads, 12·detail²;
-    /// - torus: `detail` segments around the ring, max(3, detail/2) around
-    ///   the tube, all quads;
-    /// - teapot: each of the 32 Bézier patches a `detail`×`detail` grid of
-    ///   quads, 64·detail².
-    pub fn triangle_count(self, detail: u32) -> u64 {
-        let d = detail as u64;
-        match self {
-            Shape::Sphere => 2 * d * ((d / 2).max(2) - 1),
-            Shape::Cube => 12 * d * d,
-            Shape::Torus => 2 * d * (d / 2).max(3),
-            Shape::Teapot => 64 * d * d,
-        }
-    }
-
-    /// The shape's own default `detail` (tessellation fineness).
-    pub fn default_detail(self) -> u32 {
-        match self {
-            Shape::Sphere => 64,
-            Shape::Cube => 1,
-            Shape::Torus => 48,
-            Shape::Teapot => 8,
-        }
-    }
-}
-
 /// One object in the scene (docs/SCENE_FORMAT.md).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct Object {
@@ -262,6 +193,19 @@ impl Object {
     /// The detail actually used: the explicit one or the shape's default.
     pub fn effective_detail(&self) -> u32 {
         self.detail.unwrap_or_else(|| self.shape.default_detail())
+    }
+
+    /// The object's mesh in world space: its shape at its effective detail,
+    /// scaled by `size` and moved to `position` (docs/SCENE_FORMAT.md).
+    ///
+    /// Errors: as [`crate::geometry::shapes::unit_shape`].
+    pub fn tessellate(&self) -> Result<Mesh> {
+        crate::geometry::tessellate(
+            self.shape,
+            self.effective_detail(),
+            self.position,
+            self.size,
+        )
     }
 }
 

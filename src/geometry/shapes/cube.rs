@@ -5,7 +5,8 @@ use glam::Vec3;
 
 use crate::error::Result;
 use crate::geometry::grid::box_face;
-use crate::geometry::mesh::{Mesh, PolygonKind};
+use crate::geometry::mesh::Mesh;
+use crate::geometry::polygon::PolygonKind;
 
 /// The cube [−1, 1]³ centred on the origin, each face a `detail`×`detail`
 /// grid of quads (`detail` ≥ 1), wound counter-clockwise seen from outside.

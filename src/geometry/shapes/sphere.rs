@@ -5,7 +5,8 @@ use glam::Vec3;
 use std::f32::consts::PI;
 
 use crate::error::Result;
-use crate::geometry::mesh::{Mesh, PolygonKind};
+use crate::geometry::mesh::Mesh;
+use crate::geometry::polygon::PolygonKind;
 
 /// A unit sphere centred on the origin: `segments` around (≥ 3), `rings`
 /// from pole to pole (≥ 2). All triangles; the pole rows are fans.

@@ -29,7 +29,8 @@ use glam::Vec3;
 use std::sync::OnceLock;
 
 use crate::error::Result;
-use crate::geometry::mesh::{Mesh, PolygonKind};
+use crate::geometry::mesh::Mesh;
+use crate::geometry::polygon::PolygonKind;
 
 /// The teapot data: control points (z-up) and patches.
 const DATA: &str = include_str!("../../../data/teapot.txt");

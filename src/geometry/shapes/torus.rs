@@ -7,7 +7,8 @@ use glam::Vec3;
 use std::f32::consts::TAU;
 
 use crate::error::Result;
-use crate::geometry::mesh::{Mesh, PolygonKind};
+use crate::geometry::mesh::Mesh;
+use crate::geometry::polygon::PolygonKind;
 
 /// Ring radius of the unit torus.
 pub const RING_RADIUS: f32 = 2.0 / 3.0;
