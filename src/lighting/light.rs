@@ -176,7 +176,7 @@ impl PreparedLight {
     /// light (which has no direction) and for a point or spot light sitting
     /// exactly at `p` (no direction is defined there).
     ///
-    /// L and the scale are [`sample_lanes`] on one lane: what the renderer's
+    /// L and the scale are `sample_lanes` on one lane: what the renderer's
     /// lanes compute; the cone factor and the distance are for `explain`.
     #[inline]
     pub fn sample(&self, p: Vec3) -> Option<LightSample> {

@@ -1,6 +1,6 @@
 //! What a lighting model works with and what it gives back, on lanes of
 //! any backend (the scalar evaluations are the one-lane backend
-//! [`Scalar`]), and the vectors every model shares (`docs/MODELS.md#notation`).
+//! `Scalar`), and the vectors every model shares (`docs/MODELS.md#notation`).
 //!
 //! Notation: N the unit normal at p, L the unit vector from p towards the
 //! light, V = normalize(eye − p), R = 2(N·L)N − L, H = normalize(L + V);
@@ -124,7 +124,7 @@ impl Terms<Scalar> {
     }
 }
 
-/// [`Terms`] of one point, as plain vectors.
+/// `Terms` of one point, as plain vectors.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct LightTerms {
     /// The ambient term.
@@ -146,7 +146,7 @@ impl LightTerms {
 /// The parts of one light's terms that depend only on the material, the
 /// light and the model, computed once per surface and light; each term is
 /// one of these times factors of the point. What each holds is the model's
-/// to say ([`super::models::Model::constants`]); every one already
+/// to say (`Model::constants`); every one already
 /// includes I ⊙ Cl.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct TermConstants {
@@ -167,7 +167,7 @@ pub(crate) fn power<B: Backend>(x: F8<B>, alpha: i32) -> F8<B> {
     x.max0().powi(alpha.max(0) as u32)
 }
 
-/// [`power`] of one value.
+/// `power` of one value.
 #[inline]
 pub fn specular_power(x: f32, alpha: i32) -> f32 {
     power::<Scalar>(F8::splat(x), alpha).get(0)

@@ -90,7 +90,7 @@ impl RasterTriangle {
 /// Projects a triangle's clip-space vertices, clips, culls and sets it up,
 /// appending zero or more raster triangles to `out`.
 /// (Inlined into the setup loop, so the vertices stay in registers; a
-/// triangle that needs clipping goes to [`setup_clipped`].)
+/// triangle that needs clipping goes to `setup_clipped`.)
 #[inline(always)]
 pub fn setup_triangle(
     verts: &[ClipVertex; 3],

@@ -4,7 +4,7 @@
 //! Each model has two forms that compute the same bits:
 //! - scalar functions ([`flat_fragment`], [`gouraud_fragment`],
 //!   [`phong_fragment`]) for one [`Fragment`], used by `explain` and tests;
-//! - lane shaders ([`FlatShader`], [`GouraudShader`], [`PhongShader`]) that
+//! - lane shaders ([`FlatShader`], [`GouraudShader`], `PhongShader`) that
 //!   the scan converter runs on a register of pixels at a time (eight
 //!   neighbours, or sixteen gathered pixels of one triangle on AVX-512).
 

@@ -1,13 +1,13 @@
 //! The lighting models, one file each (`docs/MODELS.md`).
 //!
-//! A model is a type implementing [`Model`]: its [`Descriptor`] (names,
+//! A model is a type implementing `Model`: its [`Descriptor`] (names,
 //! parameters, the formulas `explain` prints) and its term math, written
 //! once over lanes of any backend so that the renderer's lanes and the
 //! scalar evaluations (`explain`, vertex lighting, plots) run the same
 //! operations. The list at the bottom of this file is the one place the
 //! models are enumerated: it makes the [`LightingModel`] enum, its
 //! [`LightingModel::ALL`] list and the exhaustive dispatch
-//! [`with_model!`]. Everything else — scene-file names, the CLI,
+//! `with_model!`. Everything else — scene-file names, the CLI,
 //! the renderer, `explain`, `compare`, `lobe`, the lab and the docs' tables
 //! — is driven from it.
 //!
