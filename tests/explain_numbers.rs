@@ -2,73 +2,20 @@
 //! the text (camera, normals, i(p), lighting models), and
 //! its point p against an analytic ray–sphere intersection.
 
-#[path = "common/mod.rs"]
-mod oracle;
+mod common;
 
 use glam::Vec3;
 use lightlab::explain::{explain_rendered, Evaluation, Explanation};
+use lightlab::geometry::Shape;
+use lightlab::lighting::{Falloff, LightType};
 use lightlab::render::Renderer;
 use lightlab::scene::*;
 use lightlab::RenderOptions;
 
-type V = [f64; 3];
-
-fn v(a: [f32; 3]) -> V {
-    a.map(|x| x as f64)
-}
-fn vg(a: Vec3) -> V {
-    v(a.to_array())
-}
-fn add(a: V, b: V) -> V {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn sub(a: V, b: V) -> V {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn mul(a: V, s: f64) -> V {
-    a.map(|x| x * s)
-}
-fn had(a: V, b: V) -> V {
-    [a[0] * b[0], a[1] * b[1], a[2] * b[2]]
-}
-fn dot(a: V, b: V) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: V, b: V) -> V {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn norm(a: V) -> V {
-    let l = dot(a, a).sqrt();
-    mul(a, 1.0 / l)
-}
-fn dist(a: V, b: V) -> f64 {
-    let d = sub(a, b);
-    dot(d, d).sqrt()
-}
-fn unit(c: Colour) -> V {
-    [c.r as f64 / 255.0, c.g as f64 / 255.0, c.b as f64 / 255.0]
-}
-
-#[track_caller]
-fn close(a: V, b: [f32; 3], tol: f64, what: &str) {
-    let d = dist(a, v(b));
-    assert!(
-        d <= tol,
-        "{what}: expected {a:?}, explain says {b:?} (off by {d:e})"
-    );
-}
-
-#[track_caller]
-fn close1(a: f64, b: f32, tol: f64, what: &str) {
-    assert!(
-        (a - b as f64).abs() <= tol,
-        "{what}: expected {a}, explain says {b}"
-    );
-}
+use common::{
+    add, cross, dist, dot, expect_close, expect_close1, had, hit_sphere, model_terms, mul, norm,
+    sub, unit, v, Cam, V,
+};
 
 const CENTRE: V = [5.0, 2.0, 5.0];
 const RADIUS: f64 = 1.5;
@@ -114,57 +61,6 @@ fn scene() -> Scene {
     s
 }
 
-/// The docs/MODELS.md#camera camera: the unit ray through continuous pixel (px, py), and
-/// the projection of a point to continuous pixel coordinates.
-struct Cam {
-    eye: V,
-    f: V,
-    r: V,
-    u: V,
-    t: f64,
-    aspect: f64,
-}
-
-impl Cam {
-    fn new(o: &Observer) -> Cam {
-        let f = norm(vg(o.direction));
-        let r = norm(cross(f, [0.0, 1.0, 0.0]));
-        Cam {
-            eye: vg(o.position),
-            f,
-            r,
-            u: cross(r, f),
-            t: (o.fov as f64).to_radians().mul_add(0.5, 0.0).tan(),
-            aspect: W as f64 / H as f64,
-        }
-    }
-    fn ray(&self, px: f64, py: f64) -> V {
-        let nx = px / W as f64 * 2.0 - 1.0;
-        let ny = 1.0 - py / H as f64 * 2.0;
-        norm(add(
-            add(self.f, mul(self.r, nx * self.t * self.aspect)),
-            mul(self.u, ny * self.t),
-        ))
-    }
-    fn project(&self, p: V) -> (f64, f64) {
-        let d = sub(p, self.eye);
-        let (x, y, z) = (dot(d, self.r), dot(d, self.u), dot(d, self.f));
-        let ndc = (x / (z * self.t * self.aspect), y / (z * self.t));
-        (
-            (ndc.0 + 1.0) / 2.0 * W as f64,
-            (1.0 - ndc.1) / 2.0 * H as f64,
-        )
-    }
-}
-
-/// The nearest ray–sphere hit distance.
-fn hit_sphere(o: V, d: V) -> Option<f64> {
-    let oc = sub(o, CENTRE);
-    let b = dot(oc, d);
-    let disc = b * b - (dot(oc, oc) - RADIUS * RADIUS);
-    (disc >= 0.0).then(|| -b - disc.sqrt())
-}
-
 /// docs/MODELS.md#lights and docs/MODELS.md#lighting-models for one light at (p, n) seen from `eye`: checks every
 /// number explain gives for it and returns the light's sum.
 #[allow(clippy::too_many_arguments)]
@@ -179,82 +75,82 @@ fn check_light(
     what: &str,
 ) -> V {
     let tol = 1e-4;
-    let cb = unit(m.base_colour);
-    let cl = unit(light.colour);
-    let big_i = vg(light.intensity);
+    let cb = unit(m.base_colour.to_array());
+    let cl = unit(light.colour.to_array());
+    let big_i = v(light.intensity);
     let ka = m.ka as f64;
-    close(cl, c.colour, 1e-6, what);
+    expect_close(cl, c.colour, 1e-6, what);
     if light.kind == LightType::Ambient {
         // docs/MODELS.md#lighting-models: an ambient light adds ka · i · Cb ⊙ Cl, i = I (docs/MODELS.md#lights).
-        close(big_i, c.i, tol, what);
+        expect_close(big_i, c.i, tol, what);
         assert!(c.l.is_none());
         let amb = mul(had(had(big_i, cb), cl), ka);
-        close(amb, c.terms.ambient.value, tol, what);
+        expect_close(amb, c.terms.ambient.value, tol, what);
         assert!(!c.terms.diffuse.used && !c.terms.specular.used);
-        close(amb, c.sum, tol, what);
+        expect_close(amb, c.sum, tol, what);
         return amb;
     }
     // docs/MODELS.md#lights: L and i(p).
     let (l, i) = match light.kind {
-        LightType::Directional => (mul(norm(vg(light.direction)), -1.0), big_i),
+        LightType::Directional => (mul(norm(v(light.direction)), -1.0), big_i),
         _ => {
-            let p0 = vg(light.position);
+            let p0 = v(light.position);
             let d = dist(p0, p);
             let att = match light.falloff {
                 Falloff::InverseSquare => 1.0 / (d * d),
                 Falloff::InverseLinear => 1.0 / d,
                 Falloff::None => 1.0,
             };
-            close1(d, c.distance.unwrap(), tol, what);
+            expect_close1(d, c.distance.unwrap(), tol, what);
             let mut i = mul(big_i, att);
             if light.kind == LightType::Spotlight {
-                let cos_t = dot(norm(vg(light.direction)), norm(sub(p, p0)));
+                let cos_t = dot(norm(v(light.direction)), norm(sub(p, p0)));
                 let outer = (light.angle as f64).to_radians();
                 let inner = 0.8 * outer;
                 let k = ((cos_t - outer.cos()) / (inner.cos() - outer.cos())).clamp(0.0, 1.0);
-                close1(k, c.cone.unwrap(), 1e-3, what);
+                expect_close1(k, c.cone.unwrap(), 1e-3, what);
                 i = mul(i, k);
             }
             (norm(sub(p0, p)), i)
         }
     };
-    close(l, c.l.unwrap(), tol, &format!("{what} L"));
-    close(i, c.i, tol, &format!("{what} i(p)"));
+    expect_close(l, c.l.unwrap(), tol, &format!("{what} L"));
+    expect_close(i, c.i, tol, &format!("{what} i(p)"));
     // docs/MODELS.md#lighting-models: N·L, R, H.
     let nl = dot(n, l);
     let r = sub(mul(n, 2.0 * nl), l);
     let h = norm(add(l, vv));
-    close1(nl, c.n_dot_l.unwrap(), tol, &format!("{what} N·L"));
-    close(r, c.r.unwrap(), tol, &format!("{what} R"));
-    close(h, c.h.unwrap(), tol, &format!("{what} H"));
-    close1(dot(r, vv), c.r_dot_v.unwrap(), tol, &format!("{what} R·V"));
-    close1(dot(n, h), c.n_dot_h.unwrap(), tol, &format!("{what} N·H"));
-    let [ambient, diffuse, specular] = oracle::model_terms(model, m, n, l, vv, i, cl);
+    expect_close1(nl, c.n_dot_l.unwrap(), tol, &format!("{what} N·L"));
+    expect_close(r, c.r.unwrap(), tol, &format!("{what} R"));
+    expect_close(h, c.h.unwrap(), tol, &format!("{what} H"));
+    expect_close1(dot(r, vv), c.r_dot_v.unwrap(), tol, &format!("{what} R·V"));
+    expect_close1(dot(n, h), c.n_dot_h.unwrap(), tol, &format!("{what} N·H"));
+    let [ambient, diffuse, specular] = model_terms(model, m, n, l, vv, i, cl);
     // A term is shown exactly where the model has it.
     let f = model.descriptor().formulas;
     assert_eq!(c.terms.ambient.used, f.ambient.is_some(), "{what}");
     assert_eq!(c.terms.diffuse.used, f.diffuse.is_some(), "{what}");
     assert_eq!(c.terms.specular.used, f.specular.is_some(), "{what}");
-    close(
+    expect_close(
         ambient,
         c.terms.ambient.value,
         tol,
         &format!("{what} ambient"),
     );
-    close(
+    expect_close(
         diffuse,
         c.terms.diffuse.value,
         tol,
         &format!("{what} diffuse"),
     );
-    close(
+    expect_close(
         specular,
         c.terms.specular.value,
         tol,
         &format!("{what} specular"),
     );
     let sum = add(add(ambient, diffuse), specular);
-    close(sum, c.sum, tol, &format!("{what} sum"));
+    expect_close(sum, c.sum, tol, &format!("{what} sum"));
     sum
 }
 
@@ -264,9 +160,9 @@ fn check_evaluation(scene: &Scene, model: LightingModel, ev: &Evaluation, what: 
     let p = v(ev.p);
     let n = v(ev.n);
     assert!((dot(n, n) - 1.0).abs() < 1e-5, "{what}: N is unit");
-    let eye = vg(scene.observer.position);
+    let eye = v(scene.observer.position);
     let vv = norm(sub(eye, p));
-    close(vv, ev.v, 1e-5, &format!("{what} V"));
+    expect_close(vv, ev.v, 1e-5, &format!("{what} V"));
     assert_eq!(ev.lights.len(), scene.lights.len());
     let m = &scene.objects[0].material;
     let mut sum = [0.0; 3];
@@ -275,10 +171,10 @@ fn check_evaluation(scene: &Scene, model: LightingModel, ev: &Evaluation, what: 
         let s = check_light(model, m, light, c, p, n, vv, &format!("{what} light {k}"));
         sum = add(sum, s);
     }
-    close(sum, ev.sum, 2e-4, &format!("{what} sum"));
+    expect_close(sum, ev.sum, 2e-4, &format!("{what} sum"));
     // docs/MODELS.md#lighting-models: each channel clamped to [0, 1].
     let clamped = sum.map(|x| x.clamp(0.0, 1.0));
-    close(clamped, ev.clamped, 2e-4, &format!("{what} clamped"));
+    expect_close(clamped, ev.clamped, 2e-4, &format!("{what} clamped"));
     clamped
 }
 
@@ -287,10 +183,10 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
     // docs/MODELS.md#camera: the ray through the pixel centre.
     let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
     let d = cam.ray(px, py);
-    close(d, e.ray.direction, 1e-5, &format!("{what} ray"));
+    expect_close(d, e.ray.direction, 1e-5, &format!("{what} ray"));
     let Some(s) = &e.surface else {
         assert!(
-            hit_sphere(cam.eye, d).is_none(),
+            hit_sphere(cam.eye, d, CENTRE, RADIUS).is_none(),
             "{what}: missed the sphere"
         );
         return false;
@@ -300,7 +196,7 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
         return false;
     }
     // The analytic hit, for pixels not grazing the silhouette.
-    let t = hit_sphere(cam.eye, d).expect("the ray meets the ideal sphere");
+    let t = hit_sphere(cam.eye, d, CENTRE, RADIUS).expect("the ray meets the ideal sphere");
     let pa = add(cam.eye, mul(d, t));
     let na = norm(sub(pa, CENTRE));
     if -dot(na, d) > 0.2 {
@@ -311,14 +207,14 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
         "{what}: p on the sphere: |p − c| = {}",
         dist(p, CENTRE)
     );
-    close1(
+    expect_close1(
         dist(p, cam.eye),
         e.distance.unwrap(),
         1e-4,
         &format!("{what} distance"),
     );
     // p lies on the ray through the pixel centre: it projects back there.
-    let (qx, qy) = cam.project(p);
+    let (qx, qy) = cam.project(p).expect("p is in front of the eye");
     assert!(
         (qx - px).abs() < 1e-2 && (qy - py).abs() < 1e-2,
         "{what}: p projects to ({qx},{qy})"
@@ -337,10 +233,10 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
     );
     let verts: Vec<V> = e.vertices.iter().map(|vx| v(vx.position)).collect();
     let pw = (0..3).fold([0.0; 3], |acc, k| add(acc, mul(verts[k], w[k])));
-    close(pw, e.p.unwrap(), 1e-4, &format!("{what} p from weights"));
+    expect_close(pw, e.p.unwrap(), 1e-4, &format!("{what} p from weights"));
     // docs/MODELS.md#normals-and-shading vertex normals of a fine sphere are radial.
     for vx in &e.vertices {
-        close(
+        expect_close(
             norm(sub(v(vx.position), CENTRE)),
             vx.normal,
             1e-3,
@@ -355,14 +251,14 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
             let poly = e.polygon.unwrap();
             if poly.kind == "triangle" {
                 let fnorm = norm(cross(sub(verts[1], verts[0]), sub(verts[2], verts[0])));
-                close(
+                expect_close(
                     fnorm,
                     normal.n.unwrap(),
                     1e-4,
                     &format!("{what} face normal"),
                 );
                 let centroid = mul(add(add(verts[0], verts[1]), verts[2]), 1.0 / 3.0);
-                close(
+                expect_close(
                     centroid,
                     e.evaluations[0].p,
                     1e-5,
@@ -372,7 +268,7 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
             assert!(dot(v(normal.n.unwrap()), na) > 0.99, "{what}: outward");
             assert_eq!(e.evaluations.len(), 1);
             assert_eq!(e.evaluations[0].at, "centroid");
-            close(v(normal.n.unwrap()), e.evaluations[0].n, 1e-6, &what);
+            expect_close(v(normal.n.unwrap()), e.evaluations[0].n, 1e-6, &what);
             check_evaluation(scene, e.lighting, &e.evaluations[0], &what)
         }
         ShadingModel::Gouraud => {
@@ -383,14 +279,14 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
             let mut c = [0.0; 3];
             for (k, ev) in e.evaluations.iter().enumerate() {
                 assert_eq!(ev.vertex, Some(k));
-                close(verts[k], ev.p, 1e-6, &format!("{what} vertex {k} p"));
-                close(
+                expect_close(verts[k], ev.p, 1e-6, &format!("{what} vertex {k} p"));
+                expect_close(
                     v(e.vertices[k].normal),
                     ev.n,
                     1e-6,
                     &format!("{what} vertex {k} N"),
                 );
-                close1(w[k], ev.weight, 1e-7, &what);
+                expect_close1(w[k], ev.weight, 1e-7, &what);
                 let ck = check_evaluation(scene, e.lighting, ev, &format!("{what} vertex {k}"));
                 c = add(c, mul(ck, w[k]));
             }
@@ -402,7 +298,7 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
             let ni = norm((0..3).fold([0.0; 3], |acc, k| {
                 add(acc, mul(v(e.vertices[k].normal), w[k]))
             }));
-            close(
+            expect_close(
                 ni,
                 normal.n.unwrap(),
                 1e-4,
@@ -410,11 +306,11 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
             );
             assert!(dot(ni, norm(sub(p, CENTRE))) > 0.9999, "{what}: N radial");
             assert_eq!(e.evaluations.len(), 1);
-            close(p, e.evaluations[0].p, 1e-6, &what);
+            expect_close(p, e.evaluations[0].p, 1e-6, &what);
             check_evaluation(scene, e.lighting, &e.evaluations[0], &what)
         }
     };
-    close(colour, e.colour.unwrap(), 2e-4, &format!("{what} colour"));
+    expect_close(colour, e.colour.unwrap(), 2e-4, &format!("{what} colour"));
     // docs/MODELS.md#conventions: the output is the clamped result times 255, rounded.
     for ch in 0..3 {
         let expect = colour[ch].clamp(0.0, 1.0) * 255.0;
@@ -430,7 +326,7 @@ fn check_pixel(scene: &Scene, cam: &Cam, e: &Explanation, x: u32, y: u32) -> boo
 #[test]
 fn numbers_follow_the_spec_formulas_for_every_model() {
     let scene = scene();
-    let cam = Cam::new(&scene.observer);
+    let cam = Cam::new(&scene.observer, W, H);
     for shading in ShadingModel::ALL {
         for lighting in LightingModel::ALL {
             let opts = RenderOptions {
@@ -469,7 +365,7 @@ fn the_far_side_and_zero_alpha_are_explained() {
     };
     let mut r = Renderer::new();
     r.render(&scene, &opts).unwrap();
-    let cam = Cam::new(&scene.observer);
+    let cam = Cam::new(&scene.observer, W, H);
     let (mut lit, mut dark) = (0, 0);
     for y in (0..H).step_by(2) {
         for x in (0..W).step_by(2) {

@@ -106,9 +106,47 @@ pub fn params_table() -> String {
 
 #[cfg(test)]
 mod tests {
+    use super::*;
+
+    /// The cells of a Markdown table row (`| a | b |` → `["a", "b"]`);
+    /// a `|` inside backticks or a link is not one in these tables.
+    fn cells(row: &str) -> Vec<&str> {
+        let inner = row.strip_prefix('|').and_then(|r| r.strip_suffix('|'));
+        inner
+            .unwrap_or_else(|| panic!("not a table row: {row}"))
+            .split('|')
+            .map(str::trim)
+            .collect()
+    }
+
+    /// `table` is a header, a separator and one row per entry of `firsts`,
+    /// each row as wide as the header, its first cell holding that entry.
+    fn check(table: &str, firsts: &[String]) {
+        let rows: Vec<&str> = table.lines().collect();
+        assert_eq!(rows.len(), 2 + firsts.len(), "{table}");
+        let width = cells(rows[0]).len();
+        assert!(cells(rows[1]).iter().all(|c| *c == "---"), "{}", rows[1]);
+        assert_eq!(cells(rows[1]).len(), width);
+        for (row, first) in rows[2..].iter().zip(firsts) {
+            let c = cells(row);
+            assert_eq!(c.len(), width, "{row}");
+            assert_eq!(c[0], first, "{row}");
+            assert!(c.iter().all(|x| !x.is_empty()), "an empty cell in {row}");
+        }
+    }
+
     #[test]
-    fn print_tables() {
-        println!("{}", super::models_table());
-        println!("{}", super::params_table());
+    fn each_table_has_a_full_row_per_model_or_parameter() {
+        let links: Vec<String> = LightingModel::ALL
+            .iter()
+            .map(|m| format!("[{}](#{})", m.title(), m.name()))
+            .collect();
+        check(&models_table(), &links);
+        check(&channels_table(), &links);
+        let keys: Vec<String> = Param::ALL
+            .iter()
+            .map(|p| format!("`{}`", p.key()))
+            .collect();
+        check(&params_table(), &keys);
     }
 }

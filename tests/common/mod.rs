@@ -1,13 +1,30 @@
-//! Independent oracles for the render tests: the docs/MODELS.md#camera camera, ray casts
-//! against ideal shapes and the docs/MODELS.md#lights/docs/MODELS.md#lighting-models formulas, all re-derived here in
-//! f64 from the formulas of docs/MODELS.md (no lightlab code is used to compute expectations).
+//! What the integration tests share, one copy each:
+//! - independent oracles: the docs/MODELS.md#camera camera, ray casts
+//!   against ideal shapes and the docs/MODELS.md#lights and
+//!   docs/MODELS.md#lighting-models formulas, all re-derived here in f64
+//!   from the formulas of docs/MODELS.md (no lightlab code is used to
+//!   compute expectations), with the f64 vector maths they use;
+//! - comparisons ([`close`]), positions in text ([`at`]);
+//! - files and the binary: the test data ([`data`]), scratch folders
+//!   ([`Scratch`]) and running `lightlab` ([`run`], [`code`], [`stdout`],
+//!   [`stderr`]).
 #![allow(dead_code)]
 
-use lightlab::scene::{Falloff, LightType, LightingModel, Material, Observer};
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output, Stdio};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use glam::Vec3;
+
+use lightlab::scene::{LightingModel, Material, Observer};
+
+use lightlab::lighting::{Falloff, LightType};
 
 pub type V = [f64; 3];
 
-pub fn v(a: glam::Vec3) -> V {
+/// A point or vector (a `Vec3` or `[f32; 3]`) in f64.
+pub fn v(a: impl Into<Vec3>) -> V {
+    let a: Vec3 = a.into();
     [a.x as f64, a.y as f64, a.z as f64]
 }
 pub fn add(a: V, b: V) -> V {
@@ -365,4 +382,170 @@ pub fn spec_colour(model: LightingModel, m: &Material, lights: &[L], eye: V, p: 
 
 pub fn to8(c: V) -> [u8; 3] {
     c.map(|x| (x * 255.0).round() as u8)
+}
+
+// ------------------------------------------------------------ comparisons
+
+/// The distance between two points.
+pub fn dist(a: V, b: V) -> f64 {
+    len(sub(a, b))
+}
+
+/// Asserts that lightlab's `got` is within `tol` (distance) of the
+/// oracle's `want`.
+#[track_caller]
+pub fn expect_close(want: V, got: [f32; 3], tol: f64, what: &str) {
+    let d = dist(want, v(got));
+    assert!(
+        d <= tol,
+        "{what}: expected {want:?}, lightlab says {got:?} (off by {d:e})"
+    );
+}
+
+/// Asserts that lightlab's number `got` is within `tol` of the oracle's
+/// `want`.
+#[track_caller]
+pub fn expect_close1(want: f64, got: f32, tol: f64, what: &str) {
+    assert!(
+        (want - got as f64).abs() <= tol,
+        "{what}: expected {want}, lightlab says {got}"
+    );
+}
+
+/// Whether `a` and `b` differ by at most `tol` in every component.
+pub fn close(a: Vec3, b: Vec3, tol: f32) -> bool {
+    (a - b).abs().max_element() <= tol
+}
+
+/// Asserts [`close`].
+#[track_caller]
+pub fn assert_close(a: Vec3, b: Vec3, tol: f32) {
+    assert!(close(a, b, tol), "{a} != {b} (within {tol})");
+}
+
+/// Shorthand for a point or vector.
+pub fn vec3(x: f32, y: f32, z: f32) -> Vec3 {
+    Vec3::new(x, y, z)
+}
+
+/// 1-based line and column (in characters) of the `nth` (0-based)
+/// occurrence of `needle` in `text`.
+pub fn at_nth(text: &str, needle: &str, nth: usize) -> (usize, usize) {
+    let byte = text
+        .match_indices(needle)
+        .nth(nth)
+        .unwrap_or_else(|| panic!("{needle:?} not in the text"))
+        .0;
+    let before = &text[..byte];
+    let line = before.matches('\n').count() + 1;
+    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
+    (line, text[line_start..byte].chars().count() + 1)
+}
+
+/// 1-based line and column (in characters) of the first `needle` in `text`.
+pub fn at(text: &str, needle: &str) -> (usize, usize) {
+    at_nth(text, needle, 0)
+}
+
+// ------------------------------------------------------ files and the binary
+
+/// The `lightlab` binary under test.
+pub const BIN: &str = env!("CARGO_BIN_EXE_lightlab");
+
+/// The repository's root folder.
+pub fn root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// The text of `tests/data/{name}`.
+pub fn data(name: &str) -> String {
+    std::fs::read_to_string(root().join("tests/data").join(name)).unwrap()
+}
+
+/// The scene file `tests/data/{name}`, loaded.
+pub fn data_scene(name: &str) -> lightlab::Scene {
+    lightlab::Scene::load(root().join("tests/data").join(name))
+        .unwrap_or_else(|e| panic!("tests/data/{name}: {e}"))
+}
+
+/// A fresh, empty folder for one test, removed (with what it holds) when
+/// dropped: `{tag}-{n}` in a folder named after the test file, under the
+/// build's scratch folder (`CARGO_TARGET_TMPDIR`).
+pub struct Scratch(PathBuf);
+
+impl Scratch {
+    pub fn new(tag: &str) -> Scratch {
+        static N: AtomicUsize = AtomicUsize::new(0);
+        let n = N.fetch_add(1, Ordering::SeqCst);
+        let p = Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join(env!("CARGO_CRATE_NAME"))
+            .join(format!("{tag}-{n}"));
+        let _ = std::fs::remove_dir_all(&p);
+        std::fs::create_dir_all(&p).unwrap();
+        Scratch(p)
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.0
+    }
+
+    /// Names of the entries in the folder, sorted.
+    pub fn entries(&self) -> Vec<String> {
+        let mut v: Vec<String> = std::fs::read_dir(&self.0)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        v.sort();
+        v
+    }
+}
+
+impl std::ops::Deref for Scratch {
+    type Target = Path;
+    fn deref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl AsRef<Path> for Scratch {
+    fn as_ref(&self) -> &Path {
+        &self.0
+    }
+}
+
+impl Drop for Scratch {
+    fn drop(&mut self) {
+        use std::os::unix::fs::PermissionsExt;
+        // A test may have made the folder read-only.
+        let _ = std::fs::set_permissions(&self.0, std::fs::Permissions::from_mode(0o755));
+        let _ = std::fs::remove_dir_all(&self.0);
+    }
+}
+
+/// Runs `lightlab` with `args` in `dir`, standard input empty (never a
+/// terminal).
+pub fn run(dir: &Path, args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .current_dir(dir)
+        .stdin(Stdio::null())
+        .output()
+        .expect("run lightlab")
+}
+
+/// The exit status; a process killed by a signal fails the test.
+pub fn code(o: &Output) -> i32 {
+    o.status
+        .code()
+        .unwrap_or_else(|| panic!("killed by a signal: {:?}\n{}", o.status, stderr(o)))
+}
+
+/// Standard output as text.
+pub fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+/// Standard error as text.
+pub fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
 }
