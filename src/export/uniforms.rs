@@ -10,9 +10,9 @@ use glam::{Mat4, Vec3, Vec4};
 
 use super::dialect::{wgsl_type, Language};
 use crate::lighting::params::ParamKind;
+use crate::lighting::{Falloff, LightType};
 use crate::lighting::{Param, PreparedLight, PreparedMaterial, PreparedValue};
 use crate::render::camera::{Camera, NEAR};
-use crate::scene::{Falloff, LightType};
 
 /// A uniform's type.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -9,8 +9,9 @@ use super::names;
 use super::problems::Ctx;
 use super::Missing;
 use crate::error::{ErrorCode, Problem};
+use crate::geometry::Shape;
 use crate::scene::validate::{self, MAX_LIGHTS, MAX_OBJECTS};
-use crate::scene::{defaults, LightingModel, Scene, Shape};
+use crate::scene::{defaults, LightingModel, Scene};
 
 impl Ctx<'_> {
     pub(super) fn scene(&mut self, root: &ast::Object, missing: Missing) -> Scene {
@@ -70,14 +71,14 @@ impl Ctx<'_> {
             },
         };
         let lights = match f.get("LightSource") {
-            None => vec![defaults::light(crate::scene::LightType::Point, base)],
+            None => vec![defaults::light(crate::lighting::LightType::Point, base)],
             Some(v) => match self.entries(v, "LightSource", MAX_LIGHTS) {
                 Some(list) => list
                     .into_iter()
                     .enumerate()
                     .map(|(i, e)| self.light(e, i, base))
                     .collect(),
-                None => vec![defaults::light(crate::scene::LightType::Point, base)],
+                None => vec![defaults::light(crate::lighting::LightType::Point, base)],
             },
         };
         let observer = match f.get("Observer") {
