@@ -118,7 +118,7 @@ const MATERIAL_LAYOUT: [(Param, &str); Param::ALL.len()] = [
     (Param::Bands, "Toon's number of bands"),
 ];
 
-/// The material block's members, made from [`MATERIAL_LAYOUT`].
+/// The material block's members, made from the material layout table (`MATERIAL_LAYOUT`).
 pub const MATERIAL: &[Field] = &{
     let mut out = [field("", Kind::Float, ""); MATERIAL_LAYOUT.len()];
     let mut i = 0;
