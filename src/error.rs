@@ -76,6 +76,7 @@ error_codes! {
     NotFound => "NOT_FOUND",
     MethodNotAllowed => "METHOD_NOT_ALLOWED",
     BodyTooLarge => "BODY_TOO_LARGE",
+    HeadTooLarge => "HEAD_TOO_LARGE",
     ForbiddenHost => "FORBIDDEN_HOST",
     Busy => "BUSY",
     Internal => "INTERNAL",

@@ -637,21 +637,55 @@ fn bad_requests_get_4xx_with_problems_and_the_server_goes_on() {
     let a = read_answer(&mut BufReader::new(s));
     assert_eq!(a.status, 413);
     assert_eq!(a.problems(), [("BODY_TOO_LARGE".into(), "body".into())]);
-    // A malformed request head, and an oversized one.
+    // A malformed request head, and an oversized one: the same JSON
+    // problems as every other refusal, naming the request head.
+    let head_refused = |a: Answer, status: u16, code: &str| {
+        assert_eq!(a.status, status);
+        assert_eq!(a.header("Content-Type"), "application/json");
+        assert_eq!(a.problems(), [(code.into(), "request head".into())]);
+        let rule = a.json()["problems"][0]["rule"]
+            .as_str()
+            .unwrap()
+            .to_string();
+        assert!(!rule.is_empty());
+        rule
+    };
     let mut s = connect(addr);
     s.write_all(b"\x01\x02 nonsense\r\n\r\n").unwrap();
-    assert_eq!(read_answer(&mut BufReader::new(s)).status, 400);
+    let rule = head_refused(read_answer(&mut BufReader::new(s)), 400, "PARSE_ERROR");
+    assert!(rule.contains("HTTP/1.1"), "{rule}");
     let mut s = connect(addr);
     let long = format!(
         "GET / HTTP/1.1\r\nX-Long: {}\r\n\r\n",
         "a".repeat(lab::MAX_HEAD + 10)
     );
     let _ = s.write_all(long.as_bytes());
-    assert_eq!(read_answer(&mut BufReader::new(s)).status, 431);
+    let rule = head_refused(read_answer(&mut BufReader::new(s)), 431, "HEAD_TOO_LARGE");
+    assert!(rule.contains(&lab::MAX_HEAD.to_string()), "{rule}");
     let mut s = connect(addr);
-    let many: String = (0..100).map(|i| format!("X-H{i}: {i}\r\n")).collect();
+    let many: String = (0..=lab::MAX_HEADERS)
+        .map(|i| format!("X-H{i}: {i}\r\n"))
+        .collect();
     let _ = s.write_all(format!("GET / HTTP/1.1\r\nHost: {addr}\r\n{many}\r\n").as_bytes());
-    assert_eq!(read_answer(&mut BufReader::new(s)).status, 431);
+    let rule = head_refused(read_answer(&mut BufReader::new(s)), 431, "HEAD_TOO_LARGE");
+    assert!(rule.contains(&lab::MAX_HEADERS.to_string()), "{rule}");
+    // After answers on a connection kept alive, a malformed head is still
+    // told apart from them.
+    let mut s = connect(addr);
+    let req = format!(
+        "GET /api/scene HTTP/1.1\r\nHost: {addr}\r\n\r\nHEAD / HTTP/1.1\r\nHost: {addr}\r\n\r\n"
+    );
+    s.write_all(req.as_bytes()).unwrap();
+    s.write_all(b"GET / HTTP/1.1\r\nBad Header\r\n\r\n")
+        .unwrap();
+    let mut r = BufReader::new(s);
+    assert_eq!(read_answer(&mut r).json(), default_scene(addr));
+    let mut line = String::new();
+    while line != "\r\n" {
+        line.clear();
+        r.read_line(&mut line).unwrap();
+    }
+    head_refused(read_answer(&mut r), 400, "PARSE_ERROR");
 
     // Still serving, pictures included.
     assert_eq!(get(addr, "/").status, 200);

@@ -1299,6 +1299,7 @@ const NOT_FROM_SCENE_FILES: &[ErrorCode] = &[
     ErrorCode::NotFound,
     ErrorCode::MethodNotAllowed,
     ErrorCode::BodyTooLarge,
+    ErrorCode::HeadTooLarge,
     ErrorCode::ForbiddenHost,
     ErrorCode::Busy,
     ErrorCode::Internal,

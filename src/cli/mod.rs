@@ -121,7 +121,7 @@ fn is_invalid_input(p: &lightlab::Problem) -> bool {
         // The lab's failures of its own (answered 503 and 500).
         InvalidFileName | NoDataToWrite | Busy | Internal => false,
         // A request the lab refuses.
-        NotFound | MethodNotAllowed | BodyTooLarge | ForbiddenHost => true,
+        NotFound | MethodNotAllowed | BodyTooLarge | HeadTooLarge | ForbiddenHost => true,
         InvalidFileType
         | FileEmpty
         | ParseError

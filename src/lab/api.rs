@@ -390,7 +390,7 @@ fn api_render<'b>(body: &[u8], shared: &Shared, bufs: &'b mut Buffers) -> Respon
     };
     match render_request(&req, shared, bufs) {
         Ok(resp) => resp,
-        Err(err) => Response::problems(422, &err),
+        Err(err) => Response::refused(&err),
     }
 }
 
@@ -440,8 +440,12 @@ pub(super) fn check_triangles(scene: &Scene) -> Result<(), Error> {
 
 /// Encodes 8-bit RGB pixels as PNG into `out`, with the renderer's own
 /// encoder ([`encode_rgb`]: the one `lightlab render` writes with).
+/// The size is checked before drawing, so a failure is the lab's own.
 fn encode_png(rgb: &[u8], width: u32, height: u32, out: &mut Vec<u8>) -> Result<(), Error> {
-    *out = encode_rgb(width, height, rgb)?;
+    *out = encode_rgb(width, height, rgb).map_err(|e| {
+        let why: Vec<&str> = e.problems.iter().map(|p| p.rule.as_str()).collect();
+        Error::new(ErrorCode::Internal, why.join("; "))
+    })?;
     Ok(())
 }
 
@@ -507,7 +511,7 @@ fn render_request<'b>(
         let img = renderer.render(&scene, &opts)?;
         if img.width != pw || img.height != ph || img.data.len() != pw_us * ph_us * 3 {
             return Err(Error::new(
-                ErrorCode::NoDataToWrite,
+                ErrorCode::Internal,
                 "the renderer returned a picture of the wrong size",
             ));
         }
@@ -598,16 +602,12 @@ fn api_explain(body: &[u8]) -> Response<'static> {
             gamma: req.gamma,
         };
         let explanation = explain(&scene, &opts, req.x as u32, req.y as u32)?;
-        serde_json::to_vec(&explanation).map_err(|e| {
-            Error::new(
-                ErrorCode::NoDataToWrite,
-                format!("JSON encoding failed: {e}"),
-            )
-        })
+        serde_json::to_vec(&explanation)
+            .map_err(|e| Error::new(ErrorCode::Internal, format!("JSON encoding failed: {e}")))
     };
     match run() {
         Ok(json) => Response::json(200, json),
-        Err(err) => Response::problems(422, &err),
+        Err(err) => Response::refused(&err),
     }
 }
 

@@ -91,7 +91,7 @@ pub(crate) fn api_export(body: &[u8]) -> Response<'static> {
     };
     let export = match run() {
         Ok(e) => e,
-        Err(err) => return Response::problems(422, &err),
+        Err(err) => return Response::refused(&err),
     };
     match format {
         Some(_) => {

@@ -2,7 +2,7 @@
 //! plain method, path and body bytes in, status, headers and body out. The
 //! HTTP layer ([`super::server`]) builds the one and sends the other.
 
-use crate::error::{Error, Problem};
+use crate::error::{Error, ErrorCode, Problem};
 
 /// A request's method, path and body, as the handlers see it.
 pub(crate) struct Request<'a> {
@@ -60,6 +60,14 @@ impl<'a> Response<'a> {
         Response::json(status, body)
     }
 
+    /// The answer refusing a request for `err`: 500 when the failure is
+    /// the lab's own (a problem coded INTERNAL), else 422 (the scene or a
+    /// value is invalid).
+    pub fn refused(err: &Error) -> Self {
+        let internal = err.problems.iter().any(|p| p.code == ErrorCode::Internal);
+        Response::problems(if internal { 500 } else { 422 }, err)
+    }
+
     /// An error answer of one problem.
     pub fn problem(status: u16, problem: Problem) -> Self {
         Response::problems(status, &Error::one(problem))
@@ -69,5 +77,18 @@ impl<'a> Response<'a> {
     pub fn header(mut self, name: &'static str, value: impl Into<String>) -> Self {
         self.headers.push((name, value.into()));
         self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_internal_failure_is_a_500_and_a_refused_value_a_422() {
+        let internal = Error::new(ErrorCode::Internal, "the renderer returned no picture");
+        assert_eq!(Response::refused(&internal).status, 500);
+        let invalid = Error::new(ErrorCode::ImageTooLarge, "at most 4096x4096");
+        assert_eq!(Response::refused(&invalid).status, 422);
     }
 }

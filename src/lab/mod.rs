@@ -42,18 +42,20 @@
 //!
 //! | status | when | codes |
 //! |---|---|---|
-//! | 400 | the body is not JSON, or a request field is missing, unknown or of the wrong type | PARSE_ERROR, FILE_EMPTY, MISSING_FIELD, UNKNOWN_FIELD, TYPE_MISMATCH |
+//! | 400 | the request head is not HTTP/1.1 (field `request head`), the body is not JSON, or a request field is missing, unknown or of the wrong type | PARSE_ERROR, FILE_EMPTY, MISSING_FIELD, UNKNOWN_FIELD, TYPE_MISMATCH |
 //! | 403 | `Host` (or an absolute request target) names another host than the lab, or a request other than `GET`/`HEAD` comes from a page of another site (`Origin`); see below | FORBIDDEN_HOST (field `Host` or `Origin`) |
 //! | 404 | unknown path | NOT_FOUND (field `path`) |
 //! | 405 | known path, wrong method (the `Allow` header lists the right ones) | METHOD_NOT_ALLOWED (field `method`) |
 //! | 413 | the body is over [`MAX_BODY`] bytes (by `Content-Length`, or as a chunked body arrives) | BODY_TOO_LARGE (field `body`) |
+//! | 431 | the request head is over [`MAX_HEAD`] bytes or has more than [`MAX_HEADERS`] headers | HEAD_TOO_LARGE (field `request head`) |
 //! | 422 | the scene or a value is invalid, the picture or the scene too large | as `lightlab check`; IMAGE_TOO_LARGE; INVALID_MESH (field `Object`); INVALID_LIGHTING_MODEL, INVALID_SHADING_MODEL for the overrides |
 //! | 500 | an internal failure (the server goes on serving) | INTERNAL |
 //! | 503 | all [`MAX_CONNECTIONS`] connections have a request being answered | BUSY |
 //!
-//! A request head the HTTP layer cannot parse gets 400, and one over
-//! [`MAX_HEAD`] bytes or of more than 64 headers 431, both with an empty
-//! body, and the connection is closed.
+//! A request head the HTTP layer cannot parse gets 400 (PARSE_ERROR), and
+//! one over [`MAX_HEAD`] bytes or of more than [`MAX_HEADERS`] headers 431
+//! (HEAD_TOO_LARGE), both with the field `request head`, and the connection
+//! is closed.
 //!
 //! A scene in `/api/render` and `/api/explain` that leaves out the room size
 //! or the models gets the defaults (the page always sends whole scenes);
@@ -109,6 +111,7 @@ mod plots;
 mod pool;
 mod respond;
 mod server;
+mod unreadable;
 
 pub use api::{AskedDefault, CheckAnswer, CheckRequest, ExplainRequest, RenderRequest};
 pub use hosts::AllowedHost;
@@ -139,6 +142,9 @@ pub const MAX_SIDE: u32 = 4096;
 /// The most triangles a scene the lab draws may have, all objects together
 /// (the limit of one shape, docs/SCENE_FORMAT.md).
 pub const MAX_TRIANGLES: u64 = crate::geometry::shapes::MAX_TRIANGLES;
+
+/// The most headers a request may have.
+pub const MAX_HEADERS: usize = 64;
 
 /// The most connections open at once. Past it, the connection idle the
 /// longest is closed to make room; when every one has a request being

@@ -113,6 +113,6 @@ pub(crate) fn api_plots(body: &[u8]) -> Response<'static> {
                 Problem::new(ErrorCode::Internal, format!("JSON encoding failed: {e}")),
             ),
         },
-        Err(err) => Response::problems(422, &err),
+        Err(err) => Response::refused(&err),
     }
 }

@@ -40,7 +40,8 @@ use tokio_io_timeout::TimeoutStream;
 use super::api::{self, Buffers};
 use super::body::{lend, Chunk, Home, OutBody};
 use super::http::{Body, Request, Response};
-use super::{Shared, MAX_BODY, MAX_CONNECTIONS, MAX_HEAD};
+use super::unreadable::{Answers, Ledger};
+use super::{Shared, MAX_BODY, MAX_CONNECTIONS, MAX_HEAD, MAX_HEADERS};
 use crate::error::{Error, ErrorCode, Problem};
 
 /// How long a connection may take to send a whole request head, counted
@@ -53,9 +54,6 @@ pub const BODY_TIMEOUT: Duration = Duration::from_secs(30);
 
 /// How long a write may wait on a client that does not read.
 pub const WRITE_TIMEOUT: Duration = Duration::from_secs(30);
-
-/// The most headers a request may have.
-const MAX_HEADERS: usize = 64;
 
 /// Threads the routes run on (each render waits for one of the renderer
 /// pool's few renderers, so more would only wait).
@@ -234,8 +232,14 @@ fn connection(
     let mut io = TimeoutStream::new(stream);
     io.set_write_timeout(Some(WRITE_TIMEOUT));
     let (shared, conn) = (Arc::clone(shared), Arc::clone(conn));
-    let service = service_fn(move |req| respond(req, Arc::clone(&shared), Arc::clone(&conn)));
-    let connection = builder.serve_connection(TokioIo::new(Box::pin(io)), service);
+    let ledger = Arc::new(Ledger::default());
+    let io = Answers::new(Box::pin(io), Arc::clone(&ledger));
+    let service = service_fn(move |req: hyper::Request<Incoming>| {
+        let head = req.method() == hyper::Method::HEAD;
+        let answer = respond(req, Arc::clone(&shared), Arc::clone(&conn));
+        recorded(Arc::clone(&ledger), head, answer)
+    });
+    let connection = builder.serve_connection(TokioIo::new(io), service);
     async move {
         tokio::pin!(connection);
         tokio::select! {
@@ -248,6 +252,23 @@ fn connection(
     }
 }
 
+/// The answer of `answer`, its body's length recorded in `ledger` (none
+/// for an answer to `HEAD`, which is sent without it) before hyper writes it.
+async fn recorded<E>(
+    ledger: Arc<Ledger>,
+    head: bool,
+    answer: impl std::future::Future<Output = Result<hyper::Response<OutBody>, E>>,
+) -> Result<hyper::Response<OutBody>, E> {
+    let resp = answer.await?;
+    let bytes = if head {
+        0
+    } else {
+        resp.body().size_hint().exact().unwrap_or(0)
+    };
+    ledger.record(bytes);
+    Ok(resp)
+}
+
 /// Answers 503 on a connection over the limit, then closes it.
 fn refuse_busy(stream: TcpStream) {
     let mut builder = http1::Builder::new();
@@ -257,20 +278,28 @@ fn refuse_busy(stream: TcpStream) {
         .header_read_timeout(Duration::from_secs(2))
         .max_headers(MAX_HEADERS)
         .max_header_size(MAX_HEAD);
-    let service = service_fn(|req: hyper::Request<Incoming>| async move {
-        let expect_continue = expects_continue(&req);
-        let err = Error::new(
+    let ledger = Arc::new(Ledger::default());
+    let io = Answers::new(stream, Arc::clone(&ledger));
+    let service = service_fn(move |req: hyper::Request<Incoming>| {
+        let head = req.method() == hyper::Method::HEAD;
+        recorded(Arc::clone(&ledger), head, busy(req))
+    });
+    let connection = builder.serve_connection(TokioIo::new(io), service);
+    tokio::spawn(async move {
+        let _ = timeout(Duration::from_secs(5), connection).await;
+    });
+}
+
+/// The 503 answer of [`refuse_busy`].
+async fn busy(req: hyper::Request<Incoming>) -> Result<hyper::Response<OutBody>, Infallible> {
+    let expect_continue = expects_continue(&req);
+    let err = Error::new(
             ErrorCode::Busy,
             format!(
                 "the lab is answering {MAX_CONNECTIONS} connections' requests at once; try again in a moment"
             ),
         );
-        Ok::<_, Infallible>(refuse(503, err, req.into_body(), expect_continue))
-    });
-    let connection = builder.serve_connection(TokioIo::new(stream), service);
-    tokio::spawn(async move {
-        let _ = timeout(Duration::from_secs(5), connection).await;
-    });
+    Ok(refuse(503, err, req.into_body(), expect_continue))
 }
 
 /// Why a connection is closed without an answer: its body did not arrive
