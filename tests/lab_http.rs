@@ -173,10 +173,55 @@ fn page_script_and_style_are_served() {
     ] {
         assert!(html.contains(needle), "the page has {needle}");
     }
-    let js = get(addr, "/app.js");
-    assert_eq!(js.status, 200);
-    assert!(js.header("content-type").starts_with("text/javascript"));
-    assert!(String::from_utf8(js.body).unwrap().contains("/api/render"));
+    assert!(
+        html.contains("<script type=\"module\" src=\"/app.js\">"),
+        "the page's script is an ES module"
+    );
+    // Every script of the page is served, as JavaScript (a module served
+    // otherwise is refused by the browser), and every module one imports
+    // is served too.
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/lab/assets");
+    let mut scripts = Vec::new();
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let name = entry.unwrap().file_name().into_string().unwrap();
+        if name.ends_with(".js") {
+            scripts.push(name);
+        }
+    }
+    assert!(scripts.len() > 3, "{scripts:?}");
+    let mut all_text = String::new();
+    for name in &scripts {
+        let js = get(addr, &format!("/{name}"));
+        assert_eq!(js.status, 200, "/{name}");
+        assert_eq!(
+            js.header("content-type"),
+            "text/javascript; charset=utf-8",
+            "/{name}"
+        );
+        let text = String::from_utf8(js.body).unwrap();
+        assert_eq!(
+            text,
+            std::fs::read_to_string(dir.join(name)).unwrap(),
+            "/{name} as written"
+        );
+        let imports = text
+            .match_indices(" from './")
+            .chain(text.match_indices("import './"));
+        for (i, m) in imports {
+            let rest = &text[i + m.len()..];
+            let imported = &rest[..rest.find('\'').unwrap()];
+            assert!(
+                scripts.iter().any(|s| s == imported),
+                "{name} imports {imported}"
+            );
+        }
+        all_text.push_str(&text);
+    }
+    assert!(all_text.contains("/api/render"));
+    assert!(
+        !all_text.contains("window.__lab."),
+        "the modules import one another, not a global"
+    );
     let css = get(addr, "/style.css");
     assert_eq!(css.status, 200);
     assert!(css.header("content-type").starts_with("text/css"));

@@ -12,7 +12,7 @@ use std::task::{Context, Poll};
 use bytes::{Buf, Bytes};
 use hyper::body::{Frame, SizeHint};
 
-use super::api::Buffers;
+use super::buffers::Buffers;
 
 /// A connection's buffers, shared between its requests (one at a time) and
 /// the answers lent one of them.

@@ -5,11 +5,11 @@
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
-use super::api::{
+use super::http::Response;
+use super::request::{
     check_lab_size, check_triangles, default_height, default_width, overrides, parse_body,
     request_scene, side,
 };
-use super::http::Response;
 use crate::error::{Error, ErrorCode, Problem};
 use crate::export::{Export, Format};
 use crate::io::Missing;

@@ -1,4 +1,4 @@
-//! The request and the answer as the routes in [`super::api`] see them:
+//! The request and the answer as the routes in [`super::routes`] see them:
 //! plain method, path and body bytes in, status, headers and body out. The
 //! HTTP layer ([`super::server`]) builds the one and sends the other.
 

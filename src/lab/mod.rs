@@ -12,7 +12,7 @@
 //! | method and path | request | answer |
 //! |---|---|---|
 //! | `GET /` | | the page (HTML) |
-//! | `GET /app.js`, `GET /code.js`, `GET /plots.js`, `GET /style.css` | | its scripts (the last two ES modules) and style |
+//! | `GET /app.js` and the other scripts it imports, `GET /style.css`, `GET /favicon.ico` | | the page's ES modules (`text/javascript`), its style and icon |
 //! | `GET /api/scene` | | the starting scene as scene-file JSON |
 //! | `GET /api/models` | | [`catalogue::Catalogue`]: the lighting models, material parameters, shading models, compare grids, light types and shapes the page builds its controls from |
 //! | `POST /api/render` | [`RenderRequest`] | the picture, see below |
@@ -34,6 +34,9 @@
 //! (its `X-Panels` entries then `lighting/shading/channel`): the grids of [`crate::compare::CompareBy::grid`],
 //! listed by `GET /api/models`. `width` and `height` are the size of one panel. `Server-Timing`
 //! gives the time spent drawing (and encoding) the picture.
+//!
+//! Every path is in one route table (`routes.rs`, with the page's files in
+//! `assets.rs`): its method, its path and what answers it.
 //!
 //! # Errors
 //!
@@ -100,21 +103,28 @@
 //! lab.run().unwrap();
 //! ```
 
-mod api;
 mod assets;
 mod body;
+mod buffers;
 pub mod catalogue;
+mod check;
 mod export;
 mod hosts;
 mod http;
+mod picture;
+mod pixel;
 mod plots;
 mod pool;
+mod request;
 mod respond;
+mod routes;
 mod server;
 mod unreadable;
 
-pub use api::{AskedDefault, CheckAnswer, CheckRequest, ExplainRequest, RenderRequest};
+pub use check::{AskedDefault, CheckAnswer, CheckRequest};
 pub use hosts::AllowedHost;
+pub use picture::RenderRequest;
+pub use pixel::ExplainRequest;
 pub use respond::{Answer, Responder};
 pub use server::{BODY_TIMEOUT, HEAD_TIMEOUT, WRITE_TIMEOUT};
 

@@ -9,8 +9,8 @@
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
-use super::api::{overrides, parse_body, request_scene};
 use super::http::Response;
+use super::request::{overrides, parse_body, request_scene};
 use crate::albedo::{albedo_curves, albedo_svg};
 use crate::error::{Error, ErrorCode, Problem};
 use crate::io::Missing;

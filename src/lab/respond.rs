@@ -21,8 +21,9 @@ use std::sync::atomic::AtomicU64;
 
 use tokio::sync::Notify;
 
-use super::api::{self, Buffers};
+use super::buffers::Buffers;
 use super::http::{Body, Request};
+use super::routes;
 use super::{hosts, pool, Shared};
 use crate::scene::Scene;
 
@@ -68,7 +69,7 @@ impl Responder {
     /// layer (head and body size, chunked bodies) are not applied here.
     pub fn respond(&mut self, method: &str, path: &str, body: &[u8]) -> Answer {
         let req = Request { method, path, body };
-        let resp = api::handle(&req, &self.shared, &mut self.bufs);
+        let resp = routes::handle(&req, &self.shared, &mut self.bufs);
         let body = match resp.body {
             Body::Static(b) => b.to_vec(),
             Body::Owned(v) => v,

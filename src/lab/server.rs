@@ -1,5 +1,5 @@
 //! The HTTP/1.1 server under the lab: `hyper` on a one-thread `tokio`
-//! runtime, the routes of [`super::api`] on a small pool of blocking
+//! runtime, the routes of [`super::routes`] on a small pool of blocking
 //! threads (drawing is CPU work; the thread that reads and writes sockets
 //! never draws).
 //!
@@ -37,9 +37,10 @@ use tokio::task::{AbortHandle, Id, JoinSet};
 use tokio::time::{sleep, timeout, timeout_at, Instant};
 use tokio_io_timeout::TimeoutStream;
 
-use super::api::{self, Buffers};
 use super::body::{lend, Chunk, Home, OutBody};
+use super::buffers::Buffers;
 use super::http::{Body, Request, Response};
+use super::routes;
 use super::unreadable::{Answers, Ledger};
 use super::{Shared, MAX_BODY, MAX_CONNECTIONS, MAX_HEAD, MAX_HEADERS};
 use crate::error::{Error, ErrorCode, Problem};
@@ -453,7 +454,7 @@ fn answer(
             content_type,
             headers,
             body: out,
-        } = api::handle(&req, shared, &mut bufs);
+        } = routes::handle(&req, shared, &mut bufs);
         // Bytes borrowed from the buffers are remembered by address, so
         // the borrow ends here and the buffer they are in can be lent.
         let chunk = match out {

@@ -1,22 +1,19 @@
 // The lab's Code view: the GLSL and WGSL of the picture on the page, as
 // `lightlab export` writes them (POST /api/export), a copy button for each,
 // and the standalone WebGL2 page of the scene as a download.
-const $ = (id) => document.getElementById(id);
+import { lab } from './state.js';
+import { $ } from './dom.js';
+import { post } from './messages.js';
 const view = $('code');
 
 // The scene, size and models the page shows.
 function request(format) {
-  const lab = window.__lab;
   const [width, height] = lab.size;
   return { scene: lab.scene, width, height, format };
 }
 
 async function exported(format) {
-  const res = await fetch('/api/export', {
-    method: 'POST',
-    headers: { 'Content-Type': 'application/json' },
-    body: JSON.stringify(request(format)),
-  });
+  const res = await post('/api/export', request(format));
   if (!res.ok) {
     const answer = await res.json().catch(() => ({ problems: [] }));
     const rules = (answer.problems || []).map((p) => `${p.code}: ${p.rule}`).join('; ');
@@ -27,7 +24,7 @@ async function exported(format) {
 
 let shownFor = null;
 async function refresh() {
-  if (!view.open || !window.__lab) return;
+  if (!view.open) return;
   const key = JSON.stringify(request('code'));
   if (key === shownFor) return;
   shownFor = key;

@@ -4,7 +4,9 @@
 // directional albedo curve with its sentence (POST /api/plots). A click on
 // the picture plots the lobe at that point: its angle between N and L, and
 // its V marked.
-const $ = (id) => document.getElementById(id);
+import { lab } from './state.js';
+import { $ } from './dom.js';
+import { post } from './messages.js';
 const view = $('plots');
 
 // The point explained last: incidence and view angle, and its object.
@@ -32,7 +34,6 @@ function angles(ex) {
 }
 
 function request() {
-  const lab = window.__lab;
   const req = { scene: lab.scene, object: lab.objectIndex || 0 };
   if (at) {
     req.incidence = Math.round(at.incidence * 100) / 100;
@@ -44,17 +45,13 @@ function request() {
 
 let shownFor = null;
 async function refresh() {
-  if (!view.open || !window.__lab) return;
+  if (!view.open) return;
   const req = request();
   const key = JSON.stringify(req);
   if (key === shownFor) return;
   shownFor = key;
   try {
-    const res = await fetch('/api/plots', {
-      method: 'POST',
-      headers: { 'Content-Type': 'application/json' },
-      body: key,
-    });
+    const res = await post('/api/plots', req);
     const answer = await res.json();
     if (!res.ok) {
       const rules = (answer.problems || []).map((p) => `${p.code}: ${p.rule}`).join('; ');
