@@ -4,6 +4,9 @@
 // pixels within 2/255 and the largest difference are printed, and the share
 // must reach 98 % (96 % under Flat shading). Exits non-zero on any failure.
 //
+// It runs the binary named by LIGHTLAB_BIN when set, else
+// target/release/lightlab.
+//
 //   cargo build --release && (cd tests/browser && npm ci) && node tests/browser/export.test.mjs
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -11,10 +14,9 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
-import { root, startBrowser } from './lib.mjs';
+import { lightlabBin, root, startBrowser } from './lib.mjs';
 
-const bin = path.join(root, 'target', 'release', 'lightlab');
-if (!fs.existsSync(bin)) throw new Error(`${bin} is missing: run cargo build --release first`);
+const bin = lightlabBin();
 const trio = path.join(root, 'tests', 'data', 'export-trio.json');
 
 const CASES = [

@@ -1,7 +1,9 @@
 // The lab page in headless Chromium, against a real `lightlab serve`:
-// switching the lighting model, the arrow keys, a slider, compare, explain,
+// switching the lighting model, the arrow keys, a slider, compare, explain
+// (the pixel clicked, at fractional offsets and device pixel ratios),
 // loading files, several tabs, and the input-to-picture latency (printed as
-// a figure, not asserted). Exits non-zero on any failure.
+// a figure, not asserted). Exits non-zero on any failure. It runs the
+// binary named by LIGHTLAB_BIN when set, else target/release/lightlab.
 //
 //   cargo build --release && (cd tests/browser && npm ci) && node tests/browser/lab.test.mjs
 import assert from 'node:assert/strict';
@@ -100,6 +102,60 @@ async function openLab(context, url) {
   await settled(page, 0);
   page.errors = errors;
   return page;
+}
+
+// Clicks the screen pixel where the browser drew canvas pixel (x, y) and
+// resolves with the pixel the page explained. The canvas is painted black
+// with (x, y) white and a screenshot tells where that was drawn, so the
+// place clicked does not depend on the page's own arithmetic.
+async function clickDrawnPixel(page, x, y) {
+  await page.evaluate(([px, py]) => {
+    window.scrollTo(0, 0);
+    if (!document.getElementById('t-bare')) {
+      const st = document.createElement('style');
+      st.id = 't-bare';
+      st.textContent = '#marker, #gizmos, #overlay, #labels { visibility: hidden !important; }';
+      document.head.appendChild(st);
+    }
+    const c = document.getElementById('view');
+    const g = c.getContext('2d');
+    g.fillStyle = '#000';
+    g.fillRect(0, 0, c.width, c.height);
+    g.fillStyle = '#fff';
+    g.fillRect(px, py, 1, 1);
+  }, [x, y]);
+  const shot = (await page.screenshot()).toString('base64');
+  const found = await page.evaluate(async (png) => {
+    const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${png}`)).blob());
+    const c = new OffscreenCanvas(bmp.width, bmp.height);
+    const g = c.getContext('2d');
+    g.drawImage(bmp, 0, 0);
+    const dpr = window.devicePixelRatio;
+    const r = document.getElementById('view').getBoundingClientRect();
+    // Only the canvas's box (and a pixel round it): the page has white text.
+    const [x0, y0] = [Math.max(0, Math.floor(r.left * dpr) - 1), Math.max(0, Math.floor(r.top * dpr) - 1)];
+    const [x1, y1] = [Math.min(bmp.width, Math.ceil(r.right * dpr) + 1), Math.min(bmp.height, Math.ceil(r.bottom * dpr) + 1)];
+    const d = g.getImageData(x0, y0, x1 - x0, y1 - y0).data;
+    let box = null;
+    for (let sy = y0; sy < y1; sy++) {
+      for (let sx = x0; sx < x1; sx++) {
+        const i = ((sy - y0) * (x1 - x0) + (sx - x0)) * 4;
+        // Wholly white: at a fractional ratio the device pixels on the
+        // drawn pixel's edges are blends.
+        if (d[i] + d[i + 1] + d[i + 2] > 740) {
+          box = box || { l: sx, t: sy, r: sx, b: sy };
+          box.l = Math.min(box.l, sx); box.t = Math.min(box.t, sy);
+          box.r = Math.max(box.r, sx); box.b = Math.max(box.b, sy);
+        }
+      }
+    }
+    return box && { x: (box.l + box.r + 1) / 2 / dpr, y: (box.t + box.b + 1) / 2 / dpr };
+  }, shot);
+  assert.ok(found, `canvas pixel (${x}, ${y}) is drawn on the screen`);
+  const before = await page.evaluate(() => window.__lab.explains || 0);
+  await page.mouse.click(found.x, found.y);
+  await page.waitForFunction((n) => (window.__lab.explains || 0) > n, before);
+  return page.evaluate(() => window.__lab.explained.pixel);
 }
 
 async function press(page, key, times = 1) {
@@ -402,12 +458,11 @@ async function main() {
         const text = await page.textContent('#explain-summary');
         const m = text.match(/final = \((\d+), (\d+), (\d+)\)/);
         assert.ok(m, `final colour shown: ${text}`);
-        // The pixel under the pointer (mouse positions are whole CSS pixels,
-        // so allow one pixel of rounding).
+        // The pixel under the pointer.
         const at = text.match(/Pixel \((\d+), (\d+)\)/);
         assert.ok(at, `the pixel is named: ${text}`);
         const [ex, ey] = [Number(at[1]), Number(at[2])];
-        assert.ok(Math.abs(ex - x) <= 1 && Math.abs(ey - y) <= 1, `clicked (${x}, ${y}), explained (${ex}, ${ey})`);
+        assert.deepEqual([ex, ey], [x, y], `clicked (${x}, ${y}), explained (${ex}, ${ey})`);
         const pixel = await page.evaluate(([px, py]) => window.__t.pixel(px, py), [ex, ey]);
         assert.deepEqual(m.slice(1).map(Number), pixel, `final colour at (${ex}, ${ey}) is the canvas pixel`);
       }
@@ -659,6 +714,40 @@ async function main() {
     });
 
     assert.deepEqual(page.errors, [], 'no script errors on the page');
+
+    // ------------------------------------------- clicks and the layout
+    await step('a click explains the pixel drawn under it, at fractional offsets and device pixel ratios', async () => {
+      // 1.5 is also what a zoom of 150 % gives.
+      for (const dpr of [1, 2, 1.5]) {
+        const b = dpr === 1 ? browser : await startBrowser({ width: 1500, height: 1100 }, dpr);
+        try {
+          const p = await openLab(b.context, server.url);
+          for (const offset of [0.109, 0.5, 0.75, 0]) {
+            // Shifts the picture so that its top and left edges are
+            // `offset` past a whole CSS pixel.
+            const top = await p.evaluate((o) => {
+              const frame = document.getElementById('frame');
+              const view = document.getElementById('view');
+              frame.style.margin = '0';
+              const r = view.getBoundingClientRect();
+              const past = (v) => (((o - (v % 1)) % 1) + 1) % 1;
+              frame.style.marginTop = `${past(r.top)}px`;
+              frame.style.marginLeft = `${past(r.left)}px`;
+              return view.getBoundingClientRect().top;
+            }, offset);
+            assert.ok(Math.abs((top % 1) - offset) < 0.02 || Math.abs((top % 1) - offset) > 0.98, `the canvas's top is at ${top}, ${offset} past a whole pixel`);
+            for (const [x, y] of [[100, 100], [799, 599], [0, 0], [400, 301]]) {
+              const explained = await clickDrawnPixel(p, x, y);
+              assert.deepEqual(explained, [x, y], `devicePixelRatio ${dpr}, offset ${offset}: clicked the drawn (${x}, ${y})`);
+            }
+          }
+          assert.deepEqual(p.errors, []);
+          await p.close();
+        } finally {
+          if (b !== browser) await b.close();
+        }
+      }
+    });
 
     // ------------------------------------------------------- latency
     await step('input-to-picture latency at 800x600 (a figure, not asserted)', async () => {

@@ -1,5 +1,7 @@
 // Shared by the browser scripts: start `lightlab serve` on a free port and a
-// headless Chromium with a fresh profile, and stop both.
+// headless Chromium with a fresh profile, and stop both. The binary is the
+// one named by the environment variable LIGHTLAB_BIN when it is set, else
+// target/release/lightlab; Chromium is CHROMIUM, else /usr/bin/chromium.
 import { spawn } from 'node:child_process';
 import fs from 'node:fs';
 import os from 'node:os';
@@ -21,11 +23,22 @@ const ARGS = [
   '--disable-sync',
 ];
 
-// Starts `target/release/lightlab serve --port 0 [args]`; resolves with the
-// page's URL (printed on the first line) and the child process.
+// The lightlab binary the scripts run: $LIGHTLAB_BIN, else
+// target/release/lightlab.
+export function lightlabBin() {
+  const bin = process.env.LIGHTLAB_BIN
+    ? path.resolve(process.env.LIGHTLAB_BIN)
+    : path.join(root, 'target', 'release', 'lightlab');
+  if (!fs.existsSync(bin)) {
+    throw new Error(`${bin} is missing: run cargo build --release first, or name a binary in LIGHTLAB_BIN`);
+  }
+  return bin;
+}
+
+// Starts `lightlab serve --port 0 [args]`; resolves with the page's URL
+// (printed on the first line) and the child process.
 export function startServer(args = []) {
-  const bin = path.join(root, 'target', 'release', 'lightlab');
-  if (!fs.existsSync(bin)) throw new Error(`${bin} is missing: run cargo build --release first`);
+  const bin = lightlabBin();
   const child = spawn(bin, ['serve', '--port', '0', ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
   let stderr = '';
   child.stderr.on('data', (d) => { stderr += d; });
@@ -51,14 +64,15 @@ export function startServer(args = []) {
 }
 
 // A headless Chromium with a fresh user data dir; `close()` removes it.
-export async function startBrowser(viewport = { width: 1500, height: 1100 }) {
+// `deviceScaleFactor` is the pages' devicePixelRatio.
+export async function startBrowser(viewport = { width: 1500, height: 1100 }, deviceScaleFactor = 1) {
   const userDataDir = fs.mkdtempSync(path.join(os.tmpdir(), 'lightlab-chromium-'));
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: CHROMIUM,
     headless: true,
     args: ARGS,
     viewport,
-    deviceScaleFactor: 1,
+    deviceScaleFactor,
     acceptDownloads: true,
   });
   return {

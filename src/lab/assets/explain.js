@@ -5,13 +5,40 @@ import { $, canvas } from './dom.js';
 import { post, problemsOf, showProblems, showUnanswered } from './messages.js';
 import { showExplanation } from './panel.js';
 
-canvas.addEventListener('click', async (e) => {
-  $('frame').focus();
+// The canvas pixel the browser drew under the point (clientX, clientY), in
+// CSS pixels of the window. The browser draws the canvas from the edges of
+// its box rounded to whole CSS pixels (the box itself may sit at a
+// fractional offset), its pixels spread evenly between them, and only then
+// scales to the device's pixels; so the point is mapped from those rounded
+// edges, with the canvas's own width and height, at any offset, zoom and
+// devicePixelRatio. Points on the frame's border give the edge pixel.
+export function canvasPixel(clientX, clientY) {
+  const r = canvas.getBoundingClientRect();
+  const [left, right] = [Math.round(r.left), Math.round(r.right)];
+  const [top, bottom] = [Math.round(r.top), Math.round(r.bottom)];
+  const x = Math.floor((clientX - left) * canvas.width / (right - left));
+  const y = Math.floor((clientY - top) * canvas.height / (bottom - top));
+  return [Math.min(canvas.width - 1, Math.max(0, x)), Math.min(canvas.height - 1, Math.max(0, y))];
+}
+
+// Where the pointer was let go over the picture. A click's own clientX and
+// clientY are whole CSS pixels in Chromium, a pointer event's are exact.
+let released = null;
+const frame = $('frame');
+frame.addEventListener('pointerup', (e) => { released = [e.clientX, e.clientY]; });
+
+// The listener is on the picture's frame, not the canvas: the browser
+// tells which element was clicked from the canvas's box before its edges
+// are rounded to device pixels, so a click on the drawn edge may land on
+// the frame's border just outside it.
+frame.addEventListener('click', async (e) => {
+  const exact = released && Math.abs(released[0] - e.clientX) < 1 && Math.abs(released[1] - e.clientY) < 1;
+  const [cx, cy] = exact ? released : [e.clientX, e.clientY];
+  released = null;
+  frame.focus();
   const s = lab.shown;
   if (!s) return;
-  const rect = canvas.getBoundingClientRect();
-  const px = Math.min(s.width - 1, Math.max(0, Math.floor((e.clientX - rect.left) * s.width / rect.width)));
-  const py = Math.min(s.height - 1, Math.max(0, Math.floor((e.clientY - rect.top) * s.height / rect.height)));
+  const [px, py] = canvasPixel(cx, cy);
   const col = Math.min(s.columns - 1, Math.floor(px / s.pw));
   const row = Math.min(s.rows - 1, Math.floor(py / s.ph));
   const [lighting, shading] = s.panels[row * s.columns + col] || [];
