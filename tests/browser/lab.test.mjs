@@ -1,9 +1,10 @@
 // The lab page in headless Chromium, against a real `lightlab serve`:
 // switching the lighting model, the arrow keys, a slider, compare, explain
-// (the pixel clicked, at fractional offsets and device pixel ratios),
-// loading files, several tabs, and the input-to-picture latency (printed as
-// a figure, not asserted). Exits non-zero on any failure. It runs the
-// binary named by LIGHTLAB_BIN when set, else target/release/lightlab.
+// (the pixel clicked, at fractional offsets and device pixel ratios; the
+// explanation in sight), the layout at 1024, 1280 and 1920 wide, loading
+// files, several tabs, and the input-to-picture latency (printed as a
+// figure, not asserted). Exits non-zero on any failure. It runs the binary
+// named by LIGHTLAB_BIN when set, else target/release/lightlab.
 //
 //   cargo build --release && (cd tests/browser && npm ci) && node tests/browser/lab.test.mjs
 import assert from 'node:assert/strict';
@@ -747,6 +748,55 @@ async function main() {
           if (b !== browser) await b.close();
         }
       }
+    });
+
+    await step('the explanation is in sight after a click at 1280 and 1920 wide; at 1024 the picture is whole', async () => {
+      for (const [width, height] of [[1280, 800], [1920, 1080]]) {
+        const p = await openLab(browser.context, server.url);
+        await p.setViewportSize({ width, height });
+        const clicked = await p.evaluate(() => window.__lab.explains || 0);
+        await p.click('#view', { position: { x: 400.5, y: 300.5 } });
+        await p.waitForFunction((n) => (window.__lab.explains || 0) > n, clicked);
+        const { ex, view } = await p.evaluate(() => {
+          const box = (id) => {
+            const r = document.getElementById(id).getBoundingClientRect();
+            return { left: r.left, top: r.top, right: r.right, bottom: r.bottom };
+          };
+          return { ex: box('explain'), view: { w: innerWidth, h: innerHeight } };
+        });
+        const inside = ex.left >= 0 && ex.top >= 0 && ex.right <= view.w && ex.bottom <= view.h;
+        assert.ok(inside, `${width}x${height}: the explanation ${JSON.stringify(ex)} is in the window ${JSON.stringify(view)}`);
+        if (width === 1920) {
+          const canvas = await p.evaluate(() => document.getElementById('view').getBoundingClientRect().right);
+          assert.ok(ex.left >= canvas, `1920 wide: the explanation (left ${ex.left}) is beside the picture (right ${canvas})`);
+        }
+        assert.deepEqual(p.errors, []);
+        await p.close();
+      }
+      const p = await openLab(browser.context, server.url);
+      await p.setViewportSize({ width: 1024, height: 768 });
+      const seen = await p.evaluate(() => {
+        const c = document.getElementById('view');
+        const r = c.getBoundingClientRect();
+        // The picture's corners are the canvas itself, seen: no scroller
+        // clips it and nothing covers it.
+        const corners = [[r.left + 0.5, r.top + 0.5], [r.right - 0.5, r.top + 0.5],
+          [r.left + 0.5, r.bottom - 0.5], [r.right - 0.5, r.bottom - 0.5]];
+        const stage = document.getElementById('stage');
+        return {
+          rect: { left: r.left, top: r.top, right: r.right, bottom: r.bottom, w: r.width, h: r.height },
+          window: { w: document.documentElement.clientWidth, h: innerHeight },
+          corners: corners.map(([x, y]) => document.elementFromPoint(x, y) === c),
+          scrolls: stage.scrollWidth > stage.clientWidth,
+        };
+      });
+      assert.equal(`${seen.rect.w}x${seen.rect.h}`, '800x600');
+      assert.ok(seen.rect.left >= 0 && seen.rect.top >= 0 && seen.rect.right <= seen.window.w
+        && seen.rect.bottom <= seen.window.h, `1024 wide: the picture ${JSON.stringify(seen.rect)} is in the window ${JSON.stringify(seen.window)}`);
+      assert.deepEqual(seen.corners, [true, true, true, true], 'its four corners are seen');
+      assert.equal(seen.scrolls, false, 'in no inner scroller');
+      assert.deepEqual(p.errors, []);
+      await p.close();
     });
 
     // ------------------------------------------------------- latency

@@ -61,6 +61,9 @@ frame.addEventListener('click', async (e) => {
       return;
     }
     showExplanation(await res.json(), { x, y, lighting, shading, panel: s.compare !== 'off' });
+    // Beside the picture on a wide window, below it on a narrower one:
+    // either way in sight, the picture scrolled as little as it takes.
+    $('explain').scrollIntoView({ block: 'nearest', inline: 'nearest' });
   } catch (err) {
     showUnanswered(err);
   }
