@@ -1,10 +1,11 @@
 // The lab page in headless Chromium, against a real `lightlab serve`:
-// switching the lighting model, the arrow keys, a slider, compare, explain
-// (the pixel clicked, at fractional offsets and device pixel ratios; the
-// explanation in sight), the layout at 1024, 1280 and 1920 wide, loading
-// files, several tabs, and the input-to-picture latency (printed as a
-// figure, not asserted). Exits non-zero on any failure. It runs the binary
-// named by LIGHTLAB_BIN when set, else target/release/lightlab.
+// switching the lighting model, the arrow keys (and the controls that keep
+// them), a slider, compare, explain (the pixel clicked, at fractional
+// offsets and device pixel ratios; the explanation in sight), the layout at
+// 1024, 1280 and 1920 wide, loading files, several tabs, and the
+// input-to-picture latency (printed as a figure, not asserted). Exits
+// non-zero on any failure. It runs the binary named by LIGHTLAB_BIN when
+// set, else target/release/lightlab.
 //
 //   cargo build --release && (cd tests/browser && npm ci) && node tests/browser/lab.test.mjs
 import assert from 'node:assert/strict';
@@ -303,16 +304,40 @@ async function main() {
       assert.equal(Number(await page.inputValue('#lz')), z0);
     });
 
-    await step('after a menu is used the page keys still move the light; the picture is shown 1:1', async () => {
+    await step('a focused menu or slider keeps its arrow keys; elsewhere they move the light; the picture is shown 1:1', async () => {
+      const lx = () => page.inputValue('#lx');
+      const x0 = await lx();
+      // A menu: its arrows choose, the light stays.
       await page.focus('#lighting');
       await andDrawn(page, () => page.keyboard.press('ArrowDown'));
-      const model = await page.inputValue('#lighting');
-      assert.equal(model, 'Lambert', 'the focused menu did not change');
-      const x0 = Number(await page.inputValue('#lx'));
+      assert.notEqual(await page.inputValue('#lighting'), 'Lambert', 'ArrowDown chose the next model');
+      await andDrawn(page, () => page.keyboard.press('ArrowUp'));
+      assert.equal(await page.inputValue('#lighting'), 'Lambert', 'ArrowUp chose Lambert again');
+      assert.equal(await lx(), x0, 'the light did not move');
+      // A slider: its arrows move it, the light stays.
+      await andDrawn(page, () => page.selectOption('#lighting', 'Phong'));
+      await page.focus('#ka');
+      const ka0 = Number(await page.inputValue('#ka'));
+      await andDrawn(page, () => page.keyboard.press('ArrowRight'));
+      const ka1 = Number(await page.inputValue('#ka'));
+      assert.ok(ka1 > ka0, `ArrowRight moved ka: ${ka0} -> ${ka1}`);
+      await andDrawn(page, () => page.keyboard.press('ArrowLeft'));
+      assert.equal(Number(await page.inputValue('#ka')), ka0, 'ArrowLeft moved it back');
+      assert.equal(await lx(), x0, 'the light did not move');
+      // Escape gives the keys back to the light.
+      await page.keyboard.press('Escape');
+      assert.equal(await page.evaluate(() => document.activeElement.id), 'frame');
       await press(page, 'ArrowLeft', 2);
-      assert.ok(Number(await page.inputValue('#lx')) < x0, 'the light moved');
-      assert.equal(await page.inputValue('#lighting'), 'Lambert');
+      assert.ok(Number(await lx()) < Number(x0), 'the light moved');
+      // A checkbox has no arrow keys of its own: they move the light.
+      await page.focus('#show-lights');
       await press(page, 'ArrowRight', 2);
+      assert.equal(await lx(), x0, 'the light moved back');
+      assert.equal(await page.inputValue('#lighting'), 'Phong');
+      assert.equal(Number(await page.inputValue('#ka')), ka0);
+      // The page says so.
+      assert.match(await page.textContent('#keys'), /slider, menu or text field/);
+      await andDrawn(page, () => page.selectOption('#lighting', 'Lambert'));
       const box = await page.evaluate(() => {
         const c = document.getElementById('view');
         const r = c.getBoundingClientRect();

@@ -1,10 +1,12 @@
 // The keyboard: the arrow keys and PageUp/PageDown move the light the
 // controls edit (left, right, up, down, away and nearer, as the camera
-// sees the room), p s d a choose its type, + and - its intensity, r resets.
+// sees the room), p s d a choose its type, + and - its intensity, r resets;
+// except in a control with keys of its own (see `keepsKey`).
 import { put } from './scenefile.js';
 import { aim, intensityOf, light, lightPosition, lightTypeOf, observer, room, setIntensity } from './scene.js';
 import { fmt, round3 } from './numbers.js';
 import { say } from './messages.js';
+import { $ } from './dom.js';
 import { changed } from './render.js';
 import { reset, setLightType, syncControls } from './controls.js';
 
@@ -21,6 +23,7 @@ function cameraAxes() {
   return { right: horizontalAxis(right), forward: horizontalAxis(fwd) };
 }
 const AXIS = ['x', 'y', 'z'];
+const frame = $('frame');
 
 function moveLight(axis, sign) {
   const r = room();
@@ -49,17 +52,31 @@ function moveLight(axis, sign) {
   changed();
 }
 
-// The page's keys work wherever focus is (menus and sliders included:
-// the capture phase takes them first), except in fields that take text.
+// The page's keys work wherever focus is, except where a control has keys
+// of its own: a field that takes text (a number field included), a menu
+// (its arrows, Page and letter keys choose) and a slider (its arrows and
+// Page keys move it). There, Escape gives the keys back to the light.
 function takesText(t) {
   if (!t || !t.closest) return false;
   if (t.closest('textarea, [contenteditable="true"]')) return true;
   const input = t.closest('input');
   return Boolean(input) && !['range', 'checkbox', 'radio', 'button', 'color', 'file'].includes(input.type);
 }
+const SLIDER_KEYS = new Set(['ArrowLeft', 'ArrowRight', 'ArrowUp', 'ArrowDown', 'PageUp', 'PageDown', 'Home', 'End']);
+function keepsKey(t, key) {
+  if (takesText(t) || (t && t.closest && t.closest('select'))) return true;
+  const range = t && t.closest && t.closest('input[type="range"]');
+  return Boolean(range) && SLIDER_KEYS.has(key);
+}
 document.addEventListener('keydown', (e) => {
   if (e.ctrlKey || e.metaKey || e.altKey) return;
-  if (takesText(e.target)) return;
+  if (e.key === 'Escape' && e.target !== frame && keepsKey(e.target, 'ArrowLeft')) {
+    frame.focus();
+    say('The keys move the light again.');
+    e.preventDefault();
+    return;
+  }
+  if (keepsKey(e.target, e.key)) return;
   const axes = cameraAxes();
   let handled = true;
   switch (e.key) {
