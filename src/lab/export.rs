@@ -5,11 +5,11 @@
 use serde::{Deserialize, Serialize};
 use serde_json::value::RawValue;
 
-use super::api::{
+use super::http::Response;
+use super::request::{
     check_lab_size, check_triangles, default_height, default_width, overrides, parse_body,
     request_scene, side,
 };
-use super::http::Response;
 use crate::error::{Error, ErrorCode, Problem};
 use crate::export::{Export, Format};
 use crate::io::Missing;
@@ -91,7 +91,7 @@ pub(crate) fn api_export(body: &[u8]) -> Response<'static> {
     };
     let export = match run() {
         Ok(e) => e,
-        Err(err) => return Response::problems(422, &err),
+        Err(err) => return Response::refused(&err),
     };
     match format {
         Some(_) => {

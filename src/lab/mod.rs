@@ -12,7 +12,7 @@
 //! | method and path | request | answer |
 //! |---|---|---|
 //! | `GET /` | | the page (HTML) |
-//! | `GET /app.js`, `GET /code.js`, `GET /plots.js`, `GET /style.css` | | its scripts (the last two ES modules) and style |
+//! | `GET /app.js` and the other scripts it imports, `GET /style.css`, `GET /favicon.ico` | | the page's ES modules (`text/javascript`), its style and icon |
 //! | `GET /api/scene` | | the starting scene as scene-file JSON |
 //! | `GET /api/models` | | [`catalogue::Catalogue`]: the lighting models, material parameters, shading models, compare grids, light types and shapes the page builds its controls from |
 //! | `POST /api/render` | [`RenderRequest`] | the picture, see below |
@@ -35,6 +35,9 @@
 //! listed by `GET /api/models`. `width` and `height` are the size of one panel. `Server-Timing`
 //! gives the time spent drawing (and encoding) the picture.
 //!
+//! Every path is in one route table (`routes.rs`, with the page's files in
+//! `assets.rs`): its method, its path and what answers it.
+//!
 //! # Errors
 //!
 //! Every refused request gets a 4xx or 5xx status and a JSON body
@@ -42,18 +45,20 @@
 //!
 //! | status | when | codes |
 //! |---|---|---|
-//! | 400 | the body is not JSON, or a request field is missing, unknown or of the wrong type | PARSE_ERROR, FILE_EMPTY, MISSING_FIELD, UNKNOWN_FIELD, TYPE_MISMATCH |
+//! | 400 | the request head is not HTTP/1.1 (field `request head`), the body is not JSON, or a request field is missing, unknown or of the wrong type | PARSE_ERROR, FILE_EMPTY, MISSING_FIELD, UNKNOWN_FIELD, TYPE_MISMATCH |
 //! | 403 | `Host` (or an absolute request target) names another host than the lab, or a request other than `GET`/`HEAD` comes from a page of another site (`Origin`); see below | FORBIDDEN_HOST (field `Host` or `Origin`) |
 //! | 404 | unknown path | NOT_FOUND (field `path`) |
 //! | 405 | known path, wrong method (the `Allow` header lists the right ones) | METHOD_NOT_ALLOWED (field `method`) |
 //! | 413 | the body is over [`MAX_BODY`] bytes (by `Content-Length`, or as a chunked body arrives) | BODY_TOO_LARGE (field `body`) |
+//! | 431 | the request head is over [`MAX_HEAD`] bytes or has more than [`MAX_HEADERS`] headers | HEAD_TOO_LARGE (field `request head`) |
 //! | 422 | the scene or a value is invalid, the picture or the scene too large | as `lightlab check`; IMAGE_TOO_LARGE; INVALID_MESH (field `Object`); INVALID_LIGHTING_MODEL, INVALID_SHADING_MODEL for the overrides |
 //! | 500 | an internal failure (the server goes on serving) | INTERNAL |
 //! | 503 | all [`MAX_CONNECTIONS`] connections have a request being answered | BUSY |
 //!
-//! A request head the HTTP layer cannot parse gets 400, and one over
-//! [`MAX_HEAD`] bytes or of more than 64 headers 431, both with an empty
-//! body, and the connection is closed.
+//! A request head the HTTP layer cannot parse gets 400 (PARSE_ERROR), and
+//! one over [`MAX_HEAD`] bytes or of more than [`MAX_HEADERS`] headers 431
+//! (HEAD_TOO_LARGE), both with the field `request head`, and the connection
+//! is closed.
 //!
 //! A scene in `/api/render` and `/api/explain` that leaves out the room size
 //! or the models gets the defaults (the page always sends whole scenes);
@@ -98,20 +103,28 @@
 //! lab.run().unwrap();
 //! ```
 
-mod api;
 mod assets;
 mod body;
+mod buffers;
 pub mod catalogue;
+mod check;
 mod export;
 mod hosts;
 mod http;
+mod picture;
+mod pixel;
 mod plots;
 mod pool;
+mod request;
 mod respond;
+mod routes;
 mod server;
+mod unreadable;
 
-pub use api::{AskedDefault, CheckAnswer, CheckRequest, ExplainRequest, RenderRequest};
+pub use check::{AskedDefault, CheckAnswer, CheckRequest};
 pub use hosts::AllowedHost;
+pub use picture::RenderRequest;
+pub use pixel::ExplainRequest;
 pub use respond::{Answer, Responder};
 pub use server::{BODY_TIMEOUT, HEAD_TIMEOUT, WRITE_TIMEOUT};
 
@@ -139,6 +152,9 @@ pub const MAX_SIDE: u32 = 4096;
 /// The most triangles a scene the lab draws may have, all objects together
 /// (the limit of one shape, docs/SCENE_FORMAT.md).
 pub const MAX_TRIANGLES: u64 = crate::geometry::shapes::MAX_TRIANGLES;
+
+/// The most headers a request may have.
+pub const MAX_HEADERS: usize = 64;
 
 /// The most connections open at once. Past it, the connection idle the
 /// longest is closed to make room; when every one has a request being

@@ -1,7 +1,11 @@
 // The lab page in headless Chromium, against a real `lightlab serve`:
-// switching the lighting model, the arrow keys, a slider, compare, explain,
-// loading files, several tabs, and the input-to-picture latency (printed as
-// a figure, not asserted). Exits non-zero on any failure.
+// switching the lighting model, the arrow keys (and the controls that keep
+// them), a slider, compare, explain (the pixel clicked, at fractional
+// offsets and device pixel ratios; the explanation in sight), the layout at
+// 1024, 1280 and 1920 wide, loading files, several tabs, and the
+// input-to-picture latency (printed as a figure, not asserted). Exits
+// non-zero on any failure. It runs the binary named by LIGHTLAB_BIN when
+// set, else target/release/lightlab.
 //
 //   cargo build --release && (cd tests/browser && npm ci) && node tests/browser/lab.test.mjs
 import assert from 'node:assert/strict';
@@ -100,6 +104,60 @@ async function openLab(context, url) {
   await settled(page, 0);
   page.errors = errors;
   return page;
+}
+
+// Clicks the screen pixel where the browser drew canvas pixel (x, y) and
+// resolves with the pixel the page explained. The canvas is painted black
+// with (x, y) white and a screenshot tells where that was drawn, so the
+// place clicked does not depend on the page's own arithmetic.
+async function clickDrawnPixel(page, x, y) {
+  await page.evaluate(([px, py]) => {
+    window.scrollTo(0, 0);
+    if (!document.getElementById('t-bare')) {
+      const st = document.createElement('style');
+      st.id = 't-bare';
+      st.textContent = '#marker, #gizmos, #overlay, #labels { visibility: hidden !important; }';
+      document.head.appendChild(st);
+    }
+    const c = document.getElementById('view');
+    const g = c.getContext('2d');
+    g.fillStyle = '#000';
+    g.fillRect(0, 0, c.width, c.height);
+    g.fillStyle = '#fff';
+    g.fillRect(px, py, 1, 1);
+  }, [x, y]);
+  const shot = (await page.screenshot()).toString('base64');
+  const found = await page.evaluate(async (png) => {
+    const bmp = await createImageBitmap(await (await fetch(`data:image/png;base64,${png}`)).blob());
+    const c = new OffscreenCanvas(bmp.width, bmp.height);
+    const g = c.getContext('2d');
+    g.drawImage(bmp, 0, 0);
+    const dpr = window.devicePixelRatio;
+    const r = document.getElementById('view').getBoundingClientRect();
+    // Only the canvas's box (and a pixel round it): the page has white text.
+    const [x0, y0] = [Math.max(0, Math.floor(r.left * dpr) - 1), Math.max(0, Math.floor(r.top * dpr) - 1)];
+    const [x1, y1] = [Math.min(bmp.width, Math.ceil(r.right * dpr) + 1), Math.min(bmp.height, Math.ceil(r.bottom * dpr) + 1)];
+    const d = g.getImageData(x0, y0, x1 - x0, y1 - y0).data;
+    let box = null;
+    for (let sy = y0; sy < y1; sy++) {
+      for (let sx = x0; sx < x1; sx++) {
+        const i = ((sy - y0) * (x1 - x0) + (sx - x0)) * 4;
+        // Wholly white: at a fractional ratio the device pixels on the
+        // drawn pixel's edges are blends.
+        if (d[i] + d[i + 1] + d[i + 2] > 740) {
+          box = box || { l: sx, t: sy, r: sx, b: sy };
+          box.l = Math.min(box.l, sx); box.t = Math.min(box.t, sy);
+          box.r = Math.max(box.r, sx); box.b = Math.max(box.b, sy);
+        }
+      }
+    }
+    return box && { x: (box.l + box.r + 1) / 2 / dpr, y: (box.t + box.b + 1) / 2 / dpr };
+  }, shot);
+  assert.ok(found, `canvas pixel (${x}, ${y}) is drawn on the screen`);
+  const before = await page.evaluate(() => window.__lab.explains || 0);
+  await page.mouse.click(found.x, found.y);
+  await page.waitForFunction((n) => (window.__lab.explains || 0) > n, before);
+  return page.evaluate(() => window.__lab.explained.pixel);
 }
 
 async function press(page, key, times = 1) {
@@ -246,16 +304,40 @@ async function main() {
       assert.equal(Number(await page.inputValue('#lz')), z0);
     });
 
-    await step('after a menu is used the page keys still move the light; the picture is shown 1:1', async () => {
+    await step('a focused menu or slider keeps its arrow keys; elsewhere they move the light; the picture is shown 1:1', async () => {
+      const lx = () => page.inputValue('#lx');
+      const x0 = await lx();
+      // A menu: its arrows choose, the light stays.
       await page.focus('#lighting');
       await andDrawn(page, () => page.keyboard.press('ArrowDown'));
-      const model = await page.inputValue('#lighting');
-      assert.equal(model, 'Lambert', 'the focused menu did not change');
-      const x0 = Number(await page.inputValue('#lx'));
+      assert.notEqual(await page.inputValue('#lighting'), 'Lambert', 'ArrowDown chose the next model');
+      await andDrawn(page, () => page.keyboard.press('ArrowUp'));
+      assert.equal(await page.inputValue('#lighting'), 'Lambert', 'ArrowUp chose Lambert again');
+      assert.equal(await lx(), x0, 'the light did not move');
+      // A slider: its arrows move it, the light stays.
+      await andDrawn(page, () => page.selectOption('#lighting', 'Phong'));
+      await page.focus('#ka');
+      const ka0 = Number(await page.inputValue('#ka'));
+      await andDrawn(page, () => page.keyboard.press('ArrowRight'));
+      const ka1 = Number(await page.inputValue('#ka'));
+      assert.ok(ka1 > ka0, `ArrowRight moved ka: ${ka0} -> ${ka1}`);
+      await andDrawn(page, () => page.keyboard.press('ArrowLeft'));
+      assert.equal(Number(await page.inputValue('#ka')), ka0, 'ArrowLeft moved it back');
+      assert.equal(await lx(), x0, 'the light did not move');
+      // Escape gives the keys back to the light.
+      await page.keyboard.press('Escape');
+      assert.equal(await page.evaluate(() => document.activeElement.id), 'frame');
       await press(page, 'ArrowLeft', 2);
-      assert.ok(Number(await page.inputValue('#lx')) < x0, 'the light moved');
-      assert.equal(await page.inputValue('#lighting'), 'Lambert');
+      assert.ok(Number(await lx()) < Number(x0), 'the light moved');
+      // A checkbox has no arrow keys of its own: they move the light.
+      await page.focus('#show-lights');
       await press(page, 'ArrowRight', 2);
+      assert.equal(await lx(), x0, 'the light moved back');
+      assert.equal(await page.inputValue('#lighting'), 'Phong');
+      assert.equal(Number(await page.inputValue('#ka')), ka0);
+      // The page says so.
+      assert.match(await page.textContent('#keys'), /slider, menu or text field/);
+      await andDrawn(page, () => page.selectOption('#lighting', 'Lambert'));
       const box = await page.evaluate(() => {
         const c = document.getElementById('view');
         const r = c.getBoundingClientRect();
@@ -402,12 +484,11 @@ async function main() {
         const text = await page.textContent('#explain-summary');
         const m = text.match(/final = \((\d+), (\d+), (\d+)\)/);
         assert.ok(m, `final colour shown: ${text}`);
-        // The pixel under the pointer (mouse positions are whole CSS pixels,
-        // so allow one pixel of rounding).
+        // The pixel under the pointer.
         const at = text.match(/Pixel \((\d+), (\d+)\)/);
         assert.ok(at, `the pixel is named: ${text}`);
         const [ex, ey] = [Number(at[1]), Number(at[2])];
-        assert.ok(Math.abs(ex - x) <= 1 && Math.abs(ey - y) <= 1, `clicked (${x}, ${y}), explained (${ex}, ${ey})`);
+        assert.deepEqual([ex, ey], [x, y], `clicked (${x}, ${y}), explained (${ex}, ${ey})`);
         const pixel = await page.evaluate(([px, py]) => window.__t.pixel(px, py), [ex, ey]);
         assert.deepEqual(m.slice(1).map(Number), pixel, `final colour at (${ex}, ${ey}) is the canvas pixel`);
       }
@@ -659,6 +740,89 @@ async function main() {
     });
 
     assert.deepEqual(page.errors, [], 'no script errors on the page');
+
+    // ------------------------------------------- clicks and the layout
+    await step('a click explains the pixel drawn under it, at fractional offsets and device pixel ratios', async () => {
+      // 1.5 is also what a zoom of 150 % gives.
+      for (const dpr of [1, 2, 1.5]) {
+        const b = dpr === 1 ? browser : await startBrowser({ width: 1500, height: 1100 }, dpr);
+        try {
+          const p = await openLab(b.context, server.url);
+          for (const offset of [0.109, 0.5, 0.75, 0]) {
+            // Shifts the picture so that its top and left edges are
+            // `offset` past a whole CSS pixel.
+            const top = await p.evaluate((o) => {
+              const frame = document.getElementById('frame');
+              const view = document.getElementById('view');
+              frame.style.margin = '0';
+              const r = view.getBoundingClientRect();
+              const past = (v) => (((o - (v % 1)) % 1) + 1) % 1;
+              frame.style.marginTop = `${past(r.top)}px`;
+              frame.style.marginLeft = `${past(r.left)}px`;
+              return view.getBoundingClientRect().top;
+            }, offset);
+            assert.ok(Math.abs((top % 1) - offset) < 0.02 || Math.abs((top % 1) - offset) > 0.98, `the canvas's top is at ${top}, ${offset} past a whole pixel`);
+            for (const [x, y] of [[100, 100], [799, 599], [0, 0], [400, 301]]) {
+              const explained = await clickDrawnPixel(p, x, y);
+              assert.deepEqual(explained, [x, y], `devicePixelRatio ${dpr}, offset ${offset}: clicked the drawn (${x}, ${y})`);
+            }
+          }
+          assert.deepEqual(p.errors, []);
+          await p.close();
+        } finally {
+          if (b !== browser) await b.close();
+        }
+      }
+    });
+
+    await step('the explanation is in sight after a click at 1280 and 1920 wide; at 1024 the picture is whole', async () => {
+      for (const [width, height] of [[1280, 800], [1920, 1080]]) {
+        const p = await openLab(browser.context, server.url);
+        await p.setViewportSize({ width, height });
+        const clicked = await p.evaluate(() => window.__lab.explains || 0);
+        await p.click('#view', { position: { x: 400.5, y: 300.5 } });
+        await p.waitForFunction((n) => (window.__lab.explains || 0) > n, clicked);
+        const { ex, view } = await p.evaluate(() => {
+          const box = (id) => {
+            const r = document.getElementById(id).getBoundingClientRect();
+            return { left: r.left, top: r.top, right: r.right, bottom: r.bottom };
+          };
+          return { ex: box('explain'), view: { w: innerWidth, h: innerHeight } };
+        });
+        const inside = ex.left >= 0 && ex.top >= 0 && ex.right <= view.w && ex.bottom <= view.h;
+        assert.ok(inside, `${width}x${height}: the explanation ${JSON.stringify(ex)} is in the window ${JSON.stringify(view)}`);
+        if (width === 1920) {
+          const canvas = await p.evaluate(() => document.getElementById('view').getBoundingClientRect().right);
+          assert.ok(ex.left >= canvas, `1920 wide: the explanation (left ${ex.left}) is beside the picture (right ${canvas})`);
+        }
+        assert.deepEqual(p.errors, []);
+        await p.close();
+      }
+      const p = await openLab(browser.context, server.url);
+      await p.setViewportSize({ width: 1024, height: 768 });
+      const seen = await p.evaluate(() => {
+        const c = document.getElementById('view');
+        const r = c.getBoundingClientRect();
+        // The picture's corners are the canvas itself, seen: no scroller
+        // clips it and nothing covers it.
+        const corners = [[r.left + 0.5, r.top + 0.5], [r.right - 0.5, r.top + 0.5],
+          [r.left + 0.5, r.bottom - 0.5], [r.right - 0.5, r.bottom - 0.5]];
+        const stage = document.getElementById('stage');
+        return {
+          rect: { left: r.left, top: r.top, right: r.right, bottom: r.bottom, w: r.width, h: r.height },
+          window: { w: document.documentElement.clientWidth, h: innerHeight },
+          corners: corners.map(([x, y]) => document.elementFromPoint(x, y) === c),
+          scrolls: stage.scrollWidth > stage.clientWidth,
+        };
+      });
+      assert.equal(`${seen.rect.w}x${seen.rect.h}`, '800x600');
+      assert.ok(seen.rect.left >= 0 && seen.rect.top >= 0 && seen.rect.right <= seen.window.w
+        && seen.rect.bottom <= seen.window.h, `1024 wide: the picture ${JSON.stringify(seen.rect)} is in the window ${JSON.stringify(seen.window)}`);
+      assert.deepEqual(seen.corners, [true, true, true, true], 'its four corners are seen');
+      assert.equal(seen.scrolls, false, 'in no inner scroller');
+      assert.deepEqual(p.errors, []);
+      await p.close();
+    });
 
     // ------------------------------------------------------- latency
     await step('input-to-picture latency at 800x600 (a figure, not asserted)', async () => {
