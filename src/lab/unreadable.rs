@@ -95,6 +95,10 @@ enum Out {
     },
     /// In a body, with this many bytes to go.
     Body(u64),
+    /// Holding back the start of hyper's own head until its end is
+    /// written (hyper writes a head whole; this is for a write split
+    /// anyway).
+    Collecting(Vec<u8>),
     /// Writing the lab's answer in place of hyper's head of `replaced`
     /// bytes, `pos` bytes of it written.
     Replacing {
@@ -144,14 +148,8 @@ impl<S> Answers<S> {
                 match self.ledger.next() {
                     Some(len) => *body = len,
                     None => {
-                        if let Some(end) = head_end(0, bytes) {
-                            self.out = Out::Replacing {
-                                bytes: answer_for(status_of(bytes)),
-                                pos: 0,
-                                replaced: end,
-                            };
-                            return end;
-                        }
+                        self.out = Out::Collecting(Vec::new());
+                        return self.collect(bytes);
                     }
                 }
             }
@@ -160,7 +158,39 @@ impl<S> Answers<S> {
         match self.out {
             Out::Head { window, .. } => head_end(window, bytes).unwrap_or(bytes.len()),
             Out::Body(left) => usize::try_from(left).unwrap_or(usize::MAX).min(bytes.len()),
+            Out::Collecting(_) => self.collect(bytes),
             Out::Replacing { replaced, .. } => replaced,
+        }
+    }
+
+    /// Takes `bytes` into hyper's head being collected: all of them while
+    /// its end is still to come, else up to its end, and then the lab's
+    /// answer is to be written in its place.
+    fn collect(&mut self, bytes: &[u8]) -> usize {
+        let Out::Collecting(head) = &mut self.out else {
+            return 0;
+        };
+        let window = head
+            .iter()
+            .rev()
+            .take(4)
+            .rev()
+            .fold(0u32, |w, &b| (w << 8) | u32::from(b));
+        match head_end(window, bytes) {
+            Some(end) => {
+                head.extend_from_slice(&bytes[..end]);
+                let status = status_of(head);
+                self.out = Out::Replacing {
+                    bytes: answer_for(status),
+                    pos: 0,
+                    replaced: end,
+                };
+                end
+            }
+            None => {
+                head.extend_from_slice(bytes);
+                bytes.len()
+            }
         }
     }
 
@@ -198,8 +228,8 @@ impl<S> Answers<S> {
                         self.out = Out::FRESH;
                     }
                 }
-                // Written in one go by `poll_write`.
-                Out::Replacing { .. } => return,
+                // Taken by `collect`, written in one go by `poll_write`.
+                Out::Collecting(_) | Out::Replacing { .. } => return,
             }
         }
     }
@@ -273,6 +303,10 @@ impl<S: AsyncWrite + Unpin> AsyncWrite for Answers<S> {
         let this = &mut *self;
         if !matches!(this.out, Out::Replacing { .. }) {
             let limit = this.limit(buf);
+            if matches!(this.out, Out::Collecting(_)) {
+                // Held back, not written: hyper's head has not ended yet.
+                return Poll::Ready(Ok(limit));
+            }
             if !matches!(this.out, Out::Replacing { .. }) {
                 let poll = Pin::new(&mut this.inner).poll_write(cx, &buf[..limit]);
                 if let Poll::Ready(Ok(n)) = poll {
@@ -297,7 +331,7 @@ impl<S: AsyncWrite + Unpin> AsyncWrite for Answers<S> {
         // so is what ends a part; a body may span several.
         let in_body = match this.out {
             Out::Body(left) => Some(left),
-            Out::Head { .. } | Out::Replacing { .. } => None,
+            Out::Head { .. } | Out::Collecting(_) | Out::Replacing { .. } => None,
         };
         let Some(mut left) = in_body else {
             return Pin::new(this).poll_write(cx, first);
