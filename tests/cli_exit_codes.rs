@@ -158,7 +158,7 @@ const CASES: &[Case] = &[
     (
         &["explain", "--pixel", "5000,5000"],
         2,
-        "the pixel must lie in the 800x600 image",
+        "the pixel must lie in the 800x600 picture",
     ),
     (
         &["explain", "--pixel", "1,1", "bad.json"],

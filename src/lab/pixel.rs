@@ -18,7 +18,7 @@ use crate::render::RenderOptions;
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ExplainRequest<'a> {
-    /// The scene, as for [`RenderRequest::scene`].
+    /// The scene, as for [`super::picture::RenderRequest::scene`].
     #[serde(borrow)]
     pub scene: &'a RawValue,
     /// Width of the picture in pixels (default 800).
