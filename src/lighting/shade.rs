@@ -86,12 +86,10 @@ pub(crate) fn light_terms<M: Model, B: Backend>(
 
 /// The clamped colour at the lanes' points under `model`: the sum of
 /// every light's [`light_terms`]; `constants[k]` belong to `lights[k]`.
-/// Without `specular` the specular term is left out (see [`light_sum`]).
+/// Without `SPECULAR` the specular term is left out (see [`light_sum`]).
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-pub(crate) fn shade8<M: Model, B: Backend>(
+pub(crate) fn shade8<M: Model, B: Backend, const SPECULAR: bool>(
     model: &M,
-    specular: bool,
     m: &PreparedMaterial,
     lights: &[PreparedLight],
     constants: &[TermConstants],
@@ -102,7 +100,7 @@ pub(crate) fn shade8<M: Model, B: Backend>(
     let v = (V8::splat(eye) - p).normalize_or_zero();
     let mut sum = V8::splat(Vec3::ZERO);
     for (light, k) in lights.iter().zip(constants) {
-        sum = sum + light_sum::<M, B>(model, specular, m, light, k, p, n, v);
+        sum = sum + light_sum::<M, B, SPECULAR>(model, m, light, k, p, n, v);
     }
     sum.clamp01()
 }
@@ -110,15 +108,13 @@ pub(crate) fn shade8<M: Model, B: Backend>(
 /// [`light_terms`]' sum, with the lanes where the light is undefined set
 /// to zero once, on the sum, rather than on each term: the same bits
 /// (where it is defined the terms are summed in the same order; elsewhere
-/// both give +0), three selects instead of nine. Without `specular` (no light
+/// both give +0), three selects instead of nine. Without `SPECULAR` (no light
 /// has a specular constant on this surface: ks = 0, as on the room's
 /// walls) the specular term is not computed at all; with it, a light
 /// without a specular constant adds none, as in [`light_terms`].
 #[inline(always)]
-#[allow(clippy::too_many_arguments)]
-fn light_sum<M: Model, B: Backend>(
+fn light_sum<M: Model, B: Backend, const SPECULAR: bool>(
     model: &M,
-    specular: bool,
     m: &PreparedMaterial,
     light: &PreparedLight,
     k: &TermConstants,
@@ -135,7 +131,7 @@ fn light_sum<M: Model, B: Backend>(
     }
     let (x, defined) = local(light, p, n, v);
     let t = model.terms(&x, m, k);
-    let sum = if specular && k.specular != Vec3::ZERO {
+    let sum = if SPECULAR && k.specular != Vec3::ZERO {
         t.sum()
     } else {
         t.ambient + t.diffuse
@@ -197,9 +193,8 @@ pub(crate) fn shade_with(
     p: Vec3,
     n: Vec3,
 ) -> Vec3 {
-    with_model!(model, model => shade8::<_, Scalar>(
+    with_model!(model, model => shade8::<_, Scalar, true>(
         model,
-        true,
         m,
         lights,
         constants,
@@ -356,7 +351,7 @@ mod tests {
         let m = PreparedMaterial::new(&mat, lighting);
         let (pl, nl) = (lanes::<B>(&p), lanes::<B>(&n));
         let k: Vec<_> = lights.iter().map(|l| constants_of(model, &m, l)).collect();
-        let c = shade8::<M, B>(model, true, &m, &lights, &k, eye, pl, nl);
+        let c = shade8::<M, B, true>(model, &m, &lights, &k, eye, pl, nl);
         for i in 0..B::LANES {
             let want = shade(lighting, &m, &lights, eye, p[i % 8], n[i % 8]);
             assert_eq!(c.lane(i), want, "{lighting:?} lane {i}");
@@ -368,7 +363,7 @@ mod tests {
             .iter()
             .map(|l| constants_of(model, &dull, l))
             .collect();
-        let c = shade8::<M, B>(model, false, &dull, &lights, &k, eye, pl, nl);
+        let c = shade8::<M, B, false>(model, &dull, &lights, &k, eye, pl, nl);
         for i in 0..B::LANES {
             let want = shade(lighting, &dull, &lights, eye, p[i % 8], n[i % 8]);
             assert_eq!(c.lane(i), want, "{lighting:?} with ks = 0, lane {i}");

@@ -78,7 +78,7 @@ impl<M: Model> OnLanes for Points<'_, M> {
             .zip(normals.chunks(n))
             .zip(out.chunks_mut(n))
         {
-            let c = shade8::<M, B>(model, true, m, lights, k, eye, lanes_of(p), lanes_of(nn));
+            let c = shade8::<M, B, true>(model, m, lights, k, eye, lanes_of(p), lanes_of(nn));
             for (i, o) in o.iter_mut().enumerate() {
                 *o = c.lane(i);
             }

@@ -203,8 +203,10 @@ impl LaneShader for GouraudShader {
 /// ([`same_unit_normal`]), so the normal needs no interpolation; `specular`
 /// unless no light has a specular constant on the surface (ks = 0), so the
 /// specular term need not be computed. Both are fields, not type
-/// parameters: a branch per block of lanes costs less than four copies of
-/// the scan converter per model and instruction set.
+/// parameters of the shader, so the scan converter is compiled once per
+/// model and instruction set, not four times; `specular` picks between two
+/// inlined copies of [`shade8`], so a surface without it never computes
+/// the term.
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct PhongShader<'a, M: Model> {
     /// The three vertices' positions.
@@ -240,16 +242,30 @@ impl<M: Model> LaneShader for PhongShader<'_, M> {
         } else {
             interpolate8(&self.normals, b).normalize_or_zero()
         };
-        shade8::<M, B>(
-            self.model,
-            self.specular,
-            self.material,
-            self.lights,
-            self.constants,
-            self.eye,
-            p,
-            n,
-        )
+        // The specular flag is a type parameter inside (so a surface
+        // without specular constants does not compute the term at all), the
+        // branch out here: one scan converter per model either way.
+        if self.specular {
+            shade8::<M, B, true>(
+                self.model,
+                self.material,
+                self.lights,
+                self.constants,
+                self.eye,
+                p,
+                n,
+            )
+        } else {
+            shade8::<M, B, false>(
+                self.model,
+                self.material,
+                self.lights,
+                self.constants,
+                self.eye,
+                p,
+                n,
+            )
+        }
     }
 }
 
