@@ -36,7 +36,7 @@ use rayon::prelude::*;
 
 use lightlab::bench::{classic_cases, Case};
 use lightlab::lighting::{Falloff, LightType};
-use lightlab::lighting::{LightingModel, PreparedLight, PreparedMaterial};
+use lightlab::lighting::{LightingModel, Param, PreparedLight, PreparedMaterial};
 use lightlab::render::camera::NEAR;
 use lightlab::render::prepare::Geometry;
 use lightlab::render::{Camera, Image, Renderer};
@@ -179,7 +179,9 @@ fn blinn_phong(
     for light in lights {
         match light.kind {
             // An ambient light adds ka · i · Cb ⊙ Cl.
-            LightType::Ambient => sum += m.ka * light.radiance * m.base,
+            LightType::Ambient => {
+                sum += m.number(Param::Ka) * light.radiance * m.colour(Param::BaseColour)
+            }
             _ => {
                 let d = light.position - p;
                 let dist2 = d.length_squared();
@@ -194,11 +196,13 @@ fn blinn_phong(
                 // Cl ⊙ i(p).
                 let li = light.radiance * atten;
                 let ndl = n.dot(l);
-                let mut c = m.base * (m.ka + m.kd * ndl.max(0.0));
+                let mut c = m.colour(Param::BaseColour)
+                    * (m.number(Param::Ka) + m.number(Param::Kd) * ndl.max(0.0));
                 // No specular where N·L ≤ 0; 0^0 = 1 (powi(0, 0) is 1).
                 if ndl > 0.0 {
                     let h = (l + v).normalize_or_zero();
-                    c += m.spec * (m.ks * n.dot(h).max(0.0).powi(m.alpha));
+                    c += m.colour(Param::SpecColour)
+                        * (m.number(Param::Ks) * n.dot(h).max(0.0).powi(m.integer(Param::Alpha)));
                 }
                 sum += c * li;
             }

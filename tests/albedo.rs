@@ -9,13 +9,15 @@ use std::process::Command;
 
 use common::{model_colour, V};
 use lightlab::albedo::{albedo, albedo_curves, INCIDENCES};
+use lightlab::lighting::params::ParamValue;
+use lightlab::lighting::Param;
 use lightlab::lobe::LobeParams;
 use lightlab::scene::LightingModel;
 
 /// ρ(θi) by the midpoint rule in θv ∈ [0, π/2] (weight sin θv) and
 /// φ ∈ [0, 2π), from the f64 oracle, with ka = 0 and a white material.
 fn quadrature(model: LightingModel, params: &LobeParams, degrees: f64) -> f64 {
-    let white = LobeParams { ka: 0.0, ..*params };
+    let white = params.with(Param::Ka, ParamValue::Number(0.0));
     let m = white.material();
     let t = degrees.to_radians();
     let l: V = [-t.sin(), t.cos(), 0.0];
@@ -56,20 +58,14 @@ fn lambert_keeps_all_the_light_at_every_angle() {
 
 #[test]
 fn oren_nayar_at_roughness_zero_is_lambert() {
-    let params = LobeParams {
-        roughness: 0.0,
-        ..LobeParams::default()
-    };
+    let params = LobeParams::default().with(Param::Roughness, ParamValue::Number(0.0));
     for deg in [0.0, 30.0, 60.0, 89.0] {
         let on = albedo(LightingModel::OrenNayar, &params, deg);
         let l = albedo(LightingModel::Lambert, &params, deg);
         assert!((on - l).abs() < 1e-5, "{deg}°: {on} vs {l}");
     }
     // Rougher loses light at normal incidence.
-    let rough = LobeParams {
-        roughness: 0.8,
-        ..LobeParams::default()
-    };
+    let rough = LobeParams::default().with(Param::Roughness, ParamValue::Number(0.8));
     assert!(albedo(LightingModel::OrenNayar, &rough, 0.0) < 0.9);
 }
 
@@ -121,10 +117,7 @@ fn json_has_one_entry_per_model_and_degree() {
     assert_eq!(list[90]["lighting"], "ggx");
     assert_eq!(list[179]["incidence"], 89);
     let ggx30 = list[90 + 30]["albedo"].as_f64().unwrap();
-    let params = LobeParams {
-        roughness: 0.3,
-        ..LobeParams::default()
-    };
+    let params = LobeParams::default().with(Param::Roughness, ParamValue::Number(0.3));
     assert!((ggx30 - albedo(LightingModel::Ggx, &params, 30.0) as f64).abs() < 1e-6);
     // Bad input names the flag.
     let bad = Command::new(env!("CARGO_BIN_EXE_lightlab"))

@@ -1427,15 +1427,8 @@ fn plots_give_the_models_lobes_and_albedo_curve_for_the_object() {
     let m = &Scene::default().objects[0].material;
     let params = lightlab::lobe::LobeParams {
         incidence: 30.0,
-        ka: m.ka,
-        kd: m.kd,
-        ks: m.ks,
-        alpha: m.alpha,
-        roughness: m.roughness,
-        minnaert_k: m.minnaert_k,
-        bands: m.bands,
         view: Some(-20.0),
-        ..Default::default()
+        ..lightlab::lobe::LobeParams::of_material(m)
     };
     let model = [lightlab::scene::LightingModel::Ggx];
     let curves = lightlab::lobe::lobe_curves(&model, &params, lightlab::lobe::SAMPLES).unwrap();

@@ -4,6 +4,8 @@
 mod common;
 
 use common::model_colour as oracle_colour;
+use lightlab::lighting::params::ParamValue;
+use lightlab::lighting::Param;
 use lightlab::lobe::{lobe_curves, lobe_png, lobe_svg, model_colour, LobeParams, PlotGeometry};
 use lightlab::scene::LightingModel;
 use lightlab::ErrorCode;
@@ -27,29 +29,26 @@ fn oracle(model: LightingModel, p: &LobeParams, theta_o: f64) -> f64 {
 /// f64 may fall on either side.
 fn on_toon_edge(p: &LobeParams, theta_o: f64) -> bool {
     let ti = (p.incidence as f64).to_radians();
-    let nl_b = ti.cos() * p.bands as f64;
+    let nl_b = ti.cos() * p.coefficients.bands as f64;
     let nh = ((theta_o.to_radians() - ti) / 2.0).cos();
-    (nl_b - nl_b.round()).abs() < 1e-5 || (nh.max(0.0).powi(p.alpha as i32) - 0.5).abs() < 1e-5
+    (nl_b - nl_b.round()).abs() < 1e-5 || (nh.max(0.0).powi(p.alpha() as i32) - 0.5).abs() < 1e-5
 }
 
 fn params(incidence: f32) -> LobeParams {
     LobeParams {
         incidence,
-        ks: 0.5,
-        alpha: 10,
         ..LobeParams::default()
     }
+    .with(Param::Ks, ParamValue::Number(0.5))
+    .with(Param::Alpha, ParamValue::Integer(10))
 }
 
 #[test]
 fn curves_follow_the_spec_formulas() {
     for inc in [0.0, 15.0, 45.0, 70.0, 89.0] {
         for (kd, alpha) in [(None, 10), (Some(0.5), 1), (Some(0.7), 0), (Some(0.9), 200)] {
-            let p = LobeParams {
-                kd,
-                alpha,
-                ..params(inc)
-            };
+            let mut p = params(inc).with(Param::Alpha, ParamValue::Integer(alpha));
+            p.coefficients.kd = kd;
             let curves = lobe_curves(&LightingModel::ALL, &p, 181).unwrap();
             assert_eq!(curves.len(), LightingModel::COUNT);
             for c in &curves {
@@ -227,10 +226,10 @@ fn plots_show_every_model_with_a_legend() {
 fn bad_parameters_are_reported_together() {
     let p = LobeParams {
         incidence: 100.0,
-        kd: Some(0.2),
-        ks: 1.5,
         ..LobeParams::default()
-    };
+    }
+    .with(Param::Kd, ParamValue::Number(0.2))
+    .with(Param::Ks, ParamValue::Number(1.5));
     let err = lobe_curves(&LightingModel::ALL, &p, 10).unwrap_err();
     let codes: Vec<_> = err.problems.iter().map(|p| p.code).collect();
     assert_eq!(
@@ -328,8 +327,8 @@ fn one_term_alone_and_several_alphas_in_one_plot() {
         "the alphas are told apart"
     );
     for c in &curves {
-        let alpha = c.alpha.map_or(p.alpha, |(a, _)| a);
-        let q = LobeParams { alpha, ..p };
+        let alpha = c.alpha.map_or(p.alpha(), |(a, _)| a);
+        let q = p.with(Param::Alpha, ParamValue::Integer(alpha));
         let ti = 30f64.to_radians();
         for pt in &c.points {
             let to = (pt.angle as f64).to_radians();

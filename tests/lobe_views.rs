@@ -9,6 +9,8 @@ use std::process::{Command, Stdio};
 
 use common::model_colour as oracle_colour;
 use glam::Vec3;
+use lightlab::lighting::params::ParamValue;
+use lightlab::lighting::Param;
 use lightlab::lobe::{
     lobe_3d_png, lobe_cartesian_svg, lobe_curves, lobe_mesh, CartesianGeometry, LobeParams,
 };
@@ -17,10 +19,10 @@ use lightlab::scene::LightingModel;
 fn params() -> LobeParams {
     LobeParams {
         incidence: 40.0,
-        ks: 0.5,
-        alpha: 12,
         ..LobeParams::default()
     }
+    .with(Param::Ks, ParamValue::Number(0.5))
+    .with(Param::Alpha, ParamValue::Integer(12))
 }
 
 /// The oracle's intensity towards unit `v` (N = +y, L at −θi in the xy-plane).
@@ -84,10 +86,7 @@ fn every_vertex_of_the_3d_lobe_is_at_the_intensity_along_its_direction() {
 
 #[test]
 fn the_lambert_lobe_is_a_hemisphere_of_radius_cos_incidence() {
-    let p = LobeParams {
-        ka: 0.0,
-        ..params()
-    };
+    let p = params().with(Param::Ka, ParamValue::Number(0.0));
     let (mesh, largest) = lobe_mesh(LightingModel::Lambert, &p).unwrap();
     let r = 40f32.to_radians().cos();
     assert!((largest - r).abs() < 1e-5);

@@ -25,10 +25,11 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::lanes::{Backend, Cpu, OnLanes, V8};
+use crate::lighting::params::ParamValue;
 use crate::lighting::{
     constants, light_terms, with_model, Model, PreparedLight, PreparedMaterial, TermConstants,
 };
-use crate::lighting::{Falloff, LightType};
+use crate::lighting::{Falloff, LightType, Param};
 use crate::lobe::LobeParams;
 use crate::scene::{Colour, LightSource, LightingModel};
 
@@ -150,7 +151,7 @@ fn albedo_on(cpu: Cpu, model: LightingModel, params: &LobeParams, degrees: f32) 
         angle: 30.0,
         falloff: Falloff::None,
     });
-    let white = LobeParams { ka: 0.0, ..*params };
+    let white = params.with(Param::Ka, ParamValue::Number(0.0));
     let material = PreparedMaterial::new(&white.material(), model);
     let k = constants(model, &material, &light);
     let sum = with_model!(model, model => cpu.run8(Hemisphere {

@@ -154,9 +154,9 @@ impl MaterialFlags {
     pub fn params(&self, incidence: f32, ka: f32) -> LobeParams {
         LobeParams {
             incidence,
-            ka,
             ..LobeParams::of_material(&self.material)
         }
+        .with(Param::Ka, ParamValue::Number(ka))
     }
     /// The one alpha of a command that plots one per model; more than one
     /// is refused (INVALID_OPTION).

@@ -302,19 +302,19 @@ mod tests {
         let want = format!(
             "{{\"base\":{},\"spec\":{},\"ka\":{},\"kd\":{},\"ks\":{},\"alpha\":{},\
              \"roughness\":{},\"minnaert_k\":{},\"bands\":{},\"cool\":{},\"warm\":{}}}",
-            j(&m.base.to_array()),
-            j(&m.spec.to_array()),
-            j(&m.ka),
-            j(&m.kd),
-            j(&m.ks),
-            j(&m.alpha),
-            j(&m.roughness),
-            j(&m.minnaert_k),
-            j(&m.bands),
-            j(&m.cool.to_array()),
-            j(&m.warm.to_array()),
+            j(&m.colour(Param::BaseColour).to_array()),
+            j(&m.colour(Param::SpecColour).to_array()),
+            j(&m.number(Param::Ka)),
+            j(&m.number(Param::Kd)),
+            j(&m.number(Param::Ks)),
+            j(&m.integer(Param::Alpha)),
+            j(&m.number(Param::Roughness)),
+            j(&m.number(Param::MinnaertK)),
+            j(&m.integer(Param::Bands)),
+            j(&m.colour(Param::CoolColour).to_array()),
+            j(&m.colour(Param::WarmColour).to_array()),
         );
         assert_eq!(got, want);
-        assert_eq!(m.kd, 0.5, "Half-Lambert's own kd");
+        assert_eq!(m.number(Param::Kd), 0.5, "Half-Lambert's own kd");
     }
 }

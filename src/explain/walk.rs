@@ -1,6 +1,7 @@
 //! The walk that explains a pixel: it finds what the pixel shows and
 //! fills the [`Explanation`] with the lighting model's every step.
 
+use crate::lighting::params::Param;
 use glam::Vec3;
 
 use super::document::{
@@ -377,7 +378,7 @@ fn contribution(
     let positional = light.kind.is_positional();
     let cb_cl = format!(
         "({} ⊙ {})",
-        rgb(m.base.to_array()),
+        rgb(m.colour(Param::BaseColour).to_array()),
         rgb(light.colour.to_array())
     );
     let mut c = LightContribution {
@@ -412,7 +413,7 @@ fn contribution(
         c.i = light.intensity.to_array();
         c.terms.ambient = term(
             "ka · i · Cb ⊙ Cl",
-            format!("{} · {} · {cb_cl}", num(m.ka), rgb(c.i)),
+            format!("{} · {} · {cb_cl}", num(m.number(Param::Ka)), rgb(c.i)),
             Some("an ambient light adds this in every lighting model".into()),
             terms.ambient,
         );

@@ -3,6 +3,7 @@
 //! `o` per object and per wall of the room when it is drawn, and a `.mtl`
 //! with each surface's colours.
 
+use crate::lighting::params::Param;
 use std::fmt::Write;
 
 use super::mesh::surface_name;
@@ -47,12 +48,21 @@ pub fn files(e: &Export, mtl_file: &str) -> (String, String) {
             let _ = writeln!(obj, "f {0}//{0} {1}//{1} {2}//{2}", k[0], k[1], k[2]);
         }
         next += count;
-        let ka = m.base * m.ka;
-        let ks = m.spec * m.ks;
+        let ka = m.colour(Param::BaseColour) * m.number(Param::Ka);
+        let ks = m.colour(Param::SpecColour) * m.number(Param::Ks);
         let _ = writeln!(
             mtl,
             "newmtl {name}\nKa {} {} {}\nKd {} {} {}\nKs {} {} {}\nNs {}\n",
-            ka.x, ka.y, ka.z, m.base.x, m.base.y, m.base.z, ks.x, ks.y, ks.z, m.alpha
+            ka.x,
+            ka.y,
+            ka.z,
+            m.colour(Param::BaseColour).x,
+            m.colour(Param::BaseColour).y,
+            m.colour(Param::BaseColour).z,
+            ks.x,
+            ks.y,
+            ks.z,
+            m.integer(Param::Alpha)
         );
     }
     (obj, mtl)

@@ -6,8 +6,8 @@ use glam::Vec3;
 use serde::{Serialize, Serializer};
 
 use super::models::LightingModel;
-use super::params::Param;
-use crate::scene::Material;
+use super::params::{Param, ParamKind, ParamValue};
+use crate::scene::{Colour, Material};
 
 /// A parameter's value as the lighting models read it.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -31,31 +31,13 @@ impl Serialize for PreparedValue {
     }
 }
 
-/// A material as the lighting models read it.
+/// A material as the lighting models read it: one value per parameter of
+/// [`Param::ALL`], indexed by the parameter (`docs/MODELS.md#parameters`).
+/// A colour is held as its three channels in 0..1, a number or an integer
+/// as the first of the three (an integer within f32's exact range).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PreparedMaterial {
-    /// Base colour Cb.
-    pub base: Vec3,
-    /// Specular colour Cs.
-    pub spec: Vec3,
-    /// Ambient coefficient ka.
-    pub ka: f32,
-    /// Diffuse coefficient kd.
-    pub kd: f32,
-    /// Specular coefficient ks.
-    pub ks: f32,
-    /// Shininess exponent alpha.
-    pub alpha: i32,
-    /// Roughness, 0..1.
-    pub roughness: f32,
-    /// Minnaert's exponent k.
-    pub minnaert_k: f32,
-    /// Toon's number of bands.
-    pub bands: u32,
-    /// Gooch's cool colour (0..1).
-    pub cool: Vec3,
-    /// Gooch's warm colour (0..1).
-    pub warm: Vec3,
+    values: [Vec3; Param::COUNT],
 }
 
 impl PreparedMaterial {
@@ -63,45 +45,58 @@ impl PreparedMaterial {
     /// out takes the model's default for it ([`super::models::Descriptor::default_of`]).
     pub fn new(m: &Material, model: LightingModel) -> Self {
         let d = model.descriptor();
-        PreparedMaterial {
-            base: m.base_colour.to_unit(),
-            spec: m.spec_colour.to_unit(),
-            ka: m.ka,
-            kd: m.kd.unwrap_or_else(|| d.default_of(Param::Kd)),
-            ks: m.ks,
-            alpha: m.alpha.min(i32::MAX as u32) as i32,
-            roughness: m.roughness,
-            minnaert_k: m.minnaert_k,
-            bands: m.bands,
-            cool: m.cool_colour.to_unit(),
-            warm: m.warm_colour.to_unit(),
+        let values = Param::ALL.map(|p| match m.get(p) {
+            Some(ParamValue::Colour(c)) => Colour::from(c).to_unit(),
+            Some(ParamValue::Number(x)) => Vec3::new(x, 0.0, 0.0),
+            Some(ParamValue::Integer(n)) => {
+                Vec3::new(n.min(i32::MAX as u32) as i32 as f32, 0.0, 0.0)
+            }
+            None => Vec3::new(d.default_of(p), 0.0, 0.0),
+        });
+        PreparedMaterial { values }
+    }
+
+    /// Number parameter `p`.
+    #[inline(always)]
+    pub fn number(&self, p: Param) -> f32 {
+        debug_assert_eq!(p.spec().kind, ParamKind::Number, "{p:?} is a number");
+        self.values[p.index()].x
+    }
+
+    /// Integer parameter `p`.
+    #[inline(always)]
+    pub fn integer(&self, p: Param) -> i32 {
+        debug_assert_eq!(p.spec().kind, ParamKind::Integer, "{p:?} is an integer");
+        self.values[p.index()].x as i32
+    }
+
+    /// Colour parameter `p`, each channel in 0..1.
+    #[inline(always)]
+    pub fn colour(&self, p: Param) -> Vec3 {
+        debug_assert_eq!(p.spec().kind, ParamKind::Colour, "{p:?} is a colour");
+        self.values[p.index()]
+    }
+
+    /// The value of parameter `p`, of its kind.
+    pub fn value(&self, p: Param) -> PreparedValue {
+        match p.spec().kind {
+            ParamKind::Number => PreparedValue::Number(self.number(p)),
+            ParamKind::Integer => PreparedValue::Integer(self.integer(p)),
+            ParamKind::Colour => PreparedValue::Colour(self.colour(p)),
         }
     }
 
-    /// The value of parameter `p` (the one place that names each field by
-    /// its parameter).
-    pub fn value(&self, p: Param) -> PreparedValue {
-        let number = PreparedValue::Number;
-        let colour = PreparedValue::Colour;
-        match p {
-            Param::BaseColour => colour(self.base),
-            Param::SpecColour => colour(self.spec),
-            Param::Ka => number(self.ka),
-            Param::Kd => number(self.kd),
-            Param::Ks => number(self.ks),
-            Param::Alpha => PreparedValue::Integer(self.alpha),
-            Param::Roughness => number(self.roughness),
-            Param::MinnaertK => number(self.minnaert_k),
-            Param::Bands => PreparedValue::Integer(self.bands.min(i32::MAX as u32) as i32),
-            Param::CoolColour => colour(self.cool),
-            Param::WarmColour => colour(self.warm),
-        }
+    /// The same material with parameter `p` set to `v` (a number or an
+    /// integer as the first channel).
+    pub fn with(mut self, p: Param, v: Vec3) -> Self {
+        self.values[p.index()] = v;
+        self
     }
 
     /// r' = max(roughness, 0.02): the microfacet models' width, kept off
     /// zero (`docs/MODELS.md#the-family`).
-    #[inline]
+    #[inline(always)]
     pub fn rough(&self) -> f32 {
-        self.roughness.max(0.02)
+        self.number(Param::Roughness).max(0.02)
     }
 }

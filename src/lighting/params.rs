@@ -271,8 +271,11 @@ const WARM_COLOUR: ParamSpec = colour(
 );
 
 impl Param {
+    /// How many parameters there are.
+    pub const COUNT: usize = 11;
+
     /// Every parameter, in the order docs and the lab list them.
-    pub const ALL: [Param; 11] = [
+    pub const ALL: [Param; Param::COUNT] = [
         Param::BaseColour,
         Param::SpecColour,
         Param::Ka,
@@ -285,6 +288,12 @@ impl Param {
         Param::CoolColour,
         Param::WarmColour,
     ];
+
+    /// Its place in [`Param::ALL`] (the enum lists them in that order).
+    #[inline(always)]
+    pub const fn index(self) -> usize {
+        self as usize
+    }
 
     /// Its definition.
     pub const fn spec(self) -> &'static ParamSpec {
@@ -331,6 +340,18 @@ impl Param {
         match self.spec().default {
             ParamValue::Number(_) | ParamValue::Integer(_) => [0, 0, 0],
             ParamValue::Colour(c) => c,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_parameter_indexes_its_place_in_the_list() {
+        for (i, p) in Param::ALL.into_iter().enumerate() {
+            assert_eq!(p.index(), i, "{p:?}");
         }
     }
 }

@@ -5,6 +5,7 @@
 //! [`evaluate`] are the same functions on the one-lane [`Scalar`] backend,
 //! so what `explain` reports is bit for bit what a pixel got.
 
+use crate::lighting::params::Param;
 use glam::Vec3;
 
 use super::light::{sample_lanes, LightSample, PreparedLight};
@@ -24,7 +25,7 @@ pub(crate) fn constants_of<M: Model>(
 ) -> TermConstants {
     if light.kind == LightType::Ambient {
         return TermConstants {
-            ambient: m.base * light.radiance * m.ka,
+            ambient: m.colour(Param::BaseColour) * light.radiance * m.number(Param::Ka),
             ..Default::default()
         };
     }

@@ -29,8 +29,9 @@ pub use plot::{check_plot_size, label_scale, lobe_png, lobe_svg, model_colour, P
 use glam::Vec3;
 
 use crate::error::{Error, ErrorCode, Problem, Result};
+use crate::lighting::params::ParamValue;
 use crate::lighting::{evaluate, PreparedLight, PreparedMaterial};
-use crate::lighting::{Falloff, LightType};
+use crate::lighting::{Falloff, LightType, Param, ParamKind};
 use crate::scene::{validate, Colour, LightSource, LightingModel, Material};
 
 /// The parameters of a lobe plot: the incidence and the material's
@@ -39,20 +40,10 @@ use crate::scene::{validate, Colour, LightSource, LightingModel, Material};
 pub struct LobeParams {
     /// Angle of the incoming light from the normal, degrees, 0..=90.
     pub incidence: f32,
-    /// Ambient coefficient.
-    pub ka: f32,
-    /// Diffuse coefficient; `None`: the model's default.
-    pub kd: Option<f32>,
-    /// Specular coefficient.
-    pub ks: f32,
-    /// Shininess exponent.
-    pub alpha: u32,
-    /// Roughness.
-    pub roughness: f32,
-    /// Minnaert's exponent.
-    pub minnaert_k: f32,
-    /// Toon's bands.
-    pub bands: u32,
+    /// The coefficients, as a scene's material holds them (`kd` `None`:
+    /// the model's default). Its colours are not read: a lobe is plotted
+    /// for the white material of [`LobeParams::material`].
+    pub coefficients: Material,
     /// Which terms are plotted.
     pub terms: LobeTerms,
     /// An outgoing angle to mark on the plot (degrees, −90..=90, positive
@@ -119,38 +110,42 @@ impl Default for LobeParams {
 }
 
 impl LobeParams {
-    /// The coefficients of `material` (its colours left out: a lobe is
-    /// plotted for a white material), incidence 45°, every term, no view.
+    /// The coefficients of `material`, incidence 45°, every term, no view.
     pub fn of_material(material: &Material) -> LobeParams {
-        let m = material;
         LobeParams {
             incidence: 45.0,
-            ka: m.ka,
-            kd: m.kd,
-            ks: m.ks,
-            alpha: m.alpha,
-            roughness: m.roughness,
-            minnaert_k: m.minnaert_k,
-            bands: m.bands,
+            coefficients: *material,
             terms: LobeTerms::All,
             view: None,
         }
     }
 
-    /// The white material with these coefficients.
+    /// The same plot with parameter `p` set to `v`.
+    pub fn with(mut self, p: Param, v: ParamValue) -> LobeParams {
+        self.coefficients.set(p, v);
+        self
+    }
+
+    /// The shininess exponent.
+    pub fn alpha(&self) -> u32 {
+        self.coefficients.alpha
+    }
+
+    /// The material plotted: these coefficients, with a white base and
+    /// specular colour and Gooch's tones at their defaults.
     pub fn material(&self) -> Material {
-        Material {
+        let mut m = Material {
             base_colour: Colour::WHITE,
             spec_colour: Colour::WHITE,
-            ka: self.ka,
-            kd: self.kd,
-            ks: self.ks,
-            alpha: self.alpha,
-            roughness: self.roughness,
-            minnaert_k: self.minnaert_k,
-            bands: self.bands,
             ..Material::default()
+        };
+        for p in Param::ALL {
+            let colour = p.spec().kind == ParamKind::Colour;
+            if let Some(v) = self.coefficients.get(p).filter(|_| !colour) {
+                m.set(p, v);
+            }
         }
+        m
     }
 
     /// Checks every parameter against its range, reporting all problems;
@@ -295,7 +290,7 @@ pub fn lobe_curves(
     params: &LobeParams,
     samples: usize,
 ) -> Result<Vec<LobeCurve>> {
-    lobe_curves_alphas(models, params, &[params.alpha], samples)
+    lobe_curves_alphas(models, params, &[params.alpha()], samples)
 }
 
 /// [`lobe_curves`] for each shininess of `alphas` (the models that read
@@ -309,7 +304,10 @@ pub fn lobe_curves_alphas(
 ) -> Result<Vec<LobeCurve>> {
     let mut problems = Vec::new();
     for &alpha in alphas {
-        if let Err(e) = (LobeParams { alpha, ..*params }).check() {
+        if let Err(e) = params
+            .with(Param::Alpha, ParamValue::Integer(alpha))
+            .check()
+        {
             for p in e.problems {
                 if !problems.contains(&p) {
                     problems.push(p);
@@ -324,12 +322,12 @@ pub fn lobe_curves_alphas(
     let several = alphas.len() > 1;
     let mut out = Vec::new();
     for &model in models {
-        let reads = model.descriptor().reads(crate::lighting::Param::Alpha);
+        let reads = model.descriptor().reads(Param::Alpha);
         for (k, &alpha) in alphas.iter().enumerate() {
             if k > 0 && !reads {
                 continue;
             }
-            let p = LobeParams { alpha, ..*params };
+            let p = params.with(Param::Alpha, ParamValue::Integer(alpha));
             out.push(LobeCurve {
                 model,
                 points: (0..n)

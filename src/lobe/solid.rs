@@ -16,7 +16,8 @@ use crate::draw::{arrow, line, Pen};
 use crate::error::Result;
 use crate::geometry::{Mesh, NormalRule, PolygonKind};
 use crate::lighting::models::num;
-use crate::lighting::{Falloff, LightType};
+use crate::lighting::params::ParamValue;
+use crate::lighting::{Falloff, LightType, Param};
 use crate::render::{Camera, Image, RenderOptions, Renderer};
 use crate::scene::{Colour, LightSource, LightingModel, Material, Observer, Scene, ShadingModel};
 use crate::text::draw_text;
@@ -95,10 +96,8 @@ pub fn lobe_3d_png(
     for (k, c) in curves.iter().enumerate() {
         let (col, row) = (k as u32 % cols, k as u32 / cols);
         let (x0, y0) = (col * (pw + GAP), title_h + row * (ph + GAP));
-        let p = LobeParams {
-            alpha: c.alpha.map_or(params.alpha, |(a, _)| a),
-            ..*params
-        };
+        let alpha = c.alpha.map_or(params.alpha(), |(a, _)| a);
+        let p = params.with(Param::Alpha, ParamValue::Integer(alpha));
         let panel = panel(&mut renderer, c, &p, pw, ph, ts)?;
         img.blit(&panel, x0, y0);
     }

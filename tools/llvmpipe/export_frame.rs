@@ -16,7 +16,7 @@ use serde_json::{json, Value};
 
 use lightlab::bench::target_cases;
 use lightlab::lighting::{Falloff, LightType};
-use lightlab::lighting::{PreparedLight, PreparedMaterial};
+use lightlab::lighting::{Param, PreparedLight, PreparedMaterial};
 use lightlab::render::camera::{Camera, NEAR};
 use lightlab::render::prepare::Geometry;
 use lightlab::scene::LightingModel;
@@ -27,8 +27,8 @@ fn v3(v: glam::Vec3) -> Value {
 
 fn material(m: &PreparedMaterial) -> Value {
     json!({
-        "base": v3(m.base), "spec": v3(m.spec),
-        "ka": m.ka, "kd": m.kd, "ks": m.ks, "alpha": m.alpha,
+        "base": v3(m.colour(Param::BaseColour)), "spec": v3(m.colour(Param::SpecColour)),
+        "ka": m.number(Param::Ka), "kd": m.number(Param::Kd), "ks": m.number(Param::Ks), "alpha": m.integer(Param::Alpha),
     })
 }
 

@@ -28,9 +28,9 @@ pub(super) const DIFFUSE: &str = "kd · max(0, N·L) · i · Cb ⊙ Cl";
 /// ka·Cb, kd·Cb and ks·Cs, each ⊙ I ⊙ Cl.
 pub(super) fn classic_constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
     TermConstants {
-        ambient: m.base * radiance * m.ka,
-        diffuse: m.base * radiance * m.kd,
-        specular: m.spec * radiance * m.ks,
+        ambient: m.colour(Param::BaseColour) * radiance * m.number(Param::Ka),
+        diffuse: m.colour(Param::BaseColour) * radiance * m.number(Param::Kd),
+        specular: m.colour(Param::SpecColour) * radiance * m.number(Param::Ks),
         warm: Vec3::ZERO,
     }
 }
@@ -47,14 +47,14 @@ pub(super) fn ambient_diffuse<B: Backend>(x: &Local<B>, k: &TermConstants) -> (V
 pub(super) fn explain_ambient_diffuse(w: &Worked<'_>, s: &mut Steps) {
     s.ambient = Some(Step::new(format!(
         "{} · {} · {}",
-        num(w.m.ka),
+        num(w.m.number(Param::Ka)),
         w.i_text(),
         w.cb_cl()
     )));
     s.diffuse = Some(Step::noted(
         format!(
             "{} · max(0, {}) · {} · {}",
-            num(w.m.kd),
+            num(w.m.number(Param::Kd)),
             num(w.nl()),
             w.i_text(),
             w.cb_cl()
@@ -67,7 +67,7 @@ pub(super) fn explain_ambient_diffuse(w: &Worked<'_>, s: &mut Steps) {
 pub(super) fn classic_specular_note(w: &Worked<'_>) -> Option<String> {
     if w.nl() <= 0.0 {
         Some("0 because N·L ≤ 0: no highlight on the far side".to_string())
-    } else if w.m.alpha == 0 {
+    } else if w.m.integer(Param::Alpha) == 0 {
         Some("alpha = 0: the power counts as 1 (0^0 = 1)".to_string())
     } else {
         None
@@ -83,7 +83,7 @@ pub(super) fn classic_terms<B: Backend>(
     spec_dot: F8<B>,
 ) -> Terms<B> {
     let (ambient, diffuse) = ambient_diffuse(x, k);
-    let highlight = V8::splat(k.specular).scale(power(spec_dot, m.alpha) * x.scale);
+    let highlight = V8::splat(k.specular).scale(power(spec_dot, m.integer(Param::Alpha)) * x.scale);
     Terms {
         ambient,
         diffuse,

@@ -1,6 +1,7 @@
 //! Blinn-Phong (`docs/MODELS.md#blinn-phong`): Phong with ((N·H)⁺)^alpha in
 //! place of ((R·V)⁺)^alpha.
 
+use crate::lighting::params::Param;
 use glam::Vec3;
 
 use super::base::{
@@ -63,9 +64,9 @@ impl Model for BlinnPhong {
         s.specular = Some(Step::noted(
             format!(
                 "{} · max(0, {})^{} · {} · {}",
-                num(w.m.ks),
+                num(w.m.number(Param::Ks)),
                 num(w.nh()),
-                w.m.alpha,
+                w.m.integer(Param::Alpha),
                 w.i_text(),
                 w.cs_cl()
             ),

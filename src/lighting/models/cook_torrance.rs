@@ -5,6 +5,7 @@
 //! D = exp((NH² − 1)/(m²·NH²))/(π·m²·NH⁴), G = min(1, 2·NH·NV/VH, 2·NH·NL/VH),
 //! F = Cs + (1 − Cs)(1 − VH)⁵ (Schlick).
 //!
+use crate::lighting::params::Param;
 use glam::Vec3;
 
 use super::base::{ambient_diffuse, explain_ambient_diffuse, AMBIENT, DIFFUSE};
@@ -96,7 +97,7 @@ float v_cavity(float nh, float nv, float nl, float vh) {
         let h = x.h();
         let (nv, nh, vh) = (x.nv(), x.n.dot(h), x.v.dot(h));
         let d_g = beckmann(nh, m.rough()) * v_cavity(nh, nv, x.nl, vh);
-        let specular = microfacet_specular(x, k, nv, d_g, schlick(m.spec, vh));
+        let specular = microfacet_specular(x, k, nv, d_g, schlick(m.colour(Param::SpecColour), vh));
         Terms {
             ambient,
             diffuse,
@@ -114,7 +115,7 @@ float v_cavity(float nh, float nv, float nl, float vh) {
         let m = w.m.rough();
         let d = beckmann(one(nh), m).get(0);
         let g = v_cavity(one(nh), one(nv), one(nl), one(vh)).get(0);
-        let f = schlick::<Scalar>(w.m.spec, one(vh)).lane(0);
+        let f = schlick::<Scalar>(w.m.colour(Param::SpecColour), one(vh)).lane(0);
         s.quantity("m", "max(roughness, 0.02)", m)
             .quantity("N·V", "N·V", nv)
             .quantity("N·H", "N·H", nh)

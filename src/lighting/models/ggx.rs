@@ -3,6 +3,7 @@
 //! a = max(roughness, 0.02)², D = a²/(π·(NH²·(a² − 1) + 1)²),
 //! G = G1(N·L)·G1(N·V), G1(x) = 2x/(x + √(a² + (1 − a²)x²)).
 
+use crate::lighting::params::Param;
 use glam::Vec3;
 
 use super::microfacet::{
@@ -93,7 +94,7 @@ float smith_g1(float c, float a2) {
         let h = x.h();
         let (nv, nh, vh) = (x.nv(), x.n.dot(h), x.v.dot(h));
         let d_g = trowbridge_reitz(nh, a2) * (smith_g1(x.nl, a2) * smith_g1(nv, a2));
-        let specular = microfacet_specular(x, k, nv, d_g, schlick(m.spec, vh));
+        let specular = microfacet_specular(x, k, nv, d_g, schlick(m.colour(Param::SpecColour), vh));
         Terms {
             ambient,
             diffuse,
@@ -112,7 +113,7 @@ float smith_g1(float c, float a2) {
         let a2 = a * a;
         let d = trowbridge_reitz(one(nh), a2).get(0);
         let (gl, gv) = (smith_g1(one(nl), a2).get(0), smith_g1(one(nv), a2).get(0));
-        let f = schlick::<Scalar>(w.m.spec, one(vh)).lane(0);
+        let f = schlick::<Scalar>(w.m.colour(Param::SpecColour), one(vh)).lane(0);
         s.quantity("a", "max(roughness, 0.02)²", a)
             .quantity("N·V", "N·V", nv)
             .quantity("N·H", "N·H", nh)

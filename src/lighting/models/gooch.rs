@@ -18,7 +18,7 @@ pub struct Gooch;
 
 /// k_cool = cool_colour + 0.2·Cb and k_warm = warm_colour + 0.6·Cb.
 pub fn tones(m: &PreparedMaterial) -> (Vec3, Vec3) {
-    (m.cool + m.base * 0.2, m.warm + m.base * 0.6)
+    (m.colour(Param::CoolColour) + m.colour(Param::BaseColour) * 0.2, m.colour(Param::WarmColour) + m.colour(Param::BaseColour) * 0.6)
 }
 
 impl Model for Gooch {
@@ -68,7 +68,7 @@ impl Model for Gooch {
         TermConstants {
             ambient: Vec3::ZERO,
             diffuse: cool * radiance,
-            specular: m.spec * radiance * m.ks,
+            specular: m.colour(Param::SpecColour) * radiance * m.number(Param::Ks),
             warm: warm * radiance,
         }
     }
@@ -78,7 +78,7 @@ impl Model for Gooch {
         let one = F8::splat(1.0);
         let t = (one + x.nl) * F8::splat(0.5);
         let blend = V8::splat(k.diffuse).scale(one - t) + V8::splat(k.warm).scale(t);
-        let highlight = V8::splat(k.specular).scale(power(x.r().dot(x.v), m.alpha) * x.scale);
+        let highlight = V8::splat(k.specular).scale(power(x.r().dot(x.v), m.integer(Param::Alpha)) * x.scale);
         let zero = V8::splat(Vec3::ZERO);
         Terms {
             ambient: zero,
@@ -109,9 +109,9 @@ impl Model for Gooch {
         s.specular = Some(Step::noted(
             format!(
                 "{} · max(0, {})^{} · {} · {}",
-                num(w.m.ks),
+                num(w.m.number(Param::Ks)),
                 num(w.rv()),
-                w.m.alpha,
+                w.m.integer(Param::Alpha),
                 w.i_text(),
                 w.cs_cl()
             ),

@@ -47,7 +47,7 @@ impl Model for HalfLambert {
     /// Cb ⊙ I ⊙ Cl.
     fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         TermConstants {
-            diffuse: m.base * radiance,
+            diffuse: m.colour(Param::BaseColour) * radiance,
             ..Default::default()
         }
     }
@@ -56,12 +56,12 @@ impl Model for HalfLambert {
     /// side is not lit a second time.
     #[inline(always)]
     fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
-        let wrap = (x.nl * F8::splat(m.kd) + F8::splat(1.0 - m.kd)).max0();
+        let wrap = (x.nl * F8::splat(m.number(Param::Kd)) + F8::splat(1.0 - m.number(Param::Kd))).max0();
         Terms::diffuse(V8::splat(k.diffuse).scale(wrap * wrap * x.scale))
     }
 
     fn explain(&self, w: &Worked<'_>) -> Steps {
-        let kd = w.m.kd;
+        let kd = w.m.number(Param::Kd);
         let wrap = w.nl() * kd + (1.0 - kd);
         let mut s = Steps::default();
         s.quantity("wrap", "(N·L)·kd + (1 − kd), clamped at 0", wrap.max(0.0));

@@ -43,7 +43,7 @@ impl Model for Lambert {
     /// Cb ⊙ I ⊙ Cl.
     fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         TermConstants {
-            diffuse: m.base * radiance,
+            diffuse: m.colour(Param::BaseColour) * radiance,
             ..Default::default()
         }
     }

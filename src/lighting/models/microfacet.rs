@@ -25,7 +25,7 @@ pub(super) const MICROFACET_PARAMS: &[Param] = &[
 /// ks ⊙ I ⊙ Cl for the specular term (Cs enters through F).
 pub(super) fn microfacet_constants(m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
     TermConstants {
-        specular: radiance * m.ks,
+        specular: radiance * m.number(Param::Ks),
         ..classic_constants(m, radiance)
     }
 }
@@ -58,7 +58,7 @@ pub(super) fn explain_microfacet(w: &Worked<'_>, s: &mut Steps, d: f32, g: f32, 
     s.specular = Some(Step::noted(
         format!(
             "{} · π · {} · {} · {} / (4 · {}) · {} · {}",
-            num(w.m.ks),
+            num(w.m.number(Param::Ks)),
             num(d),
             num(g),
             rgb(f.to_array()),

@@ -69,14 +69,14 @@ impl Model for Minnaert {
     /// Cb ⊙ I ⊙ Cl.
     fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         TermConstants {
-            diffuse: m.base * radiance,
+            diffuse: m.colour(Param::BaseColour) * radiance,
             ..Default::default()
         }
     }
 
     #[inline(always)]
     fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
-        let factor = limb_factor(x.nl.max0(), x.nv().max0(), m.minnaert_k);
+        let factor = limb_factor(x.nl.max0(), x.nv().max0(), m.number(Param::MinnaertK));
         let diffuse = V8::splat(k.diffuse).scale(factor * x.scale);
         // Where N·V = 0 and k < 1 the factor is infinite: no light there.
         let finite = factor.le(F8::splat(f32::MAX));
@@ -84,7 +84,7 @@ impl Model for Minnaert {
     }
 
     fn explain(&self, w: &Worked<'_>) -> Steps {
-        let k = w.m.minnaert_k;
+        let k = w.m.number(Param::MinnaertK);
         let mut s = Steps::default();
         s.quantity("k", "minnaert_k", k).quantity("N·V", "N·V", w.nv());
         let note = if w.nl() <= 0.0 {

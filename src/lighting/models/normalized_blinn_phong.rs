@@ -3,6 +3,7 @@
 //! c = A + kd·(N·L)⁺·i·Cb + ks·(alpha + 8)/8 · ((N·H)⁺)^alpha · (N·L)⁺ · i·Cs,
 //! all ⊙ Cl, the specular term 0 where N·L ≤ 0 or N·V ≤ 0.
 
+use crate::lighting::params::Param;
 use glam::Vec3;
 
 use super::base::{
@@ -61,7 +62,7 @@ impl Model for NormalizedBlinnPhong {
     fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let (ambient, diffuse) = ambient_diffuse(x, k);
         let nh = x.n.dot(x.h());
-        let lobe = F8::splat(normalisation(m.alpha)) * power(nh, m.alpha) * x.nl.max0();
+        let lobe = F8::splat(normalisation(m.integer(Param::Alpha))) * power(nh, m.integer(Param::Alpha)) * x.nl.max0();
         let highlight = V8::splat(k.specular).scale(lobe * x.scale);
         Terms {
             ambient,
@@ -75,15 +76,15 @@ impl Model for NormalizedBlinnPhong {
             specular_vector: Some("H"),
             ..Default::default()
         };
-        s.quantity("(alpha + 8)/8", "the normalisation", normalisation(w.m.alpha));
+        s.quantity("(alpha + 8)/8", "the normalisation", normalisation(w.m.integer(Param::Alpha)));
         explain_ambient_diffuse(w, &mut s);
         s.specular = Some(Step::noted(
             format!(
                 "{} · {} · max(0, {})^{} · max(0, {}) · {} · {}",
-                num(w.m.ks),
-                num(normalisation(w.m.alpha)),
+                num(w.m.number(Param::Ks)),
+                num(normalisation(w.m.integer(Param::Alpha))),
                 num(w.nh()),
-                w.m.alpha,
+                w.m.integer(Param::Alpha),
                 num(w.nl()),
                 w.i_text(),
                 w.cs_cl()

@@ -97,14 +97,14 @@ float cos_between(vec3 a, vec3 b) {
     /// Cb ⊙ I ⊙ Cl.
     fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants {
         TermConstants {
-            diffuse: m.base * radiance,
+            diffuse: m.colour(Param::BaseColour) * radiance,
             ..Default::default()
         }
     }
 
     #[inline(always)]
     fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
-        let (a, b) = a_b(m.roughness);
+        let (a, b) = a_b(m.number(Param::Roughness));
         let (cos_phi, sin_a, tan_b) = angles(x);
         let factor = F8::splat(a) + F8::splat(b) * cos_phi * sin_a * tan_b;
         let diffuse = V8::splat(k.diffuse).scale(x.nl.max0() * factor * x.scale);
@@ -113,11 +113,11 @@ float cos_between(vec3 a, vec3 b) {
     }
 
     fn explain(&self, w: &Worked<'_>) -> Steps {
-        let (a, b) = a_b(w.m.roughness);
+        let (a, b) = a_b(w.m.number(Param::Roughness));
         let (cos_phi, sin_a, tan_b) = angles::<Scalar>(w.x);
         let (cos_phi, sin_a, tan_b) = (cos_phi.get(0), sin_a.get(0), tan_b.get(0));
         let mut s = Steps::default();
-        s.quantity("σ", "roughness, in radians", w.m.roughness)
+        s.quantity("σ", "roughness, in radians", w.m.number(Param::Roughness))
             .quantity("A", "1 − 0.5σ² / (σ² + 0.33)", a)
             .quantity("B", "0.45σ² / (σ² + 0.09)", b)
             .quantity("cos φ", "cosine between L and V projected on the tangent plane, at least 0", cos_phi)

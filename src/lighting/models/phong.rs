@@ -2,6 +2,7 @@
 //! c = (ka·i·Cb + kd·(N·L)⁺·i·Cb + ks·((R·V)⁺)^alpha·i·Cs) ⊙ Cl, the
 //! specular term 0 where N·L ≤ 0 and 0^0 = 1.
 //!
+use crate::lighting::params::Param;
 use glam::Vec3;
 
 use super::base::{
@@ -64,9 +65,9 @@ impl Model for Phong {
         s.specular = Some(Step::noted(
             format!(
                 "{} · max(0, {})^{} · {} · {}",
-                num(w.m.ks),
+                num(w.m.number(Param::Ks)),
                 num(w.rv()),
-                w.m.alpha,
+                w.m.integer(Param::Alpha),
                 w.i_text(),
                 w.cs_cl()
             ),

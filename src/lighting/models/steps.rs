@@ -1,6 +1,7 @@
 //! The worked numbers a model gives `explain`: its intermediate quantities
 //! (D, G, F, q, …) and each term's formula with this point's numbers put in.
 
+use crate::lighting::params::Param;
 use glam::Vec3;
 use serde::Serialize;
 
@@ -56,7 +57,7 @@ impl Worked<'_> {
     pub fn cb_cl(&self) -> String {
         format!(
             "({} ⊙ {})",
-            rgb(self.m.base.to_array()),
+            rgb(self.m.colour(Param::BaseColour).to_array()),
             rgb(self.cl.to_array())
         )
     }
@@ -65,7 +66,7 @@ impl Worked<'_> {
     pub fn cs_cl(&self) -> String {
         format!(
             "({} ⊙ {})",
-            rgb(self.m.spec.to_array()),
+            rgb(self.m.colour(Param::SpecColour).to_array()),
             rgb(self.cl.to_array())
         )
     }

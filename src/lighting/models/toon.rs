@@ -19,7 +19,7 @@ pub struct Toon;
 
 /// The band q = min(B − 1, ⌊(N·L)⁺·B⌋)/(B − 1) of `bands` = B.
 #[inline(always)]
-pub fn band<B: Backend>(nl: F8<B>, bands: u32) -> F8<B> {
+pub fn band<B: Backend>(nl: F8<B>, bands: i32) -> F8<B> {
     let b = bands.max(2) as f32;
     let step = (nl.max0() * F8::splat(b)).floor();
     step.min(F8::splat(b - 1.0)) / F8::splat(b - 1.0)
@@ -75,9 +75,9 @@ impl Model for Toon {
     #[inline(always)]
     fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
         let ambient = V8::splat(k.ambient).scale(x.scale);
-        let diffuse = V8::splat(k.diffuse).scale(band(x.nl, m.bands) * x.scale);
+        let diffuse = V8::splat(k.diffuse).scale(band(x.nl, m.integer(Param::Bands)) * x.scale);
         let nh = x.n.dot(x.h());
-        let on = !F8::splat(0.5).gt(power(nh, m.alpha));
+        let on = !F8::splat(0.5).gt(power(nh, m.integer(Param::Alpha)));
         let highlight = V8::splat(k.specular).scale(x.scale);
         let zero = V8::splat(Vec3::ZERO);
         Terms {
@@ -93,19 +93,19 @@ impl Model for Toon {
             ..Default::default()
         };
         let one = |v: f32| F8::<Scalar>::splat(v);
-        let q = band(one(w.nl()), w.m.bands).get(0);
-        let p = power(one(w.nh()), w.m.alpha).get(0);
-        s.quantity("B", "bands", w.m.bands as f32)
+        let q = band(one(w.nl()), w.m.integer(Param::Bands)).get(0);
+        let p = power(one(w.nh()), w.m.integer(Param::Alpha)).get(0);
+        s.quantity("B", "bands", w.m.integer(Param::Bands) as f32)
             .quantity("q", "min(B − 1, ⌊max(0, N·L)·B⌋) / (B − 1)", q)
             .quantity("max(0, N·H)^alpha", "compared with 0.5", p);
         s.ambient = Some(Step::new(format!(
             "{} · {} · {}",
-            num(w.m.ka),
+            num(w.m.number(Param::Ka)),
             w.i_text(),
             w.cb_cl()
         )));
         s.diffuse = Some(Step::noted(
-            format!("{} · {} · {} · {}", num(w.m.kd), num(q), w.i_text(), w.cb_cl()),
+            format!("{} · {} · {} · {}", num(w.m.number(Param::Kd)), num(q), w.i_text(), w.cb_cl()),
             w.far_side(),
         ));
         let note = w.unseen_or_unlit().or_else(|| {
@@ -113,7 +113,7 @@ impl Model for Toon {
         });
         let on = if note.is_none() { 1 } else { 0 };
         s.specular = Some(Step::noted(
-            format!("{} · {on} · {} · {}", num(w.m.ks), w.i_text(), w.cs_cl()),
+            format!("{} · {on} · {} · {}", num(w.m.number(Param::Ks)), w.i_text(), w.cs_cl()),
             note,
         ));
         s

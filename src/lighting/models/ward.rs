@@ -3,6 +3,7 @@
 //! all ⊙ Cl, the specular term 0 where N·L ≤ 0 or N·V ≤ 0;
 //! a = max(roughness, 0.02), tan²θh = (1 − NH²)/NH².
 
+use crate::lighting::params::Param;
 use glam::Vec3;
 
 use super::microfacet::MICROFACET_PARAMS;
@@ -97,7 +98,7 @@ impl Model for Ward {
             .quantity("lobe", "N·L · exp(−tan²θh / a²) / (4a² · √(N·L · N·V))", l);
         explain_ambient_diffuse(w, &mut s);
         s.specular = Some(Step::noted(
-            format!("{} · {} · {} · {}", num(w.m.ks), num(l), w.i_text(), w.cs_cl()),
+            format!("{} · {} · {} · {}", num(w.m.number(Param::Ks)), num(l), w.i_text(), w.cs_cl()),
             w.unseen_or_unlit(),
         ));
         s
