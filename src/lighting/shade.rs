@@ -9,7 +9,7 @@ use crate::lighting::params::Param;
 use glam::Vec3;
 
 use super::light::{sample_lanes, LightSample, PreparedLight};
-use super::models::{with_model, LightingModel, Model, Steps, Worked};
+use super::models::{with_model, LightingModel, Model, Steps, Unrecorded, Worked};
 use super::terms::{view_vector, LightTerms, Local, TermConstants, Terms};
 use super::PreparedMaterial;
 use crate::lanes::{clamp01, Backend, Scalar, M8, V8};
@@ -76,7 +76,7 @@ pub(crate) fn light_terms<M: Model, B: Backend>(
         };
     }
     let (x, defined) = local(light, p, n, v);
-    let mut t = model.terms(&x, m, k);
+    let mut t = model.terms(&x, m, k, &mut Unrecorded);
     // No specular constant (ks = 0, or a channel without it): no specular
     // term, exactly, as `light_sum` leaves it out.
     if k.specular == Vec3::ZERO {
@@ -131,7 +131,7 @@ fn light_sum<M: Model, B: Backend, const SPECULAR: bool>(
         .sum();
     }
     let (x, defined) = local(light, p, n, v);
-    let t = model.terms(&x, m, k);
+    let t = model.terms(&x, m, k, &mut Unrecorded);
     let sum = if SPECULAR && k.specular != Vec3::ZERO {
         t.sum()
     } else {
@@ -282,7 +282,13 @@ pub fn worked_steps(
         i: s.i,
         cl: light.colour,
     };
-    Some(with_model!(model, model => model.explain(&w)))
+    let k = constants(model, m, light);
+    let mut steps = Steps::default();
+    with_model!(model, model => {
+        model.terms(&x, m, &k, &mut steps);
+        model.explain(&w, &mut steps);
+    });
+    Some(steps)
 }
 
 #[cfg(test)]

@@ -43,14 +43,19 @@ pub(super) fn ambient_diffuse<B: Backend>(x: &Local<B>, k: &TermConstants) -> (V
     (ambient, diffuse)
 }
 
-/// The worked ambient and diffuse terms of [`ambient_diffuse`].
-pub(super) fn explain_ambient_diffuse(w: &Worked<'_>, s: &mut Steps) {
+/// The worked ambient term ka·i·Cb ⊙ Cl.
+pub(super) fn explain_ambient(w: &Worked<'_>, s: &mut Steps) {
     s.ambient = Some(Step::new(format!(
         "{} · {} · {}",
         num(w.m.number(Param::Ka)),
         w.i_text(),
         w.cb_cl()
     )));
+}
+
+/// The worked ambient and diffuse terms of [`ambient_diffuse`].
+pub(super) fn explain_ambient_diffuse(w: &Worked<'_>, s: &mut Steps) {
+    explain_ambient(w, s);
     s.diffuse = Some(Step::noted(
         format!(
             "{} · max(0, {}) · {} · {}",

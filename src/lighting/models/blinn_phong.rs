@@ -8,7 +8,7 @@ use super::base::{
     classic_constants, classic_specular_note, classic_terms, explain_ambient_diffuse, AMBIENT,
     CLASSIC_PARAMS, DIFFUSE,
 };
-use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use super::{num, Descriptor, Formulas, Group, Model, Record, Step, Steps, Worked};
 use crate::lanes::Backend;
 use crate::lighting::terms::{Local, TermConstants, Terms};
 use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
@@ -51,16 +51,19 @@ impl Model for BlinnPhong {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        m: &PreparedMaterial,
+        k: &TermConstants,
+        _: &mut R,
+    ) -> Terms<B> {
         classic_terms(x, m, k, x.n.dot(x.h()))
     }
 
-    fn explain(&self, w: &Worked<'_>) -> Steps {
-        let mut s = Steps {
-            specular_vector: Some("H"),
-            ..Default::default()
-        };
-        explain_ambient_diffuse(w, &mut s);
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps) {
+        s.specular_vector = Some("H");
+        explain_ambient_diffuse(w, s);
         s.specular = Some(Step::noted(
             format!(
                 "{} · max(0, {})^{} · {} · {}",
@@ -72,6 +75,5 @@ impl Model for BlinnPhong {
             ),
             classic_specular_note(w),
         ));
-        s
     }
 }

@@ -5,15 +5,14 @@
 //! D = exp((NH² − 1)/(m²·NH²))/(π·m²·NH⁴), G = min(1, 2·NH·NV/VH, 2·NH·NL/VH),
 //! F = Cs + (1 − Cs)(1 − VH)⁵ (Schlick).
 //!
-use crate::lighting::params::Param;
 use glam::Vec3;
 
 use super::base::{ambient_diffuse, explain_ambient_diffuse, AMBIENT, DIFFUSE};
 use super::microfacet::{
-    explain_microfacet, microfacet_constants, microfacet_specular, schlick, MICROFACET_PARAMS,
+    explain_microfacet, fresnel, microfacet_constants, record_dots, microfacet_specular, MICROFACET_PARAMS,
 };
-use super::{Descriptor, Formulas, Group, Model, Steps, Worked};
-use crate::lanes::{Backend, Scalar, F8};
+use super::{Descriptor, Formulas, Group, Model, Record, Steps, Worked};
+use crate::lanes::{Backend, F8};
 use crate::lighting::terms::{Local, TermConstants, Terms};
 use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
 use crate::lighting::PreparedMaterial;
@@ -92,12 +91,24 @@ float v_cavity(float nh, float nv, float nl, float vh) {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        m: &PreparedMaterial,
+        k: &TermConstants,
+        r: &mut R,
+    ) -> Terms<B> {
         let (ambient, diffuse) = ambient_diffuse(x, k);
         let h = x.h();
         let (nv, nh, vh) = (x.nv(), x.n.dot(h), x.v.dot(h));
-        let d_g = beckmann(nh, m.rough()) * v_cavity(nh, nv, x.nl, vh);
-        let specular = microfacet_specular(x, k, nv, d_g, schlick(m.colour(Param::SpecColour), vh));
+        r.scalar("m", "max(roughness, 0.02)", F8::splat(m.rough()));
+        record_dots(r, nv, nh, vh);
+        let d = beckmann(nh, m.rough());
+        let g = v_cavity(nh, nv, x.nl, vh);
+        r.scalar("D", "exp((NH² − 1)/(m²·NH²)) / (π·m²·NH⁴)", d);
+        r.scalar("G", "min(1, 2·NH·NV/VH, 2·NH·NL/VH)", g);
+        let f = fresnel(m, vh, r);
+        let specular = microfacet_specular(x, k, nv, d * g, f);
         Terms {
             ambient,
             diffuse,
@@ -105,25 +116,9 @@ float v_cavity(float nh, float nv, float nl, float vh) {
         }
     }
 
-    fn explain(&self, w: &Worked<'_>) -> Steps {
-        let mut s = Steps {
-            specular_vector: Some("H"),
-            ..Default::default()
-        };
-        let one = |v: f32| F8::<Scalar>::splat(v);
-        let (nh, nv, nl, vh) = (w.nh(), w.nv(), w.nl(), w.vh());
-        let m = w.m.rough();
-        let d = beckmann(one(nh), m).get(0);
-        let g = v_cavity(one(nh), one(nv), one(nl), one(vh)).get(0);
-        let f = schlick::<Scalar>(w.m.colour(Param::SpecColour), one(vh)).lane(0);
-        s.quantity("m", "max(roughness, 0.02)", m)
-            .quantity("N·V", "N·V", nv)
-            .quantity("N·H", "N·H", nh)
-            .quantity("V·H", "V·H", vh)
-            .quantity("D", "exp((NH² − 1)/(m²·NH²)) / (π·m²·NH⁴)", d)
-            .quantity("G", "min(1, 2·NH·NV/VH, 2·NH·NL/VH)", g);
-        explain_ambient_diffuse(w, &mut s);
-        explain_microfacet(w, &mut s, d, g, f);
-        s
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps) {
+        s.specular_vector = Some("H");
+        explain_ambient_diffuse(w, s);
+        explain_microfacet(w, s);
     }
 }

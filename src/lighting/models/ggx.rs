@@ -3,15 +3,14 @@
 //! a = max(roughness, 0.02)², D = a²/(π·(NH²·(a² − 1) + 1)²),
 //! G = G1(N·L)·G1(N·V), G1(x) = 2x/(x + √(a² + (1 − a²)x²)).
 
-use crate::lighting::params::Param;
 use glam::Vec3;
 
 use super::microfacet::{
-    explain_microfacet, microfacet_constants, microfacet_specular, schlick, MICROFACET_PARAMS,
+    explain_microfacet, fresnel, microfacet_constants, record_dots, microfacet_specular, MICROFACET_PARAMS,
 };
 use super::base::{ambient_diffuse, explain_ambient_diffuse, AMBIENT, DIFFUSE};
-use super::{Descriptor, Formulas, Group, Model, Steps, Worked};
-use crate::lanes::{Backend, Scalar, F8};
+use super::{Descriptor, Formulas, Group, Model, Record, Steps, Worked};
+use crate::lanes::{Backend, F8};
 use crate::lighting::terms::{Local, TermConstants, Terms};
 use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
 use crate::lighting::PreparedMaterial;
@@ -87,14 +86,29 @@ float smith_g1(float c, float a2) {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        m: &PreparedMaterial,
+        k: &TermConstants,
+        r: &mut R,
+    ) -> Terms<B> {
         let (ambient, diffuse) = ambient_diffuse(x, k);
         let a = m.rough() * m.rough();
         let a2 = a * a;
         let h = x.h();
         let (nv, nh, vh) = (x.nv(), x.n.dot(h), x.v.dot(h));
-        let d_g = trowbridge_reitz(nh, a2) * (smith_g1(x.nl, a2) * smith_g1(nv, a2));
-        let specular = microfacet_specular(x, k, nv, d_g, schlick(m.colour(Param::SpecColour), vh));
+        r.scalar("a", "max(roughness, 0.02)²", F8::splat(a));
+        record_dots(r, nv, nh, vh);
+        let d = trowbridge_reitz(nh, a2);
+        let (gl, gv) = (smith_g1(x.nl, a2), smith_g1(nv, a2));
+        let g = gl * gv;
+        r.scalar("D", "a² / (π·(NH²·(a² − 1) + 1)²)", d);
+        r.scalar("G1(N·L)", "2x / (x + √(a² + (1 − a²)x²)), x = N·L", gl);
+        r.scalar("G1(N·V)", "the same with x = N·V", gv);
+        r.scalar("G", "G1(N·L) · G1(N·V)", g);
+        let f = fresnel(m, vh, r);
+        let specular = microfacet_specular(x, k, nv, d * g, f);
         Terms {
             ambient,
             diffuse,
@@ -102,28 +116,9 @@ float smith_g1(float c, float a2) {
         }
     }
 
-    fn explain(&self, w: &Worked<'_>) -> Steps {
-        let mut s = Steps {
-            specular_vector: Some("H"),
-            ..Default::default()
-        };
-        let one = |v: f32| F8::<Scalar>::splat(v);
-        let (nh, nv, nl, vh) = (w.nh(), w.nv(), w.nl(), w.vh());
-        let a = w.m.rough() * w.m.rough();
-        let a2 = a * a;
-        let d = trowbridge_reitz(one(nh), a2).get(0);
-        let (gl, gv) = (smith_g1(one(nl), a2).get(0), smith_g1(one(nv), a2).get(0));
-        let f = schlick::<Scalar>(w.m.colour(Param::SpecColour), one(vh)).lane(0);
-        s.quantity("a", "max(roughness, 0.02)²", a)
-            .quantity("N·V", "N·V", nv)
-            .quantity("N·H", "N·H", nh)
-            .quantity("V·H", "V·H", vh)
-            .quantity("D", "a² / (π·(NH²·(a² − 1) + 1)²)", d)
-            .quantity("G1(N·L)", "2x / (x + √(a² + (1 − a²)x²)), x = N·L", gl)
-            .quantity("G1(N·V)", "the same with x = N·V", gv)
-            .quantity("G", "G1(N·L) · G1(N·V)", gl * gv);
-        explain_ambient_diffuse(w, &mut s);
-        explain_microfacet(w, &mut s, d, gl * gv, f);
-        s
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps) {
+        s.specular_vector = Some("H");
+        explain_ambient_diffuse(w, s);
+        explain_microfacet(w, s);
     }
 }

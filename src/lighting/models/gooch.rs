@@ -5,7 +5,7 @@
 
 use glam::Vec3;
 
-use super::{num, rgb, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use super::{num, rgb, Descriptor, Formulas, Group, Model, Record, Step, Steps, Worked};
 use crate::lanes::{Backend, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{power, Local, TermConstants, Terms};
@@ -74,9 +74,21 @@ impl Model for Gooch {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        m: &PreparedMaterial,
+        k: &TermConstants,
+        r: &mut R,
+    ) -> Terms<B> {
         let one = F8::splat(1.0);
         let t = (one + x.nl) * F8::splat(0.5);
+        r.scalar("t", "(1 + N·L) / 2", t);
+        if R::KEEPS {
+            let (cool, warm) = tones(m);
+            r.colour("k_cool", "cool_colour + 0.2·Cb", V8::splat(cool));
+            r.colour("k_warm", "warm_colour + 0.6·Cb", V8::splat(warm));
+        }
         let blend = V8::splat(k.diffuse).scale(one - t) + V8::splat(k.warm).scale(t);
         let highlight = V8::splat(k.specular).scale(power(x.r().dot(x.v), m.integer(Param::Alpha)) * x.scale);
         let zero = V8::splat(Vec3::ZERO);
@@ -87,16 +99,9 @@ impl Model for Gooch {
         }
     }
 
-    fn explain(&self, w: &Worked<'_>) -> Steps {
-        let mut s = Steps {
-            specular_vector: Some("R"),
-            ..Default::default()
-        };
-        let (cool, warm) = tones(w.m);
-        let t = (1.0 + w.nl()) * 0.5;
-        s.quantity("t", "(1 + N·L) / 2", t)
-            .quantity3("k_cool", "cool_colour + 0.2·Cb", cool)
-            .quantity3("k_warm", "warm_colour + 0.6·Cb", warm);
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps) {
+        s.specular_vector = Some("R");
+        let (t, cool, warm) = (s.value("t"), s.value3("k_cool"), s.value3("k_warm"));
         s.diffuse = Some(Step::new(format!(
             "((1 − {}) · {} + {} · {}) · {} ⊙ {}",
             num(t),
@@ -117,6 +122,5 @@ impl Model for Gooch {
             ),
             w.unseen_or_unlit(),
         ));
-        s
     }
 }

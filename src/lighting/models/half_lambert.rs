@@ -3,7 +3,7 @@
 
 use glam::Vec3;
 
-use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use super::{num, Descriptor, Formulas, Group, Model, Record, Step, Steps, Worked};
 use crate::lanes::{Backend, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{Local, TermConstants, Terms};
@@ -55,16 +55,23 @@ impl Model for HalfLambert {
     /// The wrap is clamped at 0 before squaring, so with kd > 0.5 the far
     /// side is not lit a second time.
     #[inline(always)]
-    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
-        let wrap = (x.nl * F8::splat(m.number(Param::Kd)) + F8::splat(1.0 - m.number(Param::Kd))).max0();
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        m: &PreparedMaterial,
+        k: &TermConstants,
+        r: &mut R,
+    ) -> Terms<B> {
+        let kd = m.number(Param::Kd);
+        let wrap = (x.nl * F8::splat(kd) + F8::splat(1.0 - kd)).max0();
+        r.scalar("wrap", "(N·L)·kd + (1 − kd), clamped at 0", wrap);
         Terms::diffuse(V8::splat(k.diffuse).scale(wrap * wrap * x.scale))
     }
 
-    fn explain(&self, w: &Worked<'_>) -> Steps {
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps) {
         let kd = w.m.number(Param::Kd);
+        // Before the clamp, for the note.
         let wrap = w.nl() * kd + (1.0 - kd);
-        let mut s = Steps::default();
-        s.quantity("wrap", "(N·L)·kd + (1 − kd), clamped at 0", wrap.max(0.0));
         s.diffuse = Some(Step::noted(
             format!(
                 "[({})·{} + (1 − {})]² · {} · {}",
@@ -78,6 +85,5 @@ impl Model for HalfLambert {
                 "the wrapped value (N·L)·kd + (1 − kd) is negative, taken as 0".to_string()
             }),
         ));
-        s
     }
 }

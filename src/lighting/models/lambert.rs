@@ -2,7 +2,7 @@
 
 use glam::Vec3;
 
-use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use super::{num, Descriptor, Formulas, Group, Model, Record, Step, Steps, Worked};
 use crate::lanes::{Backend, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{Local, TermConstants, Terms};
@@ -49,17 +49,20 @@ impl Model for Lambert {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(&self, x: &Local<B>, _: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        _: &PreparedMaterial,
+        k: &TermConstants,
+        _: &mut R,
+    ) -> Terms<B> {
         Terms::diffuse(V8::splat(k.diffuse).scale(x.nl.max0() * x.scale))
     }
 
-    fn explain(&self, w: &Worked<'_>) -> Steps {
-        Steps {
-            diffuse: Some(Step::noted(
-                format!("max(0, {}) · {} · {}", num(w.nl()), w.i_text(), w.cb_cl()),
-                w.far_side(),
-            )),
-            ..Default::default()
-        }
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps) {
+        s.diffuse = Some(Step::noted(
+            format!("max(0, {}) · {} · {}", num(w.nl()), w.i_text(), w.cb_cl()),
+            w.far_side(),
+        ));
     }
 }

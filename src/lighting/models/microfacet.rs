@@ -5,7 +5,7 @@
 use glam::Vec3;
 
 use super::base::classic_constants;
-use super::{num, rgb, Step, Steps, Worked};
+use super::{num, rgb, Record, Step, Steps, Worked};
 use crate::lanes::{Backend, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{Local, TermConstants};
@@ -52,9 +52,30 @@ pub(super) fn microfacet_specular<B: Backend>(
     V8::select(x.lit_and_seen(nv), highlight, V8::splat(Vec3::ZERO))
 }
 
-/// The worked specular term of a microfacet model with D, G and F.
-pub(super) fn explain_microfacet(w: &Worked<'_>, s: &mut Steps, d: f32, g: f32, f: Vec3) {
-    s.quantity3("F", "Cs + (1 − Cs)(1 − V·H)⁵", f);
+/// Records N·V, N·H and V·H, the dot products of the microfacet models.
+#[inline(always)]
+pub(super) fn record_dots<B: Backend, R: Record<B>>(r: &mut R, nv: F8<B>, nh: F8<B>, vh: F8<B>) {
+    r.scalar("N·V", "N·V", nv);
+    r.scalar("N·H", "N·H", nh);
+    r.scalar("V·H", "V·H", vh);
+}
+
+/// Schlick's F of the material's Cs at V·H = `vh`, recorded.
+#[inline(always)]
+pub(super) fn fresnel<B: Backend, R: Record<B>>(
+    m: &PreparedMaterial,
+    vh: F8<B>,
+    r: &mut R,
+) -> V8<B> {
+    let f = schlick(m.colour(Param::SpecColour), vh);
+    r.colour("F", "Cs + (1 − Cs)(1 − V·H)⁵", f);
+    f
+}
+
+/// The worked specular term of a microfacet model, from the D, G and F
+/// its terms recorded.
+pub(super) fn explain_microfacet(w: &Worked<'_>, s: &mut Steps) {
+    let (d, g, f) = (s.value("D"), s.value("G"), s.value3("F"));
     s.specular = Some(Step::noted(
         format!(
             "{} · π · {} · {} · {} / (4 · {}) · {} · {}",

@@ -5,7 +5,7 @@
 
 use glam::Vec3;
 
-use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use super::{num, Descriptor, Formulas, Group, Model, Record, Step, Steps, Worked};
 use crate::lanes::{Backend, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{Local, TermConstants, Terms};
@@ -75,18 +75,26 @@ impl Model for Minnaert {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
-        let factor = limb_factor(x.nl.max0(), x.nv().max0(), m.number(Param::MinnaertK));
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        m: &PreparedMaterial,
+        k: &TermConstants,
+        r: &mut R,
+    ) -> Terms<B> {
+        let k_exp = m.number(Param::MinnaertK);
+        let nv = x.nv();
+        r.scalar("k", "minnaert_k", F8::splat(k_exp));
+        r.scalar("N·V", "N·V", nv);
+        let factor = limb_factor(x.nl.max0(), nv.max0(), k_exp);
         let diffuse = V8::splat(k.diffuse).scale(factor * x.scale);
         // Where N·V = 0 and k < 1 the factor is infinite: no light there.
         let finite = factor.le(F8::splat(f32::MAX));
         Terms::select(x.lit().and(finite), Terms::diffuse(diffuse))
     }
 
-    fn explain(&self, w: &Worked<'_>) -> Steps {
-        let k = w.m.number(Param::MinnaertK);
-        let mut s = Steps::default();
-        s.quantity("k", "minnaert_k", k).quantity("N·V", "N·V", w.nv());
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps) {
+        let k = s.value("k");
         let note = if w.nl() <= 0.0 {
             w.far_side()
         } else {
@@ -105,7 +113,6 @@ impl Model for Minnaert {
             ),
             note,
         ));
-        s
     }
 }
 

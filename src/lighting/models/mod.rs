@@ -4,7 +4,10 @@
 //! parameters, the formulas `explain` prints) and its term math, written
 //! once over lanes of any backend so that the renderer's lanes and the
 //! scalar evaluations (`explain`, vertex lighting, plots) run the same
-//! operations. The list at the bottom of this file is the one place the
+//! operations. The terms put each quantity they compute on the way into a
+//! record (`Record`): nothing in the renderer, `explain`'s list of
+//! quantities at one point, so the numbers explained are the ones the
+//! terms computed. The list at the bottom of this file is the one place the
 //! models are enumerated: it makes the [`LightingModel`] enum, its
 //! [`LightingModel::ALL`] list and the exhaustive dispatch
 //! `with_model!`. Everything else — scene-file names, the CLI,
@@ -15,8 +18,10 @@
 
 mod base;
 mod microfacet;
+mod record;
 mod steps;
 
+pub(crate) use record::{Record, Unrecorded};
 pub(crate) use steps::Worked;
 pub use steps::{num, rgb, Quantity, Step, Steps};
 
@@ -129,11 +134,20 @@ pub(crate) trait Model: 'static {
     /// I ⊙ Cl.
     fn constants(&self, m: &PreparedMaterial, radiance: Vec3) -> TermConstants;
 
-    /// One non-ambient light's terms at the lanes' points.
-    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B>;
+    /// One non-ambient light's terms at the lanes' points, with the
+    /// quantities computed on the way put in `r`.
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        m: &PreparedMaterial,
+        k: &TermConstants,
+        r: &mut R,
+    ) -> Terms<B>;
 
-    /// The worked numbers of [`Model::terms`] at one point, for `explain`.
-    fn explain(&self, w: &Worked<'_>) -> Steps;
+    /// The worked terms at one point, for `explain`: each term's formula
+    /// with the point's numbers put in, written into `s`, which holds the
+    /// quantities [`Model::terms`] recorded there.
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps);
 }
 
 macro_rules! lighting_models {

@@ -9,7 +9,7 @@ use glam::Vec3;
 use super::base::{
     ambient_diffuse, classic_constants, explain_ambient_diffuse, AMBIENT, CLASSIC_PARAMS, DIFFUSE,
 };
-use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
+use super::{num, Descriptor, Formulas, Group, Model, Record, Step, Steps, Worked};
 use crate::lanes::{Backend, F8, V8};
 use crate::lighting::terms::{power, Local, TermConstants, Terms};
 use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
@@ -59,10 +59,19 @@ impl Model for NormalizedBlinnPhong {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        m: &PreparedMaterial,
+        k: &TermConstants,
+        r: &mut R,
+    ) -> Terms<B> {
         let (ambient, diffuse) = ambient_diffuse(x, k);
         let nh = x.n.dot(x.h());
-        let lobe = F8::splat(normalisation(m.integer(Param::Alpha))) * power(nh, m.integer(Param::Alpha)) * x.nl.max0();
+        let alpha = m.integer(Param::Alpha);
+        let scale = F8::splat(normalisation(alpha));
+        r.scalar("(alpha + 8)/8", "the normalisation", scale);
+        let lobe = scale * power(nh, alpha) * x.nl.max0();
         let highlight = V8::splat(k.specular).scale(lobe * x.scale);
         Terms {
             ambient,
@@ -71,18 +80,14 @@ impl Model for NormalizedBlinnPhong {
         }
     }
 
-    fn explain(&self, w: &Worked<'_>) -> Steps {
-        let mut s = Steps {
-            specular_vector: Some("H"),
-            ..Default::default()
-        };
-        s.quantity("(alpha + 8)/8", "the normalisation", normalisation(w.m.integer(Param::Alpha)));
-        explain_ambient_diffuse(w, &mut s);
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps) {
+        s.specular_vector = Some("H");
+        explain_ambient_diffuse(w, s);
         s.specular = Some(Step::noted(
             format!(
                 "{} · {} · max(0, {})^{} · max(0, {}) · {} · {}",
                 num(w.m.number(Param::Ks)),
-                num(normalisation(w.m.integer(Param::Alpha))),
+                num(s.value("(alpha + 8)/8")),
                 num(w.nh()),
                 w.m.integer(Param::Alpha),
                 num(w.nl()),
@@ -91,6 +96,5 @@ impl Model for NormalizedBlinnPhong {
             ),
             w.unseen_or_unlit(),
         ));
-        s
     }
 }

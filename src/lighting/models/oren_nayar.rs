@@ -8,8 +8,8 @@
 
 use glam::Vec3;
 
-use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
-use crate::lanes::{Backend, Scalar, F8, V8};
+use super::{num, Descriptor, Formulas, Group, Model, Record, Step, Steps, Worked};
+use crate::lanes::{Backend, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{Local, TermConstants, Terms};
 use crate::lighting::shader::ShaderTerms;
@@ -103,26 +103,31 @@ float cos_between(vec3 a, vec3 b) {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
-        let (a, b) = a_b(m.number(Param::Roughness));
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        m: &PreparedMaterial,
+        k: &TermConstants,
+        r: &mut R,
+    ) -> Terms<B> {
+        let sigma = m.number(Param::Roughness);
+        let (a, b) = a_b(sigma);
         let (cos_phi, sin_a, tan_b) = angles(x);
+        r.scalar("σ", "roughness, in radians", F8::splat(sigma));
+        r.scalar("A", "1 − 0.5σ² / (σ² + 0.33)", F8::splat(a));
+        r.scalar("B", "0.45σ² / (σ² + 0.09)", F8::splat(b));
+        r.scalar("cos φ", "cosine between L and V projected on the tangent plane, at least 0", cos_phi);
+        r.scalar("sin α", "α = max(θi, θr), θi = acos max(0, N·L), θr = acos max(0, N·V)", sin_a);
+        r.scalar("tan β", "β = min(θi, θr)", tan_b);
         let factor = F8::splat(a) + F8::splat(b) * cos_phi * sin_a * tan_b;
         let diffuse = V8::splat(k.diffuse).scale(x.nl.max0() * factor * x.scale);
         // Off the lit side tan β may be 1/0: the term is 0 there.
         Terms::select(x.lit(), Terms::diffuse(diffuse))
     }
 
-    fn explain(&self, w: &Worked<'_>) -> Steps {
-        let (a, b) = a_b(w.m.number(Param::Roughness));
-        let (cos_phi, sin_a, tan_b) = angles::<Scalar>(w.x);
-        let (cos_phi, sin_a, tan_b) = (cos_phi.get(0), sin_a.get(0), tan_b.get(0));
-        let mut s = Steps::default();
-        s.quantity("σ", "roughness, in radians", w.m.number(Param::Roughness))
-            .quantity("A", "1 − 0.5σ² / (σ² + 0.33)", a)
-            .quantity("B", "0.45σ² / (σ² + 0.09)", b)
-            .quantity("cos φ", "cosine between L and V projected on the tangent plane, at least 0", cos_phi)
-            .quantity("sin α", "α = max(θi, θr), θi = acos max(0, N·L), θr = acos max(0, N·V)", sin_a)
-            .quantity("tan β", "β = min(θi, θr)", tan_b);
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps) {
+        let (a, b) = (s.value("A"), s.value("B"));
+        let (cos_phi, sin_a, tan_b) = (s.value("cos φ"), s.value("sin α"), s.value("tan β"));
         s.diffuse = Some(Step::noted(
             format!(
                 "max(0, {}) · ({} + {} · {} · {} · {}) · {} · {}",
@@ -137,6 +142,5 @@ float cos_between(vec3 a, vec3 b) {
             ),
             w.far_side(),
         ));
-        s
     }
 }

@@ -38,11 +38,6 @@ impl Worked<'_> {
         self.x.n.dot(self.x.h()).get(0)
     }
 
-    /// V·H.
-    pub fn vh(&self) -> f32 {
-        self.x.v.dot(self.x.h()).get(0)
-    }
-
     /// R·V.
     pub fn rv(&self) -> f32 {
         self.x.r().dot(self.x.v).get(0)
@@ -148,6 +143,23 @@ impl Steps {
             value: vec![value],
         });
         self
+    }
+
+    /// The recorded scalar quantity `name` (0 if none was recorded, which
+    /// the explain tests would show as a wrong number).
+    pub fn value(&self, name: &str) -> f32 {
+        self.value3(name)[0]
+    }
+
+    /// The recorded per-channel quantity `name` (0 if none was recorded).
+    pub fn value3(&self, name: &str) -> Vec3 {
+        let q = self.quantities.iter().find(|q| q.name == name);
+        debug_assert!(q.is_some(), "the terms record {name}");
+        match q.map(|q| q.value.as_slice()) {
+            Some(&[x]) => Vec3::splat(x),
+            Some(&[r, g, b]) => Vec3::new(r, g, b),
+            Some(_) | None => Vec3::ZERO,
+        }
     }
 
     /// Adds a per-channel quantity.

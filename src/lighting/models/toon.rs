@@ -5,9 +5,9 @@
 
 use glam::Vec3;
 
-use super::base::{classic_constants, AMBIENT};
-use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
-use crate::lanes::{Backend, Scalar, F8, V8};
+use super::base::{classic_constants, explain_ambient, AMBIENT};
+use super::{num, Descriptor, Formulas, Group, Model, Record, Step, Steps, Worked};
+use crate::lanes::{Backend, F8, V8};
 use crate::lighting::params::Param;
 use crate::lighting::terms::{power, Local, TermConstants, Terms};
 use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT};
@@ -73,11 +73,23 @@ impl Model for Toon {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        m: &PreparedMaterial,
+        k: &TermConstants,
+        r: &mut R,
+    ) -> Terms<B> {
         let ambient = V8::splat(k.ambient).scale(x.scale);
-        let diffuse = V8::splat(k.diffuse).scale(band(x.nl, m.integer(Param::Bands)) * x.scale);
+        let bands = m.integer(Param::Bands);
+        let q = band(x.nl, bands);
+        let diffuse = V8::splat(k.diffuse).scale(q * x.scale);
         let nh = x.n.dot(x.h());
-        let on = !F8::splat(0.5).gt(power(nh, m.integer(Param::Alpha)));
+        let p = power(nh, m.integer(Param::Alpha));
+        r.scalar("B", "bands", F8::splat(bands as f32));
+        r.scalar("q", "min(B − 1, ⌊max(0, N·L)·B⌋) / (B − 1)", q);
+        r.scalar("max(0, N·H)^alpha", "compared with 0.5", p);
+        let on = !F8::splat(0.5).gt(p);
         let highlight = V8::splat(k.specular).scale(x.scale);
         let zero = V8::splat(Vec3::ZERO);
         Terms {
@@ -87,23 +99,10 @@ impl Model for Toon {
         }
     }
 
-    fn explain(&self, w: &Worked<'_>) -> Steps {
-        let mut s = Steps {
-            specular_vector: Some("H"),
-            ..Default::default()
-        };
-        let one = |v: f32| F8::<Scalar>::splat(v);
-        let q = band(one(w.nl()), w.m.integer(Param::Bands)).get(0);
-        let p = power(one(w.nh()), w.m.integer(Param::Alpha)).get(0);
-        s.quantity("B", "bands", w.m.integer(Param::Bands) as f32)
-            .quantity("q", "min(B − 1, ⌊max(0, N·L)·B⌋) / (B − 1)", q)
-            .quantity("max(0, N·H)^alpha", "compared with 0.5", p);
-        s.ambient = Some(Step::new(format!(
-            "{} · {} · {}",
-            num(w.m.number(Param::Ka)),
-            w.i_text(),
-            w.cb_cl()
-        )));
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps) {
+        s.specular_vector = Some("H");
+        let (q, p) = (s.value("q"), s.value("max(0, N·H)^alpha"));
+        explain_ambient(w, s);
         s.diffuse = Some(Step::noted(
             format!("{} · {} · {} · {}", num(w.m.number(Param::Kd)), num(q), w.i_text(), w.cb_cl()),
             w.far_side(),
@@ -116,6 +115,5 @@ impl Model for Toon {
             format!("{} · {on} · {} · {}", num(w.m.number(Param::Ks)), w.i_text(), w.cs_cl()),
             note,
         ));
-        s
     }
 }

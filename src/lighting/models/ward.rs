@@ -10,8 +10,8 @@ use super::microfacet::MICROFACET_PARAMS;
 use super::base::{
     ambient_diffuse, classic_constants, explain_ambient_diffuse, AMBIENT, DIFFUSE,
 };
-use super::{num, Descriptor, Formulas, Group, Model, Step, Steps, Worked};
-use crate::lanes::{Backend, Scalar, F8, V8};
+use super::{num, Descriptor, Formulas, Group, Model, Record, Step, Steps, Worked};
+use crate::lanes::{Backend, F8, V8};
 use crate::lighting::terms::{Local, TermConstants, Terms};
 use crate::lighting::shader::{ShaderTerms, CLASSIC_AMBIENT, CLASSIC_DIFFUSE};
 use crate::lighting::PreparedMaterial;
@@ -20,12 +20,17 @@ use crate::lighting::PreparedMaterial;
 #[derive(Debug, Clone, Copy)]
 pub struct Ward;
 
-/// The lobe N·L·exp(−tan²θh/a²)/(4a²·√(N·L·N·V)) of width `a`.
+/// tan²θh = (1 − NH²) / NH² at N·H = `nh`.
 #[inline(always)]
-pub fn lobe<B: Backend>(nl: F8<B>, nv: F8<B>, nh: F8<B>, a: f32) -> F8<B> {
-    let a2 = F8::splat(a * a);
+fn tan2<B: Backend>(nh: F8<B>) -> F8<B> {
     let nh2 = nh * nh;
-    let tan2 = (F8::splat(1.0) - nh2) / nh2;
+    (F8::splat(1.0) - nh2) / nh2
+}
+
+/// The lobe N·L · exp(−tan²θh / a²) / (4a² · √(N·L · N·V)), from tan²θh.
+#[inline(always)]
+fn lobe<B: Backend>(nl: F8<B>, nv: F8<B>, tan2: F8<B>, a: f32) -> F8<B> {
+    let a2 = F8::splat(a * a);
     let e = (-(tan2 / a2)).exp();
     nl * e / (F8::splat(4.0) * a2 * (nl * nv).sqrt())
 }
@@ -69,11 +74,24 @@ impl Model for Ward {
     }
 
     #[inline(always)]
-    fn terms<B: Backend>(&self, x: &Local<B>, m: &PreparedMaterial, k: &TermConstants) -> Terms<B> {
+    fn terms<B: Backend, R: Record<B>>(
+        &self,
+        x: &Local<B>,
+        m: &PreparedMaterial,
+        k: &TermConstants,
+        r: &mut R,
+    ) -> Terms<B> {
         let (ambient, diffuse) = ambient_diffuse(x, k);
         let nv = x.nv();
         let nh = x.n.dot(x.h());
-        let highlight = V8::splat(k.specular).scale(lobe(x.nl, nv, nh, m.rough()) * x.scale);
+        let t2 = tan2(nh);
+        let lobe = lobe(x.nl, nv, t2, m.rough());
+        r.scalar("a", "max(roughness, 0.02)", F8::splat(m.rough()));
+        r.scalar("N·V", "N·V", nv);
+        r.scalar("N·H", "N·H", nh);
+        r.scalar("tan²θh", "(1 − NH²) / NH²", t2);
+        r.scalar("lobe", "N·L · exp(−tan²θh / a²) / (4a² · √(N·L · N·V))", lobe);
+        let highlight = V8::splat(k.specular).scale(lobe * x.scale);
         Terms {
             ambient,
             diffuse,
@@ -81,26 +99,13 @@ impl Model for Ward {
         }
     }
 
-    fn explain(&self, w: &Worked<'_>) -> Steps {
-        let mut s = Steps {
-            specular_vector: Some("H"),
-            ..Default::default()
-        };
-        let one = |v: f32| F8::<Scalar>::splat(v);
-        let (nl, nv, nh) = (w.nl(), w.nv(), w.nh());
-        let a = w.m.rough();
-        let tan2 = (1.0 - nh * nh) / (nh * nh);
-        let l = lobe(one(nl), one(nv), one(nh), a).get(0);
-        s.quantity("a", "max(roughness, 0.02)", a)
-            .quantity("N·V", "N·V", nv)
-            .quantity("N·H", "N·H", nh)
-            .quantity("tan²θh", "(1 − NH²) / NH²", tan2)
-            .quantity("lobe", "N·L · exp(−tan²θh / a²) / (4a² · √(N·L · N·V))", l);
-        explain_ambient_diffuse(w, &mut s);
+    fn explain(&self, w: &Worked<'_>, s: &mut Steps) {
+        s.specular_vector = Some("H");
+        let l = s.value("lobe");
+        explain_ambient_diffuse(w, s);
         s.specular = Some(Step::noted(
             format!("{} · {} · {} · {}", num(w.m.number(Param::Ks)), num(l), w.i_text(), w.cs_cl()),
             w.unseen_or_unlit(),
         ));
-        s
     }
 }
