@@ -258,7 +258,7 @@ fn many_objects_at_the_largest_detail_are_refused_not_killed() {
     for k in 0..64 {
         let (x, z) = (1.0 + (k % 8) as f64, 1.0 + (k / 8) as f64);
         objects.push(format!(
-            r#"{{ "type": "teapot", "detail": 176, "size": 0.4, "position": [{x}, 1, {z}] }}"#
+            r#"{{ "type": "teapot", "detail": 166, "size": 0.4, "position": [{x}, 1, {z}] }}"#
         ));
     }
     let scene = scene_with_object(&objects.join(", "));

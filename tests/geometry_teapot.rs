@@ -18,7 +18,8 @@ fn patch_of(polygon: usize, d: u32) -> usize {
 }
 
 #[test]
-fn data_has_32_patches_of_16_points() {
+fn data_has_32_patches_of_16_points_and_the_ring_4_more() {
+    assert_eq!(PATCH_COUNT, 36);
     assert_eq!(patches().len(), PATCH_COUNT);
     // Data extent (z-up): x −3..3.525, y −2..2, z 0..3.15 → after the
     // rotation (x, z, −y) the control points span x −3..3.525, y 0..3.15
@@ -117,10 +118,9 @@ fn edge_polygons(m: &Mesh) -> HashMap<(u32, u32), Vec<usize>> {
 }
 
 /// Patches whose boundary the data leaves open: the rim's inner lip
-/// (0–3), the handle's ends (12–15), the spout's ends (16–19) and the lid's
-/// outer edge (24–27).
+/// The handle's ends (12–15) and the spout's ends (16–19), inside the body.
 fn open_patch(p: usize) -> bool {
-    matches!(p, 0..=3 | 12..=19 | 24..=27)
+    matches!(p, 12..=19)
 }
 
 #[test]
@@ -140,9 +140,9 @@ fn seams_are_welded_without_cracks() {
                 boundary.push((m.positions[a as usize], m.positions[b as usize]));
             }
         }
-        // The data leaves 16 open boundary curves (4 rim lip, 4 lid edge,
-        // 2 + 2 handle ends, 2 + 2 spout ends), d edges each.
-        assert_eq!(boundary.len(), 16 * d as usize, "d {d}");
+        // With the ring under the lid, 8 open boundary curves remain (2 + 2
+        // handle ends, 2 + 2 spout ends, inside the body), d edges each.
+        assert_eq!(boundary.len(), 8 * d as usize, "d {d}");
         // No two boundary edges lie on top of each other (an unwelded seam).
         for (i, &(a, b)) in boundary.iter().enumerate() {
             for &(c, e) in &boundary[i + 1..] {
@@ -243,7 +243,7 @@ fn consistently_wound_and_outward() {
 
 #[test]
 fn poles_are_finite_and_point_along_the_axis() {
-    for d in [2, 3, 8, 40, 176] {
+    for d in [2, 3, 8, 40, 166] {
         let m = unit_teapot(d).unwrap();
         let normals = m.vertex_normals();
         assert!(normals
@@ -277,5 +277,80 @@ fn poles_are_finite_and_point_along_the_axis() {
             normals[bottom].dot(Vec3::NEG_Y) > 0.999,
             "d {d}: bottom pole"
         );
+    }
+}
+
+/// The first hit of the ray o + t·d (t > 0) on the quad mesh `m`, by
+/// Möller and Trumbore's ray-triangle test in f64 on each quad's two
+/// triangles; the hit point.
+fn first_hit(m: &Mesh, o: [f64; 3], d: [f64; 3]) -> Option<[f64; 3]> {
+    let sub = |a: [f64; 3], b: [f64; 3]| [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let at = |i: u32| {
+        let p = m.positions[i as usize];
+        [p.x as f64, p.y as f64, p.z as f64]
+    };
+    let mut best: Option<f64> = None;
+    for i in 0..m.polygon_count() {
+        let q = m.polygon_indices(i);
+        for tri in [[q[0], q[1], q[2]], [q[0], q[2], q[3]]] {
+            let (a, b, c) = (at(tri[0]), at(tri[1]), at(tri[2]));
+            let (e1, e2) = (sub(b, a), sub(c, a));
+            let p = cross(d, e2);
+            let det = dot(e1, p);
+            if det.abs() < 1e-12 {
+                continue;
+            }
+            let s = sub(o, a);
+            let u = dot(s, p) / det;
+            let qv = cross(s, e1);
+            let v = dot(d, qv) / det;
+            let t = dot(e2, qv) / det;
+            if u >= 0.0 && v >= 0.0 && u + v <= 1.0 && t > 1e-9 && best.is_none_or(|b| t < b) {
+                best = Some(t);
+            }
+        }
+    }
+    best.map(|t| [o[0] + t * d[0], o[1] + t * d[1], o[2] + t * d[2]])
+}
+
+#[test]
+fn no_sky_shows_between_the_lid_and_the_rim() {
+    // In the data's units (y up after the rotation) the lid's outer edge is
+    // the circle of radius 1.3 and the rim's inner lip that of radius 1.4,
+    // both at height 2.4. A ray straight down between them once fell
+    // through the teapot (back faces are culled) to the ground.
+    let m = raw_teapot(8).unwrap();
+    for k in 0..24 {
+        let a = (k as f64 + 0.37) * std::f64::consts::TAU / 24.0;
+        // (From radius 1.38 out, the rim's lip curls over the ring.)
+        for r in [1.31, 1.34, 1.37] {
+            let o = [r * a.cos(), 5.0, r * a.sin()];
+            let hit = first_hit(&m, o, [0.0, -1.0, 0.0])
+                .unwrap_or_else(|| panic!("the ray at radius {r}, angle {a} misses"));
+            assert!(
+                (hit[1] - 2.4).abs() < 1e-4,
+                "radius {r}, angle {a}: first hit at height {}, not the ring's 2.4",
+                hit[1]
+            );
+        }
+    }
+    // The ring faces up: its patches' surface normals point along +y.
+    let n_per = 64;
+    for p in 32..36 {
+        for i in p * n_per..(p + 1) * n_per {
+            let n = m.surface_normal(i);
+            assert!(
+                n.dot(Vec3::Y) > 0.9999,
+                "ring patch {p} polygon {i}: normal {n}"
+            );
+        }
     }
 }

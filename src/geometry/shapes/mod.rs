@@ -54,7 +54,7 @@ impl Shape {
         match self {
             Shape::Sphere | Shape::Torus => 1400,
             Shape::Cube => 400,
-            Shape::Teapot => 176,
+            Shape::Teapot => 166,
         }
     }
 
@@ -64,15 +64,16 @@ impl Shape {
     /// - cube: each face a `detail`×`detail` grid of quads, 12·detail²;
     /// - torus: `detail` segments around the ring, max(3, detail/2) around
     ///   the tube, all quads;
-    /// - teapot: each of the 32 Bézier patches a `detail`×`detail` grid of
-    ///   quads, 64·detail².
+    /// - teapot: each of its 36 patches (the data's 32 Bézier patches and
+    ///   the 4 that close the ring under the lid) a `detail`×`detail` grid of
+    ///   quads, 72·detail².
     pub fn triangle_count(self, detail: u32) -> u64 {
         let d = detail as u64;
         match self {
             Shape::Sphere => 2 * d * ((d / 2).max(2) - 1),
             Shape::Cube => 12 * d * d,
             Shape::Torus => 2 * d * (d / 2).max(3),
-            Shape::Teapot => 64 * d * d,
+            Shape::Teapot => 72 * d * d,
         }
     }
 

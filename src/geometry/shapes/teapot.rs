@@ -1,5 +1,5 @@
 //! The Newell teapot (docs/SCENE_FORMAT.md): 32 bicubic Bézier patches from
-//! `data/teapot.txt`, each tessellated as a `detail`×`detail` grid of quads,
+//! `data/teapot.txt` and 4 flat ones that close it under the lid, each tessellated as a `detail`×`detail` grid of quads,
 //! rotated from the data's z-up to +y-up by the proper rotation
 //! (x, y, z) ↦ (x, z, −y), then centred (bounding-box centre) on the origin
 //! and uniformly scaled so its largest extent is 2.
@@ -21,9 +21,14 @@
 //! teapot on every patch of the data, and the rotation is proper, so the
 //! quads (u, v), (u+1, v), (u+1, v+1), (u, v+1) face outwards.
 //!
-//! The data is not closed: the rim's inner lip, the lid's outer edge, and the
-//! open ends of the handle and spout (where they meet the body without
-//! sharing edges) are boundaries.
+//! The data is not closed: between the lid's outer edge (radius 1.3) and
+//! the rim's inner lip (radius 1.4), both at height 2.4, it leaves a ring
+//! of sky, which back-face culling turns into a hole seen from above. Four
+//! flat patches of our own close it ([`RING_PATCH_COUNT`]), each between a
+//! lid patch's outer row and the matching rim patch's inner row, so their
+//! boundaries weld to both. The open ends of the handle and spout (where
+//! they meet the body without sharing edges) stay boundaries, hidden inside
+//! the body.
 
 use glam::Vec3;
 use std::sync::OnceLock;
@@ -36,17 +41,64 @@ use crate::geometry::polygon::PolygonKind;
 const DATA: &str = include_str!("../../../data/teapot.txt");
 
 /// Number of Bézier patches in the data.
-pub const PATCH_COUNT: usize = 32;
+pub const DATA_PATCH_COUNT: usize = 32;
+
+/// Number of flat patches that close the ring between the lid and the rim
+/// (patches 32–35).
+pub const RING_PATCH_COUNT: usize = 4;
+
+/// Number of patches tessellated: the data's and the ring's.
+pub const PATCH_COUNT: usize = DATA_PATCH_COUNT + RING_PATCH_COUNT;
 
 /// One patch: its 4×4 control net, `net[row][col]`, already rotated to +y-up.
 /// `u` runs along a row (the column index), `v` down the rows.
 pub type Patch = [[Vec3; 4]; 4];
 
 /// The 32 patches of the Newell teapot, rotated to +y-up, in data order
-/// (0–11 rim and body, 12–15 handle, 16–19 spout, 20–27 lid, 28–31 bottom).
+/// (0–11 rim and body, 12–15 handle, 16–19 spout, 20–27 lid, 28–31 bottom),
+/// then the 4 ring patches (32–35).
 pub fn patches() -> &'static [Patch] {
     static PATCHES: OnceLock<Vec<Patch>> = OnceLock::new();
-    PATCHES.get_or_init(|| parse(DATA))
+    PATCHES.get_or_init(|| {
+        let mut patches = parse(DATA);
+        let ring: Vec<Patch> = (24..28).map(|lid| ring_patch(&patches, lid)).collect();
+        patches.extend(ring);
+        patches
+    })
+}
+
+/// The flat patch from the outer row of lid patch `lid` (rows run from the
+/// lid's top outwards) to the rim's inner lip at the same angles: row 0 is
+/// the lid's row 3, row 3 the rim patch's row 0 (in the lid's order), the
+/// rows between on the straight lines joining them. It keeps the lid's
+/// orientation, so it faces up, and shares both boundary curves' control
+/// points, so its boundaries weld.
+fn ring_patch(patches: &[Patch], lid: usize) -> Patch {
+    let inner = patches[lid][3];
+    let towards = |p: Vec3| Vec3::new(p.x, 0.0, p.z).normalize_or_zero();
+    let same = |a: Vec3, b: Vec3| towards(a).distance(towards(b)) < 1e-4;
+    let outer = patches[..4]
+        .iter()
+        .map(|rim| rim[0])
+        .find_map(|row| {
+            let reversed = [row[3], row[2], row[1], row[0]];
+            if same(row[0], inner[0]) && same(row[3], inner[3]) {
+                Some(row)
+            } else if same(reversed[0], inner[0]) && same(reversed[3], inner[3]) {
+                Some(reversed)
+            } else {
+                None
+            }
+        })
+        .expect("teapot data: a rim patch at each lid patch's angles");
+    let between = |t: f32| {
+        let mut row = inner;
+        for (p, (&a, &b)) in row.iter_mut().zip(inner.iter().zip(outer.iter())) {
+            *p = a + (b - a) * t;
+        }
+        row
+    };
+    [inner, between(1.0 / 3.0), between(2.0 / 3.0), outer]
 }
 
 /// Parses the embedded data. It is compiled in and checked by the tests, so
@@ -78,7 +130,7 @@ fn parse(text: &str) -> Vec<Patch> {
         })
         .collect();
     let n_patches = count(lines.next(), "patches");
-    assert_eq!(n_patches, PATCH_COUNT, "teapot data: patch count");
+    assert_eq!(n_patches, DATA_PATCH_COUNT, "teapot data: patch count");
     (0..n_patches)
         .map(|_| {
             let idx: Vec<usize> = lines
@@ -161,7 +213,7 @@ fn patch_point(patch: &Patch, i: u32, j: u32, n: u32) -> Vec3 {
 }
 
 /// The teapot as in the data's units, rotated to +y-up but not yet centred
-/// or scaled: 32·`detail`² quads, welded.
+/// or scaled: [`PATCH_COUNT`]·`detail`² quads, welded.
 pub fn raw_teapot(detail: u32) -> Result<Mesh> {
     let n = detail.max(1);
     let per = ((n + 1) * (n + 1)) as usize;
