@@ -221,6 +221,103 @@ pub fn kd_of(model: LightingModel, m: &Material) -> f64 {
     }
 }
 
+/// docs/MODELS.md#cook-torrance: the Beckmann distribution D at N·H for width m.
+pub fn beckmann(nh: f64, m: f64) -> f64 {
+    use std::f64::consts::PI;
+    let (m2, nh2) = (m * m, nh * nh);
+    ((nh2 - 1.0) / (m2 * nh2)).exp() / (PI * m2 * nh2 * nh2)
+}
+
+/// docs/MODELS.md#cook-torrance: the V-cavity G = min(1, 2·NH·NV/VH, 2·NH·NL/VH).
+pub fn v_cavity(nh: f64, nv: f64, nl: f64, vh: f64) -> f64 {
+    1.0f64.min(2.0 * nh * nv / vh).min(2.0 * nh * nl / vh)
+}
+
+/// docs/MODELS.md#ggx: the Trowbridge-Reitz distribution D at N·H for a² = `a2`.
+pub fn trowbridge_reitz(nh: f64, a2: f64) -> f64 {
+    a2 / (std::f64::consts::PI * (nh * nh * (a2 - 1.0) + 1.0).powi(2))
+}
+
+/// docs/MODELS.md#ggx: Smith's G1(x) = 2x / (x + √(a² + (1 − a²)x²)).
+pub fn smith_g1(x: f64, a2: f64) -> f64 {
+    2.0 * x / (x + (a2 + (1.0 - a2) * x * x).sqrt())
+}
+
+/// docs/MODELS.md#cook-torrance: Schlick's F = Cs + (1 − Cs)(1 − VH)⁵, per channel.
+pub fn schlick(cs: V, vh: f64) -> V {
+    cs.map(|c| c + (1.0 - c) * (1.0 - vh).powi(5))
+}
+
+/// docs/MODELS.md#ward: tan²θh = (1 − NH²) / NH².
+pub fn tan2_half(nh: f64) -> f64 {
+    (1.0 - nh * nh) / (nh * nh)
+}
+
+/// docs/MODELS.md#ward: the lobe NL · exp(−tan²θh / a²) / (4a² · √(NL · NV)).
+pub fn ward_lobe(nl: f64, nv: f64, nh: f64, a: f64) -> f64 {
+    let a2 = a * a;
+    nl * (-tan2_half(nh) / a2).exp() / (4.0 * a2 * (nl * nv).sqrt())
+}
+
+/// docs/MODELS.md#oren-nayar: (A_on, B_on) for σ = `sigma`.
+pub fn oren_nayar_a_b(sigma: f64) -> (f64, f64) {
+    let s2 = sigma * sigma;
+    (1.0 - 0.5 * s2 / (s2 + 0.33), 0.45 * s2 / (s2 + 0.09))
+}
+
+/// docs/MODELS.md#oren-nayar: ((cos φ)⁺, sin α, tan β) at unit normal `n`
+/// with `ll` towards the light and `vv` towards the eye.
+pub fn oren_nayar_angles(n: V, ll: V, vv: V) -> (f64, f64, f64) {
+    let (nl, nv) = (dot(n, ll), dot(n, vv));
+    let ti = nl.max(0.0).acos();
+    let tr = nv.max(0.0).acos();
+    let (al, be) = (ti.max(tr), ti.min(tr));
+    let lp = sub(ll, mul(n, nl));
+    let vp = sub(vv, mul(n, nv));
+    let cos_phi = if len(lp) < 1e-9 || len(vp) < 1e-9 {
+        0.0
+    } else {
+        dot(norm(lp), norm(vp))
+    };
+    // β = 90° exactly where both face away: tan β is infinite, not tan of
+    // f64's nearest to π/2.
+    let tan_b = if nl.max(nv) <= 0.0 {
+        f64::INFINITY
+    } else {
+        be.tan()
+    };
+    (cos_phi.max(0.0), al.sin(), tan_b)
+}
+
+/// docs/MODELS.md#toon: q = min(B − 1, ⌊(NL)⁺ · B⌋) / (B − 1).
+pub fn toon_band(nl: f64, bands: u32) -> f64 {
+    let b = bands as f64;
+    (b - 1.0).min((nl.max(0.0) * b).floor()) / (b - 1.0)
+}
+
+/// ((x)⁺)^alpha, 0^0 counting as 1 (docs/MODELS.md#phong).
+pub fn power(x: f64, alpha: i32) -> f64 {
+    if alpha == 0 {
+        1.0
+    } else {
+        x.max(0.0).powi(alpha)
+    }
+}
+
+/// docs/MODELS.md#gooch: (k_cool, k_warm).
+pub fn gooch_tones(m: &Material) -> (V, V) {
+    let cb = unit(m.base_colour.to_array());
+    (
+        add(unit(m.cool_colour.to_array()), mul(cb, 0.2)),
+        add(unit(m.warm_colour.to_array()), mul(cb, 0.6)),
+    )
+}
+
+/// docs/MODELS.md#half-lambert: the wrap ((NL) · kd + (1 − kd))⁺.
+pub fn half_lambert_wrap(nl: f64, kd: f64) -> f64 {
+    (nl * kd + (1.0 - kd)).max(0.0)
+}
+
 /// docs/MODELS.md#lighting-models and docs/MODELS.md#the-family: one non-ambient light's terms (ambient, diffuse,
 /// specular; unclamped, each ⊙ Cl) at a point with unit normal `n`, unit
 /// `ll` towards the light, unit `vv` towards the eye, intensity `i` per
@@ -233,7 +330,6 @@ pub fn model_terms(model: LightingModel, m: &Material, n: V, ll: V, vv: V, i: V,
     let cs = unit(m.spec_colour.to_array());
     let (ka, ks, alpha) = (m.ka as f64, m.ks as f64, m.alpha as i32);
     let kd = kd_of(model, m);
-    let pow = |x: f64, e: i32| if e == 0 { 1.0 } else { x.max(0.0).powi(e) };
     let nl = dot(n, ll);
     let nv = dot(n, vv);
     let h = norm(add(ll, vv));
@@ -248,12 +344,10 @@ pub fn model_terms(model: LightingModel, m: &Material, n: V, ll: V, vv: V, i: V,
     // Specular terms of docs/MODELS.md#the-family are 0 where NL ≤ 0 or NV ≤ 0.
     let seen = nl > 0.0 && nv > 0.0;
     let rough = (m.roughness as f64).max(0.02);
-    let fresnel = |c: f64| c + (1.0 - c) * (1.0 - vh).powi(5);
-    let f = [fresnel(cs[0]), fresnel(cs[1]), fresnel(cs[2])];
     let [a, d, s] = match model {
         LightingModel::Lambert => [zero, mul(icb, nl.max(0.0)), zero],
         LightingModel::HalfLambert => {
-            let w = (nl * kd + (1.0 - kd)).max(0.0);
+            let w = half_lambert_wrap(nl, kd);
             [zero, mul(icb, w * w), zero]
         }
         LightingModel::Phong | LightingModel::BlinnPhong => {
@@ -262,27 +356,16 @@ pub fn model_terms(model: LightingModel, m: &Material, n: V, ll: V, vv: V, i: V,
             } else {
                 nh
             };
-            let s = if nl <= 0.0 { 0.0 } else { pow(x, alpha) };
+            let s = if nl <= 0.0 { 0.0 } else { power(x, alpha) };
             [ambient, diffuse, mul(ics, ks * s)]
         }
         LightingModel::OrenNayar => {
             if nl <= 0.0 {
                 [zero; 3]
             } else {
-                let sigma2 = (m.roughness as f64).powi(2);
-                let a = 1.0 - 0.5 * sigma2 / (sigma2 + 0.33);
-                let b = 0.45 * sigma2 / (sigma2 + 0.09);
-                let ti = nl.max(0.0).acos();
-                let tr = nv.max(0.0).acos();
-                let (al, be) = (ti.max(tr), ti.min(tr));
-                let lp = sub(ll, mul(n, nl));
-                let vp = sub(vv, mul(n, nv));
-                let cos_phi = if len(lp) < 1e-9 || len(vp) < 1e-9 {
-                    0.0
-                } else {
-                    dot(norm(lp), norm(vp))
-                };
-                let f = nl * (a + b * cos_phi.max(0.0) * al.sin() * be.tan());
+                let (a, b) = oren_nayar_a_b(m.roughness as f64);
+                let (cos_phi, sin_a, tan_b) = oren_nayar_angles(n, ll, vv);
+                let f = nl * (a + b * cos_phi * sin_a * tan_b);
                 [zero, mul(icb, f), zero]
             }
         }
@@ -304,7 +387,7 @@ pub fn model_terms(model: LightingModel, m: &Material, n: V, ll: V, vv: V, i: V,
         }
         LightingModel::NormalizedBlinnPhong => {
             let s = if seen {
-                (alpha as f64 + 8.0) / 8.0 * pow(nh, alpha) * nl
+                (alpha as f64 + 8.0) / 8.0 * power(nh, alpha) * nl
             } else {
                 0.0
             };
@@ -315,44 +398,37 @@ pub fn model_terms(model: LightingModel, m: &Material, n: V, ll: V, vv: V, i: V,
                 zero
             } else {
                 let (d, g) = if model == LightingModel::CookTorrance {
-                    let m2 = rough * rough;
-                    let nh2 = nh * nh;
-                    let d = ((nh2 - 1.0) / (m2 * nh2)).exp() / (PI * m2 * nh2 * nh2);
-                    let g = 1.0f64.min(2.0 * nh * nv / vh).min(2.0 * nh * nl / vh);
-                    (d, g)
+                    (beckmann(nh, rough), v_cavity(nh, nv, nl, vh))
                 } else {
                     let a2 = rough.powi(4);
-                    let d = a2 / (PI * (nh * nh * (a2 - 1.0) + 1.0).powi(2));
-                    let g1 = |x: f64| 2.0 * x / (x + (a2 + (1.0 - a2) * x * x).sqrt());
-                    (d, g1(nl) * g1(nv))
+                    (
+                        trowbridge_reitz(nh, a2),
+                        smith_g1(nl, a2) * smith_g1(nv, a2),
+                    )
                 };
-                mul(had(i, f), ks * PI * d * g / (4.0 * nv))
+                mul(had(i, schlick(cs, vh)), ks * PI * d * g / (4.0 * nv))
             };
             [ambient, diffuse, spec]
         }
         LightingModel::Ward => {
             let s = if seen {
-                let a2 = rough * rough;
-                let tan2 = (1.0 - nh * nh) / (nh * nh);
-                nl * (-tan2 / a2).exp() / (4.0 * a2 * (nl * nv).sqrt())
+                ward_lobe(nl, nv, nh, rough)
             } else {
                 0.0
             };
             [ambient, diffuse, mul(ics, ks * s)]
         }
         LightingModel::Toon => {
-            let bands = m.bands as f64;
-            let q = (bands - 1.0).min((nl.max(0.0) * bands).floor()) / (bands - 1.0);
-            let on = seen && pow(nh, alpha) >= 0.5;
+            let q = toon_band(nl, m.bands);
+            let on = seen && power(nh, alpha) >= 0.5;
             let spec = if on { mul(ics, ks) } else { zero };
             [ambient, mul(icb, kd * q), spec]
         }
         LightingModel::Gooch => {
             let t = (1.0 + nl) / 2.0;
-            let cool = add(unit(m.cool_colour.to_array()), mul(cb, 0.2));
-            let warm = add(unit(m.warm_colour.to_array()), mul(cb, 0.6));
+            let (cool, warm) = gooch_tones(m);
             let tone = had(add(mul(cool, 1.0 - t), mul(warm, t)), i);
-            let s = if seen { pow(rv, alpha) } else { 0.0 };
+            let s = if seen { power(rv, alpha) } else { 0.0 };
             [zero, tone, mul(ics, ks * s)]
         }
     };
