@@ -1,23 +1,16 @@
 //! `lightlab check` and `lightlab init`, run as the built binary.
 
 use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 
-const BIN: &str = env!("CARGO_BIN_EXE_lightlab");
+mod common;
 
-/// A fresh scratch directory for one test.
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("cli_check")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
+use common::{at, code, root, run, stderr, stdout, Scratch, BIN};
 
-/// Runs the binary with `args` in `dir`, stdin fed `input` (never a terminal).
-fn run_in(dir: &Path, args: &[&str], input: &str) -> Output {
+/// Runs the binary with `args` in `dir`, stdin a pipe fed `input` (never
+/// a terminal).
+fn run_answering(dir: &Path, args: &[&str], input: &str) -> Output {
     let mut child = Command::new(BIN)
         .args(args)
         .current_dir(dir)
@@ -42,22 +35,6 @@ fn feed(child: &mut std::process::Child, input: &str) {
     }
 }
 
-fn run(args: &[&str]) -> Output {
-    run_in(Path::new(env!("CARGO_MANIFEST_DIR")), args, "")
-}
-
-fn code(o: &Output) -> i32 {
-    o.status.code().expect("exited normally")
-}
-
-fn stdout(o: &Output) -> String {
-    String::from_utf8(o.stdout.clone()).unwrap()
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8(o.stderr.clone()).unwrap()
-}
-
 /// The problem lines of stderr (snippet lines, starting `    |`, left out).
 fn problem_lines(o: &Output) -> Vec<String> {
     stderr(o)
@@ -67,20 +44,11 @@ fn problem_lines(o: &Output) -> Vec<String> {
         .collect()
 }
 
-/// 1-based line and column (characters) of `needle` in `text`.
-fn at(text: &str, needle: &str) -> (usize, usize) {
-    let byte = text.find(needle).unwrap();
-    let before = &text[..byte];
-    let line = before.matches('\n').count() + 1;
-    let start = before.rfind('\n').map_or(0, |i| i + 1);
-    (line, text[start..byte].chars().count() + 1)
-}
-
 // ---------------------------------------------------------------- check
 
 #[test]
 fn check_valid_scene_prints_ok_and_a_summary() {
-    let o = run(&["check", "tests/data/full-example.json"]);
+    let o = run(root(), &["check", "tests/data/full-example.json"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let out = stdout(&o);
     assert_eq!(out.lines().count(), 1, "{out}");
@@ -101,7 +69,7 @@ fn check_valid_scene_prints_ok_and_a_summary() {
     assert_eq!(stderr(&o), "");
 
     // The seed's example (trailing commas) is fine too.
-    let o = run(&["check", "tests/data/valid-AllInputs.json"]);
+    let o = run(root(), &["check", "tests/data/valid-AllInputs.json"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let line = stdout(&o);
     assert!(line.starts_with("ok "), "{line}");
@@ -112,10 +80,10 @@ fn check_valid_scene_prints_ok_and_a_summary() {
 
 #[test]
 fn check_invalid_scene_lists_every_problem() {
-    let dir = scratch("invalid");
+    let dir = Scratch::new("invalid");
     let text = "{\n  \"Height\": 10, \"Width\": 120, \"Depth\": 10,\n  \"LightingModel\": \"Phong\", \"ShadingModel\": \"Flat\",\n  \"Object\": [\n    {\"type\": \"sphere\", \"postion\": [5, 1, 5], \"base_colour\": [0, 0, 999]}\n  ],\n  \"Observer\": {\"fov\": \"wide\"}\n}\n";
     std::fs::write(dir.join("bad.json"), text).unwrap();
-    let o = run_in(&dir, &["check", "bad.json"], "");
+    let o = run(&dir, &["check", "bad.json"]);
     assert_eq!(code(&o), 2);
     assert_eq!(stdout(&o), "");
     let lines = problem_lines(&o);
@@ -167,7 +135,7 @@ fn check_invalid_scene_lists_every_problem() {
 
 #[test]
 fn check_parse_error_shows_the_line() {
-    let o = run(&["check", "tests/data/valid-MissingData.json"]);
+    let o = run(root(), &["check", "tests/data/valid-MissingData.json"]);
     assert_eq!(code(&o), 2);
     let err = stderr(&o);
     let mut lines = err.lines();
@@ -182,7 +150,7 @@ fn check_parse_error_shows_the_line() {
 
 #[test]
 fn check_missing_models_and_size_without_a_terminal() {
-    let dir = scratch("missing");
+    let dir = Scratch::new("missing");
     std::fs::write(
         dir.join("scene.json"),
         "{\"Object\": {\"type\": \"cube\", \"position\": [1, 1, 1]}}",
@@ -194,7 +162,7 @@ fn check_missing_models_and_size_without_a_terminal() {
     // child that has exited without reading: what a fast child always does.
     let flood = "y\n".repeat(1 << 19);
     for input in ["", "y\n", flood.as_str()] {
-        let o = run_in(&dir, &["check", "scene.json"], input);
+        let o = run_answering(&dir, &["check", "scene.json"], input);
         assert_eq!(code(&o), 2, "{}", stderr(&o));
         assert_eq!(stdout(&o), "");
         let lines = problem_lines(&o);
@@ -217,7 +185,7 @@ fn check_missing_models_and_size_without_a_terminal() {
         "{\"Height\": 5, \"Width\": 5, \"Depth\": 5, \"LightingModel\": \"Phong\"}",
     )
     .unwrap();
-    let o = run_in(&dir, &["check", "one.json"], "");
+    let o = run(&dir, &["check", "one.json"]);
     assert_eq!(code(&o), 2);
     let lines = problem_lines(&o);
     assert_eq!(lines.len(), 1, "{lines:?}");
@@ -229,7 +197,7 @@ fn check_missing_models_and_size_without_a_terminal() {
     assert!(lines[0].contains("--defaults"));
 
     // With --defaults the defaults are used.
-    let o = run_in(&dir, &["check", "--defaults", "scene.json"], "");
+    let o = run(&dir, &["check", "--defaults", "scene.json"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let line = stdout(&o);
     assert!(line.starts_with("ok scene.json: room 10x10x10"), "{line}");
@@ -247,7 +215,7 @@ fn check_missing_fields_asks_on_a_terminal() {
         eprintln!("skipped: needs util-linux `script` for a pseudo-terminal");
         return;
     }
-    let dir = scratch("terminal");
+    let dir = Scratch::new("terminal");
     std::fs::write(
         dir.join("scene.json"),
         "{\"Width\": 4, \"Object\": {\"type\": \"cube\", \"position\": [1, 1, 1]}}",
@@ -284,9 +252,9 @@ fn check_missing_fields_asks_on_a_terminal() {
 
 #[test]
 fn check_file_level_errors() {
-    let dir = scratch("files");
+    let dir = Scratch::new("files");
     // Nonexistent: INVALID_FILE_NAME, an "other failure" (exit 1).
-    let o = run_in(&dir, &["check", "nowhere.json"], "");
+    let o = run(&dir, &["check", "nowhere.json"]);
     assert_eq!(code(&o), 1);
     assert!(
         stderr(&o).starts_with("INVALID_FILE_NAME nowhere.json: "),
@@ -295,7 +263,7 @@ fn check_file_level_errors() {
     );
     // A directory.
     std::fs::create_dir(dir.join("folder.json")).unwrap();
-    let o = run_in(&dir, &["check", "folder.json"], "");
+    let o = run(&dir, &["check", "folder.json"]);
     assert_eq!(code(&o), 2);
     assert!(
         stderr(&o).starts_with("INVALID_FILE_TYPE folder.json: "),
@@ -304,7 +272,7 @@ fn check_file_level_errors() {
     );
     // A binary file.
     std::fs::write(dir.join("image.json"), b"\x89PNG\r\n\x1a\n\0\0\0\rIHDR").unwrap();
-    let o = run_in(&dir, &["check", "image.json"], "");
+    let o = run(&dir, &["check", "image.json"]);
     assert_eq!(code(&o), 2);
     assert!(
         stderr(&o).starts_with("INVALID_FILE_TYPE image.json: "),
@@ -313,7 +281,7 @@ fn check_file_level_errors() {
     );
     // A document that is not JSON.
     std::fs::write(dir.join("notes.json"), "Height: 10\nWidth: 10\n").unwrap();
-    let o = run_in(&dir, &["check", "notes.json"], "");
+    let o = run(&dir, &["check", "notes.json"]);
     assert_eq!(code(&o), 2);
     assert!(
         stderr(&o).starts_with("INVALID_FILE_TYPE notes.json:1:1: "),
@@ -323,7 +291,7 @@ fn check_file_level_errors() {
     // Empty and whitespace-only.
     for (name, content) in [("empty.json", ""), ("blank.json", "  \n\t\n")] {
         std::fs::write(dir.join(name), content).unwrap();
-        let o = run_in(&dir, &["check", name], "");
+        let o = run(&dir, &["check", name]);
         assert_eq!(code(&o), 2);
         assert!(
             stderr(&o).starts_with(&format!("FILE_EMPTY {name}: ")),
@@ -337,15 +305,15 @@ fn check_file_level_errors() {
 
 #[test]
 fn init_writes_a_scene_that_check_accepts() {
-    let dir = scratch("init");
-    let o = run_in(&dir, &["init", "scene.json"], "");
+    let dir = Scratch::new("init");
+    let o = run(&dir, &["init", "scene.json"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let text = std::fs::read_to_string(dir.join("scene.json")).unwrap();
     // Indented, readable JSON.
     assert!(text.starts_with("{\n  \""), "{text}");
     serde_json::from_str::<serde_json::Value>(&text).expect("plain JSON");
     // No --defaults needed: every key is written.
-    let o = run_in(&dir, &["check", "scene.json"], "");
+    let o = run(&dir, &["check", "scene.json"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let line = stdout(&o);
     assert!(line.starts_with("ok scene.json: room 10x10x10"), "{line}");
@@ -363,10 +331,10 @@ fn init_writes_a_scene_that_check_accepts() {
 
 #[test]
 fn init_refuses_an_existing_file_unless_forced() {
-    let dir = scratch("init-existing");
+    let dir = Scratch::new("init-existing");
     let path = dir.join("mine.json");
     std::fs::write(&path, "my own scene, keep me").unwrap();
-    let o = run_in(&dir, &["init", "mine.json"], "");
+    let o = run(&dir, &["init", "mine.json"]);
     assert_eq!(code(&o), 1);
     assert!(
         stderr(&o).starts_with("INVALID_FILE_NAME mine.json: "),
@@ -379,7 +347,7 @@ fn init_refuses_an_existing_file_unless_forced() {
         "my own scene, keep me"
     );
 
-    let o = run_in(&dir, &["init", "--force", "mine.json"], "");
+    let o = run(&dir, &["init", "--force", "mine.json"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     assert_eq!(
         std::fs::read_to_string(&path).unwrap(),
@@ -394,7 +362,7 @@ fn init_refuses_an_existing_file_unless_forced() {
 
     // A directory is never replaced.
     std::fs::create_dir(dir.join("sub")).unwrap();
-    let o = run_in(&dir, &["init", "--force", "sub"], "");
+    let o = run(&dir, &["init", "--force", "sub"]);
     assert_eq!(code(&o), 1);
     assert!(
         stderr(&o).starts_with("INVALID_FILE_NAME sub: "),

@@ -7,10 +7,12 @@
 //! standard output that goes away ends a command quietly, with 0.
 
 use std::fs;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 use std::process::{Command, Output, Stdio};
 
-const BIN: &str = env!("CARGO_BIN_EXE_lightlab");
+mod common;
+
+use common::{run, Scratch, BIN};
 
 /// A scene whose only problem is an object outside the room.
 const BAD_SCENE: &str = r#"{
@@ -19,40 +21,12 @@ const BAD_SCENE: &str = r#"{
   "Object": {"type": "sphere", "position": [50, 1, 5]}
 }"#;
 
-struct Dir(PathBuf);
-
-impl Dir {
-    fn new(tag: &str) -> Dir {
-        let p = std::env::temp_dir().join(format!("lightlab-exit-{tag}-{}", std::process::id()));
-        let _ = fs::remove_dir_all(&p);
-        fs::create_dir_all(p.join("a-dir")).unwrap();
-        fs::write(p.join("bad.json"), BAD_SCENE).unwrap();
-        Dir(p)
-    }
-
-    fn entries(&self) -> Vec<String> {
-        let mut v: Vec<String> = fs::read_dir(&self.0)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect();
-        v.sort();
-        v
-    }
-}
-
-impl Drop for Dir {
-    fn drop(&mut self) {
-        let _ = fs::remove_dir_all(&self.0);
-    }
-}
-
-fn run(dir: &Path, args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(dir)
-        .stdin(Stdio::null())
-        .output()
-        .expect("run lightlab")
+/// A scratch folder holding a folder `a-dir` and the scene `bad.json`.
+fn fixture(tag: &str) -> Scratch {
+    let dir = Scratch::new(tag);
+    fs::create_dir_all(dir.join("a-dir")).unwrap();
+    fs::write(dir.join("bad.json"), BAD_SCENE).unwrap();
+    dir
 }
 
 /// (arguments, exit status, text the error must hold).
@@ -252,7 +226,7 @@ const CASES: &[Case] = &[
 
 #[test]
 fn every_subcommand_exits_as_the_readme_says() {
-    let dir = Dir::new("table");
+    let dir = fixture("table");
     let before = dir.entries();
     let mut failures = Vec::new();
     for (args, status, says) in CASES {
@@ -278,7 +252,7 @@ fn every_subcommand_exits_as_the_readme_says() {
 
 #[test]
 fn a_port_in_use_is_exit_1() {
-    let dir = Dir::new("port");
+    let dir = fixture("port");
     let busy = std::net::TcpListener::bind("127.0.0.1:0").unwrap();
     let port = busy.local_addr().unwrap().port().to_string();
     let out = run(&dir.0, &["serve", "--host", "127.0.0.1", "--port", &port]);
@@ -288,7 +262,7 @@ fn a_port_in_use_is_exit_1() {
 
 #[test]
 fn problems_of_several_flags_are_reported_together() {
-    let dir = Dir::new("together");
+    let dir = fixture("together");
     let out = run(&dir.0, &["render", "--size", "0x10", "-o", "out.jpg"]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
@@ -386,7 +360,7 @@ fn closed_pipe() -> Stdio {
 
 #[test]
 fn a_reader_that_has_gone_ends_the_output_quietly_with_exit_0() {
-    let dir = Dir::new("gone");
+    let dir = fixture("gone");
     for (args, out) in run_printing(&dir.0, closed_pipe) {
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(0), "{args}: {err}");
@@ -403,7 +377,7 @@ fn a_reader_that_has_gone_ends_the_output_quietly_with_exit_0() {
 #[cfg(target_os = "linux")]
 #[test]
 fn standard_output_that_cannot_be_written_is_exit_1() {
-    let dir = Dir::new("full");
+    let dir = fixture("full");
     let full = || Stdio::from(fs::File::create("/dev/full").expect("/dev/full"));
     for (args, out) in run_printing(&dir.0, full) {
         let err = String::from_utf8_lossy(&out.stderr);
@@ -418,7 +392,7 @@ fn standard_output_that_cannot_be_written_is_exit_1() {
 
 #[test]
 fn a_standard_error_that_cannot_be_written_leaves_the_exit_code_as_it_is() {
-    let dir = Dir::new("err-gone");
+    let dir = fixture("err-gone");
     let cases: &[(&[&str], i32)] = &[
         (&["render", "--size", "0x10"], 2),
         (&["check", "missing.json"], 1),

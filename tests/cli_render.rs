@@ -2,71 +2,16 @@
 //! limits, write failures and writes killed midway (docs/MODELS.md#camera, docs/SCENE_FORMAT.md#error-codes).
 
 use std::fs;
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::path::Path;
+use std::process::Command;
 
-const BIN: &str = env!("CARGO_BIN_EXE_lightlab");
+mod common;
 
-/// A fresh directory under the system temp dir, removed when dropped.
-struct TempDir(PathBuf);
-
-impl TempDir {
-    fn new(tag: &str) -> TempDir {
-        static N: AtomicUsize = AtomicUsize::new(0);
-        let n = N.fetch_add(1, Ordering::SeqCst);
-        let p = std::env::temp_dir().join(format!("lightlab-cli-{tag}-{}-{n}", std::process::id()));
-        let _ = fs::remove_dir_all(&p);
-        fs::create_dir_all(&p).unwrap();
-        TempDir(p)
-    }
-    fn path(&self) -> &Path {
-        &self.0
-    }
-    fn join(&self, name: &str) -> PathBuf {
-        self.0.join(name)
-    }
-    /// Names of the entries in the directory, sorted.
-    fn entries(&self) -> Vec<String> {
-        let mut v: Vec<String> = fs::read_dir(&self.0)
-            .unwrap()
-            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-            .collect();
-        v.sort();
-        v
-    }
-}
-
-impl Drop for TempDir {
-    fn drop(&mut self) {
-        let _ = set_mode(&self.0, 0o755);
-        let _ = fs::remove_dir_all(&self.0);
-    }
-}
+use common::{code, run, stderr, Scratch, BIN};
 
 fn set_mode(p: &Path, mode: u32) -> std::io::Result<()> {
     use std::os::unix::fs::PermissionsExt;
     fs::set_permissions(p, fs::Permissions::from_mode(mode))
-}
-
-/// Runs `lightlab` with `args` in `dir`, stdin closed (not a terminal).
-fn run(dir: &Path, args: &[&str]) -> Output {
-    Command::new(BIN)
-        .args(args)
-        .current_dir(dir)
-        .stdin(std::process::Stdio::null())
-        .output()
-        .expect("run lightlab")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn code(o: &Output) -> i32 {
-    o.status
-        .code()
-        .unwrap_or_else(|| panic!("killed by a signal: {:?}\n{}", o.status, stderr(o)))
 }
 
 /// Decodes a PNG file: (width, height, RGB bytes).
@@ -97,7 +42,7 @@ fn scene_with_object(object: &str) -> String {
 
 #[test]
 fn render_writes_lightlab_png_of_800x600() {
-    let dir = TempDir::new("default");
+    let dir = Scratch::new("default");
     let out = run(dir.path(), &["render"]);
     assert_eq!(code(&out), 0, "{}", stderr(&out));
     assert_eq!(
@@ -115,7 +60,7 @@ fn render_writes_lightlab_png_of_800x600() {
 
 #[test]
 fn output_name_and_size_are_respected() {
-    let dir = TempDir::new("size");
+    let dir = Scratch::new("size");
     let out = run(
         dir.path(),
         &["render", "-o", "out.png", "--size", "320x240"],
@@ -161,7 +106,7 @@ fn output_name_and_size_are_respected() {
 
 #[test]
 fn existing_output_needs_force() {
-    let dir = TempDir::new("force");
+    let dir = Scratch::new("force");
     let old = b"not a picture, but someone's file\n".to_vec();
     fs::write(dir.join("out.png"), &old).unwrap();
     let out = run(dir.path(), &["render", "-o", "out.png", "--size", "64x48"]);
@@ -193,7 +138,7 @@ fn existing_output_needs_force() {
 
 #[test]
 fn size_above_8192_is_image_too_large() {
-    let dir = TempDir::new("large");
+    let dir = Scratch::new("large");
     for size in ["9000x10", "10x9000", "8193x8193", "99999999999x1"] {
         let out = run(dir.path(), &["render", "--size", size]);
         assert_eq!(code(&out), 2, "{size}: {}", stderr(&out));
@@ -219,7 +164,7 @@ fn size_above_8192_is_image_too_large() {
 
 #[test]
 fn tessellation_over_the_bound_is_a_clear_error() {
-    let dir = TempDir::new("detail");
+    let dir = Scratch::new("detail");
     // docs/SCENE_FORMAT.md: no shape exceeds 2 million triangles; each shape's largest
     // detail stays under it and one more is refused.
     for (shape, detail) in [
@@ -253,7 +198,7 @@ fn tessellation_over_the_bound_is_a_clear_error() {
 /// the machine.
 #[test]
 fn many_objects_at_the_largest_detail_are_refused_not_killed() {
-    let dir = TempDir::new("total");
+    let dir = Scratch::new("total");
     let mut objects = Vec::new();
     for k in 0..64 {
         let (x, z) = (1.0 + (k % 8) as f64, 1.0 + (k / 8) as f64);
@@ -280,7 +225,7 @@ fn many_objects_at_the_largest_detail_are_refused_not_killed() {
 
 #[test]
 fn write_failures_leave_no_file_behind() {
-    let dir = TempDir::new("readonly");
+    let dir = Scratch::new("readonly");
     let ro = dir.join("ro");
     fs::create_dir(&ro).unwrap();
     set_mode(&ro, 0o555).unwrap();
@@ -360,7 +305,7 @@ fn write_failures_leave_no_file_behind() {
 
 #[test]
 fn unknown_model_names_list_the_allowed_values() {
-    let dir = TempDir::new("bogus");
+    let dir = Scratch::new("bogus");
     let out = run(dir.path(), &["render", "--lighting", "bogus"]);
     assert_eq!(code(&out), 2);
     let err = stderr(&out);
@@ -431,7 +376,7 @@ fn kill_mid_write(dir: &Path, args: &[&str], portable: bool) {
 
 #[test]
 fn a_write_killed_midway_leaves_no_file_and_no_temporary_file() {
-    let dir = TempDir::new("kill");
+    let dir = Scratch::new("kill");
     // A new picture: nothing at all is left.
     kill_mid_write(
         dir.path(),
@@ -462,7 +407,7 @@ fn a_temporary_file_left_by_a_killed_write_is_removed_by_the_next() {
     // The portable path (a named temporary file, used where there are no
     // unnamed files) can leave `.NAME.PID.tmp` when killed; the next write
     // of that file removes it, as its process no longer exists.
-    let dir = TempDir::new("sweep");
+    let dir = Scratch::new("sweep");
     kill_mid_write(
         dir.path(),
         &["render", "-o", "p.png", "--size", "64x48"],
@@ -500,7 +445,7 @@ fn a_temporary_file_left_by_a_killed_write_is_removed_by_the_next() {
 
 #[test]
 fn an_output_that_is_a_directory_or_of_another_format_is_refused_at_once() {
-    let dir = TempDir::new("outputs");
+    let dir = Scratch::new("outputs");
     fs::create_dir(dir.join("somedir")).unwrap();
     // A directory: said at once, with or without --force; never "exists".
     for force in [false, true] {

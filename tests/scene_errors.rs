@@ -3,11 +3,14 @@
 //! column. Expected positions are found by searching the test's own text,
 //! not taken from the reader.
 
+mod common;
+
 use std::collections::BTreeSet;
-use std::path::PathBuf;
 
 use lightlab::io::{load_scene, parse_scene, Missing};
 use lightlab::{Error, ErrorCode, Problem};
+
+use common::{at, at_nth, data, root, Scratch};
 
 // ---------------------------------------------------------------- helpers
 
@@ -58,24 +61,6 @@ fn refuse(text: &str) -> Error {
     }
 }
 
-/// 1-based line and column (in characters) of the `nth` (0-based)
-/// occurrence of `needle` in `text`.
-fn at_nth(text: &str, needle: &str, nth: usize) -> (usize, usize) {
-    let byte = text
-        .match_indices(needle)
-        .nth(nth)
-        .unwrap_or_else(|| panic!("{needle:?} not in the text"))
-        .0;
-    let before = &text[..byte];
-    let line = before.matches('\n').count() + 1;
-    let line_start = before.rfind('\n').map_or(0, |i| i + 1);
-    (line, text[line_start..byte].chars().count() + 1)
-}
-
-fn at(text: &str, needle: &str) -> (usize, usize) {
-    at_nth(text, needle, 0)
-}
-
 fn pos(p: &Problem) -> Option<(usize, usize)> {
     Some((p.line?, p.column?))
 }
@@ -103,23 +88,6 @@ fn accept(text: &str) -> lightlab::Scene {
         .unwrap_or_else(|e| panic!("refused:\n{text}\n{e}"))
 }
 
-fn data(name: &str) -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data")
-        .join(name);
-    std::fs::read_to_string(path).unwrap()
-}
-
-/// A fresh path in the test scratch directory.
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("scene_errors");
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
-    let _ = std::fs::remove_file(&path);
-    let _ = std::fs::remove_dir_all(&path);
-    path
-}
-
 fn load_refused(path: &std::path::Path) -> Error {
     match load_scene(path, Missing::Refuse) {
         Ok(s) => panic!("accepted {}: {s:?}", path.display()),
@@ -138,7 +106,8 @@ fn the_base_scene_is_valid() {
 
 #[test]
 fn nonexistent_file_is_invalid_file_name() {
-    let path = scratch("no-such-scene.json");
+    let dir = Scratch::new("no-such-scene");
+    let path = dir.join("no-such-scene.json");
     let err = load_refused(&path);
     assert_eq!(err.problems.len(), 1);
     let p = &err.problems[0];
@@ -149,7 +118,8 @@ fn nonexistent_file_is_invalid_file_name() {
 
 #[test]
 fn directory_is_invalid_file_type() {
-    let path = scratch("a-directory.json");
+    let dir = Scratch::new("a-directory");
+    let path = dir.join("a-directory.json");
     std::fs::create_dir_all(&path).unwrap();
     let err = load_refused(&path);
     assert_eq!(err.code(), ErrorCode::InvalidFileType, "{err}");
@@ -160,7 +130,8 @@ fn directory_is_invalid_file_type() {
 #[test]
 fn binary_file_is_invalid_file_type() {
     // The first bytes of a PNG file.
-    let path = scratch("picture.json");
+    let dir = Scratch::new("picture");
+    let path = dir.join("picture.json");
     std::fs::write(
         &path,
         b"\x89PNG\r\n\x1a\n\x00\x00\x00\rIHDR\x00\x00\x03\x20\x00\x00\x02\x58",
@@ -173,7 +144,8 @@ fn binary_file_is_invalid_file_type() {
 
 #[test]
 fn non_utf8_file_is_invalid_file_type() {
-    let path = scratch("latin1.json");
+    let dir = Scratch::new("latin1");
+    let path = dir.join("latin1.json");
     std::fs::write(&path, b"{\"Height\": 10, \"name\": \"caf\xe9\"}").unwrap();
     assert_eq!(load_refused(&path).code(), ErrorCode::InvalidFileType);
 }
@@ -203,19 +175,21 @@ fn non_json_documents_are_invalid_file_type() {
         assert_eq!(pos(p), Some(at(text, starts)), "{text:?}: {p}");
     }
     // The same through a file.
-    let path = scratch("notes.json");
+    let dir = Scratch::new("notes");
+    let path = dir.join("notes.json");
     std::fs::write(&path, "Height = 10\n").unwrap();
     assert_eq!(load_refused(&path).code(), ErrorCode::InvalidFileType);
 }
 
 #[test]
 fn empty_and_whitespace_only_files_are_file_empty() {
+    let dir = Scratch::new("empty");
     for (name, content) in [
         ("empty.json", ""),
         ("blank.json", " \n\t\r\n  \n"),
         ("bom.json", "\u{feff}"),
     ] {
-        let path = scratch(name);
+        let path = dir.join(name);
         std::fs::write(&path, content).unwrap();
         let err = load_refused(&path);
         assert_eq!(err.problems.len(), 1, "{name}: {err}");
@@ -252,7 +226,7 @@ fn missing_data_file_is_parse_error_at_its_line_and_column() {
         Some("\"ShadingModel\" : ,")
     );
     // And through the loader, with the file name.
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/valid-MissingData.json");
+    let path = root().join("tests/data/valid-MissingData.json");
     let err = load_refused(&path);
     assert_eq!(err.code(), ErrorCode::ParseError);
     assert_eq!(err.problems[0].line, Some(36));
@@ -1363,7 +1337,8 @@ const NOT_FROM_SCENE_FILES: &[ErrorCode] = &[
 
 #[test]
 fn every_scene_file_code_is_produced() {
-    let dir = scratch("dir-for-coverage");
+    let scratch = Scratch::new("coverage");
+    let dir = scratch.join("dir-for-coverage");
     std::fs::create_dir_all(&dir).unwrap();
     let mut seen: BTreeSet<&'static str> = BTreeSet::new();
     let mut note = |e: Error| {
@@ -1371,7 +1346,7 @@ fn every_scene_file_code_is_produced() {
             seen.insert(p.code.as_str());
         }
     };
-    note(load_refused(&scratch("missing.json")));
+    note(load_refused(&scratch.join("missing.json")));
     note(load_refused(&dir));
     let texts = [
         String::new(),

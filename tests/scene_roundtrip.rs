@@ -2,7 +2,7 @@
 //! shape, light type, model, colour and float; the default scene matches
 //! docs/SCENE_FORMAT.md#the-default-scene and its saved file loads without asking for anything.
 
-use std::path::PathBuf;
+mod common;
 
 use glam::Vec3;
 use lightlab::io::{parse_scene, Missing};
@@ -14,6 +14,8 @@ use lightlab::scene::{
 use lightlab::Scene;
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
+
+use common::{dot, len, norm, sub, v as f, Scratch};
 
 // ------------------------------------------------------------ strategies
 
@@ -273,18 +275,11 @@ proptest! {
     }
 }
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("scene_roundtrip");
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(name);
-    let _ = std::fs::remove_file(&path);
-    path
-}
-
 #[test]
 fn save_and_load_through_a_file() {
     let mut runner = proptest::test_runner::TestRunner::deterministic();
-    let path = scratch("generated.json");
+    let dir = Scratch::new("generated");
+    let path = dir.join("generated.json");
     for _ in 0..50 {
         let s = scene().new_tree(&mut runner).unwrap().current();
         s.save(&path, true).unwrap();
@@ -344,7 +339,8 @@ fn saved_default_scene_loads_without_asking() {
     let text = Scene::default().to_json_string();
     let back = parse_scene(&text, None, Missing::Refuse).unwrap();
     assert_eq!(back, Scene::default());
-    let path = scratch("default.json");
+    let dir = Scratch::new("default");
+    let path = dir.join("default.json");
     Scene::default().save(&path, false).unwrap();
     assert_eq!(
         lightlab::io::load_scene(&path, Missing::Refuse).unwrap(),
@@ -411,22 +407,6 @@ fn saved_file_uses_the_spec_keys() {
 
 // ------------------------------------------------- the default scene (docs/SCENE_FORMAT.md#the-default-scene)
 
-fn f(v: Vec3) -> [f64; 3] {
-    [v.x as f64, v.y as f64, v.z as f64]
-}
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn len(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-fn norm(a: [f64; 3]) -> [f64; 3] {
-    let l = len(a);
-    [a[0] / l, a[1] / l, a[2] / l]
-}
 fn angle_deg(a: [f64; 3], b: [f64; 3]) -> f64 {
     dot(norm(a), norm(b)).clamp(-1.0, 1.0).acos().to_degrees()
 }
