@@ -5,9 +5,7 @@
 
 mod common;
 
-use std::process::Command;
-
-use common::{model_colour, V};
+use common::{model_colour, root, run, V};
 use lightlab::albedo::{albedo, albedo_curves, INCIDENCES};
 use lightlab::lobe::LobeParams;
 use lightlab::scene::LightingModel;
@@ -97,17 +95,17 @@ fn every_model_matches_an_independent_quadrature() {
 
 #[test]
 fn json_has_one_entry_per_model_and_degree() {
-    let out = Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .args([
+    let out = run(
+        root(),
+        &[
             "albedo",
             "--lighting",
             "lambert,ggx",
             "--roughness",
             "0.3",
             "--json",
-        ])
-        .output()
-        .unwrap();
+        ],
+    );
     assert!(
         out.status.success(),
         "{}",
@@ -127,10 +125,7 @@ fn json_has_one_entry_per_model_and_degree() {
     };
     assert!((ggx30 - albedo(LightingModel::Ggx, &params, 30.0) as f64).abs() < 1e-6);
     // Bad input names the flag.
-    let bad = Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .args(["albedo", "--roughness", "2"])
-        .output()
-        .unwrap();
+    let bad = run(root(), &["albedo", "--roughness", "2"]);
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--roughness"));
 }

@@ -2,12 +2,14 @@
 //! asks for, the case filter, the instruction-set choice and its errors.
 //! (Times are printed, never asserted: machines here are shared.)
 
-use std::process::{Command, Output};
+mod common;
 
-const BIN: &str = env!("CARGO_BIN_EXE_lightlab");
+use std::process::Output;
+
+use common::{root, run};
 
 fn bench(args: &[&str]) -> Output {
-    Command::new(BIN).arg("bench").args(args).output().unwrap()
+    run(root(), &[&["bench"], args].concat())
 }
 
 fn json(o: &Output) -> Vec<serde_json::Value> {

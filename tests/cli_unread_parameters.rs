@@ -4,29 +4,19 @@
 //! flag, its value and the models that do read it, and no file written.
 //! Which model reads what is from docs/MODELS.md's parameter lists.
 
-use std::process::Command;
+mod common;
 
+use common::{code, run, stderr, stdout, Scratch};
+
+/// Runs `lightlab` in `dir`: the exit status and all it printed.
 fn lightlab(dir: &std::path::Path, args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .unwrap();
-    let text =
-        String::from_utf8_lossy(&out.stdout).to_string() + &String::from_utf8_lossy(&out.stderr);
-    (out.status.code().unwrap_or(-1), text)
-}
-
-fn scratch(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("lightlab-unread-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    let out = run(dir, args);
+    (code(&out), stdout(&out) + &stderr(&out))
 }
 
 #[test]
 fn a_parameter_no_plotted_model_reads_is_refused() {
-    let dir = scratch("refused");
+    let dir = Scratch::new("refused");
     for (args, flag, value) in [
         (
             &["lobe", "--lighting", "ggx", "--alpha", "10,100"][..],
@@ -65,7 +55,7 @@ fn a_parameter_no_plotted_model_reads_is_refused() {
 
 #[test]
 fn a_parameter_one_plotted_model_reads_is_taken() {
-    let dir = scratch("taken");
+    let dir = Scratch::new("taken");
     for args in [
         &[
             "lobe",

@@ -1,12 +1,16 @@
 //! The contact sheet: layout, labels, and every panel equal to the separate
 //! render of its models.
 
+mod common;
+
 use lightlab::compare::{
     compare, compare_with_overlay, CompareBy, GAP, LABEL_BACKGROUND, LABEL_HEIGHT,
 };
 use lightlab::render::{Channel, Renderer, View};
 use lightlab::scene::{LightingModel, ShadingModel};
 use lightlab::{render, Image, RenderOptions, Scene};
+
+use common::{run, Scratch};
 
 const W: u32 = 120;
 const H: u32 = 90;
@@ -178,18 +182,13 @@ fn the_overlay_draws_on_panels_only() {
 
 #[test]
 fn the_command_writes_the_sheet_and_never_overwrites() {
-    let dir = std::env::temp_dir().join(format!("lightlab-compare-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = Scratch::new("compare");
     let out = dir.join("grid.png");
-    let _ = std::fs::remove_file(&out);
     let run = |extra: &[&str]| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
-            .args(["compare", "-o"])
-            .arg(&out)
-            .args(["--by", "shading", "--size", "40x30"])
-            .args(extra)
-            .output()
-            .unwrap()
+        let args = [
+            "compare", "-o", "grid.png", "--by", "shading", "--size", "40x30",
+        ];
+        run(&dir, &[&args[..], extra].concat())
     };
     let first = run(&[]);
     assert!(
@@ -205,7 +204,6 @@ fn the_command_writes_the_sheet_and_never_overwrites() {
     assert!(run(&["--force"]).status.success());
     let bad = run(&["--force", "--overlay", "nope"]);
     assert_eq!(bad.status.code(), Some(2));
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
@@ -218,8 +216,7 @@ fn the_command_names_the_sheet_size_and_the_largest_panel() {
             rows * (LABEL_HEIGHT + h) + (rows - 1) * GAP,
         )
     };
-    let dir = std::env::temp_dir().join(format!("lightlab-sheet-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = Scratch::new("sheet");
     for (by, flag) in [
         (CompareBy::Lighting, "lighting"),
         (CompareBy::Shading, "shading"),
@@ -237,11 +234,10 @@ fn the_command_names_the_sheet_size_and_the_largest_panel() {
             .unwrap();
         for (w, h) in [(max_w + 1, 10), (10, max_h + 1), (8192, 8192)] {
             let size = format!("{w}x{h}");
-            let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
-                .args(["compare", "--by", flag, "--size", &size, "-o"])
-                .arg(dir.join("sheet.png"))
-                .output()
-                .unwrap();
+            let out = run(
+                &dir,
+                &["compare", "--by", flag, "--size", &size, "-o", "sheet.png"],
+            );
             let err = String::from_utf8_lossy(&out.stderr);
             assert_eq!(out.status.code(), Some(2), "{flag} {size}: {err}");
             let (sw, sh) = sheet(cols, rows, w, h);
@@ -255,7 +251,6 @@ fn the_command_names_the_sheet_size_and_the_largest_panel() {
         }
     }
     assert!(!dir.join("sheet.png").exists());
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 /// Whether `word`, drawn at scale 1 in the label colours, appears in

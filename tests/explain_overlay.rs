@@ -2,6 +2,8 @@
 //! the vectors of an explained point drawn from that point in their screen
 //! directions; and the `explain` command's output.
 
+mod common;
+
 use glam::Vec3;
 use lightlab::explain::{explain, overlay, OverlayStyle};
 use lightlab::scene::*;
@@ -144,8 +146,7 @@ fn vectors_start_at_the_point_and_follow_their_directions() {
 
 #[test]
 fn the_explain_command_prints_a_derivation_and_json() {
-    let bin = env!("CARGO_BIN_EXE_lightlab");
-    let run = |args: &[&str]| std::process::Command::new(bin).args(args).output().unwrap();
+    let run = |args: &[&str]| common::run(common::root(), args);
     let base = [
         "explain",
         "--pixel",

@@ -9,8 +9,7 @@
 //! locations that GLSL 3.30 leaves to the program (the page binds the
 //! blocks with `uniformBlockBinding`; varyings match by name).
 
-use std::path::Path;
-use std::process::Command;
+mod common;
 
 use lightlab::export::uniforms::{self, Field};
 use lightlab::export::{Export, GlslVersion};
@@ -18,9 +17,10 @@ use lightlab::render::Renderer;
 use lightlab::scene::{LightingModel, ShadingModel};
 use lightlab::{RenderOptions, Scene};
 
+use common::{data_scene, run, Scratch};
+
 fn trio() -> Scene {
-    Scene::load(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/export-trio.json"))
-        .expect("the trio scene loads")
+    data_scene("export-trio.json")
 }
 
 fn export(scene: &Scene, lighting: LightingModel, shading: ShadingModel) -> Export {
@@ -240,8 +240,7 @@ fn wgsl_layout_is_the_packed_layout() {
 
 #[test]
 fn the_obj_holds_the_scenes_triangles() {
-    let dir = std::env::temp_dir().join(format!("lightlab-export-obj-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = Scratch::new("obj");
     for (name, scene) in [("default", Scene::default()), ("trio", trio())] {
         let e = export(&scene, scene.lighting, scene.shading);
         let (obj, mtl) = e.obj(&format!("{name}.mtl"));
@@ -277,23 +276,13 @@ fn the_obj_holds_the_scenes_triangles() {
             assert!((kd[c] - want[c]).abs() < 1e-6);
         }
     }
-    std::fs::remove_dir_all(&dir).ok();
-}
-
-fn lightlab(args: &[&str], dir: &Path) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .args(args)
-        .current_dir(dir)
-        .output()
-        .expect("runs")
 }
 
 #[test]
 fn the_command_writes_each_format_and_refuses_what_it_cannot_honour() {
-    let dir = std::env::temp_dir().join(format!("lightlab-export-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = Scratch::new("cli");
     let ok = |args: &[&str], files: &[&str]| {
-        let out = lightlab(args, &dir);
+        let out = run(&dir, args);
         assert!(
             out.status.success(),
             "{args:?}: {}",
@@ -329,7 +318,7 @@ fn the_command_writes_each_format_and_refuses_what_it_cannot_honour() {
         .contains("mtllib e.mtl"));
 
     let refused = |args: &[&str], code: i32, says: &[&str]| {
-        let out = lightlab(args, &dir);
+        let out = run(&dir, args);
         let err = String::from_utf8_lossy(&out.stderr);
         assert_eq!(out.status.code(), Some(code), "{args:?}: {err}");
         for s in says {
@@ -377,5 +366,4 @@ fn the_command_writes_each_format_and_refuses_what_it_cannot_honour() {
     assert!(
         !dir.join("x.wgsl").exists() && !dir.join("x.html").exists() && !dir.join("x.obj").exists()
     );
-    std::fs::remove_dir_all(&dir).ok();
 }

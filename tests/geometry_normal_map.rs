@@ -3,9 +3,13 @@
 //! all polygons sharing that position, interpolated (and renormalised)
 //! inside a polygon. Expected values are worked out by hand.
 
+mod common;
+
 use glam::Vec3;
 use lightlab::geometry::{Mesh, NormalMap, Polygon};
 use lightlab::scene::{Material, Object, ShadingModel, Shape};
+
+use common::{close, vec3 as v};
 
 const MODELS: [ShadingModel; 3] = [
     ShadingModel::Flat,
@@ -13,14 +17,6 @@ const MODELS: [ShadingModel; 3] = [
     ShadingModel::Phong,
 ];
 const SMOOTH: [ShadingModel; 2] = [ShadingModel::Gouraud, ShadingModel::Phong];
-
-fn v(x: f32, y: f32, z: f32) -> Vec3 {
-    Vec3::new(x, y, z)
-}
-
-fn close(a: Vec3, b: Vec3, tol: f32) -> bool {
-    (a - b).abs().max_element() <= tol
-}
 
 fn object(shape: Shape, detail: u32) -> Object {
     Object {

@@ -1,17 +1,13 @@
 //! Polygons (docs/MODELS.md#normals-and-shading) on hand-built polygons: its errors, points,
 //! edges, bounds and surface normal, against values worked out by hand.
 
+mod common;
+
 use glam::Vec3;
 use lightlab::geometry::{Mesh, Polygon, PolygonKind};
 use lightlab::ErrorCode;
 
-fn v(x: f32, y: f32, z: f32) -> Vec3 {
-    Vec3::new(x, y, z)
-}
-
-fn close(a: Vec3, b: Vec3, tol: f32) -> bool {
-    (a - b).abs().max_element() <= tol
-}
+use common::{close, vec3 as v};
 
 fn assert_code<T: std::fmt::Debug>(r: lightlab::error::Result<T>, code: ErrorCode, what: &str) {
     match r {

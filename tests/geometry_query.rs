@@ -3,14 +3,14 @@
 //! against analytic ray–sphere and ray–box intersections (computed here in
 //! f64, independently of the mesh code).
 
+mod common;
+
 use glam::Vec3;
 use lightlab::geometry::{Mesh, Polygon, PolygonKind, Ray, RAY_T_MIN};
 use lightlab::scene::{Material, Object, Shape};
 use lightlab::ErrorCode;
 
-fn v(x: f32, y: f32, z: f32) -> Vec3 {
-    Vec3::new(x, y, z)
-}
+use common::{add, dot, mul, norm, sub, v as d3, vec3 as v, V};
 
 fn poly(p: &[Vec3]) -> Polygon {
     Polygon::new(p).unwrap()
@@ -56,27 +56,8 @@ impl Rng {
     }
 }
 
-type D3 = [f64; 3];
-fn d3(a: Vec3) -> D3 {
-    [a.x as f64, a.y as f64, a.z as f64]
-}
-fn f3(a: D3) -> Vec3 {
+fn f3(a: V) -> Vec3 {
     Vec3::new(a[0] as f32, a[1] as f32, a[2] as f32)
-}
-fn sub(a: D3, b: D3) -> D3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn add(a: D3, b: D3) -> D3 {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-fn scale(a: D3, s: f64) -> D3 {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-fn dot(a: D3, b: D3) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn norm(a: D3) -> D3 {
-    scale(a, 1.0 / dot(a, a).sqrt())
 }
 
 /// The cube [−1, 1]³ built by hand: 8 corners, 6 quads wound
@@ -358,7 +339,7 @@ fn points_on_the_mesh() {
 // ------------------------------------------------------------- intersect
 
 /// Distance along the unit ray to the ideal sphere, entering (or `None`).
-fn ray_sphere(o: D3, d: D3, c: D3, r: f64) -> Option<f64> {
+fn ray_sphere(o: V, d: V, c: V, r: f64) -> Option<f64> {
     let oc = sub(o, c);
     let b = dot(oc, d);
     let disc = b * b - (dot(oc, oc) - r * r);
@@ -374,10 +355,10 @@ fn ray_sphere(o: D3, d: D3, c: D3, r: f64) -> Option<f64> {
 /// corner directions vᵢ has |P|² = Σ wᵢ wⱼ (vᵢ·vⱼ) ≥ min vᵢ·vⱼ = cos θ, θ the
 /// widest angle between two corners of one polygon. So every point of the
 /// mesh is at least r·√cos θ from c.
-fn inner_radius(m: &Mesh, c: D3, r: f64) -> f64 {
+fn inner_radius(m: &Mesh, c: V, r: f64) -> f64 {
     let mut min_cos = 1.0f64;
     for i in 0..m.polygon_count() {
-        let dirs: Vec<D3> = m
+        let dirs: Vec<V> = m
             .polygon(i)
             .points()
             .iter()
@@ -420,8 +401,8 @@ fn intersect_agrees_with_the_analytic_sphere() {
         let mut rng = Rng(seed);
         let (mut hits, mut misses) = (0, 0);
         for k in 0..3000 {
-            let origin = add(c, scale(rng.unit(), r * rng.range(1.5, 6.0)));
-            let target = add(c, scale(rng.unit(), r * rng.range(0.0, 1.4)));
+            let origin = add(c, mul(rng.unit(), r * rng.range(1.5, 6.0)));
+            let target = add(c, mul(rng.unit(), r * rng.range(0.0, 1.4)));
             let ray = Ray::new(f3(origin), f3(sub(target, origin))).unwrap();
             let (o, d) = (d3(ray.origin), d3(ray.direction));
             // Closest approach of the ray's line to the centre.
@@ -487,7 +468,7 @@ fn intersect_agrees_with_the_analytic_sphere() {
 
 /// The ideal box c ± s: entry distance and the entered face's outward
 /// normal, or the exit when the origin is inside.
-fn ray_box(o: D3, d: D3, c: D3, s: f64) -> Option<(f64, D3)> {
+fn ray_box(o: V, d: V, c: V, s: f64) -> Option<(f64, V)> {
     let (mut t0, mut t1) = (f64::NEG_INFINITY, f64::INFINITY);
     let (mut n0, mut n1) = ([0.0; 3], [0.0; 3]);
     for a in 0..3 {
@@ -540,7 +521,7 @@ fn intersect_agrees_with_the_analytic_box() {
         let mut rng = Rng(seed);
         let (mut hits, mut misses) = (0, 0);
         for k in 0..3000 {
-            let origin = add(c, scale(rng.unit(), s * rng.range(2.0, 8.0)));
+            let origin = add(c, mul(rng.unit(), s * rng.range(2.0, 8.0)));
             let target = add(
                 c,
                 [
@@ -566,7 +547,7 @@ fn intersect_agrees_with_the_analytic_box() {
                         h.t
                     );
                     let p = d3(h.point);
-                    let want = add(o, scale(d, t_exact));
+                    let want = add(o, mul(d, t_exact));
                     assert!(
                         dot(sub(p, want), sub(p, want)).sqrt() < 4.0 * tol,
                         "ray {k}"

@@ -8,6 +8,8 @@
 //! sites refused, and neither a flood of half-sent requests nor random
 //! bytes keep the server from serving.
 
+mod common;
+
 use std::collections::HashMap;
 use std::io::{BufRead, BufReader, Read, Write};
 use std::net::{SocketAddr, TcpStream};
@@ -17,6 +19,8 @@ use lightlab::lab::{self, LabHandle};
 use lightlab::scene::LightingModel;
 use lightlab::Scene;
 use serde_json::{json, Value};
+
+use common::{root, run, Scratch, BIN};
 
 // ------------------------------------------------------------- a client
 
@@ -446,12 +450,7 @@ fn explain_answers_with_the_final_colour_of_the_rendered_pixel() {
 
 /// `(code, field)` of each problem `lightlab check` prints for `path`.
 fn cli_check(path: &std::path::Path) -> Vec<(String, String)> {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .arg("check")
-        .arg(path)
-        .stdin(std::process::Stdio::null())
-        .output()
-        .unwrap();
+    let out = run(root(), &["check", path.to_str().unwrap()]);
     assert_eq!(out.status.code(), Some(2));
     String::from_utf8_lossy(&out.stderr)
         .lines()
@@ -503,8 +502,7 @@ fn check_reports_the_same_codes_and_fields_as_the_command() {
         .iter()
         .all(|p| p["file"] == json!("bad.json") && p["line"].is_u64()));
 
-    let dir = std::env::temp_dir().join(format!("lab-http-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = Scratch::new("lab-check");
     let path = dir.join("bad.json");
     std::fs::write(&path, text).unwrap();
     let mut cli = cli_check(&path);
@@ -512,7 +510,6 @@ fn check_reports_the_same_codes_and_fields_as_the_command() {
     cli.sort();
     lab_problems.sort();
     assert_eq!(lab_problems, cli, "the lab and `lightlab check` agree");
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]
@@ -807,7 +804,7 @@ fn concurrent_clients_with_different_scenes_get_their_own_pictures() {
 
 #[test]
 fn serve_prints_the_address_and_serves_the_page() {
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+    let mut child = std::process::Command::new(BIN)
         .args(["serve", "--port", "0", "--host", "127.0.0.1"])
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::null())
@@ -839,17 +836,9 @@ fn serve_prints_the_address_and_serves_the_page() {
 
 #[test]
 fn serve_refuses_an_invalid_scene_file_like_check() {
-    let dir = std::env::temp_dir().join(format!("lab-serve-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("bad.json");
-    std::fs::write(&path, r#"{ "Object": { "type": "blob" } }"#).unwrap();
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .args(["serve", "--port", "0"])
-        .arg(&path)
-        .stdin(std::process::Stdio::null())
-        .output()
-        .unwrap();
-    std::fs::remove_dir_all(&dir).ok();
+    let dir = Scratch::new("lab-serve");
+    std::fs::write(dir.join("bad.json"), r#"{ "Object": { "type": "blob" } }"#).unwrap();
+    let out = run(&dir, &["serve", "--port", "0", "bad.json"]);
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(err.contains("INVALID_SHAPE"), "{err}");
@@ -1176,7 +1165,7 @@ impl Drop for Served {
 /// Starts `lightlab serve --port 0 ARGS`; the child and the address printed.
 fn serve_child(args: &[&str]) -> (Served, SocketAddr) {
     let mut child = Served(
-        std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
+        std::process::Command::new(BIN)
             .args(["serve", "--port", "0"])
             .args(args)
             .stdin(std::process::Stdio::null())
@@ -1215,17 +1204,16 @@ fn serve_allow_host_serves_under_another_name_and_refuses_bad_names() {
     drop(child);
     assert_eq!(answers, [200, 200, 403, 403, 200]);
 
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .args([
+    let out = run(
+        root(),
+        &[
             "serve",
             "--port",
             "0",
             "--allow-host",
             "http://lab.example/",
-        ])
-        .stdin(std::process::Stdio::null())
-        .output()
-        .unwrap();
+        ],
+    );
     assert_eq!(out.status.code(), Some(2));
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(

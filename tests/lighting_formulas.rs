@@ -1,15 +1,18 @@
 //! Hand-derived values of the docs/MODELS.md#lights light intensities and docs/MODELS.md#lighting-models lighting
 //! models. Each expected number is worked out in the comment beside it.
 
+mod common;
+
 use glam::Vec3;
 use lightlab::lighting::light::{attenuation, cone_factor};
 use lightlab::lighting::{evaluate, shade, PreparedLight, PreparedMaterial};
 use lightlab::scene::defaults;
 use lightlab::scene::*;
 
-fn close(a: Vec3, b: Vec3) {
-    assert!((a - b).abs().max_element() < 1e-5, "{a} != {b}");
-}
+use common::assert_close;
+
+/// How far a hand-derived value may be from lightlab's.
+const TOL: f32 = 1e-5;
 
 fn material(kd: f32, ks: f32, alpha: u32) -> PreparedMaterial {
     // kd is given, so no model's own default applies.
@@ -42,8 +45,8 @@ fn point_light_falloffs() {
     assert_eq!(attenuation(Falloff::None, 2.0), 1.0);
     let l = point_light(Vec3::new(0.0, 2.0, 0.0), 8.0);
     let s = l.sample(Vec3::ZERO).unwrap();
-    close(s.i, Vec3::splat(2.0)); // 8 / 2²
-    close(s.l, Vec3::Y);
+    assert_close(s.i, Vec3::splat(2.0), TOL); // 8 / 2²
+    assert_close(s.l, Vec3::Y, TOL);
 }
 
 #[test]
@@ -77,8 +80,8 @@ fn directional_light_travels_along_its_direction() {
     let s = PreparedLight::new(&d)
         .sample(Vec3::new(3.0, 1.0, -4.0))
         .unwrap();
-    close(s.l, Vec3::Y); // L = −normalize(direction)
-    close(s.i, Vec3::splat(0.7)); // i = I everywhere
+    assert_close(s.l, Vec3::Y, TOL); // L = −normalize(direction)
+    assert_close(s.i, Vec3::splat(0.7), TOL); // i = I everywhere
 }
 
 #[test]
@@ -88,8 +91,8 @@ fn lambert_value() {
     let m = material(0.7, 0.5, 10);
     let (t, _) = evaluate(LightingModel::Lambert, &m, &l, Vec3::ZERO, Vec3::Y, Vec3::Y);
     let h = std::f32::consts::FRAC_1_SQRT_2;
-    close(t.diffuse, Vec3::new(h, 0.4 * h, 0.0)); // max(0, N·L)·i·Cb, no kd
-    close(t.ambient + t.specular, Vec3::ZERO);
+    assert_close(t.diffuse, Vec3::new(h, 0.4 * h, 0.0), TOL); // max(0, N·L)·i·Cb, no kd
+    assert_close(t.ambient + t.specular, Vec3::ZERO, TOL);
     // Unlit side: zero.
     let (t, _) = evaluate(
         LightingModel::Lambert,
@@ -99,7 +102,7 @@ fn lambert_value() {
         Vec3::NEG_Y,
         Vec3::Y,
     );
-    close(t.sum(), Vec3::ZERO);
+    assert_close(t.sum(), Vec3::ZERO, TOL);
 }
 
 #[test]
@@ -117,7 +120,7 @@ fn half_lambert_values_including_the_unlit_side() {
         n,
         n,
     );
-    close(t.diffuse, Vec3::new(0.0625, 0.025, 0.0));
+    assert_close(t.diffuse, Vec3::new(0.0625, 0.025, 0.0), TOL);
     // kd = 1: the wrap is N·L = −0.5 < 0, clamped: 0 on the unlit side.
     let (t, _) = evaluate(
         LightingModel::HalfLambert,
@@ -127,7 +130,7 @@ fn half_lambert_values_including_the_unlit_side() {
         n,
         n,
     );
-    close(t.diffuse, Vec3::ZERO);
+    assert_close(t.diffuse, Vec3::ZERO, TOL);
     // kd = 1 on the lit side: (N·L)² with N·L = 0.5 → 0.25.
     let b = 60f32.to_radians();
     let l2 = point_light(Vec3::new(b.sin(), b.cos(), 0.0), 1.0);
@@ -139,7 +142,7 @@ fn half_lambert_values_including_the_unlit_side() {
         n,
         n,
     );
-    close(t.diffuse, Vec3::new(0.25, 0.1, 0.0));
+    assert_close(t.diffuse, Vec3::new(0.25, 0.1, 0.0), TOL);
     // kd = 0.75 at N·L = 0 (the terminator): (0.25)² = 0.0625, light wraps past it.
     let l3 = point_light(Vec3::new(1.0, 0.0, 0.0), 1.0);
     let (t, _) = evaluate(
@@ -150,7 +153,7 @@ fn half_lambert_values_including_the_unlit_side() {
         n,
         n,
     );
-    close(t.diffuse, Vec3::new(0.0625, 0.025, 0.0));
+    assert_close(t.diffuse, Vec3::new(0.0625, 0.025, 0.0), TOL);
 }
 
 #[test]
@@ -163,13 +166,13 @@ fn phong_and_blinn_phong_values() {
     let m = material(0.7, 0.5, 10);
     for model in [LightingModel::Phong, LightingModel::BlinnPhong] {
         let (t, _) = evaluate(model, &m, &l, Vec3::ZERO, Vec3::Y, v);
-        close(t.ambient, Vec3::new(0.2, 0.08, 0.0)); // ka·i·Cb
-        close(t.diffuse, Vec3::new(0.7 * h, 0.7 * h * 0.4, 0.0)); // kd·N·L·i·Cb
-        close(t.specular, Vec3::splat(0.5)); // ks·1^10·i·Cs
+        assert_close(t.ambient, Vec3::new(0.2, 0.08, 0.0), TOL); // ka·i·Cb
+        assert_close(t.diffuse, Vec3::new(0.7 * h, 0.7 * h * 0.4, 0.0), TOL); // kd·N·L·i·Cb
+        assert_close(t.specular, Vec3::splat(0.5), TOL); // ks·1^10·i·Cs
     }
     // V straight up: R·V = √½ → (√½)^10 = 1/32; N·H = cos 22.5° → cos^10.
     let (t, _) = evaluate(LightingModel::Phong, &m, &l, Vec3::ZERO, Vec3::Y, Vec3::Y);
-    close(t.specular, Vec3::splat(0.5 / 32.0));
+    assert_close(t.specular, Vec3::splat(0.5 / 32.0), TOL);
     let (t, _) = evaluate(
         LightingModel::BlinnPhong,
         &m,
@@ -178,9 +181,10 @@ fn phong_and_blinn_phong_values() {
         Vec3::Y,
         Vec3::Y,
     );
-    close(
+    assert_close(
         t.specular,
         Vec3::splat(0.5 * 22.5f32.to_radians().cos().powi(10)),
+        TOL,
     );
 }
 
@@ -197,9 +201,9 @@ fn specular_is_cut_off_where_n_dot_l_is_not_positive_and_zero_to_the_zero_is_one
                 Vec3::Y,
                 Vec3::Y,
             );
-            close(t.specular, Vec3::ZERO);
-            close(t.diffuse, Vec3::ZERO);
-            close(t.ambient, Vec3::new(0.2, 0.08, 0.0)); // the per-light ambient stays
+            assert_close(t.specular, Vec3::ZERO, TOL);
+            assert_close(t.diffuse, Vec3::ZERO, TOL);
+            assert_close(t.ambient, Vec3::new(0.2, 0.08, 0.0), TOL); // the per-light ambient stays
         }
     }
     // alpha = 0 on the lit side with R·V < 0: max(0, R·V)^0 = 0^0 = 1.
@@ -212,7 +216,7 @@ fn specular_is_cut_off_where_n_dot_l_is_not_positive_and_zero_to_the_zero_is_one
         Vec3::Y,
         Vec3::new(1.0, 0.0, 0.0).normalize(),
     );
-    close(t.specular, Vec3::splat(0.5));
+    assert_close(t.specular, Vec3::splat(0.5), TOL);
 }
 
 #[test]
@@ -225,8 +229,8 @@ fn an_ambient_light_adds_ka_i_cb_in_every_model_and_the_sum_is_clamped() {
     for model in LightingModel::ALL {
         let (t, s) = evaluate(model, &m, &a, Vec3::ZERO, Vec3::Y, Vec3::Y);
         assert!(s.is_none());
-        close(t.ambient, Vec3::new(0.4, 0.16, 0.0)); // 0.2·2·(1, 0.4, 0)⊙(1, 1, 0)
-        close(t.diffuse + t.specular, Vec3::ZERO);
+        assert_close(t.ambient, Vec3::new(0.4, 0.16, 0.0), TOL); // 0.2·2·(1, 0.4, 0)⊙(1, 1, 0)
+        assert_close(t.diffuse + t.specular, Vec3::ZERO, TOL);
     }
     // Two strong lights: the sum is clamped per channel to [0, 1].
     let l = point_light(Vec3::new(0.0, 1.0, 0.0), 5.0);
@@ -238,5 +242,5 @@ fn an_ambient_light_adds_ka_i_cb_in_every_model_and_the_sum_is_clamped() {
         Vec3::ZERO,
         Vec3::Y,
     );
-    close(c, Vec3::new(1.0, 1.0, 0.0)); // (5.4, 2.16, 0) clamped
+    assert_close(c, Vec3::new(1.0, 1.0, 0.0), TOL); // (5.4, 2.16, 0) clamped
 }

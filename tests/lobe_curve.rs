@@ -4,6 +4,7 @@
 mod common;
 
 use common::model_colour as oracle_colour;
+use common::Scratch;
 use lightlab::lobe::{lobe_curves, lobe_png, lobe_svg, model_colour, LobeParams, PlotGeometry};
 use lightlab::scene::LightingModel;
 use lightlab::ErrorCode;
@@ -249,16 +250,9 @@ fn bad_parameters_are_reported_together() {
 
 #[test]
 fn the_command_writes_png_and_svg() {
-    let dir = std::env::temp_dir().join(format!("lightlab-lobe-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = Scratch::new("lobe");
     let png = dir.join("lobe.png");
-    let run = |args: &[&str]| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
-            .arg("lobe")
-            .args(args)
-            .output()
-            .unwrap()
-    };
+    let run = |args: &[&str]| common::run(&dir, &[&["lobe"], args].concat());
     let o = png.to_str().unwrap();
     let ok = run(&[
         "--lighting",
@@ -301,7 +295,6 @@ fn the_command_writes_png_and_svg() {
     assert!(String::from_utf8_lossy(&bad.stderr).contains("INVALID_LIGHTING_MODEL"));
     let bad = run(&["--incidence", "-5", "-o", o, "--force"]);
     assert_eq!(bad.status.code(), Some(2));
-    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

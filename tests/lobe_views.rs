@@ -5,9 +5,8 @@
 
 mod common;
 
-use std::process::{Command, Stdio};
-
 use common::model_colour as oracle_colour;
+use common::Scratch;
 use glam::Vec3;
 use lightlab::lobe::{
     lobe_3d_png, lobe_cartesian_svg, lobe_curves, lobe_mesh, CartesianGeometry, LobeParams,
@@ -177,17 +176,8 @@ fn the_3d_plot_has_a_panel_per_curve_in_each_models_colour() {
 
 #[test]
 fn the_cli_draws_each_plot_and_refuses_an_svg_3d_lobe() {
-    let dir = std::env::temp_dir().join(format!("lightlab-lobe-views-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    let run = |args: &[&str]| {
-        Command::new(env!("CARGO_BIN_EXE_lightlab"))
-            .args(args)
-            .current_dir(&dir)
-            .stdin(Stdio::null())
-            .output()
-            .unwrap()
-    };
+    let dir = Scratch::new("lobe-views");
+    let run = |args: &[&str]| common::run(&dir, args);
     for (plot, file) in [
         ("polar", "p.svg"),
         ("cartesian", "c.svg"),
@@ -209,5 +199,4 @@ fn the_cli_draws_each_plot_and_refuses_an_svg_3d_lobe() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).starts_with("INVALID_OPTION"));
     assert!(!dir.join("t.png").exists());
-    let _ = std::fs::remove_dir_all(&dir);
 }

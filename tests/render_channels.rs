@@ -9,11 +9,15 @@
 //! come from a clamped vertex, and the sum is checked only where no vertex
 //! of the scene clamps: a dim light.
 
+mod common;
+
 use std::path::Path;
 
 use lightlab::render::{Channel, Renderer, View};
 use lightlab::scene::{LightingModel, ShadingModel};
 use lightlab::{RenderOptions, Scene};
+
+use common::Scratch;
 
 fn trio() -> Scene {
     Scene::load(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/export-trio.json")).unwrap()
@@ -149,15 +153,9 @@ fn the_lights_alone_add_up_to_the_picture() {
 
 #[test]
 fn the_command_draws_a_channel_and_refuses_unknown_ones() {
-    let dir = std::env::temp_dir().join(format!("lightlab-channels-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = Scratch::new("channels");
     let out = dir.join("spec.png");
-    let run = |args: &[&str]| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
-            .args(args)
-            .output()
-            .unwrap()
-    };
+    let run = |args: &[&str]| common::run(&dir, args);
     let o = run(&[
         "render",
         "--lighting",
@@ -206,7 +204,6 @@ fn the_command_draws_a_channel_and_refuses_unknown_ones() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(!dir.join("x.png").exists());
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

@@ -2,15 +2,13 @@
 //! tested example file and loads; every error code is in its table, and each
 //! example message is what `lightlab check` prints for the file it names.
 
+mod common;
+
 use std::collections::BTreeMap;
-use std::path::PathBuf;
-use std::process::{Command, Stdio};
 
 use lightlab::ErrorCode;
 
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
+use common::{root, run};
 
 fn doc() -> String {
     std::fs::read_to_string(root().join("docs/SCENE_FORMAT.md")).unwrap()
@@ -31,12 +29,7 @@ fn full_example_is_the_example_file_and_loads() {
     assert_eq!(s.lights.len(), 4);
 
     // The `check` output shown under it.
-    let o = Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .args(["check", "tests/data/full-example.json"])
-        .current_dir(root())
-        .stdin(Stdio::null())
-        .output()
-        .unwrap();
+    let o = run(root(), &["check", "tests/data/full-example.json"]);
     let shown = String::from_utf8(o.stdout).unwrap();
     assert!(
         doc.contains(&format!(
@@ -96,12 +89,7 @@ fn error_examples_are_real_check_output() {
             .split(':')
             .next()
             .unwrap();
-        let o = Command::new(env!("CARGO_BIN_EXE_lightlab"))
-            .args(["check", file])
-            .current_dir(&dir)
-            .stdin(Stdio::null())
-            .output()
-            .unwrap();
+        let o = run(&dir, &["check", file]);
         let err = String::from_utf8(o.stderr).unwrap();
         assert_eq!(err.lines().next(), Some(example.as_str()), "{file}");
         // Each example file has exactly this one problem.
@@ -122,12 +110,10 @@ fn error_examples_are_real_check_output() {
 #[test]
 fn parse_error_example_in_the_text_is_real() {
     // The two-line PARSE_ERROR example under "Checking a scene".
-    let o = Command::new(env!("CARGO_BIN_EXE_lightlab"))
-        .args(["check", "parse-error.json"])
-        .current_dir(root().join("tests/data/errors"))
-        .stdin(Stdio::null())
-        .output()
-        .unwrap();
+    let o = run(
+        &root().join("tests/data/errors"),
+        &["check", "parse-error.json"],
+    );
     let err = String::from_utf8(o.stderr).unwrap();
     assert!(doc().contains(&format!("```text\n{err}```")), "{err}");
 }
