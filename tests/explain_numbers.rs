@@ -13,8 +13,8 @@ use lightlab::scene::*;
 use lightlab::RenderOptions;
 
 use common::{
-    add, cross, dist, dot, expect_close, expect_close1, had, hit_sphere, model_terms, mul, norm,
-    sub, unit, v, Cam, V,
+    add, cross, dist, dot, expect_close, expect_close1, explain_grid, had, hit_sphere, model_terms,
+    mul, norm, sub, unit, v, Cam, V,
 };
 
 const CENTRE: V = [5.0, 2.0, 5.0];
@@ -329,20 +329,10 @@ fn numbers_follow_the_spec_formulas_for_every_model() {
     let cam = Cam::new(&scene.observer, W, H);
     for shading in ShadingModel::ALL {
         for lighting in LightingModel::ALL {
-            let opts = RenderOptions {
-                lighting: Some(lighting),
-                shading: Some(shading),
-                ..RenderOptions::sized(W, H)
-            };
-            let mut r = Renderer::new();
-            r.render(&scene, &opts).unwrap();
             let mut on_sphere = 0;
-            for y in (1..H).step_by(3) {
-                for x in (2..W).step_by(3) {
-                    let e = explain_rendered(&r, &scene, &opts, x, y).unwrap();
-                    if check_pixel(&scene, &cam, &e, x, y) {
-                        on_sphere += 1;
-                    }
+            for (x, y, e) in explain_grid(&scene, lighting, shading, (W, H), (2, 1), 3) {
+                if check_pixel(&scene, &cam, &e, x, y) {
+                    on_sphere += 1;
                 }
             }
             assert!(
@@ -358,33 +348,24 @@ fn the_far_side_and_zero_alpha_are_explained() {
     let mut scene = scene();
     scene.lights.truncate(1);
     scene.objects[0].material.alpha = 0;
-    let opts = RenderOptions {
-        lighting: Some(LightingModel::Phong),
-        shading: Some(ShadingModel::Phong),
-        ..RenderOptions::sized(W, H)
-    };
-    let mut r = Renderer::new();
-    r.render(&scene, &opts).unwrap();
     let cam = Cam::new(&scene.observer, W, H);
     let (mut lit, mut dark) = (0, 0);
-    for y in (0..H).step_by(2) {
-        for x in (0..W).step_by(2) {
-            let e = explain_rendered(&r, &scene, &opts, x, y).unwrap();
-            if !check_pixel(&scene, &cam, &e, x, y) {
-                continue;
-            }
-            let c = &e.evaluations[0].lights[0];
-            let spec = &c.terms.specular;
-            if c.n_dot_l.unwrap() <= 0.0 {
-                dark += 1;
-                assert_eq!(spec.value, [0.0; 3]);
-                assert!(spec.note.as_deref().unwrap().contains("N·L ≤ 0"));
-            } else {
-                lit += 1;
-                // 0^0 = 1: the specular term is ks · i · Cs ⊙ Cl.
-                assert!(spec.note.as_deref().unwrap().contains("0^0"));
-                assert!(spec.value[2] > 0.0);
-            }
+    let (phong, size) = (ShadingModel::Phong, (W, H));
+    for (x, y, e) in explain_grid(&scene, LightingModel::Phong, phong, size, (0, 0), 2) {
+        if !check_pixel(&scene, &cam, &e, x, y) {
+            continue;
+        }
+        let c = &e.evaluations[0].lights[0];
+        let spec = &c.terms.specular;
+        if c.n_dot_l.unwrap() <= 0.0 {
+            dark += 1;
+            assert_eq!(spec.value, [0.0; 3]);
+            assert!(spec.note.as_deref().unwrap().contains("N·L ≤ 0"));
+        } else {
+            lit += 1;
+            // 0^0 = 1: the specular term is ks · i · Cs ⊙ Cl.
+            assert!(spec.note.as_deref().unwrap().contains("0^0"));
+            assert!(spec.value[2] > 0.0);
         }
     }
     assert!(lit > 10 && dark > 10, "lit {lit} dark {dark}");

@@ -8,29 +8,28 @@ mod common;
 
 use std::collections::BTreeSet;
 
-use lightlab::explain::{explain_rendered, LightContribution};
-use lightlab::render::Renderer;
+use lightlab::explain::LightContribution;
 use lightlab::scene::*;
-use lightlab::RenderOptions;
 
 use common::{
-    add, beckmann, data_scene, dot, expect_close, gooch_tones, had, half_lambert_wrap, kd_of, mul,
-    norm, oren_nayar_a_b, oren_nayar_angles, power, schlick, smith_g1, tan2_half, toon_band,
-    trowbridge_reitz, unit, v, v_cavity, ward_lobe, V,
+    add, beckmann, data_scene, dot, expect_close, explain_grid, gooch_tones, had,
+    half_lambert_wrap, kd_of, mul, norm, oren_nayar_a_b, oren_nayar_angles, power, schlick,
+    smith_g1, tan2_half, toon_band, trowbridge_reitz, unit, v, v_cavity, ward_lobe, V,
 };
 
 const W: u32 = 64;
 const H: u32 = 48;
 
-/// docs/MODELS.md#the-room: the floor, ceiling and walls' fixed material.
+/// The floor, ceiling and walls' fixed material, as docs/MODELS.md#the-room
+/// gives it.
 fn room_material() -> Material {
-    Material {
-        base_colour: Colour::new(200, 200, 200),
-        ka: 0.1,
-        kd: Some(1.0),
-        ks: 0.0,
-        ..Material::default()
-    }
+    let m = Material::room();
+    let grey = Colour::new(200, 200, 200);
+    assert_eq!(
+        (m.base_colour, m.ka, m.kd, m.ks),
+        (grey, 0.1, Some(1.0), 0.0)
+    );
+    m
 }
 
 /// The quantities docs/MODELS.md gives model `model` for one light at unit
@@ -219,33 +218,23 @@ fn every_models_quantities_follow_the_formulas() {
             let mut seen = BTreeSet::new();
             let mut checked = 0;
             for shading in ShadingModel::ALL {
-                let opts = RenderOptions {
-                    lighting: Some(lighting),
-                    shading: Some(shading),
-                    ..RenderOptions::sized(W, H)
-                };
-                let mut r = Renderer::new();
-                r.render(&scene, &opts).unwrap();
-                for y in (1..H).step_by(4) {
-                    for x in (2..W).step_by(4) {
-                        let e = explain_rendered(&r, &scene, &opts, x, y).unwrap();
-                        let Some(surface) = &e.surface else {
-                            continue;
-                        };
-                        let m = match surface.object {
-                            Some(k) => scene.objects[k].material,
-                            None => room_material(),
-                        };
-                        for (j, ev) in e.evaluations.iter().enumerate() {
-                            let (n, vv) = (v(ev.n), v(ev.v));
-                            for c in &ev.lights {
-                                let what = format!(
-                                    "{label}: {lighting:?}/{shading:?} ({x},{y}) {} evaluation {j} light {}",
-                                    surface.name, c.index
-                                );
-                                if check_light(lighting, &m, n, vv, c, &mut seen, &what) {
-                                    checked += 1;
-                                }
+                for (x, y, e) in explain_grid(&scene, lighting, shading, (W, H), (2, 1), 4) {
+                    let Some(surface) = &e.surface else {
+                        continue;
+                    };
+                    let m = match surface.object {
+                        Some(k) => scene.objects[k].material,
+                        None => room_material(),
+                    };
+                    for (j, ev) in e.evaluations.iter().enumerate() {
+                        let (n, vv) = (v(ev.n), v(ev.v));
+                        for c in &ev.lights {
+                            let what = format!(
+                                "{label}: {lighting:?}/{shading:?} ({x},{y}) {} evaluation {j} light {}",
+                                surface.name, c.index
+                            );
+                            if check_light(lighting, &m, n, vv, c, &mut seen, &what) {
+                                checked += 1;
                             }
                         }
                     }
@@ -272,52 +261,43 @@ fn half_lamberts_wrap_reads_the_surfaces_kd() {
         let mut scene = Scene::default();
         scene.objects[0].material.kd = kd;
         scene.lights.retain(|l| l.kind != LightType::Ambient);
-        let opts = RenderOptions {
-            lighting: Some(LightingModel::HalfLambert),
-            shading: Some(ShadingModel::Phong),
-            ..RenderOptions::sized(W, H)
-        };
-        let mut r = Renderer::new();
-        r.render(&scene, &opts).unwrap();
         let (mut object, mut room) = (0, 0);
-        for y in (0..H).step_by(3) {
-            for x in (0..W).step_by(3) {
-                let e = explain_rendered(&r, &scene, &opts, x, y).unwrap();
-                let Some(surface) = &e.surface else {
-                    continue;
-                };
-                let want_kd = match surface.object {
-                    Some(_) => {
-                        object += 1;
-                        kd.unwrap_or(0.5) as f64
-                    }
-                    None => {
-                        room += 1;
-                        1.0
-                    }
-                };
-                let ev = &e.evaluations[0];
-                for c in &ev.lights {
-                    let nl = dot(v(ev.n), v(c.l.unwrap()));
-                    let wrap = c.quantities[0].value[0] as f64;
-                    let what = format!("kd {kd:?} ({x},{y}) {} light {}", surface.name, c.index);
-                    assert!(
-                        (wrap - half_lambert_wrap(nl, want_kd)).abs() < 1e-5,
-                        "{what}: wrap {wrap}, N·L {nl}"
-                    );
-                    // c = wrap² · i · Cb ⊙ Cl.
-                    let cb = match surface.object {
-                        Some(k) => unit(scene.objects[k].material.base_colour.to_array()),
-                        None => [200.0 / 255.0; 3],
-                    };
-                    let want = mul(had(had(v(c.i), cb), v(c.colour)), wrap * wrap);
-                    expect_close(
-                        want,
-                        c.terms.diffuse.value,
-                        1e-5,
-                        &format!("{what}: diffuse"),
-                    );
+        let (model, phong) = (LightingModel::HalfLambert, ShadingModel::Phong);
+        for (x, y, e) in explain_grid(&scene, model, phong, (W, H), (0, 0), 3) {
+            let Some(surface) = &e.surface else {
+                continue;
+            };
+            let want_kd = match surface.object {
+                Some(_) => {
+                    object += 1;
+                    kd.unwrap_or(0.5) as f64
                 }
+                None => {
+                    room += 1;
+                    1.0
+                }
+            };
+            let ev = &e.evaluations[0];
+            for c in &ev.lights {
+                let nl = dot(v(ev.n), v(c.l.unwrap()));
+                let wrap = c.quantities[0].value[0] as f64;
+                let what = format!("kd {kd:?} ({x},{y}) {} light {}", surface.name, c.index);
+                assert!(
+                    (wrap - half_lambert_wrap(nl, want_kd)).abs() < 1e-5,
+                    "{what}: wrap {wrap}, N·L {nl}"
+                );
+                // c = wrap² · i · Cb ⊙ Cl.
+                let cb = match surface.object {
+                    Some(k) => unit(scene.objects[k].material.base_colour.to_array()),
+                    None => [200.0 / 255.0; 3],
+                };
+                let want = mul(had(had(v(c.i), cb), v(c.colour)), wrap * wrap);
+                expect_close(
+                    want,
+                    c.terms.diffuse.value,
+                    1e-5,
+                    &format!("{what}: diffuse"),
+                );
             }
         }
         assert!(object > 20 && room > 20, "object {object} room {room}");

@@ -18,7 +18,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 use glam::Vec3;
 
-use lightlab::scene::{LightingModel, Material, Observer};
+use lightlab::explain::{explain_rendered, Explanation};
+use lightlab::render::Renderer;
+use lightlab::scene::{LightingModel, Material, Observer, ShadingModel};
 
 use lightlab::lighting::{Falloff, LightType};
 
@@ -460,6 +462,33 @@ pub fn spec_colour(model: LightingModel, m: &Material, lights: &[L], eye: V, p: 
 
 pub fn to8(c: V) -> [u8; 3] {
     c.map(|x| (x * 255.0).round() as u8)
+}
+
+/// `explain` at every `step`-th pixel, from `first`, of a `size` picture of
+/// `scene` under `lighting` and `shading` (rendered once): each pixel's
+/// (x, y, explanation).
+pub fn explain_grid(
+    scene: &lightlab::Scene,
+    lighting: LightingModel,
+    shading: ShadingModel,
+    size: (u32, u32),
+    first: (u32, u32),
+    step: usize,
+) -> Vec<(u32, u32, Explanation)> {
+    let opts = lightlab::RenderOptions {
+        lighting: Some(lighting),
+        shading: Some(shading),
+        ..lightlab::RenderOptions::sized(size.0, size.1)
+    };
+    let mut r = Renderer::new();
+    r.render(scene, &opts).unwrap();
+    let mut out = Vec::new();
+    for y in (first.1..size.1).step_by(step) {
+        for x in (first.0..size.0).step_by(step) {
+            out.push((x, y, explain_rendered(&r, scene, &opts, x, y).unwrap()));
+        }
+    }
+    out
 }
 
 // ------------------------------------------------------------ comparisons
