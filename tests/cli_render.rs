@@ -7,24 +7,11 @@ use std::process::Command;
 
 mod common;
 
-use common::{code, run, stderr, Scratch, BIN};
+use common::{code, read_png as decode_png, run, stderr, Scratch, BIN};
 
 fn set_mode(p: &Path, mode: u32) -> std::io::Result<()> {
     use std::os::unix::fs::PermissionsExt;
     fs::set_permissions(p, fs::Permissions::from_mode(mode))
-}
-
-/// Decodes a PNG file: (width, height, RGB bytes).
-fn decode_png(path: &Path) -> (u32, u32, Vec<u8>) {
-    let file = fs::File::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let decoder = png::Decoder::new(std::io::BufReader::new(file));
-    let mut reader = decoder.read_info().expect("a PNG header");
-    let mut buf = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut buf).expect("PNG image data");
-    assert_eq!(info.color_type, png::ColorType::Rgb);
-    assert_eq!(info.bit_depth, png::BitDepth::Eight);
-    buf.truncate(info.buffer_size());
-    (info.width, info.height, buf)
 }
 
 /// A small valid scene file, with `object` as its one object's JSON.

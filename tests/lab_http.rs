@@ -20,7 +20,7 @@ use lightlab::scene::LightingModel;
 use lightlab::Scene;
 use serde_json::{json, Value};
 
-use common::{root, run, Scratch, BIN};
+use common::{decode_png, root, run, Scratch, BIN};
 
 // ------------------------------------------------------------- a client
 
@@ -309,16 +309,9 @@ fn png_and_rgba_carry_the_same_pixels() {
     );
     assert_eq!(a.status, 200);
     assert_eq!(a.header("content-type"), "image/png");
-    let decoder = png::Decoder::new(a.body.as_slice());
-    let mut reader = decoder.read_info().unwrap();
-    let mut buf = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut buf).unwrap();
-    assert_eq!((info.width, info.height), (200, 150));
-    assert_eq!(info.color_type, png::ColorType::Rgb);
-    let decoded: Vec<[u8; 3]> = buf[..info.buffer_size()]
-        .chunks_exact(3)
-        .map(|p| [p[0], p[1], p[2]])
-        .collect();
+    let (w, h, rgb) = decode_png(&a.body);
+    assert_eq!((w, h), (200, 150));
+    let decoded: Vec<[u8; 3]> = rgb.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();
     assert_eq!(decoded, raw);
 }
 

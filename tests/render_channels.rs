@@ -17,7 +17,7 @@ use lightlab::render::{Channel, Renderer, View};
 use lightlab::scene::{LightingModel, ShadingModel};
 use lightlab::{RenderOptions, Scene};
 
-use common::Scratch;
+use common::{read_png, Scratch};
 
 fn trio() -> Scene {
     Scene::load(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/export-trio.json")).unwrap()
@@ -179,12 +179,8 @@ fn the_command_draws_a_channel_and_refuses_unknown_ones() {
     };
     let want = r.render(&Scene::default(), &opts).unwrap().data.clone();
     // The file's pixels are the renderer's.
-    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&out).unwrap()));
-    let mut reader = decoder.read_info().unwrap();
-    let mut got = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut got).unwrap();
-    got.truncate(info.buffer_size());
-    assert_eq!((info.width, info.height), (64, 48));
+    let (w, h, got) = read_png(&out);
+    assert_eq!((w, h), (64, 48));
     assert_eq!(got, want);
     let o = run(&[
         "render",

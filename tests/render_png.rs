@@ -4,22 +4,13 @@
 //! `Renderer::render` draws: every shading and lighting model, sizes that
 //! are not whole bands, every instruction set this CPU has.
 
+mod common;
+
 use lightlab::render::{Cpu, Renderer};
 use lightlab::scene::{LightingModel, Scene, ShadingModel, Shape};
 use lightlab::RenderOptions;
 
-/// (width, height, RGB bytes) decoded by the png crate's decoder.
-fn decode(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
-    let mut reader = png::Decoder::new(bytes).read_info().expect("a PNG header");
-    let mut buf = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut buf).expect("the PNG's image data");
-    assert_eq!(
-        (info.color_type, info.bit_depth),
-        (png::ColorType::Rgb, png::BitDepth::Eight)
-    );
-    buf.truncate(info.buffer_size());
-    (info.width, info.height, buf)
-}
+use common::decode_png as decode;
 
 fn options(w: u32, h: u32, shading: ShadingModel, lighting: LightingModel) -> RenderOptions {
     RenderOptions {

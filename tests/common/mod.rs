@@ -556,6 +556,25 @@ pub fn at(text: &str, needle: &str) -> (usize, usize) {
 
 // ------------------------------------------------------ files and the binary
 
+/// A PNG file's (width, height, RGB bytes), decoded by the png crate's
+/// decoder (not lightlab's encoder); the file must be 8-bit RGB.
+pub fn decode_png(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
+    let mut reader = png::Decoder::new(bytes).read_info().expect("a PNG header");
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).expect("the PNG's image data");
+    assert_eq!(
+        (info.color_type, info.bit_depth),
+        (png::ColorType::Rgb, png::BitDepth::Eight)
+    );
+    buf.truncate(info.buffer_size());
+    (info.width, info.height, buf)
+}
+
+/// [`decode_png`] of the file at `path`.
+pub fn read_png(path: &Path) -> (u32, u32, Vec<u8>) {
+    decode_png(&std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display())))
+}
+
 /// The `lightlab` binary under test.
 pub const BIN: &str = env!("CARGO_BIN_EXE_lightlab");
 
