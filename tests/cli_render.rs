@@ -216,19 +216,32 @@ fn write_failures_leave_no_file_behind() {
     let ro = dir.join("ro");
     fs::create_dir(&ro).unwrap();
     set_mode(&ro, 0o555).unwrap();
-    // Root (and some file systems) ignore the mode: find out by trying.
+    // Root ignores the mode: find out by trying, and then write as the
+    // unprivileged user `nobody` (util-linux `setpriv`), whom it stops.
     let probe = ro.join("probe");
     let writable = fs::write(&probe, b"x").is_ok();
     let _ = fs::remove_file(&probe);
-    if writable {
-        eprintln!(
-            "note: a 0555 directory is writable here (running as root?); read-only part skipped"
-        );
+    let render_into_ro = ["render", "-o", "ro/out.png", "--size", "64x48"];
+    let out = if !writable {
+        Some(run(dir.path(), &render_into_ro))
     } else {
-        let out = run(
-            dir.path(),
-            &["render", "-o", "ro/out.png", "--size", "64x48"],
-        );
+        let as_nobody = || {
+            let mut c = Command::new("setpriv");
+            c.args(["--reuid=65534", "--regid=65534", "--clear-groups"])
+                .current_dir(dir.path())
+                .stdin(std::process::Stdio::null());
+            c
+        };
+        let can_drop = as_nobody().arg("true").status().is_ok_and(|s| s.success());
+        can_drop.then(|| {
+            as_nobody()
+                .arg(BIN)
+                .args(render_into_ro)
+                .output()
+                .expect("run lightlab as nobody")
+        })
+    };
+    if let Some(out) = out {
         assert_ne!(code(&out), 0);
         let err = stderr(&out);
         assert!(err.contains("out.png"), "the file is named: {err}");
@@ -236,6 +249,8 @@ fn write_failures_leave_no_file_behind() {
             fs::read_dir(&ro).unwrap().next().is_none(),
             "no partial or temporary file"
         );
+    } else {
+        eprintln!("note: a 0555 directory is writable here and `setpriv` cannot drop root; read-only part skipped");
     }
     set_mode(&ro, 0o755).unwrap();
 
