@@ -254,14 +254,15 @@ fn every_models_quantities_follow_the_formulas() {
 
 /// Half-Lambert's wrap reads the kd of the surface hit: the object's own,
 /// Half-Lambert's default 0.5 where the scene leaves it out, and the room's
-/// fixed 1 (docs/MODELS.md#the-room), and squared it is the diffuse term.
+/// fixed 1 (docs/MODELS.md#the-room), and squared it is the diffuse term,
+/// whose formula shows the clamp docs/MODELS.md#half-lambert gives it.
 #[test]
 fn half_lamberts_wrap_reads_the_surfaces_kd() {
     for kd in [Some(0.7), None] {
         let mut scene = Scene::default();
         scene.objects[0].material.kd = kd;
         scene.lights.retain(|l| l.kind != LightType::Ambient);
-        let (mut object, mut room) = (0, 0);
+        let (mut object, mut room, mut clamped) = (0, 0, 0);
         let (model, phong) = (LightingModel::HalfLambert, ShadingModel::Phong);
         for (x, y, e) in explain_grid(&scene, model, phong, (W, H), (0, 0), 3) {
             let Some(surface) = &e.surface else {
@@ -286,7 +287,20 @@ fn half_lamberts_wrap_reads_the_surfaces_kd() {
                     (wrap - half_lambert_wrap(nl, want_kd)).abs() < 1e-5,
                     "{what}: wrap {wrap}, N·L {nl}"
                 );
-                // c = wrap² · i · Cb ⊙ Cl.
+                // c = max(0, (N·L)·kd + (1 − kd))² · i · Cb ⊙ Cl.
+                let term = &c.terms.diffuse;
+                assert_eq!(
+                    term.formula.as_deref(),
+                    Some("max(0, (N·L)·kd + (1 − kd))² · i · Cb ⊙ Cl")
+                );
+                let substituted = term.substituted.as_deref().unwrap();
+                assert!(substituted.starts_with("max(0, ("), "{what}: {substituted}");
+                if nl * want_kd + (1.0 - want_kd) < -1e-5 {
+                    clamped += 1;
+                    assert_eq!(wrap, 0.0, "{what}");
+                    let note = term.note.as_deref().unwrap_or_default();
+                    assert!(note.contains("negative, taken as 0"), "{what}: {note:?}");
+                }
                 let cb = match surface.object {
                     Some(k) => unit(scene.objects[k].material.base_colour.to_array()),
                     None => [200.0 / 255.0; 3],
@@ -301,5 +315,9 @@ fn half_lamberts_wrap_reads_the_surfaces_kd() {
             }
         }
         assert!(object > 20 && room > 20, "object {object} room {room}");
+        assert!(
+            clamped > 0 || kd.is_none(),
+            "kd {kd:?}: no wrap below 0 seen"
+        );
     }
 }

@@ -26,7 +26,7 @@ impl Model for HalfLambert {
         defaults: &[(Param::Kd, 0.5)],
         formulas: Formulas {
             ambient: None,
-            diffuse: Some("[(N·L)·kd + (1 − kd)]² · i · Cb ⊙ Cl"),
+            diffuse: Some("max(0, (N·L)·kd + (1 − kd))² · i · Cb ⊙ Cl"),
             specular: None,
         },
         colour: [90, 220, 120],
@@ -67,7 +67,7 @@ impl Model for HalfLambert {
         s.quantity("wrap", "(N·L)·kd + (1 − kd), clamped at 0", wrap.max(0.0));
         s.diffuse = Some(Step::noted(
             format!(
-                "[({})·{} + (1 − {})]² · {} · {}",
+                "max(0, ({})·{} + (1 − {}))² · {} · {}",
                 num(w.nl()),
                 num(kd),
                 num(kd),

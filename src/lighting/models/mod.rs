@@ -196,7 +196,7 @@ macro_rules! lighting_models {
 lighting_models! {
     /// max(0, N·L) diffuse.
     Lambert => lambert::Lambert,
-    /// Diffuse wrap [(N·L)·kd + (1 − kd)]².
+    /// Diffuse wrap max(0, (N·L)·kd + (1 − kd))².
     HalfLambert => half_lambert::HalfLambert,
     /// Ambient + diffuse + mirror-reflection specular.
     Phong => phong::Phong,
