@@ -9,11 +9,15 @@
 //! come from a clamped vertex, and the sum is checked only where no vertex
 //! of the scene clamps: a dim light.
 
+mod common;
+
 use std::path::Path;
 
 use lightlab::render::{Channel, Renderer, View};
 use lightlab::scene::{LightingModel, ShadingModel};
 use lightlab::{RenderOptions, Scene};
+
+use common::{read_png, Scratch};
 
 fn trio() -> Scene {
     Scene::load(Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/export-trio.json")).unwrap()
@@ -149,15 +153,9 @@ fn the_lights_alone_add_up_to_the_picture() {
 
 #[test]
 fn the_command_draws_a_channel_and_refuses_unknown_ones() {
-    let dir = std::env::temp_dir().join(format!("lightlab-channels-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = Scratch::new("channels");
     let out = dir.join("spec.png");
-    let run = |args: &[&str]| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_lightlab"))
-            .args(args)
-            .output()
-            .unwrap()
-    };
+    let run = |args: &[&str]| common::run(&dir, args);
     let o = run(&[
         "render",
         "--lighting",
@@ -181,12 +179,8 @@ fn the_command_draws_a_channel_and_refuses_unknown_ones() {
     };
     let want = r.render(&Scene::default(), &opts).unwrap().data.clone();
     // The file's pixels are the renderer's.
-    let decoder = png::Decoder::new(std::io::BufReader::new(std::fs::File::open(&out).unwrap()));
-    let mut reader = decoder.read_info().unwrap();
-    let mut got = vec![0; reader.output_buffer_size()];
-    let info = reader.next_frame(&mut got).unwrap();
-    got.truncate(info.buffer_size());
-    assert_eq!((info.width, info.height), (64, 48));
+    let (w, h, got) = read_png(&out);
+    assert_eq!((w, h), (64, 48));
     assert_eq!(got, want);
     let o = run(&[
         "render",
@@ -206,7 +200,6 @@ fn the_command_draws_a_channel_and_refuses_unknown_ones() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(!dir.join("x.png").exists());
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

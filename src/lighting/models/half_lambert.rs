@@ -26,7 +26,7 @@ impl Model for HalfLambert {
         defaults: &[(Param::Kd, 0.5)],
         formulas: Formulas {
             ambient: None,
-            diffuse: Some("[(N·L)·kd + (1 − kd)]² · i · Cb ⊙ Cl"),
+            diffuse: Some("max(0, (N·L)·kd + (1 − kd))² · i · Cb ⊙ Cl"),
             specular: None,
         },
         colour: [90, 220, 120],
@@ -74,7 +74,7 @@ impl Model for HalfLambert {
         let wrap = w.nl() * kd + (1.0 - kd);
         s.diffuse = Some(Step::noted(
             format!(
-                "[({})·{} + (1 − {})]² · {} · {}",
+                "max(0, ({})·{} + (1 − {}))² · {} · {}",
                 num(w.nl()),
                 num(kd),
                 num(kd),
