@@ -1,7 +1,7 @@
 //! Small raster drawing helpers on [`Image`]: rectangles, lines, circles and
 //! arrows, clipped to the image (anything outside is simply not drawn).
 
-use crate::render::Image;
+use crate::picture::Image;
 
 /// Sets pixel (x, y) if it lies in the image.
 #[inline]

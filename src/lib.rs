@@ -29,8 +29,10 @@ pub mod lab;
 pub(crate) mod lanes;
 pub mod lighting;
 pub mod lobe;
+pub mod picture;
 pub mod render;
 pub mod scene;
+pub mod spelling;
 pub mod text;
 
 pub use error::{Error, ErrorCode, Problem, Result};

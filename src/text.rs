@@ -1,7 +1,7 @@
 //! Legible label text on an [`Image`]: the public-domain 8×8 bitmap font
 //! (`font8x8`, ASCII), scaled by whole pixels.
 
-use crate::render::Image;
+use crate::picture::Image;
 
 /// Width and height of one glyph cell at scale 1.
 pub const GLYPH: u32 = 8;

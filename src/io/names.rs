@@ -7,20 +7,7 @@ use crate::geometry::Shape;
 use crate::lighting::{Falloff, LightType};
 use crate::scene::{LightingModel, ShadingModel};
 
-/// A name folded for comparison: lower case, without '-', '_' and spaces.
-pub fn fold(name: &str) -> String {
-    name.chars()
-        .filter(|c| !matches!(c, '-' | '_' | ' '))
-        .flat_map(char::to_lowercase)
-        .collect()
-}
-
-/// Edit distance between two strings, by characters: insertions,
-/// deletions, substitutions and swaps of two neighbours (`Widht` → `Width`)
-/// each count one (optimal string alignment).
-pub fn edit_distance(a: &str, b: &str) -> usize {
-    strsim::osa_distance(a, b)
-}
+pub use crate::spelling::{edit_distance, fold};
 
 /// The candidate closest to `name` (compared folded), if it is close enough
 /// to be a plausible typo: at most a third of its length, and at least 1.

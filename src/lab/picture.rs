@@ -14,7 +14,7 @@ use super::Shared;
 use crate::compare::CompareBy;
 use crate::error::{Error, ErrorCode, Problem};
 use crate::io::{names, Missing};
-use crate::render::encode::encode_rgb;
+use crate::picture::encode::encode_rgb;
 use crate::render::{Channel, RenderOptions, View};
 use crate::scene::{LightingModel, Scene, ShadingModel};
 

@@ -3,8 +3,28 @@
 use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
+use super::colour::Colour;
 use crate::lanes::{clamp01, rsqrt, Backend, Scalar, F8, M8, V8};
-use crate::scene::LightSource;
+
+/// One light source (docs/MODELS.md#lights). All fields are resolved: defaults have
+/// been applied, so the renderer never guesses.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LightSource {
+    /// The kind of light.
+    pub kind: LightType,
+    /// Position p0 (used by point and spot lights).
+    pub position: Vec3,
+    /// Direction (used by spot and directional lights); not necessarily unit.
+    pub direction: Vec3,
+    /// Light colour Cl.
+    pub colour: Colour,
+    /// Intensity I per channel, each ≥ 0.
+    pub intensity: Vec3,
+    /// Spotlight cone half-angle in degrees, 0 < angle < 90.
+    pub angle: f32,
+    /// Distance falloff (point and spot only).
+    pub falloff: Falloff,
+}
 
 /// The kinds of light (docs/MODELS.md#lights).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]

@@ -5,9 +5,120 @@
 use glam::Vec3;
 use serde::{Serialize, Serializer};
 
+use super::colour::Colour;
 use super::models::LightingModel;
 use super::params::{Param, ParamKind, ParamValue};
-use crate::scene::{Colour, Material};
+
+/// A surface material: the object keys the lighting models read
+/// (`docs/MODELS.md#parameters`; each key's range and default are
+/// defined once, in [`crate::lighting::Param`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Material {
+    /// Base (diffuse) colour Cb.
+    pub base_colour: Colour,
+    /// Specular colour Cs.
+    pub spec_colour: Colour,
+    /// Ambient coefficient, 0..=1.
+    pub ka: f32,
+    /// Diffuse coefficient, 0.5..=1; `None` where the scene leaves it out:
+    /// the lighting model's default then (1, or 0.5 under Half-Lambert).
+    pub kd: Option<f32>,
+    /// Specular coefficient, 0..=1.
+    pub ks: f32,
+    /// Shininess exponent, 0..=1000.
+    pub alpha: u32,
+    /// Roughness, 0..=1 (Oren-Nayar, Cook-Torrance, GGX, Ward).
+    pub roughness: f32,
+    /// Minnaert's exponent, 0..=2.
+    pub minnaert_k: f32,
+    /// Toon's number of bands, 2..=16.
+    pub bands: u32,
+    /// Gooch's cool colour.
+    pub cool_colour: Colour,
+    /// Gooch's warm colour.
+    pub warm_colour: Colour,
+}
+
+impl Default for Material {
+    /// Every parameter at its default ([`Param::spec`]), `kd` left to the model.
+    fn default() -> Self {
+        let colour = |p: Param| Colour::from(p.default_colour());
+        Material {
+            base_colour: colour(Param::BaseColour),
+            spec_colour: colour(Param::SpecColour),
+            ka: Param::Ka.default_number(),
+            kd: None,
+            ks: Param::Ks.default_number(),
+            alpha: Param::Alpha.default_integer(),
+            roughness: Param::Roughness.default_number(),
+            minnaert_k: Param::MinnaertK.default_number(),
+            bands: Param::Bands.default_integer(),
+            cool_colour: colour(Param::CoolColour),
+            warm_colour: colour(Param::WarmColour),
+        }
+    }
+}
+
+impl Material {
+    /// The material of the room's floor, ceiling and walls
+    /// (`docs/MODELS.md#the-room`): base (200,200,200), ka 0.1, kd 1, ks 0.
+    pub fn room() -> Self {
+        Material {
+            base_colour: Colour::new(200, 200, 200),
+            ka: 0.1,
+            kd: Some(1.0),
+            ks: 0.0,
+            ..Material::default()
+        }
+    }
+
+    /// The value of parameter `p`; `None` for a `kd` left to the model.
+    pub fn get(&self, p: Param) -> Option<ParamValue> {
+        let colour = |c: Colour| Some(ParamValue::Colour(c.to_array()));
+        let number = |x: f32| Some(ParamValue::Number(x));
+        match p {
+            Param::BaseColour => colour(self.base_colour),
+            Param::SpecColour => colour(self.spec_colour),
+            Param::CoolColour => colour(self.cool_colour),
+            Param::WarmColour => colour(self.warm_colour),
+            Param::Ka => number(self.ka),
+            Param::Kd => self.kd.map(ParamValue::Number),
+            Param::Ks => number(self.ks),
+            Param::Alpha => Some(ParamValue::Integer(self.alpha)),
+            Param::Roughness => number(self.roughness),
+            Param::MinnaertK => number(self.minnaert_k),
+            Param::Bands => Some(ParamValue::Integer(self.bands)),
+        }
+    }
+
+    /// Sets parameter `p` to `v` (a colour parameter takes a colour, an
+    /// integer one an integer, the others a number; a value of another
+    /// kind is ignored).
+    pub fn set(&mut self, p: Param, v: ParamValue) {
+        match (p, v) {
+            (Param::BaseColour, ParamValue::Colour(c)) => self.base_colour = Colour::from(c),
+            (Param::SpecColour, ParamValue::Colour(c)) => self.spec_colour = Colour::from(c),
+            (Param::CoolColour, ParamValue::Colour(c)) => self.cool_colour = Colour::from(c),
+            (Param::WarmColour, ParamValue::Colour(c)) => self.warm_colour = Colour::from(c),
+            (Param::Ka, ParamValue::Number(x)) => self.ka = x,
+            (Param::Kd, ParamValue::Number(x)) => self.kd = Some(x),
+            (Param::Ks, ParamValue::Number(x)) => self.ks = x,
+            (Param::Alpha, ParamValue::Integer(n)) => self.alpha = n,
+            (Param::Roughness, ParamValue::Number(x)) => self.roughness = x,
+            (Param::MinnaertK, ParamValue::Number(x)) => self.minnaert_k = x,
+            (Param::Bands, ParamValue::Integer(n)) => self.bands = n,
+            (
+                Param::BaseColour | Param::SpecColour | Param::CoolColour | Param::WarmColour,
+                ParamValue::Number(_) | ParamValue::Integer(_),
+            )
+            | (
+                Param::Ka | Param::Kd | Param::Ks | Param::Roughness | Param::MinnaertK,
+                ParamValue::Colour(_) | ParamValue::Integer(_),
+            )
+            | (Param::Alpha | Param::Bands, ParamValue::Colour(_) | ParamValue::Number(_)) => {}
+        }
+    }
+}
 
 /// A parameter's value as the lighting models read it.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,11 +1,14 @@
-//! Lights and lighting models (`docs/MODELS.md`): the light intensity i(p)
-//! at a point, the material parameters, and the lighting models, one file
-//! each under [`models`], written once over lanes of any backend.
+//! Lights and lighting models (`docs/MODELS.md`): colours, lights and the
+//! light intensity i(p) at a point, materials and their parameters, and the
+//! lighting models, one file each under [`models`], written once over lanes
+//! of any backend. A scene holds these values; this layer does not know the
+//! scene.
 //!
 //! The renderer's lanes, `explain`, vertex lighting and the plots all run
 //! the same term functions ([`shade`]), so what `explain` prints is what a
 //! pixel got.
 
+mod colour;
 pub mod light;
 mod material;
 pub mod models;
@@ -15,8 +18,9 @@ pub mod shader;
 pub mod tables;
 pub mod terms;
 
-pub use light::{Falloff, LightSample, LightType, PreparedLight};
-pub use material::{PreparedMaterial, PreparedValue};
+pub use colour::Colour;
+pub use light::{Falloff, LightSample, LightSource, LightType, PreparedLight};
+pub use material::{Material, PreparedMaterial, PreparedValue};
 pub(crate) use models::{with_model, Model};
 pub use models::{Descriptor, LightingModel};
 pub use params::{Param, ParamKind, ParamSpec};

@@ -6,7 +6,6 @@ use glam::Vec3;
 use rayon::prelude::*;
 
 use super::chunks::SetupChunk;
-use super::encode::{Encoder, Segment};
 use super::prepare::{Geometry, Lighting};
 use super::raster::draw_into_band;
 use super::schedule::Claims;
@@ -15,6 +14,7 @@ use super::shade::{same_unit_normal, FlatShader, GouraudShader, PhongShader, Qua
 use crate::error::Result;
 use crate::lanes::{Backend, Cpu, OnLanes, MAX_LANES};
 use crate::lighting::{with_model, Model, PreparedLight, PreparedMaterial, TermConstants};
+use crate::picture::encode::{Encoder, Segment};
 use crate::scene::ShadingModel;
 
 /// Image rows per band: the unit of parallel work in scan conversion.

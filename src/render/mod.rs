@@ -5,9 +5,7 @@ pub mod camera;
 pub mod channel;
 mod chunks;
 pub mod clip;
-pub mod encode;
 mod filling;
-pub mod image;
 mod light_ahead;
 pub mod prepare;
 mod raster;
@@ -23,7 +21,8 @@ pub use crate::geometry::Ray;
 pub use crate::lanes::{Cpu, InstructionSet};
 pub use camera::Camera;
 pub use channel::{Channel, View};
-pub use image::Image;
+// The picture a frame is drawn into, and its encoding, are their own layer.
+pub use crate::picture::{encode, Image};
 pub use renderer::{FrameStats, Renderer};
 
 use crate::error::{Error, ErrorCode, Result};

@@ -8,8 +8,6 @@ use super::bands::{draw_band, for_each_band, BandTarget, Frame, BAND_ROWS};
 use super::camera::Camera;
 use super::chunks::{drawn, SetupChunk, PIECE_BITS, SETUP_CHUNK};
 use super::clip::ClipVertex;
-use super::encode::{assemble, Segment};
-use super::image::Image;
 use super::prepare::{Geometry, GeometryKey, Lighting};
 use super::schedule::{BandPlan, Claims};
 use super::setup::RasterTriangle;
@@ -17,6 +15,8 @@ use super::shade::Fragment;
 use super::RenderOptions;
 use crate::error::{Error, ErrorCode, Result};
 use crate::lanes::{Cpu, InstructionSet};
+use crate::picture::encode::{assemble, Segment};
+use crate::picture::Image;
 use crate::scene::Scene;
 
 /// Counts and times from the last frame.

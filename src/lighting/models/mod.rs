@@ -32,8 +32,8 @@ use super::params::Param;
 use super::shader::ShaderTerms;
 use super::terms::{Local, TermConstants, Terms};
 use super::PreparedMaterial;
-use crate::io::names::fold;
 use crate::lanes::Backend;
+use crate::spelling::fold;
 
 /// How a model's terms read, as `explain` prints them (each term includes
 /// i and ⊙ Cl); `None` where the model has no such term.

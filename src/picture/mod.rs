@@ -1,11 +1,13 @@
 //! The rendered picture and its PNG output.
 
+pub mod encode;
+
 use std::io::Write;
 use std::path::Path;
 
-use super::encode::encode_rgb;
 use crate::error::{Error, ErrorCode, Result};
 use crate::io::atomic::write_atomic;
+use encode::encode_rgb;
 
 /// An 8-bit RGB image, rows from the top.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -52,7 +54,7 @@ impl Image {
     }
 
     /// The image encoded as PNG bytes (Sub filter, fast compression, its
-    /// rows compressed on every core: see [`super::encode`]).
+    /// rows compressed on every core: see [`encode`]).
     pub fn encode_png(&self) -> Result<Vec<u8>> {
         if self.data.is_empty() {
             return Err(Error::new(
