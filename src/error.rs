@@ -9,7 +9,8 @@ macro_rules! error_codes {
     ($($variant:ident => $name:literal),* $(,)?) => {
         /// The stable error codes: those of the scene format
         /// (docs/SCENE_FORMAT.md#error-codes), with INVALID_FALLOFF and INVALID_OPTION added, then
-        /// those of the lab's HTTP answers.
+        /// those of model files (docs/MODEL_FILES.md#errors), then those of the lab's HTTP
+        /// answers.
         #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
         pub enum ErrorCode {
             $(
@@ -72,6 +73,11 @@ error_codes! {
     ImageTooLarge => "IMAGE_TOO_LARGE",
     NoDataToWrite => "NO_DATA_TO_WRITE",
     InvalidOption => "INVALID_OPTION",
+    ModelParseError => "MODEL_PARSE_ERROR",
+    ModelParameterError => "MODEL_PARAMETER_ERROR",
+    ModelEntryError => "MODEL_ENTRY_ERROR",
+    ModelTypeError => "MODEL_TYPE_ERROR",
+    ModelTooLarge => "MODEL_TOO_LARGE",
     NotFound => "NOT_FOUND",
     MethodNotAllowed => "METHOD_NOT_ALLOWED",
     BodyTooLarge => "BODY_TOO_LARGE",

@@ -29,6 +29,7 @@ pub mod lab;
 pub(crate) mod lanes;
 pub mod lighting;
 pub mod lobe;
+pub mod model_file;
 pub mod render;
 pub mod scene;
 pub mod text;

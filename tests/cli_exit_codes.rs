@@ -248,6 +248,23 @@ const CASES: &[Case] = &[
     (&["bench", "--frames", "0"], 2, "--frames"),
     (&["bench", "--threads", "0"], 2, "--threads"),
     (&["bench", "--isa", "mmx"], 2, "--isa"),
+    // model
+    (
+        &["model", "show", "phongg"],
+        2,
+        "INVALID_LIGHTING_MODEL NAME = phongg",
+    ),
+    (
+        &["model", "check", "bad.json"],
+        2,
+        "MODEL_PARSE_ERROR bad.json:1:1",
+    ),
+    (
+        &["model", "check", "missing.brdf"],
+        1,
+        "INVALID_FILE_NAME missing.brdf",
+    ),
+    (&["model", "bogus"], 2, "bogus"),
 ];
 
 #[test]
@@ -269,7 +286,7 @@ fn every_subcommand_exits_as_the_readme_says() {
     assert_eq!(dir.entries(), before, "a refused run wrote something");
     // Every subcommand is in the table.
     for sub in [
-        "render", "serve", "bench", "check", "init", "explain", "compare", "lobe",
+        "render", "serve", "bench", "check", "init", "explain", "compare", "lobe", "model",
     ] {
         let n = CASES.iter().filter(|(a, _, _)| a[0] == sub).count();
         assert!(n >= 2, "{sub} has {n} cases");
@@ -341,6 +358,8 @@ const PRINTING: &[(&[&str], Option<&str>)] = &[
     (&["lobe", "-o", "lobe.png"], Some("lobe.png")),
     (&["albedo", "--lighting", "lambert"], None),
     (&["albedo", "--lighting", "lambert", "--json"], None),
+    (&["model", "show", "ggx"], None),
+    (&["model", "list"], None),
     (
         &["export", "--format", "obj", "-o", "scene.obj"],
         Some("scene.obj"),

@@ -1351,6 +1351,12 @@ const NOT_FROM_SCENE_FILES: &[ErrorCode] = &[
     ErrorCode::ImageTooLarge,
     ErrorCode::NoDataToWrite,
     ErrorCode::InvalidOption,
+    // Model files (docs/MODEL_FILES.md).
+    ErrorCode::ModelParseError,
+    ErrorCode::ModelParameterError,
+    ErrorCode::ModelEntryError,
+    ErrorCode::ModelTypeError,
+    ErrorCode::ModelTooLarge,
     // The lab's HTTP answers.
     ErrorCode::NotFound,
     ErrorCode::MethodNotAllowed,

@@ -19,6 +19,7 @@ mod export;
 mod init;
 mod lobe;
 mod material;
+mod model;
 mod output;
 mod pool;
 mod render;
@@ -66,6 +67,8 @@ pub enum Command {
     Export(export::ExportArgs),
     /// Plot each lighting model's reflected intensity in the plane of incidence (polar lobe plot).
     Lobe(lobe::LobeArgs),
+    /// Model files: print a built-in model as one (`model show ggx`), check one (`model check my.brdf`), list the built-ins.
+    Model(model::ModelArgs),
 }
 
 /// Parses the arguments, runs the subcommand and returns the exit code, on
@@ -95,6 +98,7 @@ fn run() -> i32 {
         Command::Lobe(args) => lobe::run(args),
         Command::Export(args) => export::run(args),
         Command::Albedo(args) => albedo::run(args),
+        Command::Model(args) => model::run(args),
     }
 }
 
@@ -163,7 +167,12 @@ fn is_invalid_input(p: &lightlab::Problem) -> bool {
         | TooManyPoints
         | TooManyEntries
         | ImageTooLarge
-        | InvalidOption => true,
+        | InvalidOption
+        | ModelParseError
+        | ModelParameterError
+        | ModelEntryError
+        | ModelTypeError
+        | ModelTooLarge => true,
     }
 }
 
@@ -228,6 +237,6 @@ mod tests {
             );
             n += 1;
         }
-        assert_eq!(n, 10);
+        assert_eq!(n, 11);
     }
 }

@@ -10,7 +10,7 @@
 use super::dialect::{translate, Language};
 use super::mesh::Layout;
 use super::uniforms::{self, array_len};
-use crate::lighting::shader::{LOCAL, SHARED};
+use crate::lighting::shader::{LIGHTS, LOCAL, SHARED};
 use crate::lighting::LightingModel;
 use crate::scene::ShadingModel;
 
@@ -201,6 +201,8 @@ fn declarations(spec: &ShaderSpec, lang: Language, lights: bool) -> String {
     out.push_str(&translate(LOCAL, lang));
     out.push('\n');
     out.push_str(&translate(SHARED, lang));
+    out.push('\n');
+    out.push_str(&translate(LIGHTS, lang));
     out.push_str(&translate(&model_code(spec.lighting), lang));
     out.push_str(shade_fn(lang));
     out

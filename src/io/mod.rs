@@ -26,7 +26,7 @@ pub use atomic::write_atomic;
 pub use jsonc::{MAX_BYTES, MAX_DEPTH};
 pub use keys::{ASKED_KEYS, LIGHT_KEYS, OBJECT_KEYS, OBSERVER_KEYS, TOP_KEYS};
 pub use problems::MAX_PROBLEMS;
-pub use read::read_scene_text;
+pub use read::{read_scene_text, read_text, TextFile};
 
 use std::path::Path;
 

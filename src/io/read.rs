@@ -1,4 +1,5 @@
-//! Reading a scene file's text safely: bounded size, text only.
+//! Reading a scene file's or a model file's text safely: bounded size,
+//! text only.
 
 use std::fs;
 use std::io::Read;
@@ -16,6 +17,39 @@ use crate::error::{ErrorCode, Problem, Result};
 ///
 /// A leading UTF-8 byte-order mark is dropped.
 pub fn read_scene_text(path: &Path) -> Result<String> {
+    read_text(path, &SCENE_FILE)
+}
+
+/// What kind of text file is read, for [`read_text`]'s limit and wording.
+#[derive(Debug, Clone, Copy)]
+pub struct TextFile {
+    /// The most bytes the file may hold.
+    pub max_bytes: usize,
+    /// What it is, with its article, e.g. `a scene file`.
+    pub what: &'static str,
+    /// What it holds, e.g. `JSON text`.
+    pub content: &'static str,
+}
+
+/// Scene files: JSON text, at most 1 MiB.
+pub const SCENE_FILE: TextFile = TextFile {
+    max_bytes: MAX_BYTES,
+    what: "a scene file",
+    content: "JSON text",
+};
+
+/// The size `bytes` in words: `1 MiB`, `64 KiB`.
+fn size_text(bytes: usize) -> String {
+    if bytes >= 1 << 20 && bytes.is_multiple_of(1 << 20) {
+        format!("{} MiB", bytes >> 20)
+    } else {
+        format!("{} KiB", bytes >> 10)
+    }
+}
+
+/// Reads a text file of kind `kind` with the rules of [`read_scene_text`]
+/// (its size limit and wording those of `kind`).
+pub fn read_text(path: &Path, kind: &TextFile) -> Result<String> {
     let shown = path.display().to_string();
     let fail = |code: ErrorCode, rule: String| -> crate::error::Error {
         Problem::new(code, rule).file(shown.clone()).into()
@@ -35,7 +69,7 @@ pub fn read_scene_text(path: &Path) -> Result<String> {
     if meta.is_dir() {
         return Err(fail(
             ErrorCode::InvalidFileType,
-            "a directory, not a scene file".into(),
+            format!("a directory, not {}", kind.what),
         ));
     }
     let file = fs::File::open(path).map_err(|e| {
@@ -45,7 +79,7 @@ pub fn read_scene_text(path: &Path) -> Result<String> {
         )
     })?;
     let mut bytes = Vec::new();
-    file.take(MAX_BYTES as u64 + 1)
+    file.take(kind.max_bytes as u64 + 1)
         .read_to_end(&mut bytes)
         .map_err(|e| {
             fail(
@@ -53,24 +87,30 @@ pub fn read_scene_text(path: &Path) -> Result<String> {
                 format!("cannot read the file: {e}"),
             )
         })?;
-    if bytes.len() > MAX_BYTES {
+    if bytes.len() > kind.max_bytes {
         return Err(fail(
             ErrorCode::InvalidFileType,
-            format!("larger than {} MiB; not a scene file", MAX_BYTES >> 20),
+            format!(
+                "larger than {}; not {}",
+                size_text(kind.max_bytes),
+                kind.what
+            ),
         ));
     }
     if bytes.contains(&0) {
         return Err(fail(
             ErrorCode::InvalidFileType,
-            "binary data (NUL bytes); a scene file is JSON text".into(),
+            format!("binary data (NUL bytes); {} is {}", kind.what, kind.content),
         ));
     }
     let text = String::from_utf8(bytes).map_err(|e| {
         fail(
             ErrorCode::InvalidFileType,
             format!(
-                "not UTF-8 text (invalid byte at offset {}); a scene file is JSON text",
-                e.utf8_error().valid_up_to()
+                "not UTF-8 text (invalid byte at offset {}); {} is {}",
+                e.utf8_error().valid_up_to(),
+                kind.what,
+                kind.content
             ),
         )
     })?;

@@ -51,19 +51,10 @@ struct LightSample {
 };
 ";
 
-/// What every model shares: π, the power with 0^0 = 1, R, H, Schlick's
-/// Fresnel term, and the light intensity i(p) of `docs/MODELS.md#lights`.
+/// What every model's terms may call: π, the power with 0^0 = 1, R, H and
+/// Schlick's Fresnel term (model files see these too, `docs/MODEL_FILES.md`).
 pub const SHARED: &str = "\
 const float PI = 3.14159265;
-
-// The kinds of light and of distance falloff (docs/MODELS.md#lights).
-const int AMBIENT = 0;
-const int POINT = 1;
-const int SPOT = 2;
-const int DIRECTIONAL = 3;
-const int INVERSE_SQUARE = 0;
-const int INVERSE_LINEAR = 1;
-const int NO_FALLOFF = 2;
 
 // max(0, x)^alpha, with 0^0 = 1.
 float power(float x, int alpha) {
@@ -100,6 +91,19 @@ vec3 schlick(vec3 cs, float vh) {
     float f = max(1.0 - vh, 0.0);
     return cs + (1.0 - cs) * (f * f * f * f * f);
 }
+";
+
+/// The light intensity i(p) of `docs/MODELS.md#lights`, for the exported
+/// shaders' sum over the lights (after [`SHARED`]).
+pub const LIGHTS: &str = "\
+// The kinds of light and of distance falloff (docs/MODELS.md#lights).
+const int AMBIENT = 0;
+const int POINT = 1;
+const int SPOT = 2;
+const int DIRECTIONAL = 3;
+const int INVERSE_SQUARE = 0;
+const int INVERSE_LINEAR = 1;
+const int NO_FALLOFF = 2;
 
 // The distance attenuation from r = 1/d: 1/d², 1/d or 1.
 float attenuation(int falloff, float r) {
