@@ -407,3 +407,41 @@ fn a_file_that_cannot_be_read_exits_with_1() {
     assert_eq!(o.status.code(), Some(2));
     assert_eq!(stderr(&o), "FILE_EMPTY empty.brdf: the file is empty\n");
 }
+
+/// Cut short anywhere, or with any one line left out, a model file is
+/// refused or loaded, never a crash.
+#[test]
+fn no_prefix_and_no_line_left_out_crashes_the_loader() {
+    use lightlab::model_file::ModelFile;
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/models");
+    let mut texts = Vec::new();
+    for name in ["ggx.brdf", "disney.brdf", "ward.brdf"] {
+        texts.push(std::fs::read_to_string(format!("{dir}/{name}")).unwrap());
+    }
+    texts.push(lightlab::model_file::builtin_source(
+        lightlab::lighting::LightingModel::Gooch,
+    ));
+    let mut runs = 0;
+    for text in &texts {
+        let cuts: Vec<usize> = (0..text.len())
+            .step_by(23)
+            .filter(|&i| text.is_char_boundary(i))
+            .collect();
+        for i in cuts {
+            let _ = ModelFile::parse(&text[..i], "cut.brdf");
+            runs += 1;
+        }
+        let lines: Vec<&str> = text.lines().collect();
+        for skip in 0..lines.len() {
+            let without: Vec<&str> = lines
+                .iter()
+                .enumerate()
+                .filter(|&(i, _)| i != skip)
+                .map(|(_, l)| *l)
+                .collect();
+            let _ = ModelFile::parse(&without.join("\n"), "line.brdf");
+            runs += 1;
+        }
+    }
+    assert!(runs > 500, "{runs}");
+}

@@ -293,3 +293,118 @@ fn the_docs_examples_load_and_the_limits_are_the_documented_ones() {
         }
     }
 }
+
+#[test]
+fn a_model_file_can_be_shared_between_threads() {
+    fn shared<T: Send + Sync>() {}
+    shared::<ModelFile>();
+    shared::<std::sync::Arc<ModelFile>>();
+}
+
+#[test]
+fn the_source_map_counts_lines_and_characters() {
+    use lightlab::model_file::{Position, SourceMap};
+    let generated = "prelude\nab\n·cd\nepilogue\n";
+    let map = SourceMap {
+        start: 8,
+        end: 8 + "ab\n·cd\n".len(),
+        first_line: 10,
+        begin_line: 9,
+        end_line: 12,
+    };
+    let at = |o| map.position(generated, o);
+    assert_eq!(
+        at(8),
+        Some(Position {
+            line: 10,
+            column: 1
+        })
+    );
+    assert_eq!(
+        at(9),
+        Some(Position {
+            line: 10,
+            column: 2
+        })
+    );
+    // '·' is two bytes, one character: `c` is column 2 of line 11.
+    assert_eq!(
+        at(11 + 2),
+        Some(Position {
+            line: 11,
+            column: 2
+        })
+    );
+    assert_eq!(at(3), None);
+    // In the prelude: the `::begin shader` line; past the text: `::end shader`.
+    let span = |a, b| naga::Span::new(a, b);
+    assert_eq!(
+        map.span_position(generated, span(2, 4)),
+        Some(Position { line: 9, column: 1 })
+    );
+    assert_eq!(
+        map.span_position(generated, span(22, 24)),
+        Some(Position {
+            line: 12,
+            column: 1
+        })
+    );
+}
+
+/// Each type's values as declared: a lightlab colour's 0..255 channels
+/// divided by 255, a `.brdf` colour's 0..1 kept, bools in both spellings,
+/// comments after a line.
+#[test]
+fn each_parameter_type_reads_its_values() {
+    let text = "lightlab model\n::begin model\nname T\n::end model\n::begin parameters\n\
+        colour tint 255 51 0 \"the tint\"\n\
+        int bands 2 16 3 \"bands\" // a comment\n\
+        bool on false\n\
+        float w -1 1 -0.5 # a comment\n\
+        ::end parameters\n::begin shader\n\
+        vec3 diffuse_term(Local x) { return material.tint * float(material.bands) * x.light; }\n\
+        ::end shader\n";
+    let m = ModelFile::parse(text, "t.model").unwrap_or_else(|e| panic!("{e}"));
+    let values: Vec<(&str, ModelValue, &str)> = m
+        .params
+        .iter()
+        .map(|p| (p.name.as_str(), p.default, p.doc.as_str()))
+        .collect();
+    assert_eq!(
+        values,
+        [
+            ("tint", ModelValue::Colour([1.0, 0.2, 0.0]), "the tint"),
+            ("bands", ModelValue::Int(3), "bands"),
+            ("on", ModelValue::Bool(false), ""),
+            ("w", ModelValue::Float(-0.5), ""),
+        ]
+    );
+    assert_eq!((m.params[1].min, m.params[1].max), (2.0, 16.0));
+    assert_eq!(m.params[3].rule(), "-1 ≤ w ≤ 1");
+    assert_eq!(
+        m.params[3].range_code(1.5),
+        Some(lightlab::ErrorCode::CoefficientTooHigh)
+    );
+    assert_eq!(
+        m.params[3].range_code(-2.0),
+        Some(lightlab::ErrorCode::CoefficientTooLow)
+    );
+    assert_eq!(m.params[3].range_code(0.0), None);
+    assert_eq!(m.param("bands").map(|p| p.line), Some(7));
+    assert_eq!(m.param_names(), ["tint", "bands", "on", "w"]);
+    let Entries::Terms {
+        ambient,
+        diffuse,
+        specular,
+    } = m.entries
+    else {
+        panic!("a terms model")
+    };
+    assert!(ambient.is_none() && diffuse.is_some() && specular.is_none());
+    let brdf = "analytic\n::begin parameters\ncolor c 1 0.5 0.25\nbool b 0\n::end parameters\n\
+        ::begin shader\nvec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return b ? c : L; }\n\
+        ::end shader\n";
+    let m = ModelFile::parse(brdf, "c.brdf").unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(m.params[0].default, ModelValue::Colour([1.0, 0.5, 0.25]));
+    assert_eq!(m.params[1].default, ModelValue::Bool(false));
+}

@@ -122,9 +122,25 @@ pub(super) fn compile(p: Parsed, text: &str, path: &Path) -> Result<ModelFile> {
         shader: &shader,
         map: &map,
     };
-    let mut frontend = naga::front::glsl::Frontend::default();
-    let options = naga::front::glsl::Options::from(naga::ShaderStage::Fragment);
-    let mut module = frontend.parse(&options, &shader).map_err(|e| {
+    // naga is not to end the process on any file: a panic of its own is
+    // reported as the file's problem.
+    let naga_failed = |what: &str| {
+        Error::one(ctx.at(
+            ErrorCode::ModelParseError,
+            Position {
+                line: map.begin_line,
+                column: 1,
+            },
+            format!("naga's {what} failed on this shader (an internal error of naga)"),
+        ))
+    };
+    let parsed = std::panic::catch_unwind(|| {
+        let mut frontend = naga::front::glsl::Frontend::default();
+        let options = naga::front::glsl::Options::from(naga::ShaderStage::Fragment);
+        frontend.parse(&options, &shader)
+    })
+    .map_err(|_| naga_failed("GLSL front end"))?;
+    let mut module = parsed.map_err(|e| {
         let problems = e
             .errors
             .iter()
@@ -136,29 +152,31 @@ pub(super) fn compile(p: Parsed, text: &str, path: &Path) -> Result<ModelFile> {
     check_size(&module, &ctx)?;
     convert_int_returns(&mut module);
     let entries = entries(&module, p.kind, &ctx)?;
-    let info = Validator::new(ValidationFlags::all(), Capabilities::empty())
-        .validate(&module)
-        .map_err(|e| {
-            let spans: Vec<Span> = e.spans().map(|(s, _)| *s).collect();
-            let span = spans
-                .iter()
-                .rev()
-                .copied()
-                .find(|s| {
-                    s.to_range()
-                        .is_some_and(|r| map.position(&shader, r.start).is_some())
-                })
-                .or_else(|| spans.first().copied())
-                .unwrap_or_default();
-            let mut message = e.as_inner().to_string();
-            let mut source = std::error::Error::source(e.as_inner());
-            while let Some(s) = source {
-                message.push_str(": ");
-                message.push_str(&s.to_string());
-                source = s.source();
-            }
-            Error::one(ctx.problem(ErrorCode::ModelTypeError, span, message))
-        })?;
+    let validated = std::panic::catch_unwind(|| {
+        Validator::new(ValidationFlags::all(), Capabilities::empty()).validate(&module)
+    })
+    .map_err(|_| naga_failed("validator"))?;
+    let info = validated.map_err(|e| {
+        let spans: Vec<Span> = e.spans().map(|(s, _)| *s).collect();
+        let span = spans
+            .iter()
+            .rev()
+            .copied()
+            .find(|s| {
+                s.to_range()
+                    .is_some_and(|r| map.position(&shader, r.start).is_some())
+            })
+            .or_else(|| spans.first().copied())
+            .unwrap_or_default();
+        let mut message = e.as_inner().to_string();
+        let mut source = std::error::Error::source(e.as_inner());
+        while let Some(s) = source {
+            message.push_str(": ");
+            message.push_str(&s.to_string());
+            source = s.source();
+        }
+        Error::one(ctx.problem(ErrorCode::ModelTypeError, span, message))
+    })?;
     let slots = slots(&module, &p)?;
     Ok(ModelFile {
         name: p.name,
