@@ -445,3 +445,41 @@ fn no_prefix_and_no_line_left_out_crashes_the_loader() {
     }
     assert!(runs > 500, "{runs}");
 }
+
+/// What docs/MODEL_FILES.md says naga's front end refuses, and what the
+/// prelude's names mean for a learner's own definitions.
+#[test]
+fn what_the_docs_say_is_refused_is_refused_at_its_line() {
+    // A uniform of the learner's own (line 5).
+    let text = brdf(&[], &format!("uniform float u;\n{GOOD_BRDF}"));
+    let line = refusal("uniform.brdf", &text);
+    assert!(line.starts_with("MODEL_PARSE_ERROR uniform.brdf:5:"), "{line}");
+    assert!(line.contains("layout(binding=X)"), "{line}");
+    // An int variable returned from a float function (line 5).
+    let text = brdf(
+        &[],
+        &format!("float f(float x) {{ int i = 1; return i; }}\n{GOOD_BRDF}"),
+    );
+    let line = refusal("return.brdf", &text);
+    assert!(line.starts_with("MODEL_TYPE_ERROR return.brdf:5:"), "{line}");
+    // A helper of lightlab's prelude defined again (line 9 of a lightlab file).
+    let text = own(
+        &[],
+        "float power(float x, int a) { return x; }\nvec3 diffuse_term(Local x) { return x.light; }\n",
+    );
+    let line = refusal("power.model", &text);
+    assert!(line.starts_with("MODEL_PARSE_ERROR power.model:9:"), "{line}");
+    // A `#define` is GLSL in lightlab's format, a comment in a .brdf file.
+    let shader = "#define TWO 2.0\nvec3 diffuse_term(Local x) { return TWO * x.light; }\n";
+    let dir = Dir::new("define");
+    std::fs::write(dir.0.join("define.model"), own(&[], shader)).unwrap();
+    let o = run(&dir.0, &["model", "check", "define.model"]);
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    let text = brdf(
+        &[],
+        "#define TWO 2.0\nvec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return TWO * L; }\n",
+    );
+    let line = refusal("define.brdf", &text);
+    assert!(line.starts_with("MODEL_PARSE_ERROR define.brdf:6:"), "{line}");
+    assert!(line.contains("TWO"), "{line}");
+}
