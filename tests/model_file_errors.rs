@@ -117,7 +117,30 @@ fn a_type_error_is_at_its_expression_with_nagas_message() {
         line.starts_with("MODEL_TYPE_ERROR type.brdf:7:12: "),
         "{line}"
     );
-    assert!(line.contains("Operation Add can't work with"), "{line}");
+    // naga's message, its types written as GLSL writes them.
+    assert!(
+        line.starts_with(
+            "MODEL_TYPE_ERROR type.brdf:7:12: in function `BRDF`: Operation Add can't work with "
+        ),
+        "{line}"
+    );
+    assert!(
+        line.contains("(of type `float`) and ") && line.ends_with("(of type `bool`)"),
+        "{line}"
+    );
+}
+
+#[test]
+fn a_value_returned_of_the_wrong_type_names_the_type_wanted() {
+    let text = brdf(
+        &[],
+        "vec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y)\n{\n    return 1.0;\n}\n",
+    );
+    assert_eq!(
+        refusal("return.brdf", &text),
+        "MODEL_TYPE_ERROR return.brdf:7:12: in function `BRDF`: the value returned is not a \
+         `vec3`, the function's return type"
+    );
 }
 
 #[test]
@@ -453,7 +476,10 @@ fn what_the_docs_say_is_refused_is_refused_at_its_line() {
     // A uniform of the learner's own (line 5).
     let text = brdf(&[], &format!("uniform float u;\n{GOOD_BRDF}"));
     let line = refusal("uniform.brdf", &text);
-    assert!(line.starts_with("MODEL_PARSE_ERROR uniform.brdf:5:"), "{line}");
+    assert!(
+        line.starts_with("MODEL_PARSE_ERROR uniform.brdf:5:"),
+        "{line}"
+    );
     assert!(line.contains("layout(binding=X)"), "{line}");
     // An int variable returned from a float function (line 5).
     let text = brdf(
@@ -461,14 +487,20 @@ fn what_the_docs_say_is_refused_is_refused_at_its_line() {
         &format!("float f(float x) {{ int i = 1; return i; }}\n{GOOD_BRDF}"),
     );
     let line = refusal("return.brdf", &text);
-    assert!(line.starts_with("MODEL_TYPE_ERROR return.brdf:5:"), "{line}");
+    assert!(
+        line.starts_with("MODEL_TYPE_ERROR return.brdf:5:"),
+        "{line}"
+    );
     // A helper of lightlab's prelude defined again (line 9 of a lightlab file).
     let text = own(
         &[],
         "float power(float x, int a) { return x; }\nvec3 diffuse_term(Local x) { return x.light; }\n",
     );
     let line = refusal("power.model", &text);
-    assert!(line.starts_with("MODEL_PARSE_ERROR power.model:9:"), "{line}");
+    assert!(
+        line.starts_with("MODEL_PARSE_ERROR power.model:9:"),
+        "{line}"
+    );
     // A `#define` is GLSL in lightlab's format, a comment in a .brdf file.
     let shader = "#define TWO 2.0\nvec3 diffuse_term(Local x) { return TWO * x.light; }\n";
     let dir = Dir::new("define");
@@ -480,6 +512,9 @@ fn what_the_docs_say_is_refused_is_refused_at_its_line() {
         "#define TWO 2.0\nvec3 BRDF(vec3 L, vec3 V, vec3 N, vec3 X, vec3 Y) { return TWO * L; }\n",
     );
     let line = refusal("define.brdf", &text);
-    assert!(line.starts_with("MODEL_PARSE_ERROR define.brdf:6:"), "{line}");
+    assert!(
+        line.starts_with("MODEL_PARSE_ERROR define.brdf:6:"),
+        "{line}"
+    );
     assert!(line.contains("TWO"), "{line}");
 }

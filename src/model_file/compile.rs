@@ -168,14 +168,13 @@ pub(super) fn compile(p: Parsed, text: &str, path: &Path) -> Result<ModelFile> {
             })
             .or_else(|| spans.first().copied())
             .unwrap_or_default();
-        let mut message = e.as_inner().to_string();
+        let mut parts = vec![e.as_inner().to_string()];
         let mut source = std::error::Error::source(e.as_inner());
         while let Some(s) = source {
-            message.push_str(": ");
-            message.push_str(&s.to_string());
+            parts.push(s.to_string());
             source = s.source();
         }
-        Error::one(ctx.problem(ErrorCode::ModelTypeError, span, message))
+        Error::one(ctx.problem(ErrorCode::ModelTypeError, span, readable(&module, &parts)))
     })?;
     let slots = slots(&module, &p)?;
     Ok(ModelFile {
@@ -193,6 +192,64 @@ pub(super) fn compile(p: Parsed, text: &str, path: &Path) -> Result<ModelFile> {
         slots,
         notes: p.notes,
     })
+}
+
+/// naga's validation message, its chain of causes joined, made easier to
+/// read: "Function [0] 'BRDF' is invalid" becomes "in function `BRDF`",
+/// "Expression [12] is invalid" (which the position already says) goes,
+/// a mistyped `return` names the type wanted, and types written as naga's IR (`Scalar(Scalar { kind: Float, width:
+/// 4 })`) are written as GLSL (`float`).
+fn readable(module: &Module, parts: &[String]) -> String {
+    let mut kept = Vec::new();
+    let mut function: Option<&Function> = None;
+    for part in parts {
+        if let Some(rest) = part.strip_prefix("Function [") {
+            if let (Some(open), true) = (rest.find('\''), rest.ends_with("' is invalid")) {
+                let name = &rest[open + 1..rest.len() - "' is invalid".len()];
+                function = module
+                    .functions
+                    .iter()
+                    .map(|(_, f)| f)
+                    .find(|f| f.name.as_deref() == Some(name));
+                kept.push(format!("in function `{name}`"));
+                continue;
+            }
+        }
+        if part.starts_with("Expression [") && part.ends_with("] is invalid") {
+            continue;
+        }
+        // naga names the types by their handles here; say which it wants.
+        if part.starts_with("The `return` expression ") {
+            if let Some(r) = function.and_then(|f| f.result.as_ref()) {
+                kept.push(format!(
+                    "the value returned is not a `{}`, the function's return type",
+                    type_name(module, r.ty)
+                ));
+                continue;
+            }
+        }
+        kept.push(part.clone());
+    }
+    let mut text = kept.join(": ");
+    // The types a message may name, longest written form first.
+    let scalars = [Scalar::F32, Scalar::I32, Scalar::U32, Scalar::BOOL];
+    let mut types: Vec<(String, String)> = Vec::new();
+    for s in scalars {
+        let inner = TypeInner::Scalar(s);
+        types.push((format!("{inner:?}"), type_name_inner(module, &inner, None)));
+        for size in [VectorSize::Bi, VectorSize::Tri, VectorSize::Quad] {
+            let inner = TypeInner::Vector { size, scalar: s };
+            types.push((format!("{inner:?}"), type_name_inner(module, &inner, None)));
+        }
+    }
+    for (h, t) in module.types.iter() {
+        types.push((format!("{:?}", t.inner), type_name(module, h)));
+    }
+    types.sort_by_key(|(debug, _)| std::cmp::Reverse(debug.len()));
+    for (debug, name) in types {
+        text = text.replace(&debug, &format!("`{name}`"));
+    }
+    text
 }
 
 /// How many scalars a value of type `ty` holds.
@@ -372,6 +429,13 @@ fn convert_block(block: &mut naga::Block, exprs: &mut naga::Arena<Expression>) {
 /// A type as GLSL writes it, for messages.
 fn type_name(module: &Module, ty: Handle<naga::Type>) -> String {
     let t = &module.types[ty];
+    type_name_inner(module, &t.inner, t.name.as_deref())
+}
+
+/// A type's inner form as GLSL writes it; `name` is the type's own name
+/// (a struct's).
+fn type_name_inner(module: &Module, inner: &TypeInner, name: Option<&str>) -> String {
+    let named = |fallback: String| name.map_or(fallback, str::to_string);
     let scalar = |s: &Scalar| match (s.kind, s.width) {
         (ScalarKind::Float, 8) => "double",
         (ScalarKind::Float, _) => "float",
@@ -387,7 +451,7 @@ fn type_name(module: &Module, ty: Handle<naga::Type>) -> String {
         ScalarKind::Uint => "u",
         ScalarKind::Bool => "b",
     };
-    match &t.inner {
+    match inner {
         TypeInner::Scalar(s) => scalar(s).to_string(),
         TypeInner::Vector { size, scalar: s } => format!("{}vec{}", prefix(s), *size as u8),
         TypeInner::Matrix { columns, rows, .. } => {
@@ -400,7 +464,7 @@ fn type_name(module: &Module, ty: Handle<naga::Type>) -> String {
                 format!("{}[]", type_name(module, *base))
             }
         },
-        TypeInner::Struct { .. } => t.name.clone().unwrap_or_else(|| "struct".to_string()),
+        TypeInner::Struct { .. } => named("struct".to_string()),
         TypeInner::Atomic(s) => format!("atomic {}", scalar(s)),
         TypeInner::CooperativeMatrix { .. }
         | TypeInner::ValuePointer { .. }
@@ -409,9 +473,7 @@ fn type_name(module: &Module, ty: Handle<naga::Type>) -> String {
         | TypeInner::AccelerationStructure { .. }
         | TypeInner::RayQuery { .. }
         | TypeInner::HitObject
-        | TypeInner::BindingArray { .. } => {
-            t.name.clone().unwrap_or_else(|| format!("{:?}", t.inner))
-        }
+        | TypeInner::BindingArray { .. } => named(format!("{inner:?}")),
     }
 }
 
