@@ -21,6 +21,7 @@ pub enum ModelCommand {
     /// Print a built-in lighting model as a model file of lightlab's own format, to start a model of your own from.
     Show {
         /// The built-in model, e.g. ggx (case, '-', '_' and spaces do not matter).
+        #[arg(long_help = super::common::lighting_help("The built-in model to print"))]
         name: String,
     },
     /// Load and validate a model file (.brdf or lightlab's own); print `ok` and a summary or every problem.
