@@ -143,6 +143,7 @@ const BRDF_FILES: &[(&str, &[&str])] = &[
             "bool isotropic",
         ],
     ),
+    ("constructs.brdf", &["float Kd", "bool flag"]),
     (
         "disney.brdf",
         &[
