@@ -365,7 +365,7 @@ fn the_block_structure_is_checked() {
 #[test]
 fn blocks_brdf_explorer_ignores_are_noted_and_the_file_loads() {
     let text = format!(
-        "analytic\n{}::begin isFunc\nvec3 sampleBRDF() {{ }}\n::end isFunc\n",
+        "analytic\n{}::begin isFunc\nvec3 sampleBRDF() {{ }}\n::end isFunc\nstray text\n",
         brdf(&[], GOOD_BRDF).trim_start_matches("analytic\n")
     );
     let dir = Dir::new("notes");
@@ -375,7 +375,8 @@ fn blocks_brdf_explorer_ignores_are_noted_and_the_file_loads() {
     assert_eq!(
         stderr(&o),
         "note n.brdf:7: the `isFunc` block (BRDF Explorer's importance sampling) is ignored: \
-         lightlab does not sample the BRDF\n"
+         lightlab does not sample the BRDF\n\
+         note n.brdf:10: text outside any block is ignored, as BRDF Explorer ignores it\n"
     );
 }
 

@@ -330,6 +330,7 @@ pub(super) fn parse(text: &str, path: &Path) -> Result<Parsed> {
     if !problems.is_empty() {
         return Err(Error { problems });
     }
+    notes.sort_by_key(|n| n.line);
     Ok(Parsed {
         kind,
         name,

@@ -362,8 +362,8 @@ impl ModelFile {
     /// column: MODEL_PARSE_ERROR (the format, GLSL syntax),
     /// MODEL_PARAMETER_ERROR (a parameter line), MODEL_ENTRY_ERROR (a
     /// missing or mistyped `BRDF` or term function), MODEL_TYPE_ERROR
-    /// (naga's validation), MODEL_TOO_LARGE and TOO_MANY_ENTRIES (the
-    /// bounds).
+    /// (naga's validation), MODEL_TOO_LARGE (the bounds: [`MAX_PARAMS`],
+    /// [`MAX_FUNCTIONS`], [`MAX_EXPRESSIONS`], [`MAX_ARRAY_COMPONENTS`]).
     pub fn parse(text: &str, path: impl AsRef<Path>) -> Result<ModelFile> {
         let path = path.as_ref();
         let file = format::parse(text, path)?;
