@@ -24,6 +24,7 @@ pub mod error;
 pub mod explain;
 pub mod export;
 pub mod geometry;
+pub mod interp;
 pub mod io;
 pub mod lab;
 pub(crate) mod lanes;

@@ -149,7 +149,7 @@ impl<B: Backend> F8<B> {
 
     /// [`Backend::pow2_int`]: 2ⁿ for each lane's integer n in −127..=128.
     #[inline(always)]
-    pub(super) fn pow2_int(self) -> F8<B> {
+    pub(crate) fn pow2_int(self) -> F8<B> {
         F8(B::pow2_int(self.0))
     }
 
@@ -181,6 +181,13 @@ impl<B: Backend> F8<B> {
     #[inline(always)]
     pub fn clamp01(self) -> F8<B> {
         self.max0().min1()
+    }
+
+    /// The lanes' bits as a mask (a lane of all ones is set): how the
+    /// interpreter keeps booleans in float registers.
+    #[inline(always)]
+    pub(crate) fn as_mask(self) -> M8<B> {
+        M8(B::f_as_m(self.0))
     }
 
     /// Lanes where `self > o`.
@@ -317,6 +324,24 @@ impl<B: Backend> M8<B> {
     #[inline(always)]
     pub fn and(self, o: M8<B>) -> M8<B> {
         M8(B::and(self.0, o.0))
+    }
+
+    /// Lane-wise or.
+    #[inline(always)]
+    pub(crate) fn or(self, o: M8<B>) -> M8<B> {
+        M8(B::or(self.0, o.0))
+    }
+
+    /// Lane-wise `self & !o`.
+    #[inline(always)]
+    pub(crate) fn and_not(self, o: M8<B>) -> M8<B> {
+        M8(B::andnot(o.0, self.0))
+    }
+
+    /// The mask's bits as lanes (all ones where set, zero elsewhere).
+    #[inline(always)]
+    pub(crate) fn as_lanes(self) -> F8<B> {
+        F8(B::m_as_f(self.0))
     }
 
     /// One bit per lane, lane i at bit i.
