@@ -392,12 +392,12 @@ impl<B: Backend> Runner<'_, B> {
                 self.start(inputs, globals, n, chunks)?;
                 self.exec(&p.code, chunks, true, None, Some(&mut first))?;
             }
-            for lane in 0..n {
+            for (lane, at) in first.iter().enumerate().take(n) {
                 let bad = out.kinds.iter().enumerate().any(|(s, k)| {
                     *k == Kind::F32 && !f32::from_bits(out.bits(s, lane)).is_finite()
                 });
                 if bad {
-                    out.non_finite[lane] = Some(first[lane].unwrap_or(Span::UNDEFINED));
+                    out.non_finite[lane] = Some(at.unwrap_or(Span::UNDEFINED));
                 }
             }
         }
