@@ -12,7 +12,7 @@
 //!   instruction per slot (`Compose`, `Swizzle`, `Splat` and constant
 //!   indices only rename registers); every call is inlined; constants are
 //!   computed once per runner.
-//! - **Batches** (`run.rs`): a register holds [`CHUNKS`](run) lane values
+//! - **Batches** (`run.rs`): a register holds `CHUNKS` lane values
 //!   of the backend (64 lanes on eight-lane backends, 128 on AVX-512's
 //!   sixteen, 8 on the one-lane `Scalar`), and each instruction is
 //!   dispatched once for all of them.

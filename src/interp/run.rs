@@ -14,7 +14,7 @@ use crate::lanes::{Backend, Cpu, OnLanes, Scalar, F8, M8, MAX_LANES};
 /// Registers per value of a batch: a batch is `CHUNKS` lane values.
 pub(crate) const CHUNKS: usize = 8;
 
-/// The most lanes of one run: [`CHUNKS`] values of the widest backend.
+/// The most lanes of one run: `CHUNKS` values of the widest backend.
 pub const MAX_BATCH: usize = CHUNKS * MAX_LANES;
 
 type Lanes<B> = [F8<B>; CHUNKS];
