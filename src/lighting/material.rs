@@ -197,13 +197,6 @@ impl PreparedMaterial {
         }
     }
 
-    /// The same material with parameter `p` set to `v` (a number or an
-    /// integer as the first channel).
-    pub fn with(mut self, p: Param, v: Vec3) -> Self {
-        self.values[p.index()] = v;
-        self
-    }
-
     /// r' = max(roughness, 0.02): the microfacet models' width, kept off
     /// zero (`docs/MODELS.md#the-family`).
     #[inline(always)]
